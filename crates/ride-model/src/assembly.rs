@@ -1,0 +1,467 @@
+//! Element-based assembly: DOFs, points of rigid bodies, springs, dampers and Maxwell elements,
+//! and the harmonic response of the assembled system.
+
+use crate::{ModelError, Result};
+use ride_solver::{C64, Matrix, SweepSolver};
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// Unit of a degree of freedom.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Unit {
+    /// Translation, m.
+    Metre,
+    /// Rotation, rad.
+    Radian,
+}
+
+impl Unit {
+    /// The SI symbol, `m` or `rad`.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Unit::Metre => "m",
+            Unit::Radian => "rad",
+        }
+    }
+}
+
+/// A degree of freedom of an assembled system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dof {
+    /// Name, for example `body_heave` or `wheel_fl`.
+    pub name: String,
+    /// Unit of the coordinate.
+    pub unit: Unit,
+    /// Mass (kg) or moment of inertia (kg·m²) on the diagonal of M; zero for a massless node.
+    pub inertia: f64,
+}
+
+impl Dof {
+    /// Whether the DOF carries no inertia (the node of an explicit Maxwell element).
+    pub fn is_massless(&self) -> bool {
+        self.inertia == 0.0
+    }
+}
+
+/// A linear combination of DOFs and road inputs: the displacement of a point, or the deflection
+/// of an element.
+///
+/// `Lin::ground()` is the fixed ground, `Lin::road(w)` the road displacement under wheel `w`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Lin {
+    /// `(dof index, coefficient)` pairs.
+    pub dofs: Vec<(usize, f64)>,
+    /// `(road input index, coefficient)` pairs.
+    pub road: Vec<(usize, f64)>,
+}
+
+impl Lin {
+    /// The fixed ground (zero displacement).
+    pub fn ground() -> Self {
+        Self::default()
+    }
+    /// DOF `i` itself.
+    pub fn dof(i: usize) -> Self {
+        Self { dofs: vec![(i, 1.0)], road: vec![] }
+    }
+    /// Road input `w` itself.
+    pub fn road(w: usize) -> Self {
+        Self { dofs: vec![], road: vec![(w, 1.0)] }
+    }
+    fn dense(&self, n: usize, nr: usize) -> (Vec<f64>, Vec<f64>) {
+        let mut g = vec![0.0; n];
+        let mut gr = vec![0.0; nr];
+        for &(i, v) in &self.dofs {
+            g[i] += v;
+        }
+        for &(w, v) in &self.road {
+            gr[w] += v;
+        }
+        (g, gr)
+    }
+}
+
+impl Add for Lin {
+    type Output = Lin;
+    fn add(mut self, rhs: Lin) -> Lin {
+        self.dofs.extend(rhs.dofs);
+        self.road.extend(rhs.road);
+        self
+    }
+}
+
+impl Mul<f64> for Lin {
+    type Output = Lin;
+    fn mul(mut self, s: f64) -> Lin {
+        self.dofs.iter_mut().for_each(|p| p.1 *= s);
+        self.road.iter_mut().for_each(|p| p.1 *= s);
+        self
+    }
+}
+
+impl Neg for Lin {
+    type Output = Lin;
+    fn neg(self) -> Lin {
+        self * -1.0
+    }
+}
+
+impl Sub for Lin {
+    type Output = Lin;
+    fn sub(self, rhs: Lin) -> Lin {
+        self + (-rhs)
+    }
+}
+
+/// A rigid body with heave and, optionally, pitch and roll DOFs about a reference point.
+///
+/// In ISO 8855 axes (x forward, y left, z up; positive pitch lowers the nose, positive roll
+/// lifts the left side), the point at vehicle coordinates (x, y) moves vertically by
+/// `u = z − (x − x0)·θ + (y − y0)·φ`, where (x0, y0) is the reference point.
+#[derive(Debug, Clone, Copy)]
+pub struct RigidBody {
+    /// Index of the heave DOF.
+    pub heave: usize,
+    /// Index of the pitch DOF, if the body pitches.
+    pub pitch: Option<usize>,
+    /// Index of the roll DOF, if the body rolls.
+    pub roll: Option<usize>,
+    /// Reference point (x0, y0), m.
+    pub origin: (f64, f64),
+}
+
+impl RigidBody {
+    /// Vertical displacement of the point at vehicle coordinates (x, y), m.
+    pub fn point(&self, x: f64, y: f64) -> Lin {
+        let mut l = Lin::dof(self.heave);
+        if let Some(p) = self.pitch {
+            l.dofs.push((p, -(x - self.origin.0)));
+        }
+        if let Some(r) = self.roll {
+            l.dofs.push((r, y - self.origin.1));
+        }
+        l
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Kind {
+    Spring(f64),
+    Damper(f64),
+    /// Damper `c` (at end a) in series with spring `k` (at end b).
+    Maxwell { c: f64, k: f64 },
+}
+
+#[derive(Debug, Clone)]
+struct Element {
+    name: String,
+    kind: Kind,
+    a: Lin,
+    b: Lin,
+}
+
+/// How Maxwell elements enter the assembled system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MaxwellForm {
+    /// Frequency-dependent complex stiffness `Z(ω) = jωc·k/(k + jωc)`, eq. (5) of the paper.
+    Condensed,
+    /// A massless node between damper and spring, as in the paper's appendix (x9…x12).
+    Explicit,
+}
+
+/// Collects DOFs, inertias, road inputs and elements, and assembles them into a [`System`].
+#[derive(Debug, Clone, Default)]
+pub struct ModelBuilder {
+    dofs: Vec<Dof>,
+    road: Vec<String>,
+    elements: Vec<Element>,
+}
+
+impl ModelBuilder {
+    /// An empty model.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a DOF with its inertia (kg for `Metre`, kg·m² for `Radian`) and returns its index.
+    pub fn dof(&mut self, name: &str, unit: Unit, inertia: f64) -> usize {
+        self.dofs.push(Dof { name: name.into(), unit, inertia });
+        self.dofs.len() - 1
+    }
+
+    /// Adds a rigid body with heave and optional pitch and roll DOFs named `heave`, `pitch`,
+    /// `roll` (pass `None` to omit a rotation).
+    pub fn rigid_body(
+        &mut self,
+        heave: (&str, f64),
+        pitch: Option<(&str, f64)>,
+        roll: Option<(&str, f64)>,
+        origin: (f64, f64),
+    ) -> RigidBody {
+        let h = self.dof(heave.0, Unit::Metre, heave.1);
+        let p = pitch.map(|(n, i)| self.dof(n, Unit::Radian, i));
+        let r = roll.map(|(n, i)| self.dof(n, Unit::Radian, i));
+        RigidBody { heave: h, pitch: p, roll: r, origin }
+    }
+
+    /// Adds a road input (a prescribed displacement, m) and returns it as a point.
+    pub fn road_input(&mut self, name: &str) -> Lin {
+        self.road.push(name.into());
+        Lin::road(self.road.len() - 1)
+    }
+
+    /// A spring of stiffness `k` (N/m, or N·m/rad between rotations) on the deflection `a − b`.
+    pub fn spring(&mut self, name: &str, k: f64, a: Lin, b: Lin) {
+        self.elements.push(Element { name: name.into(), kind: Kind::Spring(k), a, b });
+    }
+
+    /// A viscous damper `c` (N·s/m, or N·m·s/rad) on the deflection rate of `a − b`.
+    pub fn damper(&mut self, name: &str, c: f64, a: Lin, b: Lin) {
+        self.elements.push(Element { name: name.into(), kind: Kind::Damper(c), a, b });
+    }
+
+    /// A Maxwell element: damper `c` (N·s/m) attached at `a`, in series with spring `k` (N/m)
+    /// attached at `b`. In [`MaxwellForm::Explicit`] the node between them is a massless DOF
+    /// named `node_<name>`.
+    pub fn maxwell(&mut self, name: &str, c: f64, k: f64, a: Lin, b: Lin) {
+        self.elements.push(Element { name: name.into(), kind: Kind::Maxwell { c, k }, a, b });
+    }
+
+    /// Stamps every element into M, C, K and the road-input matrices.
+    pub fn assemble(&self, form: MaxwellForm) -> System {
+        let mut dofs = self.dofs.clone();
+        if form == MaxwellForm::Explicit {
+            for e in &self.elements {
+                if matches!(e.kind, Kind::Maxwell { .. }) {
+                    dofs.push(Dof { name: format!("node_{}", e.name), unit: Unit::Metre, inertia: 0.0 });
+                }
+            }
+        }
+        let n = dofs.len();
+        let nr = self.road.len();
+        let mut s = System {
+            m: Matrix::from_fn(n, n, |i, j| if i == j { dofs[i].inertia } else { 0.0 }),
+            c: Matrix::zeros(n, n),
+            k: Matrix::zeros(n, n),
+            kr: Matrix::zeros(n, nr),
+            cr: Matrix::zeros(n, nr),
+            maxwell: vec![],
+            physical: self.dofs.len(),
+            dofs,
+            road: self.road.clone(),
+        };
+        let mut node = self.dofs.len();
+        for e in &self.elements {
+            let delta = e.a.clone() - e.b.clone();
+            match e.kind {
+                Kind::Spring(k) => stamp(&mut s.k, &mut s.kr, k, &delta, n, nr),
+                Kind::Damper(c) => stamp(&mut s.c, &mut s.cr, c, &delta, n, nr),
+                Kind::Maxwell { c, k } => match form {
+                    MaxwellForm::Condensed => {
+                        let (g, gr) = delta.dense(n, nr);
+                        s.maxwell.push(MaxwellTerm { c, k, g, gr });
+                    }
+                    MaxwellForm::Explicit => {
+                        let r = Lin::dof(node);
+                        node += 1;
+                        stamp(&mut s.c, &mut s.cr, c, &(e.a.clone() - r.clone()), n, nr);
+                        stamp(&mut s.k, &mut s.kr, k, &(r - e.b.clone()), n, nr);
+                    }
+                },
+            }
+        }
+        s
+    }
+}
+
+/// Stamps `v·g·gᵀ` into the square matrix and `−v·g·grᵀ` into the road-input matrix.
+fn stamp(sq: &mut Matrix<f64>, road: &mut Matrix<f64>, v: f64, delta: &Lin, n: usize, nr: usize) {
+    let (g, gr) = delta.dense(n, nr);
+    for i in 0..n {
+        if g[i] == 0.0 {
+            continue;
+        }
+        for j in 0..n {
+            sq[(i, j)] += v * g[i] * g[j];
+        }
+        for w in 0..nr {
+            road[(i, w)] -= v * g[i] * gr[w];
+        }
+    }
+}
+
+/// A condensed Maxwell element: `Z(ω)·g·gᵀ` enters D(ω) and `−Z(ω)·g·grᵀ` the input matrix.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MaxwellTerm {
+    /// Damping, N·s/m.
+    pub c: f64,
+    /// Series stiffness, N/m.
+    pub k: f64,
+    /// Deflection coefficients over the DOFs.
+    pub g: Vec<f64>,
+    /// Deflection coefficients over the road inputs.
+    pub gr: Vec<f64>,
+}
+
+impl MaxwellTerm {
+    /// The complex stiffness `Z(ω) = jωc·k/(k + jωc)`, N/m.
+    pub fn impedance(&self, omega: f64) -> C64 {
+        let jwc = C64::new(0.0, omega * self.c);
+        jwc * self.k / (jwc + self.k)
+    }
+}
+
+/// An assembled linear system M ẍ + C ẋ + K x (+ condensed Maxwell terms) = K_r u + C_r u̇ driven
+/// by the road displacements u.
+#[derive(Debug, Clone)]
+pub struct System {
+    dofs: Vec<Dof>,
+    road: Vec<String>,
+    physical: usize,
+    m: Matrix<f64>,
+    c: Matrix<f64>,
+    k: Matrix<f64>,
+    kr: Matrix<f64>,
+    cr: Matrix<f64>,
+    maxwell: Vec<MaxwellTerm>,
+}
+
+impl System {
+    /// All DOFs, the physical ones first, then the massless Maxwell nodes (explicit form only).
+    pub fn dofs(&self) -> &[Dof] {
+        &self.dofs
+    }
+    /// Number of DOFs the builder declared (without explicit Maxwell nodes).
+    pub fn physical_dofs(&self) -> usize {
+        self.physical
+    }
+    /// Index of the DOF called `name`.
+    pub fn dof_index(&self, name: &str) -> Option<usize> {
+        self.dofs.iter().position(|d| d.name == name)
+    }
+    /// Names of the road inputs.
+    pub fn road_inputs(&self) -> &[String] {
+        &self.road
+    }
+    /// Mass matrix, kg and kg·m².
+    pub fn mass(&self) -> &Matrix<f64> {
+        &self.m
+    }
+    /// Frequency-independent damping matrix.
+    pub fn damping(&self) -> &Matrix<f64> {
+        &self.c
+    }
+    /// Frequency-independent stiffness matrix.
+    pub fn stiffness(&self) -> &Matrix<f64> {
+        &self.k
+    }
+    /// Condensed Maxwell elements (empty in the explicit form).
+    pub fn maxwell_terms(&self) -> &[MaxwellTerm] {
+        &self.maxwell
+    }
+
+    /// Effective damping C(ω) and stiffness K(ω) with the condensed Maxwell terms included:
+    /// `C(ω) = C + Σ Im Z/ω · g gᵀ`, `K(ω) = K + Σ Re Z · g gᵀ` (eq. 5 of the paper).
+    pub fn effective_matrices(&self, omega: f64) -> (Matrix<f64>, Matrix<f64>) {
+        let mut c = self.c.clone();
+        let mut k = self.k.clone();
+        for t in &self.maxwell {
+            let z = t.impedance(omega);
+            let n = self.dofs.len();
+            for i in 0..n {
+                for j in 0..n {
+                    let gg = t.g[i] * t.g[j];
+                    k[(i, j)] += z.re * gg;
+                    if omega > 0.0 {
+                        c[(i, j)] += z.im / omega * gg;
+                    } else {
+                        c[(i, j)] += t.c * gg;
+                    }
+                }
+            }
+        }
+        (c, k)
+    }
+
+    /// Writes D(ω) = K − ω²M + jωC + Σ Z_m(ω) g gᵀ into `d` (n × n), without allocating.
+    pub fn dynamic_matrix_into(&self, omega: f64, d: &mut Matrix<C64>) {
+        let n = self.dofs.len();
+        for i in 0..n {
+            for j in 0..n {
+                d[(i, j)] = C64::new(self.k[(i, j)] - omega * omega * self.m[(i, j)], omega * self.c[(i, j)]);
+            }
+        }
+        for t in &self.maxwell {
+            let z = t.impedance(omega);
+            for i in 0..n {
+                if t.g[i] == 0.0 {
+                    continue;
+                }
+                for j in 0..n {
+                    d[(i, j)] += z * (t.g[i] * t.g[j]);
+                }
+            }
+        }
+    }
+
+    /// Writes the input matrix B(ω) (n × road inputs) with D(ω) X = B(ω) u into `f`.
+    pub fn input_matrix_into(&self, omega: f64, f: &mut Matrix<C64>) {
+        let (n, nr) = (self.dofs.len(), self.road.len());
+        for i in 0..n {
+            for w in 0..nr {
+                f[(i, w)] = C64::new(self.kr[(i, w)], omega * self.cr[(i, w)]);
+            }
+        }
+        for t in &self.maxwell {
+            let z = t.impedance(omega);
+            for i in 0..n {
+                for w in 0..nr {
+                    f[(i, w)] -= z * (t.g[i] * t.gr[w]);
+                }
+            }
+        }
+    }
+}
+
+/// Harmonic response of a [`System`], frequency after frequency, with every buffer reused.
+#[derive(Debug)]
+pub struct Harmonic<'a> {
+    system: &'a System,
+    solver: SweepSolver,
+    d: Matrix<C64>,
+    f: Matrix<C64>,
+    x: Matrix<C64>,
+}
+
+impl<'a> Harmonic<'a> {
+    /// Allocates the buffers for `system`.
+    pub fn new(system: &'a System) -> Self {
+        let (n, nr) = (system.dofs.len(), system.road.len());
+        Self {
+            system,
+            solver: SweepSolver::new(n, nr),
+            d: Matrix::zeros(n, n),
+            f: Matrix::zeros(n, nr),
+            x: Matrix::zeros(n, nr),
+        }
+    }
+
+    /// The system this response belongs to.
+    pub fn system(&self) -> &'a System {
+        self.system
+    }
+
+    /// The receptance H(ω) (DOFs × road inputs): column w is the complex response of every DOF
+    /// to a unit road displacement (1 m) at input w, in m/m or rad/m. `omega` is in rad/s.
+    ///
+    /// # Errors
+    /// [`ModelError::Solve`] when D(ω) is singular or not finite.
+    pub fn receptance(&mut self, omega: f64) -> Result<&Matrix<C64>> {
+        self.system.dynamic_matrix_into(omega, &mut self.d);
+        self.system.input_matrix_into(omega, &mut self.f);
+        self.solver
+            .solve_into(&self.d, &self.f, &mut self.x)
+            .map_err(|source| ModelError::Solve { freq_hz: omega / (2.0 * std::f64::consts::PI), source })?;
+        Ok(&self.x)
+    }
+}

@@ -1,0 +1,104 @@
+//! Calibration: move free parameters until named quantities (natural frequencies) hit targets.
+//!
+//! The problem is a small nonlinear system g(x) = t with x > 0. It is solved by Gauss-Newton in
+//! u = ln x, which keeps every parameter positive, with a forward-difference Jacobian (relative
+//! step 1e-6), a least-squares step through QR ([`ride_solver::least_squares`]), and step halving
+//! until the residual decreases.
+
+use crate::{ModelError, Result};
+use ride_solver::{Matrix, least_squares};
+use serde::Serialize;
+
+/// The outcome of a successful calibration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CalibrationReport {
+    /// The identified parameter values, in the order given.
+    pub values: Vec<f64>,
+    /// The quantities achieved at those values.
+    pub achieved: Vec<f64>,
+    /// The largest |achieved − target|.
+    pub max_error: f64,
+    /// Gauss-Newton iterations used.
+    pub iterations: usize,
+}
+
+/// Finds x > 0 with `eval(x) ≈ targets` to within `tolerance` (in the units of the targets).
+///
+/// # Errors
+/// [`ModelError::Calibration`] when the start is not positive and finite, when `eval` fails at
+/// the start, or when the targets are not reached within 100 iterations (the message gives the
+/// best values and what they achieve). Errors of `eval` during the line search shorten the step.
+pub fn calibrate(
+    mut eval: impl FnMut(&[f64]) -> Result<Vec<f64>>,
+    start: &[f64],
+    targets: &[f64],
+    tolerance: f64,
+) -> Result<CalibrationReport> {
+    if start.is_empty() || start.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
+        return Err(ModelError::Calibration(format!("start values must be finite and > 0, got {start:?}")));
+    }
+    if targets.len() < start.len() {
+        return Err(ModelError::Calibration(format!(
+            "{} targets cannot determine {} free parameters",
+            targets.len(),
+            start.len()
+        )));
+    }
+    let n = start.len();
+    let mut u: Vec<f64> = start.iter().map(|x| x.ln()).collect();
+    let to_x = |u: &[f64]| u.iter().map(|v| v.exp()).collect::<Vec<f64>>();
+    let resid = |g: &[f64]| g.iter().zip(targets).map(|(a, t)| a - t).collect::<Vec<f64>>();
+    let norm = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let maxabs = |r: &[f64]| r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let mut g = eval(&to_x(&u))?;
+    if g.len() != targets.len() {
+        return Err(ModelError::Calibration(format!("{} quantities for {} targets", g.len(), targets.len())));
+    }
+    let mut r = resid(&g);
+    for it in 0..100 {
+        if maxabs(&r) <= tolerance {
+            return Ok(CalibrationReport { values: to_x(&u), achieved: g, max_error: maxabs(&r), iterations: it });
+        }
+        let h = 1e-6;
+        let mut jac = Matrix::zeros(targets.len(), n);
+        for j in 0..n {
+            let mut up = u.clone();
+            up[j] += h;
+            let gp = eval(&to_x(&up))?;
+            for i in 0..targets.len() {
+                jac[(i, j)] = (gp[i] - g[i]) / h;
+            }
+        }
+        let neg: Vec<f64> = r.iter().map(|v| -v).collect();
+        let step = least_squares(&jac, &neg)
+            .map_err(|e| ModelError::Calibration(format!("the targets do not depend on the free parameters: {e}")))?
+            .x;
+        let mut alpha = 1.0;
+        let mut improved = false;
+        while alpha > 1e-4 {
+            let trial: Vec<f64> = u.iter().zip(&step).map(|(a, s)| a + alpha * s.clamp(-2.0, 2.0)).collect();
+            if let Ok(gt) = eval(&to_x(&trial)) {
+                let rt = resid(&gt);
+                if norm(&rt) < norm(&r) {
+                    u = trial;
+                    g = gt;
+                    r = rt;
+                    improved = true;
+                    break;
+                }
+            }
+            alpha *= 0.5;
+        }
+        if !improved {
+            break;
+        }
+    }
+    if maxabs(&r) <= tolerance {
+        return Ok(CalibrationReport { values: to_x(&u), achieved: g, max_error: maxabs(&r), iterations: 100 });
+    }
+    Err(ModelError::Calibration(format!(
+        "targets {targets:?} not reached: best values {:?} give {g:?} (largest error {:.4})",
+        to_x(&u),
+        maxabs(&r)
+    )))
+}

@@ -1,0 +1,328 @@
+//! The 10-DOF full vehicle with a 3-DOF seat-occupant (section 2.2.2 and appendix of the paper,
+//! Table 4).
+//!
+//! Coordinates are ISO 8855: x forward, y left, z up, origin at the body's centre of gravity.
+//! Positive body pitch θ lowers the nose, positive roll φ lifts the left side; the same holds for
+//! the occupant's pitch α and roll β. The paper's appendix uses the opposite sign for both angles
+//! and a right-positive lateral axis; `docs/model.md` gives the conversion.
+
+use crate::assembly::{Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
+use crate::{Result, finite, non_negative, positive};
+use serde::{Deserialize, Serialize};
+
+/// The sprung body (`[body]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SprungBody {
+    /// Body mass m_v, kg.
+    pub mass: f64,
+    /// Pitch moment of inertia about the CG, I_p, kg·m².
+    pub pitch_inertia: f64,
+    /// Roll moment of inertia about the CG, I_r, kg·m².
+    pub roll_inertia: f64,
+}
+
+/// Wheel positions relative to the centre of gravity (`[geometry]`), all m and > 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Geometry {
+    /// Longitudinal distance from the CG forward to the front axle, l₁, m.
+    pub cg_to_front_axle: f64,
+    /// Longitudinal distance from the CG back to the rear axle, l₂, m.
+    pub cg_to_rear_axle: f64,
+    /// Lateral distance from the CG to the left wheels, b₂ in the appendix, m.
+    pub cg_to_left_wheels: f64,
+    /// Lateral distance from the CG to the right wheels, b₁ in the appendix, m.
+    pub cg_to_right_wheels: f64,
+}
+
+/// One axle's corners (`[front]`, `[rear]`); both wheels of an axle are alike.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axle {
+    /// Tyre vertical stiffness k_t, N/m.
+    pub tyre_stiffness: f64,
+    /// Wheel hub (unsprung) mass m_u, kg.
+    pub hub_mass: f64,
+    /// Suspension spring stiffness k_sus, N/m.
+    pub spring_stiffness: f64,
+    /// Damper coefficient c, N·s/m.
+    pub damping: f64,
+    /// Top-mount stiffness k_d in series with the damper, N/m; absent: a Kelvin-Voigt corner.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub top_mount_stiffness: Option<f64>,
+}
+
+/// How the roll bar reacts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RollBarKind {
+    /// The paper's appendix: a spring `k_roll/t²` between the two hubs of the axle
+    /// (t = track). The default.
+    #[default]
+    HubToHub,
+    /// The usual anti-roll bar, reacting on the body: its torque follows the difference of the
+    /// left and right suspension deflections, spring `k_roll/t²` on
+    /// `(body_L − hub_L) − (body_R − hub_R)`.
+    Body,
+}
+
+/// Which axle carries the roll bar.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AxleId {
+    /// Front axle.
+    Front,
+    /// Rear axle (the paper's appendix: wheels 2 and 3).
+    #[default]
+    Rear,
+}
+
+/// The roll bar (`[roll_bar]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RollBar {
+    /// Roll stiffness k_roll, N·m/rad (0 for none).
+    pub stiffness: f64,
+    /// `hub_to_hub` (default, the paper's) or `body`.
+    #[serde(default)]
+    pub kind: RollBarKind,
+    /// `rear` (default, the paper's) or `front`.
+    #[serde(default)]
+    pub axle: AxleId,
+}
+
+/// The seat-occupant (`[seat]`): a rigid body with bounce z, pitch α and roll β on four mounts
+/// at (x ± r_p, y ± r_r), plus rotational pitch and roll elements to the body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Seat {
+    /// Occupant and seat mass m_o, kg.
+    pub mass: f64,
+    /// Occupant and seat pitch inertia I_op, kg·m².
+    pub pitch_inertia: f64,
+    /// Occupant and seat roll inertia I_or, kg·m².
+    pub roll_inertia: f64,
+    /// Longitudinal position of the seat centre from the CG, l_s1 (forward positive), m.
+    pub x: f64,
+    /// Lateral position of the seat centre from the CG (left positive, ISO 8855), m. The paper's
+    /// l_s2 = 0.6 m on the right-hand side is `y = -0.6`.
+    pub y: f64,
+    /// Half the longitudinal spacing of the mounts, r_p, m.
+    pub mount_half_spacing_x: f64,
+    /// Half the lateral spacing of the mounts, r_r, m.
+    pub mount_half_spacing_y: f64,
+    /// Vertical stiffness of each of the four mounts, k_fs, N/m.
+    pub mount_stiffness: f64,
+    /// Vertical damping of each of the four mounts, c_fs, N·s/m.
+    pub mount_damping: f64,
+    /// Rotational pitch stiffness between occupant and body, k_isp, N·m/rad.
+    pub pitch_stiffness: f64,
+    /// Rotational pitch damping, c_isp, N·m·s/rad.
+    pub pitch_damping: f64,
+    /// Rotational roll stiffness, k_tsr, N·m/rad.
+    pub roll_stiffness: f64,
+    /// Rotational roll damping, c_tsr, N·m·s/rad.
+    pub roll_damping: f64,
+}
+
+/// Unchecked parameters of the full vehicle with seat-occupant. Keys and units are documented
+/// on each field and in `docs/model.md`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FullVehicleParams {
+    /// The sprung body.
+    pub body: SprungBody,
+    /// Wheel positions.
+    pub geometry: Geometry,
+    /// Front corners.
+    pub front: Axle,
+    /// Rear corners.
+    pub rear: Axle,
+    /// The roll bar.
+    pub roll_bar: RollBar,
+    /// The seat-occupant.
+    pub seat: Seat,
+}
+
+/// Names of the ten physical DOFs, in model order.
+pub const FULL_VEHICLE_DOFS: [&str; 10] = [
+    "seat_bounce",
+    "seat_pitch",
+    "seat_roll",
+    "body_heave",
+    "body_pitch",
+    "body_roll",
+    "wheel_fl",
+    "wheel_rl",
+    "wheel_rr",
+    "wheel_fr",
+];
+
+impl FullVehicleParams {
+    /// Table 4 of the paper, with the seat mount half-spacings `r_p`, `r_r` (m), which the paper
+    /// does not give. Seat values are per mount (NOTES.md note 7); the seat sits on the right.
+    pub fn table4(r_p: f64, r_r: f64) -> Self {
+        let axle = |k_s: f64, c: f64, m: f64| Axle {
+            tyre_stiffness: 1.6e5,
+            hub_mass: m,
+            spring_stiffness: k_s,
+            damping: c,
+            top_mount_stiffness: Some(1e5),
+        };
+        Self {
+            body: SprungBody { mass: 940.0, pitch_inertia: 1000.0, roll_inertia: 500.0 },
+            geometry: Geometry {
+                cg_to_front_axle: 0.89,
+                cg_to_rear_axle: 1.57,
+                cg_to_left_wheels: 1.1,
+                cg_to_right_wheels: 1.1,
+            },
+            front: axle(28000.0, 4000.0, 42.0),
+            rear: axle(20000.0, 2000.0, 35.0),
+            roll_bar: RollBar { stiffness: 1e5, kind: RollBarKind::HubToHub, axle: AxleId::Rear },
+            seat: Seat {
+                mass: 80.0,
+                pitch_inertia: 8.0,
+                roll_inertia: 10.0,
+                x: 0.4,
+                y: -0.6,
+                mount_half_spacing_x: r_p,
+                mount_half_spacing_y: r_r,
+                mount_stiffness: 5e4,
+                mount_damping: 300.0,
+                pitch_stiffness: 5e3,
+                pitch_damping: 150.0,
+                roll_stiffness: 0.1e3,
+                roll_damping: 125.0,
+            },
+        }
+    }
+
+    /// Validates every field.
+    ///
+    /// # Errors
+    /// [`crate::ModelError::InvalidParameter`] naming the first key out of range.
+    pub fn check(&self) -> Result<FullVehicle> {
+        let b = &self.body;
+        positive("body.mass", b.mass, "kg")?;
+        positive("body.pitch_inertia", b.pitch_inertia, "kg·m²")?;
+        positive("body.roll_inertia", b.roll_inertia, "kg·m²")?;
+        let g = &self.geometry;
+        positive("geometry.cg_to_front_axle", g.cg_to_front_axle, "m")?;
+        positive("geometry.cg_to_rear_axle", g.cg_to_rear_axle, "m")?;
+        positive("geometry.cg_to_left_wheels", g.cg_to_left_wheels, "m")?;
+        positive("geometry.cg_to_right_wheels", g.cg_to_right_wheels, "m")?;
+        for (name, a) in [("front", &self.front), ("rear", &self.rear)] {
+            positive(&format!("{name}.tyre_stiffness"), a.tyre_stiffness, "N/m")?;
+            positive(&format!("{name}.hub_mass"), a.hub_mass, "kg")?;
+            positive(&format!("{name}.spring_stiffness"), a.spring_stiffness, "N/m")?;
+            non_negative(&format!("{name}.damping"), a.damping, "N·s/m")?;
+            if let Some(kd) = a.top_mount_stiffness {
+                positive(&format!("{name}.top_mount_stiffness"), kd, "N/m")?;
+            }
+        }
+        non_negative("roll_bar.stiffness", self.roll_bar.stiffness, "N·m/rad")?;
+        let s = &self.seat;
+        positive("seat.mass", s.mass, "kg")?;
+        positive("seat.pitch_inertia", s.pitch_inertia, "kg·m²")?;
+        positive("seat.roll_inertia", s.roll_inertia, "kg·m²")?;
+        finite("seat.x", s.x, "m")?;
+        finite("seat.y", s.y, "m")?;
+        positive("seat.mount_half_spacing_x", s.mount_half_spacing_x, "m")?;
+        positive("seat.mount_half_spacing_y", s.mount_half_spacing_y, "m")?;
+        positive("seat.mount_stiffness", s.mount_stiffness, "N/m")?;
+        non_negative("seat.mount_damping", s.mount_damping, "N·s/m")?;
+        non_negative("seat.pitch_stiffness", s.pitch_stiffness, "N·m/rad")?;
+        non_negative("seat.pitch_damping", s.pitch_damping, "N·m·s/rad")?;
+        non_negative("seat.roll_stiffness", s.roll_stiffness, "N·m/rad")?;
+        non_negative("seat.roll_damping", s.roll_damping, "N·m·s/rad")?;
+        Ok(FullVehicle(self.clone()))
+    }
+}
+
+/// A checked full vehicle. DOFs in the order of [`FULL_VEHICLE_DOFS`]; road inputs `road_fl`,
+/// `road_rl`, `road_rr`, `road_fr` (eq. 10's wheel order: 1 front-left, 2 rear-left,
+/// 3 rear-right, 4 front-right).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullVehicle(FullVehicleParams);
+
+impl FullVehicle {
+    /// The parameters it was checked from.
+    pub fn params(&self) -> &FullVehicleParams {
+        &self.0
+    }
+
+    /// The element list of the model.
+    pub fn builder(&self) -> ModelBuilder {
+        let p = &self.0;
+        let s = &p.seat;
+        let g = &p.geometry;
+        let mut b = ModelBuilder::new();
+        let seat = b.rigid_body(
+            ("seat_bounce", s.mass),
+            Some(("seat_pitch", s.pitch_inertia)),
+            Some(("seat_roll", s.roll_inertia)),
+            (s.x, s.y),
+        );
+        let body = b.rigid_body(
+            ("body_heave", p.body.mass),
+            Some(("body_pitch", p.body.pitch_inertia)),
+            Some(("body_roll", p.body.roll_inertia)),
+            (0.0, 0.0),
+        );
+        let (l1, l2, bl, br) = (g.cg_to_front_axle, -g.cg_to_rear_axle, g.cg_to_left_wheels, -g.cg_to_right_wheels);
+        let corners = [("fl", l1, bl, &p.front), ("rl", l2, bl, &p.rear), ("rr", l2, br, &p.rear), ("fr", l1, br, &p.front)];
+        let mut hubs = Vec::new();
+        for (name, x, y, axle) in corners {
+            let hub = Lin::dof(b.dof(&format!("wheel_{name}"), Unit::Metre, axle.hub_mass));
+            hubs.push((hub, body.point(x, y)));
+        }
+        for (i, (name, x, y, axle)) in corners.into_iter().enumerate() {
+            let road = b.road_input(&format!("road_{name}"));
+            let (hub, top) = (hubs[i].0.clone(), body.point(x, y));
+            b.spring(&format!("tyre_{name}"), axle.tyre_stiffness, hub.clone(), road);
+            b.spring(&format!("spring_{name}"), axle.spring_stiffness, top.clone(), hub.clone());
+            match axle.top_mount_stiffness {
+                Some(kd) => b.maxwell(name, axle.damping, kd, hub, top),
+                None => b.damper(&format!("damper_{name}"), axle.damping, top, hub),
+            }
+        }
+        // roll bar on the chosen axle: left corner index, right corner index
+        let (left, right) = match p.roll_bar.axle {
+            crate::full_vehicle::AxleId::Front => (0, 3),
+            crate::full_vehicle::AxleId::Rear => (1, 2),
+        };
+        let track = g.cg_to_left_wheels + g.cg_to_right_wheels;
+        let k_bar = p.roll_bar.stiffness / (track * track);
+        let (hl, tl) = hubs[left].clone();
+        let (hr, tr) = hubs[right].clone();
+        match p.roll_bar.kind {
+            RollBarKind::HubToHub => b.spring("roll_bar", k_bar, hr, hl),
+            RollBarKind::Body => b.spring("roll_bar", k_bar, (tl - hl) - (tr - hr), Lin::ground()),
+        }
+        seat_mounts(&mut b, &seat, &body, s);
+        b
+    }
+
+    /// Assembles M, C, K (and the Maxwell terms) in the given form.
+    pub fn assemble(&self, form: MaxwellForm) -> System {
+        self.builder().assemble(form)
+    }
+}
+
+/// Four vertical mounts at (x ± r_p, y ± r_r) plus the rotational pitch and roll elements.
+fn seat_mounts(b: &mut ModelBuilder, seat: &RigidBody, body: &RigidBody, s: &Seat) {
+    let (rp, rr) = (s.mount_half_spacing_x, s.mount_half_spacing_y);
+    for (name, dx, dy) in [("fl", rp, rr), ("rl", -rp, rr), ("rr", -rp, -rr), ("fr", rp, -rr)] {
+        let (x, y) = (s.x + dx, s.y + dy);
+        b.spring(&format!("seat_mount_{name}"), s.mount_stiffness, seat.point(x, y), body.point(x, y));
+        b.damper(&format!("seat_mount_{name}"), s.mount_damping, seat.point(x, y), body.point(x, y));
+    }
+    let (sp, bp) = (Lin::dof(seat.pitch.expect("seat has pitch")), Lin::dof(body.pitch.expect("body has pitch")));
+    let (sr, br) = (Lin::dof(seat.roll.expect("seat has roll")), Lin::dof(body.roll.expect("body has roll")));
+    b.spring("seat_pitch", s.pitch_stiffness, sp.clone(), bp.clone());
+    b.damper("seat_pitch", s.pitch_damping, sp, bp);
+    b.spring("seat_roll", s.roll_stiffness, sr.clone(), br.clone());
+    b.damper("seat_roll", s.roll_damping, sr, br);
+}

@@ -1,0 +1,116 @@
+//! Vehicle-occupant models of `ride`: elements between points of rigid bodies, assembled into
+//! mass, damping and stiffness matrices.
+//!
+//! The crate has three layers:
+//!
+//! 1. **Elements** ([`assembly`]). A degree of freedom (DOF) has a name and a unit. A *point* is a
+//!    linear combination of DOFs and road inputs ([`Lin`]): on a rigid body with heave z, pitch θ
+//!    and roll φ (ISO 8855: x forward, y left, z up) the point at (x, y) moves by
+//!    `u = z − x·θ + y·φ`. Springs, viscous dampers and Maxwell elements (a damper in series with
+//!    a spring, the top mount) join two points. [`ModelBuilder`] collects them and
+//!    [`ModelBuilder::assemble`] stamps `k·g·gᵀ`, `c·g·gᵀ` into K and C. No matrix is typed in
+//!    by hand.
+//! 2. **Builders.** [`QuarterCarParams`] (3 DOF, Kelvin-Voigt or Maxwell corner, Tables 1–2 of
+//!    the paper) and [`FullVehicleParams`] (10 DOF: body heave, pitch and roll, four wheel hops
+//!    and a 3-DOF seat-occupant, Table 4). Parameters are plain serde structs; `check()` validates
+//!    every field and returns the checked model, the only thing that can be assembled.
+//! 3. **Analysis.** [`Harmonic`] solves (−ω²M + jωC + K + Σ Z_m(ω) g gᵀ) X = F(ω) per frequency
+//!    without allocating; [`modes`] computes natural frequencies from the first-order form, which
+//!    handles the massless nodes of explicit Maxwell elements; [`calibrate`] moves parameters until
+//!    named modes hit target frequencies.
+//!
+//! A Maxwell element has two equivalent forms ([`MaxwellForm`]): *condensed*, a frequency-dependent
+//! complex stiffness `Z(ω) = jωc·k_s/(k_s + jωc)` (eq. 5 of the paper), and *explicit*, a massless
+//! node between damper and spring (the paper's appendix, x9…x12). Tests show that they agree.
+//!
+//! All quantities are SI: kg, kg·m², N/m, N·s/m, N·m/rad, N·m·s/rad, m, rad, Hz.
+//!
+//! # Example
+//! ```
+//! use ride_model::{QuarterCarParams, MaxwellForm, Harmonic};
+//! let params = QuarterCarParams::table2(2000.0); // Table 2 with c = 2000 N·s/m
+//! let system = params.check()?.assemble(MaxwellForm::Condensed);
+//! let mut h = Harmonic::new(&system);
+//! let x = h.receptance(2.0 * std::f64::consts::PI * 0.01)?; // 0.01 Hz: static limit
+//! for dof in 0..3 {
+//!     assert!((x[(dof, 0)].norm() - 1.0).abs() < 1e-3);
+//! }
+//! # Ok::<(), ride_model::ModelError>(())
+//! ```
+#![warn(rustdoc::broken_intra_doc_links)]
+
+pub mod assembly;
+pub mod calibrate;
+mod full_vehicle;
+pub mod modal;
+mod quarter_car;
+
+pub use assembly::{Dof, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
+pub use calibrate::{CalibrationReport, calibrate};
+pub use full_vehicle::{
+    Axle, AxleId, FULL_VEHICLE_DOFS, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, Seat,
+    SprungBody,
+};
+pub use modal::{Mode, ModalAnalysis, RealRoot, modes};
+pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Stiffness, Suspension};
+pub use ride_solver::{C64, Matrix};
+
+/// What can go wrong when checking, assembling or solving a model.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// A parameter is out of its physical range.
+    #[error("{key} = {value}: expected {expected}")]
+    InvalidParameter {
+        /// Dotted key path, as in the vehicle file (`seat.mass`).
+        key: String,
+        /// The offending value.
+        value: f64,
+        /// What was expected, with the unit (`a finite value > 0 kg`).
+        expected: String,
+    },
+    /// The harmonic system could not be solved at a frequency.
+    #[error("at {freq_hz} Hz: {source}")]
+    Solve {
+        /// The frequency, Hz.
+        freq_hz: f64,
+        /// The solver's reason.
+        source: ride_solver::SolveError,
+    },
+    /// Modal analysis failed.
+    #[error("modal analysis: {0}")]
+    Modal(String),
+    /// A calibration did not reach its targets.
+    #[error("calibration failed: {0}")]
+    Calibration(String),
+}
+
+/// Result type of this crate.
+pub type Result<T> = std::result::Result<T, ModelError>;
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(key: &str, value: f64, unit: &str) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::InvalidParameter { key: key.into(), value, expected: format!("a finite value > 0 {unit}") })
+    }
+}
+
+/// Checks that `value` is finite and non-negative.
+pub(crate) fn non_negative(key: &str, value: f64, unit: &str) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::InvalidParameter { key: key.into(), value, expected: format!("a finite value ≥ 0 {unit}") })
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(key: &str, value: f64, unit: &str) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ModelError::InvalidParameter { key: key.into(), value, expected: format!("a finite value in {unit}") })
+    }
+}

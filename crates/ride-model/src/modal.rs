@@ -1,0 +1,177 @@
+//! Modal analysis from the first-order (state-space) form.
+//!
+//! With Maxwell corners the system is not proportionally damped and, in the explicit form, has
+//! massless nodes, so the modes are computed from the first-order form rather than from the
+//! undamped (K, M) pair. Split the DOFs into massed `q` and massless `r`:
+//!
+//! ```text
+//! M q̈ + C_qq q̇ + C_qr ṙ + K_qq q + K_qr r = 0
+//!        C_rq q̇ + C_rr ṙ + K_rq q + K_rr r = 0
+//! ```
+//!
+//! The second row gives ṙ (C_rr is invertible when every massless node hangs on a damper), and
+//! the state `s = [q, q̇, r]` obeys `ṡ = A s` with 2·n_q + n_r states. Each complex pair λ of A
+//! is an oscillatory mode with undamped natural frequency |λ|/2π, damped frequency Im λ/2π and
+//! damping ratio −Re λ/|λ| (NOTES.md note 10); real roots are listed apart.
+
+use crate::assembly::System;
+use crate::{ModelError, Result};
+use ride_solver::{C64, Matrix, eigen, inverse};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// An oscillatory mode: one eigenvalue pair of the first-order form.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mode {
+    /// Undamped natural frequency |λ|/2π, Hz.
+    pub natural_freq_hz: f64,
+    /// Damped frequency Im λ/2π, Hz.
+    pub damped_freq_hz: f64,
+    /// Damping ratio −Re λ/|λ|.
+    pub damping_ratio: f64,
+    /// The DOF with the largest share of the mode's kinetic energy.
+    pub dominant_dof: String,
+    /// Kinetic-energy share of each massed DOF (sums to 1), in the order of
+    /// [`ModalAnalysis::massed_dofs`].
+    pub energy_shares: Vec<f64>,
+}
+
+/// A real (non-oscillatory) root of the first-order form.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RealRoot {
+    /// The eigenvalue, 1/s (negative for a decaying motion).
+    pub eigenvalue: f64,
+    /// Time constant −1/λ, s.
+    pub time_constant_s: f64,
+    /// The state coordinate (DOF displacement) with the largest eigenvector component.
+    pub dominant_dof: String,
+}
+
+/// The modes of a system, sorted by natural frequency, and its real roots.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModalAnalysis {
+    /// Names of the massed DOFs, the order of [`Mode::energy_shares`].
+    pub massed_dofs: Vec<String>,
+    /// Oscillatory modes, ascending natural frequency.
+    pub modes: Vec<Mode>,
+    /// Real roots, ascending |λ|.
+    pub real_roots: Vec<RealRoot>,
+}
+
+impl ModalAnalysis {
+    /// The mode in which DOF `name` has its largest kinetic-energy share, which is how a mode
+    /// is named ("the seat pitch mode"). `None` if no massed DOF has that name.
+    pub fn mode_of(&self, name: &str) -> Option<&Mode> {
+        let i = self.massed_dofs.iter().position(|d| d == name)?;
+        self.modes.iter().max_by(|a, b| a.energy_shares[i].total_cmp(&b.energy_shares[i]))
+    }
+}
+
+/// Modal analysis of an assembled system in [`crate::MaxwellForm::Explicit`] form.
+///
+/// # Errors
+/// [`ModelError::Modal`] if the system still holds condensed Maxwell terms, if a massless node
+/// has no damper, or if the eigen-decomposition fails.
+pub fn modes(sys: &System) -> Result<ModalAnalysis> {
+    if !sys.maxwell_terms().is_empty() {
+        return Err(ModelError::Modal(
+            "condensed Maxwell terms are frequency dependent: assemble with MaxwellForm::Explicit".into(),
+        ));
+    }
+    let dofs = sys.dofs();
+    let q: Vec<usize> = (0..dofs.len()).filter(|&i| !dofs[i].is_massless()).collect();
+    let r: Vec<usize> = (0..dofs.len()).filter(|&i| dofs[i].is_massless()).collect();
+    let (nq, nr) = (q.len(), r.len());
+    let (m, c, k) = (sys.mass(), sys.damping(), sys.stiffness());
+    let sub = |a: &Matrix<f64>, rows: &[usize], cols: &[usize]| {
+        Matrix::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
+    };
+    let minv = inverse(&sub(m, &q, &q)).map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?;
+    // ṙ = Rq q + Rv v + Rr r
+    let (rq, rv, rr) = if nr > 0 {
+        let crr_inv = inverse(&sub(c, &r, &r)).map_err(|e| {
+            ModelError::Modal(format!("a massless node has no damper, the first-order form does not exist: {e}"))
+        })?;
+        let neg = |a: Matrix<f64>| Matrix::from_fn(a.nrows(), a.ncols(), |i, j| -a[(i, j)]);
+        (
+            neg(crr_inv.matmul(&sub(k, &r, &q))),
+            neg(crr_inv.matmul(&sub(c, &r, &q))),
+            neg(crr_inv.matmul(&sub(k, &r, &r))),
+        )
+    } else {
+        (Matrix::zeros(0, nq), Matrix::zeros(0, nq), Matrix::zeros(0, 0))
+    };
+    let (kqq, cqq, kqr, cqr) = (sub(k, &q, &q), sub(c, &q, &q), sub(k, &q, &r), sub(c, &q, &r));
+    // v̇ = M⁻¹(−Kqq q − Cqq v − Kqr r − Cqr ṙ)
+    let cqr_rq = cqr.matmul(&rq);
+    let cqr_rv = cqr.matmul(&rv);
+    let cqr_rr = cqr.matmul(&rr);
+    let fq = Matrix::from_fn(nq, nq, |i, j| -kqq[(i, j)] - cqr_rq[(i, j)]);
+    let fv = Matrix::from_fn(nq, nq, |i, j| -cqq[(i, j)] - cqr_rv[(i, j)]);
+    let fr = Matrix::from_fn(nq, nr, |i, j| -kqr[(i, j)] - cqr_rr[(i, j)]);
+    let (aq, av, ar) = (minv.matmul(&fq), minv.matmul(&fv), minv.matmul(&fr));
+    let ns = 2 * nq + nr;
+    let mut a = Matrix::zeros(ns, ns);
+    for i in 0..nq {
+        a[(i, nq + i)] = 1.0;
+        for j in 0..nq {
+            a[(nq + i, j)] = aq[(i, j)];
+            a[(nq + i, nq + j)] = av[(i, j)];
+        }
+        for j in 0..nr {
+            a[(nq + i, 2 * nq + j)] = ar[(i, j)];
+        }
+    }
+    for i in 0..nr {
+        for j in 0..nq {
+            a[(2 * nq + i, j)] = rq[(i, j)];
+            a[(2 * nq + i, nq + j)] = rv[(i, j)];
+        }
+        for j in 0..nr {
+            a[(2 * nq + i, 2 * nq + j)] = rr[(i, j)];
+        }
+    }
+    let evd = eigen(&a).map_err(|e| ModelError::Modal(e.to_string()))?;
+    let scale = evd.values().iter().fold(0.0_f64, |s, l| s.max(l.norm()));
+    let mut modes = Vec::new();
+    let mut real_roots = Vec::new();
+    let state_name = |i: usize| -> String {
+        if i < nq {
+            dofs[q[i]].name.clone()
+        } else if i < 2 * nq {
+            format!("{} (velocity)", dofs[q[i - nq]].name)
+        } else {
+            dofs[r[i - 2 * nq]].name.clone()
+        }
+    };
+    for (kidx, &lam) in evd.values().iter().enumerate() {
+        let v = |i: usize| -> C64 { evd.vectors()[(i, kidx)] };
+        if lam.im.abs() > 1e-9 * scale.max(1.0) {
+            if lam.im < 0.0 {
+                continue; // keep one of each conjugate pair
+            }
+            let e: Vec<f64> = (0..nq).map(|i| m[(q[i], q[i])] * v(i).norm_sqr()).collect();
+            let total: f64 = e.iter().sum();
+            let shares: Vec<f64> = e.iter().map(|x| x / total).collect();
+            let dom = (0..nq).max_by(|&a, &b| shares[a].total_cmp(&shares[b])).unwrap_or(0);
+            modes.push(Mode {
+                natural_freq_hz: lam.norm() / (2.0 * PI),
+                damped_freq_hz: lam.im / (2.0 * PI),
+                damping_ratio: -lam.re / lam.norm(),
+                dominant_dof: dofs[q[dom]].name.clone(),
+                energy_shares: shares,
+            });
+        } else {
+            let coords: Vec<usize> = (0..nq).chain(2 * nq..ns).collect();
+            let dom = coords.iter().copied().max_by(|&a, &b| v(a).norm().total_cmp(&v(b).norm())).unwrap_or(0);
+            real_roots.push(RealRoot {
+                eigenvalue: lam.re,
+                time_constant_s: -1.0 / lam.re,
+                dominant_dof: state_name(dom),
+            });
+        }
+    }
+    modes.sort_by(|a, b| a.natural_freq_hz.total_cmp(&b.natural_freq_hz));
+    real_roots.sort_by(|a, b| a.eigenvalue.abs().total_cmp(&b.eigenvalue.abs()));
+    Ok(ModalAnalysis { massed_dofs: q.iter().map(|&i| dofs[i].name.clone()).collect(), modes, real_roots })
+}

@@ -1,0 +1,152 @@
+//! The 3-DOF quarter car with occupant (section 2.2.1 of the paper, Tables 1 and 2).
+
+use crate::assembly::{Lin, MaxwellForm, ModelBuilder, System, Unit};
+use crate::{Result, non_negative, positive};
+use serde::{Deserialize, Serialize};
+
+/// A stiffness table (`[tyre]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stiffness {
+    /// Stiffness, N/m.
+    pub stiffness: f64,
+}
+
+/// A mass table (`[wheel]`, `[body]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mass {
+    /// Mass, kg.
+    pub mass: f64,
+}
+
+/// The suspension of a corner (`[suspension]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Suspension {
+    /// Suspension spring stiffness k₁, N/m.
+    pub stiffness: f64,
+    /// Damper coefficient c, N·s/m.
+    pub damping: f64,
+    /// Top-mount stiffness k_d in series with the damper, N/m. Absent: a Kelvin-Voigt corner
+    /// (damper straight to the body).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub top_mount_stiffness: Option<f64>,
+}
+
+/// The seat-occupant of the quarter car (`[seat]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Seat3 {
+    /// Occupant and seat mass m_o, kg.
+    pub mass: f64,
+    /// Seat bounce stiffness k_s, N/m.
+    pub stiffness: f64,
+    /// Seat damping c_s, N·s/m.
+    pub damping: f64,
+}
+
+/// Unchecked parameters of the quarter car with occupant, as read from a vehicle file.
+///
+/// | Key | Symbol | Unit | Range |
+/// |---|---|---|---|
+/// | `tyre.stiffness` | k_t | N/m | > 0 |
+/// | `wheel.mass` | m_u | kg | > 0 |
+/// | `body.mass` | m_v | kg | > 0 |
+/// | `suspension.stiffness` | k₁ | N/m | > 0 |
+/// | `suspension.damping` | c | N·s/m | ≥ 0 |
+/// | `suspension.top_mount_stiffness` | k_d | N/m | > 0, or absent for Kelvin-Voigt |
+/// | `seat.mass` | m_o | kg | > 0 |
+/// | `seat.stiffness` | k_s | N/m | > 0 |
+/// | `seat.damping` | c_s | N·s/m | ≥ 0 |
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct QuarterCarParams {
+    /// The tyre.
+    pub tyre: Stiffness,
+    /// The wheel hub (unsprung mass).
+    pub wheel: Mass,
+    /// The vehicle body (sprung mass of the corner).
+    pub body: Mass,
+    /// The suspension.
+    pub suspension: Suspension,
+    /// The seat-occupant.
+    pub seat: Seat3,
+}
+
+impl QuarterCarParams {
+    /// Table 1 of the paper (Kelvin-Voigt corner, hub 32 kg) with damping `c`, N·s/m.
+    pub fn table1(c: f64) -> Self {
+        Self {
+            tyre: Stiffness { stiffness: 1.6e5 },
+            wheel: Mass { mass: 32.0 },
+            body: Mass { mass: 225.0 },
+            suspension: Suspension { stiffness: 4.8e4, damping: c, top_mount_stiffness: None },
+            seat: Seat3 { mass: 20.0, stiffness: 2.84e4, damping: 200.0 },
+        }
+    }
+
+    /// Table 2 of the paper (Maxwell corner, hub 45 kg, top mount 1.6e5 N/m) with damping `c`.
+    pub fn table2(c: f64) -> Self {
+        let mut p = Self::table1(c);
+        p.wheel.mass = 45.0;
+        p.suspension.top_mount_stiffness = Some(1.6e5);
+        p
+    }
+
+    /// Validates every field.
+    ///
+    /// # Errors
+    /// [`crate::ModelError::InvalidParameter`] naming the first key out of range.
+    pub fn check(&self) -> Result<QuarterCar> {
+        positive("tyre.stiffness", self.tyre.stiffness, "N/m")?;
+        positive("wheel.mass", self.wheel.mass, "kg")?;
+        positive("body.mass", self.body.mass, "kg")?;
+        positive("suspension.stiffness", self.suspension.stiffness, "N/m")?;
+        non_negative("suspension.damping", self.suspension.damping, "N·s/m")?;
+        if let Some(kd) = self.suspension.top_mount_stiffness {
+            positive("suspension.top_mount_stiffness", kd, "N/m")?;
+            // a Maxwell element with c = 0 carries no force at all: legal, nothing to check
+        }
+        positive("seat.mass", self.seat.mass, "kg")?;
+        positive("seat.stiffness", self.seat.stiffness, "N/m")?;
+        non_negative("seat.damping", self.seat.damping, "N·s/m")?;
+        Ok(QuarterCar(self.clone()))
+    }
+}
+
+/// A checked quarter car: every parameter is in range. DOFs in order: `wheel`, `body`, `seat`;
+/// one road input, `road`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuarterCar(QuarterCarParams);
+
+impl QuarterCar {
+    /// The parameters it was checked from.
+    pub fn params(&self) -> &QuarterCarParams {
+        &self.0
+    }
+
+    /// The element list of the model.
+    pub fn builder(&self) -> ModelBuilder {
+        let p = &self.0;
+        let mut b = ModelBuilder::new();
+        let wheel = Lin::dof(b.dof("wheel", Unit::Metre, p.wheel.mass));
+        let body = Lin::dof(b.dof("body", Unit::Metre, p.body.mass));
+        let seat = Lin::dof(b.dof("seat", Unit::Metre, p.seat.mass));
+        let road = b.road_input("road");
+        b.spring("tyre", p.tyre.stiffness, wheel.clone(), road);
+        b.spring("suspension", p.suspension.stiffness, body.clone(), wheel.clone());
+        match p.suspension.top_mount_stiffness {
+            Some(kd) => b.maxwell("damper", p.suspension.damping, kd, wheel, body.clone()),
+            None => b.damper("damper", p.suspension.damping, body.clone(), wheel),
+        }
+        b.spring("seat", p.seat.stiffness, seat.clone(), body.clone());
+        b.damper("seat", p.seat.damping, seat, body);
+        b
+    }
+
+    /// Assembles M, C, K (and the Maxwell terms) in the given form.
+    pub fn assemble(&self, form: MaxwellForm) -> System {
+        self.builder().assemble(form)
+    }
+}

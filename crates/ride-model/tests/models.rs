@@ -1,0 +1,322 @@
+//! Behaviour of the quarter-car and full-vehicle models: the two Maxwell forms, limits,
+//! symmetry, reciprocity, modes and calibration.
+
+use proptest::prelude::*;
+use ride_model::*;
+use std::f64::consts::PI;
+
+fn log_grid(f0: f64, f1: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|i| f0 * (f1 / f0).powf(i as f64 / (n - 1) as f64)).collect()
+}
+
+/// Receptance of the physical DOFs to every road input, over `freqs`.
+fn responses(sys: &System, freqs: &[f64]) -> Vec<Matrix<C64>> {
+    let mut h = Harmonic::new(sys);
+    let np = sys.physical_dofs();
+    freqs
+        .iter()
+        .map(|f| {
+            let x = h.receptance(2.0 * PI * f).unwrap();
+            Matrix::from_fn(np, x.ncols(), |i, j| x[(i, j)])
+        })
+        .collect()
+}
+
+fn max_rel_diff(a: &[Matrix<C64>], b: &[Matrix<C64>]) -> f64 {
+    let mut worst = 0.0_f64;
+    for (x, y) in a.iter().zip(b) {
+        let scale = y.data().iter().fold(0.0_f64, |m, v| m.max(v.norm()));
+        for (p, q) in x.data().iter().zip(y.data()) {
+            worst = worst.max((p - q).norm() / scale);
+        }
+    }
+    worst
+}
+
+fn is_symmetric(m: &Matrix<f64>) -> bool {
+    let s = m.max_abs().max(1.0);
+    (0..m.nrows()).all(|i| (0..m.ncols()).all(|j| (m[(i, j)] - m[(j, i)]).abs() <= 1e-12 * s))
+}
+
+#[test]
+fn quarter_car_maxwell_forms_agree_over_0_1_to_100_hz() {
+    let freqs = log_grid(0.1, 100.0, 400);
+    for c in [200.0, 2000.0, 6000.0] {
+        let qc = QuarterCarParams::table2(c).check().unwrap();
+        let a = responses(&qc.assemble(MaxwellForm::Condensed), &freqs);
+        let b = responses(&qc.assemble(MaxwellForm::Explicit), &freqs);
+        let d = max_rel_diff(&a, &b);
+        assert!(d < 1e-9, "c = {c}: condensed vs explicit differ by {d:e}");
+    }
+}
+
+#[test]
+fn full_vehicle_maxwell_forms_agree_over_0_1_to_100_hz() {
+    let freqs = log_grid(0.1, 100.0, 200);
+    let fv = FullVehicleParams::table4(0.2, 0.17).check().unwrap();
+    let a = responses(&fv.assemble(MaxwellForm::Condensed), &freqs);
+    let b = responses(&fv.assemble(MaxwellForm::Explicit), &freqs);
+    let d = max_rel_diff(&a, &b);
+    assert!(d < 1e-9, "condensed vs explicit differ by {d:e}");
+}
+
+#[test]
+fn condensed_quarter_car_matrices_are_eq_5() {
+    // eq. (5): the effective C(ω) and K(ω) of the Maxwell quarter car in closed form
+    let (c, kd, k1, kt, cs, ks) = (2000.0, 1.6e5, 4.8e4, 1.6e5, 200.0, 2.84e4);
+    let sys = QuarterCarParams::table2(c).check().unwrap().assemble(MaxwellForm::Condensed);
+    for f in [0.5, 3.0, 13.0, 40.0] {
+        let w: f64 = 2.0 * PI * f;
+        let den = c * c * w * w + kd * kd;
+        let ce = [
+            [c - c.powi(3) * w * w / den, -c * kd * kd / den, 0.0],
+            [-c * kd * kd / den, cs + c * kd * kd / den, -cs],
+            [0.0, -cs, cs],
+        ];
+        let ke = [
+            [k1 + kt + c * c * w * w * kd / den, -k1 - c * c * w * w * kd / den, 0.0],
+            [-k1 - c * c * w * w * kd / den, k1 + kd + ks - kd.powi(3) / den, -ks],
+            [0.0, -ks, ks],
+        ];
+        let (cw, kw) = sys.effective_matrices(w);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((cw[(i, j)] - ce[i][j]).abs() <= 1e-9 * c, "C[{i}{j}] at {f} Hz");
+                assert!((kw[(i, j)] - ke[i][j]).abs() <= 1e-9 * kt, "K[{i}{j}] at {f} Hz");
+            }
+        }
+    }
+}
+
+#[test]
+fn stiff_top_mount_converges_to_kelvin_voigt() {
+    let freqs = log_grid(0.1, 30.0, 100);
+    let kv = QuarterCarParams { wheel: Mass { mass: 45.0 }, ..QuarterCarParams::table1(2000.0) };
+    let base = responses(&kv.check().unwrap().assemble(MaxwellForm::Condensed), &freqs);
+    let mut last = f64::INFINITY;
+    for kd in [1e7, 1e9, 1e11] {
+        let mut p = QuarterCarParams::table2(2000.0);
+        p.suspension.top_mount_stiffness = Some(kd);
+        let d = max_rel_diff(&responses(&p.check().unwrap().assemble(MaxwellForm::Condensed), &freqs), &base);
+        assert!(d < last, "difference must shrink as k_d grows");
+        // the series spring changes the damper force by O(cω/k_d): first-order convergence
+        let bound = 10.0 * 2000.0 * 2.0 * PI * 30.0 / kd;
+        assert!(d < bound, "k_d = {kd:e} N/m: {d:e} > {bound:e}");
+        last = d;
+    }
+}
+
+#[test]
+fn quarter_car_static_limit_is_unit_transmissibility() {
+    for p in [QuarterCarParams::table1(2000.0), QuarterCarParams::table2(2000.0)] {
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        let x = responses(&sys, &[1e-4]);
+        for i in 0..3 {
+            assert!((x[0][(i, 0)] - C64::new(1.0, 0.0)).norm() < 1e-6, "DOF {i}");
+        }
+    }
+}
+
+#[test]
+fn full_vehicle_static_limit_for_heave_input() {
+    let sys = FullVehicleParams::table4(0.2, 0.17).check().unwrap().assemble(MaxwellForm::Condensed);
+    let x = &responses(&sys, &[1e-4])[0];
+    for (i, d) in sys.dofs().iter().enumerate() {
+        let heave: C64 = (0..4).map(|w| x[(i, w)]).sum();
+        let expected = if d.unit == Unit::Metre { 1.0 } else { 0.0 };
+        assert!((heave - expected).norm() < 1e-6, "{}: {heave}", d.name);
+    }
+}
+
+#[test]
+fn wheel_receptance_is_reciprocal() {
+    // D⁻¹ is symmetric, so H_ij / k_t,j = H_ji / k_t,i between wheel DOFs and road inputs
+    let mut p = FullVehicleParams::table4(0.2, 0.17);
+    p.rear.tyre_stiffness = 1.4e5;
+    let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+    let kt = [1.6e5, 1.4e5, 1.4e5, 1.6e5];
+    let wheels: Vec<usize> = ["wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"].iter().map(|n| sys.dof_index(n).unwrap()).collect();
+    for x in responses(&sys, &log_grid(0.5, 30.0, 25)) {
+        for i in 0..4 {
+            for j in 0..4 {
+                let a = x[(wheels[i], j)] / kt[j];
+                let b = x[(wheels[j], i)] / kt[i];
+                assert!((a - b).norm() <= 1e-10 * a.norm().max(b.norm()), "({i},{j})");
+            }
+        }
+    }
+}
+
+#[test]
+fn symmetric_vehicle_with_centred_seat_does_not_roll_in_heave() {
+    for kind in [RollBarKind::HubToHub, RollBarKind::Body] {
+        let mut p = FullVehicleParams::table4(0.2, 0.17);
+        p.seat.y = 0.0;
+        p.roll_bar.kind = kind;
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        for x in responses(&sys, &log_grid(0.5, 20.0, 30)) {
+            for name in ["body_roll", "seat_roll"] {
+                let i = sys.dof_index(name).unwrap();
+                let heave: C64 = (0..4).map(|w| x[(i, w)]).sum();
+                assert!(heave.norm() < 1e-12, "{name} = {heave}");
+            }
+        }
+    }
+}
+
+#[test]
+fn modes_match_table_3_where_the_paper_says() {
+    let sys = FullVehicleParams::table4(0.2, 0.17).check().unwrap().assemble(MaxwellForm::Explicit);
+    let m = modes(&sys).unwrap();
+    assert_eq!(m.modes.len(), 10, "ten oscillatory modes");
+    assert_eq!(m.real_roots.len(), 4, "one real root per Maxwell node");
+    let bounce = m.mode_of("seat_bounce").unwrap().natural_freq_hz;
+    assert!((8.0..10.0).contains(&bounce), "seat bounce near Table 3's 9 Hz, got {bounce}");
+    for w in ["wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"] {
+        let f = m.mode_of(w).unwrap().natural_freq_hz;
+        assert!((13.0..=15.5).contains(&f), "{w} hop at {f} Hz");
+    }
+}
+
+#[test]
+fn per_mount_reading_of_the_seat_values_is_the_one_near_9_hz() {
+    // NOTES.md note 7: per-mount 5e4 N/m gives ≈ 9 Hz, the total-of-four reading ≈ 4.5 Hz
+    let mut p = FullVehicleParams::table4(0.2, 0.17);
+    p.seat.mount_stiffness /= 4.0;
+    p.seat.mount_damping /= 4.0;
+    let m = modes(&p.check().unwrap().assemble(MaxwellForm::Explicit)).unwrap();
+    let f = m.mode_of("seat_bounce").unwrap().natural_freq_hz;
+    assert!((4.0..5.0).contains(&f), "total reading gives {f} Hz");
+}
+
+#[test]
+fn quarter_car_modes_are_undamped_limit_when_damping_vanishes() {
+    // with all damping zero, the first-order eigenvalues are ±jω of the undamped problem
+    let mut p = QuarterCarParams::table1(0.0);
+    p.seat.damping = 0.0;
+    let sys = p.check().unwrap().assemble(MaxwellForm::Explicit);
+    let m = modes(&sys).unwrap();
+    // independent: det(K − ω²M) = 0 by bisection on the characteristic polynomial sign changes
+    let (kt, k1, ks, mu, mv, mo) = (1.6e5, 4.8e4, 2.84e4, 32.0, 225.0, 20.0);
+    let det = |w2: f64| {
+        let a = [[kt + k1 - w2 * mu, -k1, 0.0], [-k1, k1 + ks - w2 * mv, -ks], [0.0, -ks, ks - w2 * mo]];
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2]) + 0.0
+    };
+    let mut roots = vec![];
+    let mut prev = det(0.0);
+    let mut w2 = 0.0;
+    while w2 < 4e4 {
+        let next = det(w2 + 1.0);
+        if prev.signum() != next.signum() {
+            let (mut lo, mut hi) = (w2, w2 + 1.0);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if det(mid).signum() == det(lo).signum() { lo = mid } else { hi = mid }
+            }
+            roots.push(lo.sqrt() / (2.0 * PI));
+        }
+        prev = next;
+        w2 += 1.0;
+    }
+    assert_eq!(roots.len(), 3);
+    for (md, f) in m.modes.iter().zip(&roots) {
+        assert!((md.natural_freq_hz - f).abs() < 1e-8 * f, "{} vs {f}", md.natural_freq_hz);
+        assert!(md.damping_ratio.abs() < 1e-9);
+    }
+}
+
+#[test]
+fn calibration_hits_occupant_pitch_and_roll_targets() {
+    let eval = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
+        let sys = FullVehicleParams::table4(x[0], x[1]).check()?.assemble(MaxwellForm::Explicit);
+        let m = modes(&sys)?;
+        Ok(vec![m.mode_of("seat_pitch").unwrap().natural_freq_hz, m.mode_of("seat_roll").unwrap().natural_freq_hz])
+    };
+    let r = calibrate(eval, &[0.2, 0.2], &[6.5, 4.0], 1e-4).unwrap();
+    assert!(r.max_error < 0.01);
+    assert!((r.achieved[0] - 6.5).abs() < 0.01 && (r.achieved[1] - 4.0).abs() < 0.01);
+    // an unreachable target (seat roll far above what any spacing gives) is an error
+    let eval2 = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
+        let mut p = FullVehicleParams::table4(0.2, x[0].min(50.0));
+        p.seat.mount_half_spacing_y = x[0].min(50.0);
+        let m = modes(&p.check()?.assemble(MaxwellForm::Explicit))?;
+        Ok(vec![m.mode_of("seat_roll").unwrap().natural_freq_hz])
+    };
+    assert!(matches!(calibrate(eval2, &[0.2], &[500.0], 1e-3), Err(ModelError::Calibration(_))));
+}
+
+#[test]
+fn check_rejects_out_of_range_values_by_key() {
+    let mut p = QuarterCarParams::table1(2000.0);
+    p.seat.mass = 0.0;
+    assert_eq!(
+        p.check().unwrap_err(),
+        ModelError::InvalidParameter { key: "seat.mass".into(), value: 0.0, expected: "a finite value > 0 kg".into() }
+    );
+    let mut p = FullVehicleParams::table4(0.2, 0.2);
+    p.front.damping = f64::NAN;
+    assert!(matches!(p.check(), Err(ModelError::InvalidParameter { key, .. }) if key == "front.damping"));
+    let mut p = FullVehicleParams::table4(0.2, 0.2);
+    p.seat.mount_half_spacing_x = -0.1;
+    assert!(matches!(p.check(), Err(ModelError::InvalidParameter { key, .. }) if key == "seat.mount_half_spacing_x"));
+}
+
+fn full_vehicle_params() -> impl Strategy<Value = FullVehicleParams> {
+    (
+        (500.0..2000.0f64, 300.0..3000.0f64, 200.0..1000.0f64),
+        (0.5..2.0f64, 0.5..2.0f64, 0.5..1.2f64, 0.5..1.2f64),
+        (1e4..5e4f64, 500.0..6000.0f64, 2e4..3e5f64, 20.0..60.0f64),
+        (0.0..3e5f64, prop::bool::ANY, prop::bool::ANY),
+        (-0.5..1.0f64, -0.8..0.8f64, 0.05..0.4f64, 0.05..0.4f64),
+    )
+        .prop_map(|(body, geo, corner, bar, seat)| {
+            let mut p = FullVehicleParams::table4(seat.2, seat.3);
+            p.body = SprungBody { mass: body.0, pitch_inertia: body.1, roll_inertia: body.2 };
+            p.geometry = Geometry { cg_to_front_axle: geo.0, cg_to_rear_axle: geo.1, cg_to_left_wheels: geo.2, cg_to_right_wheels: geo.3 };
+            p.front.spring_stiffness = corner.0;
+            p.front.damping = corner.1;
+            p.rear.top_mount_stiffness = Some(corner.2);
+            p.rear.hub_mass = corner.3;
+            p.roll_bar.stiffness = bar.0;
+            p.roll_bar.kind = if bar.1 { RollBarKind::Body } else { RollBarKind::HubToHub };
+            p.roll_bar.axle = if bar.2 { AxleId::Front } else { AxleId::Rear };
+            p.seat.x = seat.0;
+            p.seat.y = seat.1;
+            p
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn assembled_matrices_are_symmetric(p in full_vehicle_params()) {
+        let v = p.check().unwrap();
+        for form in [MaxwellForm::Condensed, MaxwellForm::Explicit] {
+            let s = v.assemble(form);
+            prop_assert!(is_symmetric(s.mass()) && is_symmetric(s.damping()) && is_symmetric(s.stiffness()));
+            let (c, k) = s.effective_matrices(2.0 * PI * 7.0);
+            prop_assert!(is_symmetric(&c) && is_symmetric(&k));
+        }
+    }
+
+    #[test]
+    fn maxwell_forms_agree_for_random_vehicles(p in full_vehicle_params(), f in 0.1..100.0f64) {
+        let v = p.check().unwrap();
+        let a = responses(&v.assemble(MaxwellForm::Condensed), &[f]);
+        let b = responses(&v.assemble(MaxwellForm::Explicit), &[f]);
+        let d = max_rel_diff(&a, &b);
+        prop_assert!(d < 1e-9, "{d:e}");
+    }
+
+    #[test]
+    fn static_limit_for_random_vehicles(p in full_vehicle_params()) {
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        let x = &responses(&sys, &[1e-5])[0];
+        for (i, d) in sys.dofs().iter().enumerate() {
+            let heave: C64 = (0..4).map(|w| x[(i, w)]).sum();
+            let expected = if d.unit == Unit::Metre { 1.0 } else { 0.0 };
+            prop_assert!((heave - expected).norm() < 1e-5, "{}: {}", d.name, heave);
+        }
+    }
+}

@@ -1,0 +1,40 @@
+//! Times one dense complex solve at the sizes of the quarter car (n = 3) and the full vehicle
+//! (n = 10), through the allocation-free sweep path and through faer's convenience API.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use ride_solver::{C64, Matrix, SweepSolver};
+use std::hint::black_box;
+
+/// Deterministic, well-conditioned test matrix (no RNG needed: a fixed LCG).
+fn system(n: usize) -> (Matrix<C64>, Matrix<C64>) {
+    let mut s: u64 = 0x5EED;
+    let mut next = || {
+        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+    };
+    let mut d = Matrix::from_fn(n, n, |_, _| C64::new(next(), next()));
+    for i in 0..n {
+        d[(i, i)] += C64::new(n as f64, 0.0);
+    }
+    let f = Matrix::from_fn(n, 1, |_, _| C64::new(next(), next()));
+    (d, f)
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("dense complex solve");
+    for n in [3usize, 10] {
+        let (d, f) = system(n);
+        let mut solver = SweepSolver::new(n, 1);
+        let mut x = Matrix::zeros(n, 1);
+        g.bench_with_input(BenchmarkId::new("sweep solver", n), &n, |b, _| {
+            b.iter(|| solver.solve_into(black_box(&d), black_box(&f), &mut x).unwrap())
+        });
+        g.bench_with_input(BenchmarkId::new("faer convenience", n), &n, |b, _| {
+            b.iter(|| ride_solver::solve_with_faer_convenience(black_box(&d), black_box(&f)))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,301 @@
+//! Dense linear algebra for `ride`, and the only crate of the workspace that names `faer`.
+//!
+//! Everything the models, the road decomposition and the perception fits need from linear algebra
+//! goes through this crate, on plain row-major [`Matrix`] values, so that no faer type leaks into
+//! the rest of the toolkit:
+//!
+//! | Task | Function | Method |
+//! |---|---|---|
+//! | D X = F, dense complex, one or several right-hand sides | [`solve`] | LU with partial pivoting |
+//! | the same, for many frequencies, without allocation | [`SweepSolver`] | in-place LU, reused scratch |
+//! | eigenvalues and eigenvectors of a real matrix | [`eigen`] | faer's dense EVD |
+//! | Moore-Penrose pseudo-inverse of a real matrix | [`pseudo_inverse`] | thin SVD |
+//! | least squares A x ≈ b | [`least_squares`] | Householder QR |
+//!
+//! faer's LU never fails: a singular matrix silently yields NaN. Every solve here checks the
+//! input for non-finite values, the pivots of the factor against a size-scaled tolerance, and the
+//! solution for finiteness, and returns [`SolveError`] instead.
+//!
+//! # Example
+//! ```
+//! use ride_solver::{C64, Matrix, solve};
+//! // (k − ω²m + jωc) x = f for one degree of freedom
+//! let (k, m, c, w) = (1.0e4, 1.0, 20.0, 50.0);
+//! let d = Matrix::from_rows(1, 1, vec![C64::new(k - w * w * m, w * c)]);
+//! let f = Matrix::from_rows(1, 1, vec![C64::new(k, 0.0)]);
+//! let x = solve(&d, &f)?;
+//! let expected = C64::new(k, 0.0) / C64::new(k - w * w * m, w * c);
+//! assert!((x[(0, 0)] - expected).norm() < 1e-12);
+//! # Ok::<(), ride_solver::SolveError>(())
+//! ```
+#![warn(rustdoc::broken_intra_doc_links)]
+
+mod matrix;
+mod sweep;
+
+pub use matrix::Matrix;
+pub use sweep::SweepSolver;
+
+use faer::linalg::solvers::{Solve, SolveLstsq};
+use faer::{Mat, MatRef};
+
+/// Complex double, the scalar of every frequency-domain quantity (`num_complex::Complex64`,
+/// which is also `faer::c64`).
+pub type C64 = num_complex::Complex64;
+
+/// What can go wrong in a dense solve or decomposition.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SolveError {
+    /// The matrix or the right-hand side holds NaN or an infinity.
+    #[error("the {what} contains a non-finite value at ({row}, {col})")]
+    NonFinite {
+        /// `"matrix"` or `"right-hand side"`.
+        what: &'static str,
+        /// Row of the first offending entry.
+        row: usize,
+        /// Column of the first offending entry.
+        col: usize,
+    },
+    /// The matrix is singular to working precision.
+    #[error(
+        "the {n}×{n} system is singular to working precision \
+         (smallest pivot {min_pivot:.3e} against a tolerance of {tolerance:.3e})"
+    )]
+    Singular {
+        /// Order of the system.
+        n: usize,
+        /// Smallest |U_ii| of the LU factor.
+        min_pivot: f64,
+        /// The tolerance it was compared against, n·ε·max|D_ij|·16.
+        tolerance: f64,
+    },
+    /// The matrix has no columns of full rank for a least-squares problem.
+    #[error("the least-squares matrix is rank-deficient (|R_{index}{index}| = {value:.3e})")]
+    RankDeficient {
+        /// Index of the first negligible diagonal entry of R.
+        index: usize,
+        /// Its magnitude.
+        value: f64,
+    },
+    /// An iterative decomposition (eigenvalues, SVD) did not converge.
+    #[error("the {what} did not converge")]
+    NoConvergence {
+        /// Which decomposition.
+        what: &'static str,
+    },
+    /// Dimensions of the operands do not agree.
+    #[error("dimension mismatch: {0}")]
+    Shape(String),
+}
+
+/// Result type of this crate.
+pub type Result<T> = std::result::Result<T, SolveError>;
+
+/// Relative pivot tolerance factor: a pivot below `PIVOT_FACTOR·n·ε·max|D_ij|` is singular.
+const PIVOT_FACTOR: f64 = 16.0;
+
+pub(crate) fn check_finite_c(what: &'static str, m: &Matrix<C64>) -> Result<()> {
+    match m.data().iter().position(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        None => Ok(()),
+        Some(p) => Err(SolveError::NonFinite { what, row: p / m.ncols(), col: p % m.ncols() }),
+    }
+}
+
+fn check_finite_r(what: &'static str, m: &Matrix<f64>) -> Result<()> {
+    match m.data().iter().position(|z| !z.is_finite()) {
+        None => Ok(()),
+        Some(p) => Err(SolveError::NonFinite { what, row: p / m.ncols(), col: p % m.ncols() }),
+    }
+}
+
+/// Solves D X = F for a dense complex square D and one or several right-hand sides (the columns
+/// of F).
+///
+/// This allocates; for a frequency sweep use [`SweepSolver`].
+///
+/// # Errors
+/// [`SolveError::NonFinite`] for NaN or infinite input, [`SolveError::Singular`] when D is
+/// singular to working precision, [`SolveError::Shape`] when the shapes disagree.
+#[must_use = "the solution is returned, not written into the arguments"]
+pub fn solve(d: &Matrix<C64>, f: &Matrix<C64>) -> Result<Matrix<C64>> {
+    let mut s = SweepSolver::new(d.nrows(), f.ncols());
+    let mut x = Matrix::zeros(d.nrows(), f.ncols());
+    s.solve_into(d, f, &mut x)?;
+    Ok(x)
+}
+
+fn to_faer(m: &Matrix<f64>) -> Mat<f64> {
+    Mat::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)])
+}
+
+fn from_faer_r(m: MatRef<'_, f64>) -> Matrix<f64> {
+    Matrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)])
+}
+
+/// Eigenvalues and right eigenvectors of a real square matrix.
+#[derive(Debug, Clone)]
+pub struct Eigen {
+    values: Vec<C64>,
+    vectors: Matrix<C64>,
+}
+
+impl Eigen {
+    /// The eigenvalues, in no particular order.
+    pub fn values(&self) -> &[C64] {
+        &self.values
+    }
+    /// The right eigenvectors: column `k` belongs to `values()[k]`.
+    pub fn vectors(&self) -> &Matrix<C64> {
+        &self.vectors
+    }
+}
+
+/// Eigen-decomposition A v = λ v of a general real square matrix.
+///
+/// # Errors
+/// [`SolveError::NonFinite`] for NaN or infinite input, [`SolveError::NoConvergence`] when the
+/// QR iteration fails.
+pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
+    if a.nrows() != a.ncols() {
+        return Err(SolveError::Shape(format!("eigen needs a square matrix, got {}×{}", a.nrows(), a.ncols())));
+    }
+    check_finite_r("matrix", a)?;
+    let evd = to_faer(a).eigen().map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
+    let u = evd.U();
+    let s = evd.S();
+    let n = a.nrows();
+    let values: Vec<C64> = (0..n).map(|k| s[k]).collect();
+    let vectors = Matrix::from_fn(n, n, |i, j| u[(i, j)]);
+    Ok(Eigen { values, vectors })
+}
+
+/// Moore-Penrose pseudo-inverse of a real matrix, by thin SVD.
+///
+/// Singular values below `max(m, n)·ε·σ_max` are treated as zero, as in LAPACK's and numpy's
+/// `pinv`.
+///
+/// # Errors
+/// [`SolveError::NonFinite`] for NaN or infinite input, [`SolveError::NoConvergence`] if the SVD
+/// fails.
+pub fn pseudo_inverse(a: &Matrix<f64>) -> Result<Matrix<f64>> {
+    check_finite_r("matrix", a)?;
+    let (m, n) = (a.nrows(), a.ncols());
+    let svd = to_faer(a).thin_svd().map_err(|_| SolveError::NoConvergence { what: "SVD" })?;
+    let (u, s, v) = (svd.U(), svd.S(), svd.V());
+    let k = m.min(n);
+    let smax = (0..k).map(|i| s[i]).fold(0.0_f64, f64::max);
+    let tol = (m.max(n) as f64) * f64::EPSILON * smax;
+    // A⁺ = V Σ⁺ Uᵀ
+    let mut out = Matrix::zeros(n, m);
+    for r in 0..k {
+        let sr = s[r];
+        if sr <= tol {
+            continue;
+        }
+        for i in 0..n {
+            for j in 0..m {
+                out[(i, j)] += v[(i, r)] * u[(j, r)] / sr;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The solution of a full-rank least-squares problem and the pieces needed for its statistics.
+#[derive(Debug, Clone)]
+pub struct LeastSquares {
+    /// The minimiser x of ‖A x − b‖₂.
+    pub x: Vec<f64>,
+    /// The upper-triangular factor R (n × n) of A = Q R; (AᵀA)⁻¹ = R⁻¹R⁻ᵀ without forming AᵀA.
+    pub r: Matrix<f64>,
+    /// The residual sum of squares ‖A x − b‖₂².
+    pub rss: f64,
+}
+
+impl LeastSquares {
+    /// (AᵀA)⁻¹, the unscaled covariance of x, computed from R by triangular inversion.
+    pub fn unscaled_covariance(&self) -> Matrix<f64> {
+        let n = self.r.nrows();
+        // R⁻¹ by back substitution, column by column.
+        let mut rinv = Matrix::zeros(n, n);
+        for col in 0..n {
+            for i in (0..n).rev() {
+                let rhs = if i == col { 1.0 } else { 0.0 };
+                let mut s = rhs;
+                for k in i + 1..n {
+                    s -= self.r[(i, k)] * rinv[(k, col)];
+                }
+                rinv[(i, col)] = s / self.r[(i, i)];
+            }
+        }
+        Matrix::from_fn(n, n, |i, j| (0..n).map(|k| rinv[(i, k)] * rinv[(j, k)]).sum())
+    }
+}
+
+/// Solves min ‖A x − b‖₂ for a real m × n matrix A with m ≥ n and full column rank, by
+/// Householder QR (never by forming AᵀA).
+///
+/// # Errors
+/// [`SolveError::Shape`] when m < n or b has the wrong length, [`SolveError::NonFinite`],
+/// [`SolveError::RankDeficient`] when a diagonal entry of R is negligible against the largest
+/// (relative tolerance m·ε·16).
+pub fn least_squares(a: &Matrix<f64>, b: &[f64]) -> Result<LeastSquares> {
+    let (m, n) = (a.nrows(), a.ncols());
+    if m < n || b.len() != m {
+        return Err(SolveError::Shape(format!(
+            "least squares needs m ≥ n and b of length m, got A {m}×{n} and b of length {}",
+            b.len()
+        )));
+    }
+    check_finite_r("matrix", a)?;
+    if let Some(p) = b.iter().position(|v| !v.is_finite()) {
+        return Err(SolveError::NonFinite { what: "right-hand side", row: p, col: 0 });
+    }
+    let fa = to_faer(a);
+    let qr = fa.qr();
+    let r_full = qr.thin_R();
+    let r = from_faer_r(r_full);
+    let rmax = (0..n).map(|i| r[(i, i)].abs()).fold(0.0_f64, f64::max);
+    let tol = PIVOT_FACTOR * (m as f64) * f64::EPSILON * rmax;
+    for i in 0..n {
+        if r[(i, i)].abs() <= tol || !r[(i, i)].is_finite() {
+            return Err(SolveError::RankDeficient { index: i, value: r[(i, i)].abs() });
+        }
+    }
+    let rhs = Mat::from_fn(m, 1, |i, _| b[i]);
+    let sol = qr.solve_lstsq(&rhs);
+    let x: Vec<f64> = (0..n).map(|i| sol[(i, 0)]).collect();
+    let rss = (0..m)
+        .map(|i| {
+            let e = (0..n).map(|j| a[(i, j)] * x[j]).sum::<f64>() - b[i];
+            e * e
+        })
+        .sum();
+    Ok(LeastSquares { x, r, rss })
+}
+
+/// A complex solve D X = F is solved through faer's in-place LU; this is the one-shot path used
+/// by tests that want an allocation-per-call reference.
+#[doc(hidden)]
+pub fn solve_with_faer_convenience(d: &Matrix<C64>, f: &Matrix<C64>) -> Matrix<C64> {
+    let fd = Mat::from_fn(d.nrows(), d.ncols(), |i, j| d[(i, j)]);
+    let ff = Mat::from_fn(f.nrows(), f.ncols(), |i, j| f[(i, j)]);
+    let x = fd.partial_piv_lu().solve(&ff);
+    Matrix::from_fn(x.nrows(), x.ncols(), |i, j| x[(i, j)])
+}
+
+/// Inverse of a real square matrix, through the checked complex LU.
+///
+/// # Errors
+/// As [`solve`]: non-finite input or a singular matrix.
+pub fn inverse(a: &Matrix<f64>) -> Result<Matrix<f64>> {
+    let n = a.nrows();
+    if n != a.ncols() {
+        return Err(SolveError::Shape(format!("inverse needs a square matrix, got {}×{}", n, a.ncols())));
+    }
+    let d = Matrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0));
+    let eye = Matrix::from_fn(n, n, |i, j| C64::new(if i == j { 1.0 } else { 0.0 }, 0.0));
+    let x = solve(&d, &eye)?;
+    Ok(Matrix::from_fn(n, n, |i, j| x[(i, j)].re))
+}

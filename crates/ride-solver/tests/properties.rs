@@ -1,0 +1,182 @@
+//! Property tests of the dense solver: residuals, agreement with an independent elimination,
+//! singular detection, pseudo-inverse identities and least squares.
+
+use proptest::prelude::*;
+use ride_solver::{C64, Matrix, SolveError, SweepSolver, least_squares, pseudo_inverse, solve};
+
+/// Independent reference: Gaussian elimination with partial pivoting written here, in plain
+/// complex arithmetic, sharing no code with faer.
+fn gauss(d: &Matrix<C64>, f: &Matrix<C64>) -> Matrix<C64> {
+    let n = d.nrows();
+    let m = f.ncols();
+    let mut a: Vec<Vec<C64>> = (0..n).map(|i| (0..n).map(|j| d[(i, j)]).chain((0..m).map(|j| f[(i, j)])).collect()).collect();
+    for k in 0..n {
+        let p = (k..n).max_by(|&x, &y| a[x][k].norm().total_cmp(&a[y][k].norm())).unwrap();
+        a.swap(k, p);
+        for i in k + 1..n {
+            let l = a[i][k] / a[k][k];
+            for j in k..n + m {
+                let t = a[k][j];
+                a[i][j] -= l * t;
+            }
+        }
+    }
+    let mut x = Matrix::zeros(n, m);
+    for c in 0..m {
+        for i in (0..n).rev() {
+            let mut s = a[i][n + c];
+            for j in i + 1..n {
+                s -= a[i][j] * x[(j, c)];
+            }
+            x[(i, c)] = s / a[i][i];
+        }
+    }
+    x
+}
+
+fn frob(m: &Matrix<C64>) -> f64 {
+    m.data().iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt()
+}
+
+/// A random complex matrix made diagonally dominant, so that it is well conditioned.
+fn well_conditioned(n: usize) -> impl Strategy<Value = Matrix<C64>> {
+    prop::collection::vec((-1.0..1.0f64, -1.0..1.0f64), n * n).prop_map(move |v| {
+        let mut m = Matrix::from_rows(n, n, v.into_iter().map(|(a, b)| C64::new(a, b)).collect());
+        for i in 0..n {
+            m[(i, i)] += C64::new(2.0 * n as f64, 0.0);
+        }
+        m
+    })
+}
+
+fn rhs(n: usize, k: usize) -> impl Strategy<Value = Matrix<C64>> {
+    prop::collection::vec((-10.0..10.0f64, -10.0..10.0f64), n * k)
+        .prop_map(move |v| Matrix::from_rows(n, k, v.into_iter().map(|(a, b)| C64::new(a, b)).collect()))
+}
+
+fn system() -> impl Strategy<Value = (Matrix<C64>, Matrix<C64>)> {
+    (1usize..=12, 1usize..=3).prop_flat_map(|(n, k)| (well_conditioned(n), rhs(n, k)))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn residual_is_small_relative_to_norms((d, f) in system()) {
+        let x = solve(&d, &f).unwrap();
+        let n = d.nrows();
+        let mut r = f.clone();
+        for i in 0..n { for c in 0..f.ncols() {
+            let dx: C64 = (0..n).map(|j| d[(i, j)] * x[(j, c)]).sum();
+            r[(i, c)] = dx - f[(i, c)];
+        }}
+        // backward-stable LU: ‖DX − F‖ ≤ c·n·ε·‖D‖‖X‖; c = 64 is generous
+        let bound = 64.0 * n as f64 * f64::EPSILON * frob(&d) * frob(&x);
+        prop_assert!(frob(&r) <= bound, "residual {} > {}", frob(&r), bound);
+    }
+
+    #[test]
+    fn agrees_with_independent_elimination((d, f) in system()) {
+        let x = solve(&d, &f).unwrap();
+        let y = gauss(&d, &f);
+        let diff: f64 = x.data().iter().zip(y.data()).map(|(a, b)| (a - b).norm_sqr()).sum::<f64>().sqrt();
+        // both are backward stable on a matrix with condition number < 10
+        prop_assert!(diff <= 1e-12 * (1.0 + frob(&y)), "diff {diff}");
+    }
+
+    #[test]
+    fn sweep_solver_reuse_matches_one_shot((d, f) in system(), shift in 0.0..5.0f64) {
+        let n = d.nrows();
+        let mut s = SweepSolver::new(n, f.ncols());
+        let mut x = Matrix::zeros(n, f.ncols());
+        // a first solve with a different matrix must leave no trace in the second
+        let mut d2 = d.clone();
+        for i in 0..n { d2[(i, i)] += C64::new(shift, 1.0); }
+        s.solve_into(&d2, &f, &mut x).unwrap();
+        s.solve_into(&d, &f, &mut x).unwrap();
+        let y = gauss(&d, &f);
+        let diff: f64 = x.data().iter().zip(y.data()).map(|(a, b)| (a - b).norm_sqr()).sum::<f64>().sqrt();
+        prop_assert!(diff <= 1e-12 * (1.0 + frob(&y)));
+    }
+
+    #[test]
+    fn rank_deficient_matrix_is_singular(n in 2usize..=10, seed in prop::collection::vec(-1.0..1.0f64, 200)) {
+        // D = U V with U n×(n−1) and V (n−1)×n has rank n − 1 exactly (up to rounding)
+        let u = Matrix::from_fn(n, n - 1, |i, j| C64::new(seed[(i * 7 + j) % 200], seed[(i * 3 + 2 * j + 1) % 200]));
+        let v = Matrix::from_fn(n - 1, n, |i, j| C64::new(seed[(i * 5 + j + 11) % 200], 0.0) + 0.1);
+        let d = Matrix::from_fn(n, n, |i, j| (0..n - 1).map(|k| u[(i, k)] * v[(k, j)]).sum());
+        let f = Matrix::from_fn(n, 1, |_, _| C64::new(1.0, 0.0));
+        let singular = matches!(solve(&d, &f), Err(SolveError::Singular { .. }));
+        prop_assert!(singular, "rank-deficient matrix was not flagged");
+    }
+
+    #[test]
+    fn pseudo_inverse_penrose_identities(m in 1usize..=6, n in 1usize..=6, v in prop::collection::vec(-3.0..3.0f64, 36)) {
+        let a = Matrix::from_fn(m, n, |i, j| v[i * 6 + j]);
+        let p = pseudo_inverse(&a).unwrap();
+        let apa = a.matmul(&p).matmul(&a);
+        let pap = p.matmul(&a).matmul(&p);
+        let tol = 1e-9 * (1.0 + a.max_abs()) * (1.0 + p.max_abs()).powi(2);
+        for (x, y) in apa.data().iter().zip(a.data()) { prop_assert!((x - y).abs() <= tol); }
+        for (x, y) in pap.data().iter().zip(p.data()) { prop_assert!((x - y).abs() <= tol); }
+        let ap = a.matmul(&p);
+        let pa = p.matmul(&a);
+        for i in 0..m { for j in 0..m { prop_assert!((ap[(i, j)] - ap[(j, i)]).abs() <= tol); } }
+        for i in 0..n { for j in 0..n { prop_assert!((pa[(i, j)] - pa[(j, i)]).abs() <= tol); } }
+    }
+
+    #[test]
+    fn least_squares_recovers_exact_line(a0 in -5.0..5.0f64, a1 in -3.0..3.0f64, xs in prop::collection::btree_set(-100i32..100, 3..20)) {
+        let xs: Vec<f64> = xs.into_iter().map(|x| x as f64 / 10.0).collect();
+        let a = Matrix::from_fn(xs.len(), 2, |i, j| if j == 0 { 1.0 } else { xs[i] });
+        let b: Vec<f64> = xs.iter().map(|x| a0 + a1 * x).collect();
+        let ls = least_squares(&a, &b).unwrap();
+        prop_assert!((ls.x[0] - a0).abs() <= 1e-12 * (1.0 + a0.abs()) * 10.0);
+        prop_assert!((ls.x[1] - a1).abs() <= 1e-12 * (1.0 + a1.abs()) * 10.0);
+    }
+}
+
+#[test]
+fn non_finite_input_is_an_error_not_nan() {
+    let mut d = Matrix::from_fn(3, 3, |i, j| C64::new(if i == j { 4.0 } else { 1.0 }, 0.0));
+    let f = Matrix::from_fn(3, 1, |_, _| C64::new(1.0, 0.0));
+    d[(1, 2)] = C64::new(f64::NAN, 0.0);
+    assert_eq!(solve(&d, &f), Err(SolveError::NonFinite { what: "matrix", row: 1, col: 2 }));
+}
+
+#[test]
+fn exactly_singular_matrix_is_an_error() {
+    let d = Matrix::from_rows(2, 2, vec![C64::new(1.0, 0.0), C64::new(2.0, 0.0), C64::new(2.0, 0.0), C64::new(4.0, 0.0)]);
+    let f = Matrix::from_fn(2, 1, |_, _| C64::new(1.0, 0.0));
+    assert!(matches!(solve(&d, &f), Err(SolveError::Singular { n: 2, .. })));
+}
+
+#[test]
+fn pseudo_inverse_of_full_column_rank_is_left_inverse() {
+    // closed form: for orthogonal columns A⁺ = diag(1/‖a_j‖²) Aᵀ
+    let a = Matrix::from_rows(4, 2, vec![1.0, 1.0, 1.0, -1.0, 1.0, 1.0, 1.0, -1.0]);
+    let p = pseudo_inverse(&a).unwrap();
+    for j in 0..4 {
+        assert!((p[(0, j)] - 0.25).abs() < 1e-15);
+        assert!((p[(1, j)] - a[(j, 1)] / 4.0).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn least_squares_rank_deficient_is_error() {
+    let a = Matrix::from_rows(3, 2, vec![1.0, 2.0, 1.0, 2.0, 1.0, 2.0]);
+    assert!(matches!(least_squares(&a, &[1.0, 2.0, 3.0]), Err(SolveError::RankDeficient { index: 1, .. })));
+}
+
+#[test]
+fn eigenvalues_of_companion_matrix() {
+    // x² + 2ζω x + ω² with ω = 3, ζ = 0.1: λ = −ζω ± jω√(1−ζ²) (closed form)
+    let (w, z) = (3.0, 0.1);
+    let a = Matrix::from_rows(2, 2, vec![0.0, 1.0, -w * w, -2.0 * z * w]);
+    let e = ride_solver::eigen(&a).unwrap();
+    let mut v = e.values().to_vec();
+    v.sort_by(|a, b| a.im.total_cmp(&b.im));
+    let wd = w * (1.0 - z * z).sqrt();
+    assert!((v[1] - C64::new(-z * w, wd)).norm() < 1e-12);
+    assert!((v[0] - C64::new(-z * w, -wd)).norm() < 1e-12);
+}
