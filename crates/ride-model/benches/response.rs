@@ -1,1 +1,33 @@
-fn main() {}
+//! Times the per-frequency harmonic response of the assembled models: one `Harmonic::receptance`
+//! call (assemble D(ω) and B(ω) into reused buffers, solve), for the quarter car and the full
+//! vehicle, in the condensed and the explicit Maxwell forms.
+#![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use ride_model::{FullVehicleParams, Harmonic, MaxwellForm, QuarterCarParams};
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("receptance per frequency");
+    let qc = QuarterCarParams::table2(2000.0).check().expect("Table 2 is valid");
+    let fv = FullVehicleParams::table4(0.2026, 0.1683).check().expect("Table 4 is valid");
+    for (name, form) in [("condensed", MaxwellForm::Condensed), ("explicit", MaxwellForm::Explicit)]
+    {
+        for (model, sys) in
+            [("quarter car", qc.assemble(form)), ("full vehicle", fv.assemble(form))]
+        {
+            let mut h = Harmonic::new(&sys);
+            let mut w = 1.0;
+            g.bench_function(BenchmarkId::new(format!("{model} {name}"), sys.dofs().len()), |b| {
+                b.iter(|| {
+                    w = if w > 600.0 { 1.0 } else { w + 0.37 };
+                    black_box(h.receptance(black_box(w)).expect("regular").data()[0])
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -149,7 +149,10 @@ enum Kind {
     Spring(f64),
     Damper(f64),
     /// Damper `c` (at end a) in series with spring `k` (at end b).
-    Maxwell { c: f64, k: f64 },
+    Maxwell {
+        c: f64,
+        k: f64,
+    },
 }
 
 #[derive(Debug, Clone)]
@@ -233,7 +236,11 @@ impl ModelBuilder {
         if form == MaxwellForm::Explicit {
             for e in &self.elements {
                 if matches!(e.kind, Kind::Maxwell { .. }) {
-                    dofs.push(Dof { name: format!("node_{}", e.name), unit: Unit::Metre, inertia: 0.0 });
+                    dofs.push(Dof {
+                        name: format!("node_{}", e.name),
+                        unit: Unit::Metre,
+                        inertia: 0.0,
+                    });
                 }
             }
         }
@@ -388,7 +395,10 @@ impl System {
         let n = self.dofs.len();
         for i in 0..n {
             for j in 0..n {
-                d[(i, j)] = C64::new(self.k[(i, j)] - omega * omega * self.m[(i, j)], omega * self.c[(i, j)]);
+                d[(i, j)] = C64::new(
+                    self.k[(i, j)] - omega * omega * self.m[(i, j)],
+                    omega * self.c[(i, j)],
+                );
             }
         }
         for t in &self.maxwell {
@@ -459,9 +469,9 @@ impl<'a> Harmonic<'a> {
     pub fn receptance(&mut self, omega: f64) -> Result<&Matrix<C64>> {
         self.system.dynamic_matrix_into(omega, &mut self.d);
         self.system.input_matrix_into(omega, &mut self.f);
-        self.solver
-            .solve_into(&self.d, &self.f, &mut self.x)
-            .map_err(|source| ModelError::Solve { freq_hz: omega / (2.0 * std::f64::consts::PI), source })?;
+        self.solver.solve_into(&self.d, &self.f, &mut self.x).map_err(|source| {
+            ModelError::Solve { freq_hz: omega / (2.0 * std::f64::consts::PI), source }
+        })?;
         Ok(&self.x)
     }
 }

@@ -35,7 +35,9 @@ pub fn calibrate(
     tolerance: f64,
 ) -> Result<CalibrationReport> {
     if start.is_empty() || start.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
-        return Err(ModelError::Calibration(format!("start values must be finite and > 0, got {start:?}")));
+        return Err(ModelError::Calibration(format!(
+            "start values must be finite and > 0, got {start:?}"
+        )));
     }
     if targets.len() < start.len() {
         return Err(ModelError::Calibration(format!(
@@ -52,12 +54,21 @@ pub fn calibrate(
     let maxabs = |r: &[f64]| r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     let mut g = eval(&to_x(&u))?;
     if g.len() != targets.len() {
-        return Err(ModelError::Calibration(format!("{} quantities for {} targets", g.len(), targets.len())));
+        return Err(ModelError::Calibration(format!(
+            "{} quantities for {} targets",
+            g.len(),
+            targets.len()
+        )));
     }
     let mut r = resid(&g);
     for it in 0..100 {
         if maxabs(&r) <= tolerance {
-            return Ok(CalibrationReport { values: to_x(&u), achieved: g, max_error: maxabs(&r), iterations: it });
+            return Ok(CalibrationReport {
+                values: to_x(&u),
+                achieved: g,
+                max_error: maxabs(&r),
+                iterations: it,
+            });
         }
         let h = 1e-6;
         let mut jac = Matrix::zeros(targets.len(), n);
@@ -71,12 +82,17 @@ pub fn calibrate(
         }
         let neg: Vec<f64> = r.iter().map(|v| -v).collect();
         let step = least_squares(&jac, &neg)
-            .map_err(|e| ModelError::Calibration(format!("the targets do not depend on the free parameters: {e}")))?
+            .map_err(|e| {
+                ModelError::Calibration(format!(
+                    "the targets do not depend on the free parameters: {e}"
+                ))
+            })?
             .x;
         let mut alpha = 1.0;
         let mut improved = false;
         while alpha > 1e-4 {
-            let trial: Vec<f64> = u.iter().zip(&step).map(|(a, s)| a + alpha * s.clamp(-2.0, 2.0)).collect();
+            let trial: Vec<f64> =
+                u.iter().zip(&step).map(|(a, s)| a + alpha * s.clamp(-2.0, 2.0)).collect();
             if let Ok(gt) = eval(&to_x(&trial)) {
                 let rt = resid(&gt);
                 if norm(&rt) < norm(&r) {
@@ -94,7 +110,12 @@ pub fn calibrate(
         }
     }
     if maxabs(&r) <= tolerance {
-        return Ok(CalibrationReport { values: to_x(&u), achieved: g, max_error: maxabs(&r), iterations: 100 });
+        return Ok(CalibrationReport {
+            values: to_x(&u),
+            achieved: g,
+            max_error: maxabs(&r),
+            iterations: 100,
+        });
     }
     Err(ModelError::Calibration(format!(
         "targets {targets:?} not reached: best values {:?} give {g:?} (largest error {:.4})",

@@ -271,8 +271,14 @@ impl FullVehicle {
             Some(("body_roll", p.body.roll_inertia)),
             (0.0, 0.0),
         );
-        let (l1, l2, bl, br) = (g.cg_to_front_axle, -g.cg_to_rear_axle, g.cg_to_left_wheels, -g.cg_to_right_wheels);
-        let corners = [("fl", l1, bl, &p.front), ("rl", l2, bl, &p.rear), ("rr", l2, br, &p.rear), ("fr", l1, br, &p.front)];
+        let (l1, l2, bl, br) =
+            (g.cg_to_front_axle, -g.cg_to_rear_axle, g.cg_to_left_wheels, -g.cg_to_right_wheels);
+        let corners = [
+            ("fl", l1, bl, &p.front),
+            ("rl", l2, bl, &p.rear),
+            ("rr", l2, br, &p.rear),
+            ("fr", l1, br, &p.front),
+        ];
         let mut hubs = Vec::new();
         for (name, x, y, axle) in corners {
             let hub = Lin::dof(b.dof(&format!("wheel_{name}"), Unit::Metre, axle.hub_mass));
@@ -316,11 +322,25 @@ fn seat_mounts(b: &mut ModelBuilder, seat: &RigidBody, body: &RigidBody, s: &Sea
     let (rp, rr) = (s.mount_half_spacing_x, s.mount_half_spacing_y);
     for (name, dx, dy) in [("fl", rp, rr), ("rl", -rp, rr), ("rr", -rp, -rr), ("fr", rp, -rr)] {
         let (x, y) = (s.x + dx, s.y + dy);
-        b.spring(&format!("seat_mount_{name}"), s.mount_stiffness, seat.point(x, y), body.point(x, y));
-        b.damper(&format!("seat_mount_{name}"), s.mount_damping, seat.point(x, y), body.point(x, y));
+        b.spring(
+            &format!("seat_mount_{name}"),
+            s.mount_stiffness,
+            seat.point(x, y),
+            body.point(x, y),
+        );
+        b.damper(
+            &format!("seat_mount_{name}"),
+            s.mount_damping,
+            seat.point(x, y),
+            body.point(x, y),
+        );
     }
-    let (sp, bp) = (Lin::dof(seat.pitch.expect("seat has pitch")), Lin::dof(body.pitch.expect("body has pitch")));
-    let (sr, br) = (Lin::dof(seat.roll.expect("seat has roll")), Lin::dof(body.roll.expect("body has roll")));
+    let (sp, bp) = (
+        Lin::dof(seat.pitch.expect("seat has pitch")),
+        Lin::dof(body.pitch.expect("body has pitch")),
+    );
+    let (sr, br) =
+        (Lin::dof(seat.roll.expect("seat has roll")), Lin::dof(body.roll.expect("body has roll")));
     b.spring("seat_pitch", s.pitch_stiffness, sp.clone(), bp.clone());
     b.damper("seat_pitch", s.pitch_damping, sp, bp);
     b.spring("seat_roll", s.roll_stiffness, sr.clone(), br.clone());

@@ -15,8 +15,8 @@
 //!    and a 3-DOF seat-occupant, Table 4). Parameters are plain serde structs; `check()` validates
 //!    every field and returns the checked model, the only thing that can be assembled.
 //! 3. **Analysis.** [`Harmonic`] solves (−ω²M + jωC + K + Σ Z_m(ω) g gᵀ) X = F(ω) per frequency
-//!    without allocating; [`modes`] computes natural frequencies from the first-order form, which
-//!    handles the massless nodes of explicit Maxwell elements; [`calibrate`] moves parameters until
+//!    without allocating; [`modes()`] computes natural frequencies from the first-order form, which
+//!    handles the massless nodes of explicit Maxwell elements; [`calibrate()`] moves parameters until
 //!    named modes hit target frequencies.
 //!
 //! A Maxwell element has two equivalent forms ([`MaxwellForm`]): *condensed*, a frequency-dependent
@@ -48,10 +48,10 @@ mod quarter_car;
 pub use assembly::{Dof, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
 pub use calibrate::{CalibrationReport, calibrate};
 pub use full_vehicle::{
-    Axle, AxleId, FULL_VEHICLE_DOFS, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, Seat,
-    SprungBody,
+    Axle, AxleId, FULL_VEHICLE_DOFS, FullVehicle, FullVehicleParams, Geometry, RollBar,
+    RollBarKind, Seat, SprungBody,
 };
-pub use modal::{Mode, ModalAnalysis, RealRoot, modes};
+pub use modal::{ModalAnalysis, Mode, RealRoot, modes};
 pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Stiffness, Suspension};
 pub use ride_solver::{C64, Matrix};
 
@@ -93,7 +93,11 @@ pub(crate) fn positive(key: &str, value: f64, unit: &str) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(ModelError::InvalidParameter { key: key.into(), value, expected: format!("a finite value > 0 {unit}") })
+        Err(ModelError::InvalidParameter {
+            key: key.into(),
+            value,
+            expected: format!("a finite value > 0 {unit}"),
+        })
     }
 }
 
@@ -102,7 +106,11 @@ pub(crate) fn non_negative(key: &str, value: f64, unit: &str) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(ModelError::InvalidParameter { key: key.into(), value, expected: format!("a finite value ≥ 0 {unit}") })
+        Err(ModelError::InvalidParameter {
+            key: key.into(),
+            value,
+            expected: format!("a finite value ≥ 0 {unit}"),
+        })
     }
 }
 
@@ -111,6 +119,10 @@ pub(crate) fn finite(key: &str, value: f64, unit: &str) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(ModelError::InvalidParameter { key: key.into(), value, expected: format!("a finite value in {unit}") })
+        Err(ModelError::InvalidParameter {
+            key: key.into(),
+            value,
+            expected: format!("a finite value in {unit}"),
+        })
     }
 }

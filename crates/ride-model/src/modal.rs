@@ -75,7 +75,8 @@ impl ModalAnalysis {
 pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     if !sys.maxwell_terms().is_empty() {
         return Err(ModelError::Modal(
-            "condensed Maxwell terms are frequency dependent: assemble with MaxwellForm::Explicit".into(),
+            "condensed Maxwell terms are frequency dependent: assemble with MaxwellForm::Explicit"
+                .into(),
         ));
     }
     let dofs = sys.dofs();
@@ -86,11 +87,14 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     let sub = |a: &Matrix<f64>, rows: &[usize], cols: &[usize]| {
         Matrix::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
     };
-    let minv = inverse(&sub(m, &q, &q)).map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?;
+    let minv =
+        inverse(&sub(m, &q, &q)).map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?;
     // ṙ = Rq q + Rv v + Rr r
     let (rq, rv, rr) = if nr > 0 {
         let crr_inv = inverse(&sub(c, &r, &r)).map_err(|e| {
-            ModelError::Modal(format!("a massless node has no damper, the first-order form does not exist: {e}"))
+            ModelError::Modal(format!(
+                "a massless node has no damper, the first-order form does not exist: {e}"
+            ))
         })?;
         let neg = |a: Matrix<f64>| Matrix::from_fn(a.nrows(), a.ncols(), |i, j| -a[(i, j)]);
         (
@@ -163,7 +167,11 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
             });
         } else {
             let coords: Vec<usize> = (0..nq).chain(2 * nq..ns).collect();
-            let dom = coords.iter().copied().max_by(|&a, &b| v(a).norm().total_cmp(&v(b).norm())).unwrap_or(0);
+            let dom = coords
+                .iter()
+                .copied()
+                .max_by(|&a, &b| v(a).norm().total_cmp(&v(b).norm()))
+                .unwrap_or(0);
             real_roots.push(RealRoot {
                 eigenvalue: lam.re,
                 time_constant_s: -1.0 / lam.re,
@@ -173,5 +181,9 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     }
     modes.sort_by(|a, b| a.natural_freq_hz.total_cmp(&b.natural_freq_hz));
     real_roots.sort_by(|a, b| a.eigenvalue.abs().total_cmp(&b.eigenvalue.abs()));
-    Ok(ModalAnalysis { massed_dofs: q.iter().map(|&i| dofs[i].name.clone()).collect(), modes, real_roots })
+    Ok(ModalAnalysis {
+        massed_dofs: q.iter().map(|&i| dofs[i].name.clone()).collect(),
+        modes,
+        real_roots,
+    })
 }

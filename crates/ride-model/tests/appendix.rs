@@ -17,7 +17,7 @@
 //!   partner above, and in the α coefficient `+ (c_fs3 − c_fs4)` must read `− (c_fs3 − c_fs4)`
 //!   (invisible with four equal mounts).
 
-use ride_model::{Axle, FullVehicleParams, MaxwellForm, Matrix};
+use ride_model::{Axle, FullVehicleParams, Matrix, MaxwellForm};
 
 struct P {
     mo: f64,
@@ -54,7 +54,10 @@ fn appendix(p: &P) -> (Matrix<f64>, Matrix<f64>, Matrix<f64>, Matrix<f64>) {
     let hub = |i: usize| 6 + i;
     let node = |i: usize| 10 + i;
     let mut m = Matrix::zeros(14, 14);
-    for (i, v) in [p.mo, p.iop, p.ior, p.mv, p.ip, p.ir, p.mu[0], p.mu[1], p.mu[2], p.mu[3]].into_iter().enumerate() {
+    for (i, v) in [p.mo, p.iop, p.ior, p.mv, p.ip, p.ir, p.mu[0], p.mu[1], p.mu[2], p.mu[3]]
+        .into_iter()
+        .enumerate()
+    {
         m[(i, i)] = v;
     }
     let mut k = Matrix::zeros(14, 14);
@@ -83,7 +86,8 @@ fn appendix(p: &P) -> (Matrix<f64>, Matrix<f64>, Matrix<f64>, Matrix<f64>) {
         mat[(be, al)] += (-f1 + f2 - f3 + f4) * rp * rr;
         mat[(be, be)] += (s + tsr / (rr * rr)) * rr * rr;
         mat[(be, x)] += (f1 + f2 - f3 - f4) * rr;
-        mat[(be, th)] += (f1 * (ls1 + rp) + f2 * (ls1 - rp) - f3 * (ls1 - rp) - f4 * (ls1 + rp)) * rr;
+        mat[(be, th)] +=
+            (f1 * (ls1 + rp) + f2 * (ls1 - rp) - f3 * (ls1 - rp) - f4 * (ls1 + rp)) * rr;
         mat[(be, ph)] += ((f1 + f2) * (ls2 - rr) - (f3 + f4) * (ls2 + rr) - tsr / rr) * rr;
         // body heave, seat part
         mat[(x, x)] += s;
@@ -95,13 +99,15 @@ fn appendix(p: &P) -> (Matrix<f64>, Matrix<f64>, Matrix<f64>, Matrix<f64>) {
         // body pitch, seat part
         mat[(th, x)] += s * ls1 + (f1 - f2 - f3 + f4) * rp;
         mat[(th, th)] += (f1 + f4) * (ls1 + rp).powi(2) + (f2 + f3) * (ls1 - rp).powi(2) + isp;
-        mat[(th, ph)] += (f1 * (ls1 + rp) + f2 * (ls1 - rp)) * (ls2 - rr) + (f3 * (ls1 - rp) + f4 * (ls1 + rp)) * (ls2 + rr);
+        mat[(th, ph)] += (f1 * (ls1 + rp) + f2 * (ls1 - rp)) * (ls2 - rr)
+            + (f3 * (ls1 - rp) + f4 * (ls1 + rp)) * (ls2 + rr);
         mat[(th, z)] += -((f1 + f4) * (ls1 + rp) + (f2 + f3) * (ls1 - rp));
         mat[(th, al)] += (-(f1 + f4) * (ls1 + rp) + (f2 + f3) * (ls1 - rp) - isp / rp) * rp;
         mat[(th, be)] += ((f1 - f4) * (ls1 + rp) + (f2 - f3) * (ls1 - rp)) * rr;
         // body roll, seat part (corrected α and β)
         mat[(ph, x)] += (f1 + f2) * (ls2 - rr) + (f3 + f4) * (ls2 + rr);
-        mat[(ph, th)] += (f1 * (ls1 + rp) + f2 * (ls1 - rp)) * (ls2 - rr) + (f3 * (ls1 - rp) + f4 * (ls1 + rp)) * (ls2 + rr);
+        mat[(ph, th)] += (f1 * (ls1 + rp) + f2 * (ls1 - rp)) * (ls2 - rr)
+            + (f3 * (ls1 - rp) + f4 * (ls1 + rp)) * (ls2 + rr);
         mat[(ph, ph)] += (f1 + f2) * (ls2 - rr).powi(2) + (f3 + f4) * (ls2 + rr).powi(2) + tsr;
         mat[(ph, z)] += -((f1 + f2) * (ls2 - rr) + (f3 + f4) * (ls2 + rr));
         mat[(ph, al)] += -((f1 - f2) * (ls2 - rr) - (f3 - f4) * (ls2 + rr)) * rp;
@@ -202,7 +208,10 @@ fn assert_close(name: &str, ours: &Matrix<f64>, theirs: &Matrix<f64>, t: &[f64])
         for j in 0..theirs.ncols() {
             let a = t[i] * ours[(i, j)] * if theirs.ncols() == theirs.nrows() { t[j] } else { 1.0 };
             let b = theirs[(i, j)];
-            assert!((a - b).abs() <= 1e-12 * scale, "{name}[{i},{j}]: assembled {a} vs appendix {b}");
+            assert!(
+                (a - b).abs() <= 1e-12 * scale,
+                "{name}[{i},{j}]: assembled {a} vs appendix {b}"
+            );
         }
     }
 }
@@ -215,8 +224,20 @@ fn assembled_matrices_equal_the_appendix_equations() {
     assert_eq!(
         names,
         [
-            "seat_bounce", "seat_pitch", "seat_roll", "body_heave", "body_pitch", "body_roll", "wheel_fl",
-            "wheel_rl", "wheel_rr", "wheel_fr", "node_fl", "node_rl", "node_rr", "node_fr"
+            "seat_bounce",
+            "seat_pitch",
+            "seat_roll",
+            "body_heave",
+            "body_pitch",
+            "body_roll",
+            "wheel_fl",
+            "wheel_rl",
+            "wheel_rr",
+            "wheel_fr",
+            "node_fl",
+            "node_rl",
+            "node_rr",
+            "node_fr"
         ]
     );
     let (m, c, k, f) = appendix(&p);

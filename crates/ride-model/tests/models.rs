@@ -97,7 +97,10 @@ fn stiff_top_mount_converges_to_kelvin_voigt() {
     for kd in [1e7, 1e9, 1e11] {
         let mut p = QuarterCarParams::table2(2000.0);
         p.suspension.top_mount_stiffness = Some(kd);
-        let d = max_rel_diff(&responses(&p.check().unwrap().assemble(MaxwellForm::Condensed), &freqs), &base);
+        let d = max_rel_diff(
+            &responses(&p.check().unwrap().assemble(MaxwellForm::Condensed), &freqs),
+            &base,
+        );
         assert!(d < last, "difference must shrink as k_d grows");
         // the series spring changes the damper force by O(cω/k_d): first-order convergence
         let bound = 10.0 * 2000.0 * 2.0 * PI * 30.0 / kd;
@@ -119,7 +122,8 @@ fn quarter_car_static_limit_is_unit_transmissibility() {
 
 #[test]
 fn full_vehicle_static_limit_for_heave_input() {
-    let sys = FullVehicleParams::table4(0.2, 0.17).check().unwrap().assemble(MaxwellForm::Condensed);
+    let sys =
+        FullVehicleParams::table4(0.2, 0.17).check().unwrap().assemble(MaxwellForm::Condensed);
     let x = &responses(&sys, &[1e-4])[0];
     for (i, d) in sys.dofs().iter().enumerate() {
         let heave: C64 = (0..4).map(|w| x[(i, w)]).sum();
@@ -135,7 +139,10 @@ fn wheel_receptance_is_reciprocal() {
     p.rear.tyre_stiffness = 1.4e5;
     let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
     let kt = [1.6e5, 1.4e5, 1.4e5, 1.6e5];
-    let wheels: Vec<usize> = ["wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"].iter().map(|n| sys.dof_index(n).unwrap()).collect();
+    let wheels: Vec<usize> = ["wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"]
+        .iter()
+        .map(|n| sys.dof_index(n).unwrap())
+        .collect();
     for x in responses(&sys, &log_grid(0.5, 30.0, 25)) {
         for i in 0..4 {
             for j in 0..4 {
@@ -199,7 +206,11 @@ fn quarter_car_modes_are_undamped_limit_when_damping_vanishes() {
     // independent: det(K − ω²M) = 0 by bisection on the characteristic polynomial sign changes
     let (kt, k1, ks, mu, mv, mo) = (1.6e5, 4.8e4, 2.84e4, 32.0, 225.0, 20.0);
     let det = |w2: f64| {
-        let a = [[kt + k1 - w2 * mu, -k1, 0.0], [-k1, k1 + ks - w2 * mv, -ks], [0.0, -ks, ks - w2 * mo]];
+        let a = [
+            [kt + k1 - w2 * mu, -k1, 0.0],
+            [-k1, k1 + ks - w2 * mv, -ks],
+            [0.0, -ks, ks - w2 * mo],
+        ];
         a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2]) + 0.0
     };
     let mut roots = vec![];
@@ -230,7 +241,10 @@ fn calibration_hits_occupant_pitch_and_roll_targets() {
     let eval = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
         let sys = FullVehicleParams::table4(x[0], x[1]).check()?.assemble(MaxwellForm::Explicit);
         let m = modes(&sys)?;
-        Ok(vec![m.mode_of("seat_pitch").unwrap().natural_freq_hz, m.mode_of("seat_roll").unwrap().natural_freq_hz])
+        Ok(vec![
+            m.mode_of("seat_pitch").unwrap().natural_freq_hz,
+            m.mode_of("seat_roll").unwrap().natural_freq_hz,
+        ])
     };
     let r = calibrate(eval, &[0.2, 0.2], &[6.5, 4.0], 1e-4).unwrap();
     assert!(r.max_error < 0.01);
@@ -251,14 +265,22 @@ fn check_rejects_out_of_range_values_by_key() {
     p.seat.mass = 0.0;
     assert_eq!(
         p.check().unwrap_err(),
-        ModelError::InvalidParameter { key: "seat.mass".into(), value: 0.0, expected: "a finite value > 0 kg".into() }
+        ModelError::InvalidParameter {
+            key: "seat.mass".into(),
+            value: 0.0,
+            expected: "a finite value > 0 kg".into()
+        }
     );
     let mut p = FullVehicleParams::table4(0.2, 0.2);
     p.front.damping = f64::NAN;
-    assert!(matches!(p.check(), Err(ModelError::InvalidParameter { key, .. }) if key == "front.damping"));
+    assert!(
+        matches!(p.check(), Err(ModelError::InvalidParameter { key, .. }) if key == "front.damping")
+    );
     let mut p = FullVehicleParams::table4(0.2, 0.2);
     p.seat.mount_half_spacing_x = -0.1;
-    assert!(matches!(p.check(), Err(ModelError::InvalidParameter { key, .. }) if key == "seat.mount_half_spacing_x"));
+    assert!(
+        matches!(p.check(), Err(ModelError::InvalidParameter { key, .. }) if key == "seat.mount_half_spacing_x")
+    );
 }
 
 fn full_vehicle_params() -> impl Strategy<Value = FullVehicleParams> {
@@ -272,7 +294,12 @@ fn full_vehicle_params() -> impl Strategy<Value = FullVehicleParams> {
         .prop_map(|(body, geo, corner, bar, seat)| {
             let mut p = FullVehicleParams::table4(seat.2, seat.3);
             p.body = SprungBody { mass: body.0, pitch_inertia: body.1, roll_inertia: body.2 };
-            p.geometry = Geometry { cg_to_front_axle: geo.0, cg_to_rear_axle: geo.1, cg_to_left_wheels: geo.2, cg_to_right_wheels: geo.3 };
+            p.geometry = Geometry {
+                cg_to_front_axle: geo.0,
+                cg_to_rear_axle: geo.1,
+                cg_to_left_wheels: geo.2,
+                cg_to_right_wheels: geo.3,
+            };
             p.front.spring_stiffness = corner.0;
             p.front.damping = corner.1;
             p.rear.top_mount_stiffness = Some(corner.2);

@@ -158,10 +158,16 @@ impl Eigen {
 /// QR iteration fails.
 pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
     if a.nrows() != a.ncols() {
-        return Err(SolveError::Shape(format!("eigen needs a square matrix, got {}×{}", a.nrows(), a.ncols())));
+        return Err(SolveError::Shape(format!(
+            "eigen needs a square matrix, got {}×{}",
+            a.nrows(),
+            a.ncols()
+        )));
     }
     check_finite_r("matrix", a)?;
-    let evd = to_faer(a).eigen().map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
+    let evd = to_faer(a)
+        .eigen()
+        .map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
     let u = evd.U();
     let s = evd.S();
     let n = a.nrows();
@@ -292,7 +298,11 @@ pub fn solve_with_faer_convenience(d: &Matrix<C64>, f: &Matrix<C64>) -> Matrix<C
 pub fn inverse(a: &Matrix<f64>) -> Result<Matrix<f64>> {
     let n = a.nrows();
     if n != a.ncols() {
-        return Err(SolveError::Shape(format!("inverse needs a square matrix, got {}×{}", n, a.ncols())));
+        return Err(SolveError::Shape(format!(
+            "inverse needs a square matrix, got {}×{}",
+            n,
+            a.ncols()
+        )));
     }
     let d = Matrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0));
     let eye = Matrix::from_fn(n, n, |i, j| C64::new(if i == j { 1.0 } else { 0.0 }, 0.0));

@@ -36,7 +36,12 @@ impl<T: Copy + Default> Matrix<T> {
     /// If `data.len() != nrows * ncols` (a programming error, not a user one).
     #[track_caller]
     pub fn from_rows(nrows: usize, ncols: usize, data: Vec<T>) -> Self {
-        assert_eq!(data.len(), nrows * ncols, "Matrix::from_rows: {nrows}×{ncols} needs {} entries", nrows * ncols);
+        assert_eq!(
+            data.len(),
+            nrows * ncols,
+            "Matrix::from_rows: {nrows}×{ncols} needs {} entries",
+            nrows * ncols
+        );
         Self { nrows, ncols, data }
     }
 
@@ -96,7 +101,12 @@ impl<T> Index<(usize, usize)> for Matrix<T> {
     type Output = T;
     #[track_caller]
     fn index(&self, (i, j): (usize, usize)) -> &T {
-        assert!(i < self.nrows && j < self.ncols, "index ({i}, {j}) out of {}×{}", self.nrows, self.ncols);
+        assert!(
+            i < self.nrows && j < self.ncols,
+            "index ({i}, {j}) out of {}×{}",
+            self.nrows,
+            self.ncols
+        );
         &self.data[i * self.ncols + j]
     }
 }
@@ -104,7 +114,12 @@ impl<T> Index<(usize, usize)> for Matrix<T> {
 impl<T> IndexMut<(usize, usize)> for Matrix<T> {
     #[track_caller]
     fn index_mut(&mut self, (i, j): (usize, usize)) -> &mut T {
-        assert!(i < self.nrows && j < self.ncols, "index ({i}, {j}) out of {}×{}", self.nrows, self.ncols);
+        assert!(
+            i < self.nrows && j < self.ncols,
+            "index ({i}, {j}) out of {}×{}",
+            self.nrows,
+            self.ncols
+        );
         &mut self.data[i * self.ncols + j]
     }
 }

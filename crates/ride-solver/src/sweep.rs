@@ -72,12 +72,28 @@ impl SweepSolver {
     /// [`SweepSolver::new`], [`SolveError::NonFinite`] for NaN or infinite input and
     /// [`SolveError::Singular`] when the smallest pivot of the LU factor is below
     /// `16·n·ε·max|D_ij|`. `x` is unspecified after an error.
-    pub fn solve_into(&mut self, d: &Matrix<C64>, f: &Matrix<C64>, x: &mut Matrix<C64>) -> Result<()> {
+    pub fn solve_into(
+        &mut self,
+        d: &Matrix<C64>,
+        f: &Matrix<C64>,
+        x: &mut Matrix<C64>,
+    ) -> Result<()> {
         let (n, nrhs) = (self.n, self.nrhs);
-        if d.nrows() != n || d.ncols() != n || f.nrows() != n || f.ncols() != nrhs || x.nrows() != n || x.ncols() != nrhs {
+        if d.nrows() != n
+            || d.ncols() != n
+            || f.nrows() != n
+            || f.ncols() != nrhs
+            || x.nrows() != n
+            || x.ncols() != nrhs
+        {
             return Err(SolveError::Shape(format!(
                 "solver built for {n}×{n} with {nrhs} right-hand sides, got D {}×{}, F {}×{}, X {}×{}",
-                d.nrows(), d.ncols(), f.nrows(), f.ncols(), x.nrows(), x.ncols()
+                d.nrows(),
+                d.ncols(),
+                f.nrows(),
+                f.ncols(),
+                x.nrows(),
+                x.ncols()
             )));
         }
         check_finite_c("matrix", d)?;
@@ -104,11 +120,20 @@ impl SweepSolver {
             Default::default(),
         );
         let min_pivot = (0..n).map(|i| self.lu[(i, i)].norm()).fold(f64::INFINITY, f64::min);
-        if n > 0 && !(min_pivot > tolerance) {
+        // NaN pivots fail the comparison and count as singular too
+        if n > 0 && (min_pivot.is_nan() || min_pivot <= tolerance) {
             return Err(SolveError::Singular { n, min_pivot, tolerance });
         }
         let stack = MemStack::new(&mut self.mem);
-        solve::solve_in_place_with_conj(self.lu.as_ref(), self.lu.as_ref(), p, Conj::No, self.rhs.as_mut(), Par::Seq, stack);
+        solve::solve_in_place_with_conj(
+            self.lu.as_ref(),
+            self.lu.as_ref(),
+            p,
+            Conj::No,
+            self.rhs.as_mut(),
+            Par::Seq,
+            stack,
+        );
         for i in 0..n {
             for j in 0..nrhs {
                 let v = self.rhs[(i, j)];

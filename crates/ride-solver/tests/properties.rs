@@ -1,5 +1,6 @@
 //! Property tests of the dense solver: residuals, agreement with an independent elimination,
 //! singular detection, pseudo-inverse identities and least squares.
+#![allow(clippy::needless_range_loop)] // the reference elimination reads best with indices
 
 use proptest::prelude::*;
 use ride_solver::{C64, Matrix, SolveError, SweepSolver, least_squares, pseudo_inverse, solve};
@@ -9,7 +10,9 @@ use ride_solver::{C64, Matrix, SolveError, SweepSolver, least_squares, pseudo_in
 fn gauss(d: &Matrix<C64>, f: &Matrix<C64>) -> Matrix<C64> {
     let n = d.nrows();
     let m = f.ncols();
-    let mut a: Vec<Vec<C64>> = (0..n).map(|i| (0..n).map(|j| d[(i, j)]).chain((0..m).map(|j| f[(i, j)])).collect()).collect();
+    let mut a: Vec<Vec<C64>> = (0..n)
+        .map(|i| (0..n).map(|j| d[(i, j)]).chain((0..m).map(|j| f[(i, j)])).collect())
+        .collect();
     for k in 0..n {
         let p = (k..n).max_by(|&x, &y| a[x][k].norm().total_cmp(&a[y][k].norm())).unwrap();
         a.swap(k, p);
@@ -50,8 +53,9 @@ fn well_conditioned(n: usize) -> impl Strategy<Value = Matrix<C64>> {
 }
 
 fn rhs(n: usize, k: usize) -> impl Strategy<Value = Matrix<C64>> {
-    prop::collection::vec((-10.0..10.0f64, -10.0..10.0f64), n * k)
-        .prop_map(move |v| Matrix::from_rows(n, k, v.into_iter().map(|(a, b)| C64::new(a, b)).collect()))
+    prop::collection::vec((-10.0..10.0f64, -10.0..10.0f64), n * k).prop_map(move |v| {
+        Matrix::from_rows(n, k, v.into_iter().map(|(a, b)| C64::new(a, b)).collect())
+    })
 }
 
 fn system() -> impl Strategy<Value = (Matrix<C64>, Matrix<C64>)> {
@@ -146,7 +150,11 @@ fn non_finite_input_is_an_error_not_nan() {
 
 #[test]
 fn exactly_singular_matrix_is_an_error() {
-    let d = Matrix::from_rows(2, 2, vec![C64::new(1.0, 0.0), C64::new(2.0, 0.0), C64::new(2.0, 0.0), C64::new(4.0, 0.0)]);
+    let d = Matrix::from_rows(
+        2,
+        2,
+        vec![C64::new(1.0, 0.0), C64::new(2.0, 0.0), C64::new(2.0, 0.0), C64::new(4.0, 0.0)],
+    );
     let f = Matrix::from_fn(2, 1, |_, _| C64::new(1.0, 0.0));
     assert!(matches!(solve(&d, &f), Err(SolveError::Singular { n: 2, .. })));
 }
@@ -165,7 +173,10 @@ fn pseudo_inverse_of_full_column_rank_is_left_inverse() {
 #[test]
 fn least_squares_rank_deficient_is_error() {
     let a = Matrix::from_rows(3, 2, vec![1.0, 2.0, 1.0, 2.0, 1.0, 2.0]);
-    assert!(matches!(least_squares(&a, &[1.0, 2.0, 3.0]), Err(SolveError::RankDeficient { index: 1, .. })));
+    assert!(matches!(
+        least_squares(&a, &[1.0, 2.0, 3.0]),
+        Err(SolveError::RankDeficient { index: 1, .. })
+    ));
 }
 
 #[test]

@@ -1,0 +1,516 @@
+//! The subcommands of `ride`.
+
+use crate::output::{emit, write_atomic};
+use crate::plot;
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use ride::figures::{Fixtures, figures};
+use ride::grid::{FrequencyGrid, Spacing};
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use ride::vehicle::{Override, VehicleDoc};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Predicts how uncomfortable a car ride is, frequency by frequency.
+#[derive(Debug, Parser)]
+#[command(name = "ride", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Frequency response of every DOF to an input pattern (per unit road displacement).
+    Frf(FrfArgs),
+    /// Peak response of one DOF while one parameter varies.
+    Sweep(SweepArgs),
+    /// Natural frequencies, damping ratios and dominant DOFs (first-order form).
+    Modes(ModesArgs),
+    /// Find parameter values that put named modes at target frequencies.
+    Calibrate(CalibrateArgs),
+    /// Compute every figure of the paper (CSV, SVG) and summary.json.
+    Figures(FiguresArgs),
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum, PartialEq, Eq)]
+enum Format {
+    Csv,
+    Json,
+    Table,
+}
+
+#[derive(Debug, Args)]
+struct ModelArgs {
+    /// Vehicle file (TOML).
+    model: PathBuf,
+    /// Override a parameter: KEY=VALUE on a dotted path, e.g. suspension.damping=1000. Repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+}
+
+impl ModelArgs {
+    fn doc(&self) -> Result<VehicleDoc> {
+        let mut doc = VehicleDoc::read(&self.model)?;
+        for s in &self.set {
+            doc.set(&Override::parse(s)?)?;
+        }
+        Ok(doc)
+    }
+}
+
+#[derive(Debug, Args)]
+struct GridArgs {
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 0.1)]
+    f_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 30.0)]
+    f_max: f64,
+    /// Number of frequencies.
+    #[arg(long, default_value_t = 300)]
+    points: usize,
+    /// Grid spacing.
+    #[arg(long, value_enum, default_value = "linear")]
+    spacing: SpacingArg,
+    /// Explicit frequencies, Hz, comma separated (instead of --f-min/--f-max/--points).
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["f_min", "f_max", "points", "spacing"])]
+    freqs: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum SpacingArg {
+    Linear,
+    Log,
+}
+
+impl GridArgs {
+    fn grid(&self) -> Result<FrequencyGrid> {
+        Ok(match &self.freqs {
+            Some(f) => FrequencyGrid::from_list(f.clone())?,
+            None => FrequencyGrid::new(
+                self.f_min,
+                self.f_max,
+                self.points,
+                match self.spacing {
+                    SpacingArg::Linear => Spacing::Linear,
+                    SpacingArg::Log => Spacing::Log,
+                },
+            )?,
+        })
+    }
+}
+
+#[derive(Debug, Args)]
+struct OutArgs {
+    /// Write the result to this file (atomically) instead of stdout.
+    #[arg(short = 'o', long = "out", value_name = "FILE")]
+    output: Option<PathBuf>,
+    /// Also draw the result as an SVG plot.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+}
+
+impl OutArgs {
+    /// Writes the text and, if asked, the plot; the plot is rendered before anything is written.
+    fn write(&self, text: &str, fig: Option<Figure>) -> Result<()> {
+        let svg = match (&self.plot, fig) {
+            (Some(_), Some(f)) => Some(plot::render(&f)),
+            (Some(_), None) => bail!("--plot: this command has nothing to plot"),
+            _ => None,
+        };
+        if let (Some(p), Some(svg)) = (&self.plot, &svg) {
+            write_atomic(p, svg)?;
+        }
+        emit(self.output.as_deref(), text)
+    }
+}
+
+#[derive(Debug, Args)]
+struct FrfArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Input pattern: heave (quarter car); heave, pitch, roll or wheel_fl/rl/rr/fr (full vehicle).
+    #[arg(long, default_value = "heave")]
+    input: String,
+    #[command(flatten)]
+    grid: GridArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Args)]
+struct SweepArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// The parameter and its range: KEY=START:STOP:STEP.
+    #[arg(long, value_name = "KEY=START:STOP:STEP")]
+    param: String,
+    /// Input pattern.
+    #[arg(long, default_value = "heave")]
+    input: String,
+    /// The DOF whose response is reduced, for example wheel or seat_bounce.
+    #[arg(long = "output", value_name = "DOF")]
+    output_dof: String,
+    #[command(flatten)]
+    grid: GridArgs,
+    /// Reduction over the band.
+    #[arg(long, value_enum, default_value = "peak")]
+    reduce: Reduce,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum Reduce {
+    /// Largest magnitude and its frequency, refined beyond the grid.
+    Peak,
+}
+
+#[derive(Debug, Args)]
+struct ModesArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Args)]
+struct CalibrateArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// A parameter free to move (dotted path). Repeatable.
+    #[arg(long, required = true)]
+    free: Vec<String>,
+    /// A target: DOF=HZ, the natural frequency of the mode that DOF dominates. Repeatable.
+    #[arg(long, required = true)]
+    target: Vec<String>,
+    /// Tolerance on each target, Hz.
+    #[arg(long, default_value_t = 1e-4)]
+    tolerance: f64,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Args)]
+struct FiguresArgs {
+    /// The fixtures folder (vehicle files and Stevens ratings).
+    #[arg(long, default_value = "fixtures")]
+    fixtures: PathBuf,
+    /// Output folder.
+    #[arg(long, default_value = "target/figures")]
+    out: PathBuf,
+    /// Only the figures whose id starts with this (fig06, fig07, …, table3).
+    #[arg(long)]
+    only: Option<String>,
+    /// Compare the recomputed data with the CSVs in this folder instead of writing; fail on drift.
+    #[arg(long, value_name = "DIR")]
+    check: Option<PathBuf>,
+    /// Relative tolerance of --check, against the largest magnitude of each column.
+    #[arg(long, default_value_t = 1e-6)]
+    tolerance: f64,
+}
+
+/// Runs one command.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Frf(a) => frf(a),
+        Command::Sweep(a) => sweep(a),
+        Command::Modes(a) => modes(a),
+        Command::Calibrate(a) => calibrate(a),
+        Command::Figures(a) => run_figures(a),
+    }
+}
+
+fn json_text(v: &serde_json::Value) -> String {
+    let mut s = serde_json::to_string_pretty(v).unwrap_or_default();
+    s.push('\n');
+    s
+}
+
+fn frf(a: FrfArgs) -> Result<()> {
+    let v = a.model.doc()?.build()?;
+    let input = v.input(&a.input)?;
+    let grid = a.grid.grid()?;
+    let r = ride::response::frf(&v, &input, &grid)?;
+    let mut cols = vec!["freq_hz".to_string()];
+    for d in &r.dofs {
+        cols.push(format!("{d}_mag"));
+        cols.push(format!("{d}_phase_deg"));
+    }
+    let mut t = Table::new(&cols.iter().map(String::as_str).collect::<Vec<_>>());
+    for (f, row) in r.freqs.iter().zip(&r.values) {
+        let mut line = vec![*f];
+        for z in row {
+            line.push(z.norm());
+            line.push(z.arg().to_degrees());
+        }
+        t.push(line);
+    }
+    let text = match a.format {
+        Format::Csv | Format::Table => t.to_csv(),
+        Format::Json => json_text(&json!({
+            "model": a.model.model,
+            "input": a.input,
+            "freq_hz": r.freqs,
+            "dofs": r.dofs.iter().enumerate().map(|(i, d)| json!({
+                "name": d,
+                "unit": format!("{}/m", r.units[i]),
+                "magnitude": r.values.iter().map(|row| row[i].norm()).collect::<Vec<_>>(),
+                "phase_deg": r.values.iter().map(|row| row[i].arg().to_degrees()).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+        })),
+    };
+    let series = r
+        .dofs
+        .iter()
+        .enumerate()
+        .map(|(i, d)| Series::line(&format!("{d}_mag"), &format!("{d} ({}/m)", r.units[i])))
+        .collect();
+    let fig = Figure {
+        id: "frf".into(),
+        title: format!("{}: response to {} input", a.model.model.display(), a.input),
+        table: t,
+        plot: Plot::Lines {
+            x: "freq_hz".into(),
+            series,
+            x_label: "Frequency (Hz)".into(),
+            y_label: "Magnitude per unit road displacement (m/m, rad/m)".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Log,
+        },
+    };
+    a.out.write(&text, Some(fig))
+}
+
+fn sweep(a: SweepArgs) -> Result<()> {
+    let doc = a.model.doc()?;
+    let dof = a.output_dof.clone();
+    let range = ride::sweep::ParamRange::parse(&a.param)?;
+    let Reduce::Peak = a.reduce;
+    let pts = ride::sweep::sweep_peak(&doc, &range, &a.input, &dof, &a.grid.grid()?)?;
+    let mut t = Table::new(&[&range.key, "peak_mag", "peak_freq_hz"]);
+    for p in &pts {
+        t.push(vec![p.value, p.peak.magnitude, p.peak.freq_hz]);
+    }
+    let edge: Vec<f64> = pts.iter().filter(|p| p.peak.at_band_edge).map(|p| p.value).collect();
+    if !edge.is_empty() {
+        eprintln!(
+            "warning: for {} value(s) of {} the maximum lies on the band edge (no interior peak): {:?}",
+            edge.len(),
+            range.key,
+            edge
+        );
+    }
+    let text = match a.format {
+        Format::Json => json_text(&json!({
+            "parameter": range.key, "output": dof, "input": a.input,
+            "points": pts.iter().map(|p| json!({"value": p.value, "peak_mag": p.peak.magnitude, "peak_freq_hz": p.peak.freq_hz, "at_band_edge": p.peak.at_band_edge})).collect::<Vec<_>>(),
+        })),
+        _ => t.to_csv(),
+    };
+    let fig = Figure {
+        id: "sweep".into(),
+        title: format!("Peak {dof} response against {}", range.key),
+        table: t,
+        plot: Plot::Lines {
+            x: range.key.clone(),
+            series: vec![Series::line("peak_mag", "peak magnitude")],
+            x_label: range.key.clone(),
+            y_label: format!("Peak {dof} magnitude per unit road displacement"),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    a.out.write(&text, Some(fig))
+}
+
+fn modes(a: ModesArgs) -> Result<()> {
+    let v = a.model.doc()?.build()?;
+    let m = ride::modes::vehicle_modes(&v)?;
+    let mut t = Table::new(&["mode", "natural_freq_hz", "damped_freq_hz", "damping_ratio"]);
+    let mut labels = vec![];
+    for (i, md) in m.modes.iter().enumerate() {
+        t.push(vec![(i + 1) as f64, md.natural_freq_hz, md.damped_freq_hz, md.damping_ratio]);
+        labels.push(md.dominant_dof.clone());
+    }
+    let text = match a.format {
+        Format::Csv => {
+            let mut s =
+                String::from("mode,natural_freq_hz,damped_freq_hz,damping_ratio,dominant_dof\n");
+            for (row, l) in t.rows.iter().zip(&labels) {
+                let cells: Vec<String> =
+                    row.iter().map(|v| ride::table::format_number(*v)).collect();
+                s.push_str(&format!("{},{l}\n", cells.join(",")));
+            }
+            s
+        }
+        Format::Json => json_text(&json!({
+            "modes": m.modes.iter().enumerate().map(|(i, md)| json!({
+                "mode": i + 1, "natural_freq_hz": md.natural_freq_hz, "damped_freq_hz": md.damped_freq_hz,
+                "damping_ratio": md.damping_ratio, "dominant_dof": md.dominant_dof,
+                "energy_shares": m.massed_dofs.iter().zip(&md.energy_shares).map(|(d, s)| (d.clone(), json!(s))).collect::<serde_json::Map<_, _>>(),
+            })).collect::<Vec<_>>(),
+            "real_roots": m.real_roots,
+        })),
+        Format::Table => {
+            let mut s = format!(
+                "{:>4}  {:>12}  {:>12}  {:>8}  dominant DOF\n",
+                "mode", "natural (Hz)", "damped (Hz)", "ζ"
+            );
+            for (i, md) in m.modes.iter().enumerate() {
+                s.push_str(&format!(
+                    "{:>4}  {:>12.4}  {:>12.4}  {:>8.4}  {}\n",
+                    i + 1,
+                    md.natural_freq_hz,
+                    md.damped_freq_hz,
+                    md.damping_ratio,
+                    md.dominant_dof
+                ));
+            }
+            if !m.real_roots.is_empty() {
+                s.push_str("\nreal roots (non-oscillatory):\n");
+                for r in &m.real_roots {
+                    s.push_str(&format!(
+                        "  λ = {:>10.4} 1/s   τ = {:.5} s   {}\n",
+                        r.eigenvalue, r.time_constant_s, r.dominant_dof
+                    ));
+                }
+            }
+            s
+        }
+    };
+    a.out.write(&text, None)
+}
+
+fn calibrate(a: CalibrateArgs) -> Result<()> {
+    let doc = a.model.doc()?;
+    let targets =
+        a.target.iter().map(|t| ride::modes::Target::parse(t)).collect::<ride::Result<Vec<_>>>()?;
+    if !(a.tolerance.is_finite() && a.tolerance > 0.0) {
+        bail!("--tolerance = {}: expected a finite value > 0 Hz", a.tolerance);
+    }
+    let r = ride::modes::calibrate_doc(&doc, &a.free, &targets, a.tolerance)?;
+    let text = match a.format {
+        Format::Json => json_text(&json!({
+            "values": a.free.iter().zip(&r.values).map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+            "achieved_hz": targets.iter().zip(&r.achieved).map(|(t, v)| (t.dof.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+            "max_error_hz": r.max_error,
+            "iterations": r.iterations,
+        })),
+        _ => {
+            let mut s = String::new();
+            for (k, v) in a.free.iter().zip(&r.values) {
+                s.push_str(&format!("{k} = {v:.6}\n"));
+            }
+            for (t, v) in targets.iter().zip(&r.achieved) {
+                s.push_str(&format!("# {} mode: {v:.5} Hz (target {} Hz)\n", t.dof, t.freq_hz));
+            }
+            s.push_str(&format!(
+                "# {} Gauss-Newton iterations, largest error {:.2e} Hz\n",
+                r.iterations, r.max_error
+            ));
+            s
+        }
+    };
+    a.out.write(&text, None)
+}
+
+fn run_figures(a: FiguresArgs) -> Result<()> {
+    let fx = Fixtures::new(&a.fixtures);
+    let set = figures(&fx, a.only.as_deref())?;
+    if let Some(dir) = &a.check {
+        return check(&set.figures, dir, a.tolerance);
+    }
+    // render everything first, then write: a failure leaves no partial set of new files
+    let mut files: Vec<(PathBuf, String)> = vec![];
+    for f in &set.figures {
+        files.push((a.out.join(format!("{}.csv", f.id)), f.table.to_csv()));
+        files.push((a.out.join(format!("{}.svg", f.id)), plot::render(f)));
+    }
+    let summary_path = a.out.join("summary.json");
+    let mut summary = match std::fs::read_to_string(&summary_path) {
+        // keep the entries of figures not recomputed by --only
+        Ok(s) if a.only.is_some() => {
+            serde_json::from_str::<serde_json::Map<String, serde_json::Value>>(&s)
+                .unwrap_or_default()
+        }
+        _ => serde_json::Map::new(),
+    };
+    summary.extend(set.summary);
+    files.push((summary_path, json_text(&serde_json::Value::Object(summary))));
+    for (p, text) in &files {
+        write_atomic(p, text)?;
+    }
+    eprintln!("wrote {} files to {}", files.len(), a.out.display());
+    Ok(())
+}
+
+/// Compares each recomputed table with `<dir>/<id>.csv`.
+fn check(figs: &[Figure], dir: &Path, tol: f64) -> Result<()> {
+    let mut failures = vec![];
+    for f in figs {
+        let path = dir.join(format!("{}.csv", f.id));
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        let fresh = f.table.to_csv();
+        let old: Vec<&str> = text.lines().collect();
+        let new: Vec<&str> = fresh.lines().collect();
+        if old.first() != new.first() || old.len() != new.len() {
+            failures.push(format!(
+                "{}: header or row count changed ({} rows committed, {} now)",
+                path.display(),
+                old.len(),
+                new.len()
+            ));
+            continue;
+        }
+        let ncol = f.table.columns.len();
+        let skip = usize::from(f.table.labels.is_some());
+        let mut scale = vec![0.0_f64; ncol];
+        for row in &f.table.rows {
+            for (s, v) in scale.iter_mut().zip(row) {
+                *s = s.max(v.abs());
+            }
+        }
+        'rows: for (r, (o, row)) in old[1..].iter().zip(&f.table.rows).enumerate() {
+            let cells: Vec<&str> = o.split(',').skip(skip).collect();
+            for (c, (cell, v)) in cells.iter().zip(row).enumerate() {
+                let committed: f64 = cell.parse().unwrap_or(f64::NAN);
+                let drift = (committed - v).abs();
+                if drift.is_nan() || drift > tol * scale[c].max(f64::MIN_POSITIVE) {
+                    failures.push(format!(
+                        "{}: row {}, column {}: committed {committed}, recomputed {v} (tolerance {tol} × {:.3e})",
+                        path.display(),
+                        r + 1,
+                        f.table.columns[c],
+                        scale[c]
+                    ));
+                    break 'rows;
+                }
+            }
+        }
+    }
+    if failures.is_empty() {
+        eprintln!("{} figures agree with {} to {tol} relative", figs.len(), dir.display());
+        Ok(())
+    } else {
+        bail!(
+            "{} figure(s) drifted:\n  {}\nrun `cargo xtask reproduce-figures` and commit the updated files, with docs/reproduction.md",
+            failures.len(),
+            failures.join("\n  ")
+        )
+    }
+}

@@ -1,0 +1,270 @@
+//! End-to-end tests of the `ride` binary: outputs and error messages on bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn ride(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ride"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .expect("run ride")
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = ride(args);
+    assert!(o.status.success(), "ride {args:?} failed: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout).unwrap()
+}
+
+/// Runs a command that must fail with exit code 1 (or 2 for usage), no panic, and a message
+/// containing every `needle`.
+fn fails(args: &[&str], needles: &[&str]) {
+    let o = ride(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "ride {args:?} should fail");
+    assert!(matches!(o.status.code(), Some(1 | 2)), "exit code {:?}: {err}", o.status.code());
+    assert!(!err.contains("panicked"), "panic: {err}");
+    for n in needles {
+        assert!(err.contains(n), "ride {args:?}: `{n}` not in {err}");
+    }
+}
+
+const MX: &str = "fixtures/vehicles/quarter-car-maxwell.toml";
+const FV: &str = "fixtures/vehicles/full-vehicle.toml";
+
+fn tmp_model(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ride-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn parse_csv(s: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = s.lines();
+    let head = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines.map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
+    (head, rows)
+}
+
+#[test]
+fn frf_prints_finite_magnitudes_and_set_changes_them() {
+    let a = ok(&["frf", MX, "--input", "heave", "--freqs", "2,13"]);
+    let (head, rows) = parse_csv(&a);
+    assert_eq!(
+        head,
+        [
+            "freq_hz",
+            "wheel_mag",
+            "wheel_phase_deg",
+            "body_mag",
+            "body_phase_deg",
+            "seat_mag",
+            "seat_phase_deg"
+        ]
+    );
+    assert_eq!(rows.len(), 2);
+    assert!(rows.iter().flatten().all(|v| v.is_finite()));
+    let b =
+        ok(&["frf", MX, "--input", "heave", "--freqs", "2,13", "--set", "suspension.damping=1000"]);
+    let (_, rows_b) = parse_csv(&b);
+    assert!((rows[0][3] - rows_b[0][3]).abs() > 1e-3, "damping must change the body response");
+}
+
+#[test]
+fn frf_full_vehicle_dofs_and_json() {
+    let a = ok(&["frf", FV, "--input", "roll", "--freqs", "1,5"]);
+    let head = a.lines().next().unwrap();
+    assert!(head.starts_with("freq_hz,seat_bounce_mag,seat_bounce_phase_deg,seat_pitch_mag"));
+    assert!(head.ends_with("wheel_fr_mag,wheel_fr_phase_deg"));
+    let j: serde_json::Value = serde_json::from_str(&ok(&[
+        "frf", FV, "--input", "wheel_fl", "--freqs", "3", "--format", "json",
+    ]))
+    .unwrap();
+    assert_eq!(j["dofs"].as_array().unwrap().len(), 10);
+}
+
+#[test]
+fn sweep_gives_refined_peaks() {
+    let s = ok(&[
+        "sweep",
+        MX,
+        "--param",
+        "suspension.damping=1000:3000:1000",
+        "--input",
+        "heave",
+        "--output",
+        "wheel",
+        "--f-min",
+        "5",
+        "--f-max",
+        "30",
+        "--points",
+        "26",
+    ]);
+    let (head, rows) = parse_csv(&s);
+    assert_eq!(head, ["suspension.damping", "peak_mag", "peak_freq_hz"]);
+    assert_eq!(rows.len(), 3);
+    // refined: the peak frequency is not on the 1 Hz grid
+    assert!(rows.iter().any(|r| (r[2] - r[2].round()).abs() > 1e-3));
+}
+
+#[test]
+fn modes_csv_sorted_with_dominant_dof() {
+    let s = ok(&["modes", FV, "--format", "csv"]);
+    let mut lines = s.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "mode,natural_freq_hz,damped_freq_hz,damping_ratio,dominant_dof"
+    );
+    let f: Vec<f64> = lines.map(|l| l.split(',').nth(1).unwrap().parse().unwrap()).collect();
+    assert_eq!(f.len(), 10);
+    assert!(f.windows(2).all(|w| w[0] <= w[1]));
+    let j: serde_json::Value =
+        serde_json::from_str(&ok(&["modes", FV, "--format", "json"])).unwrap();
+    assert_eq!(j["real_roots"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn calibrate_reaches_table_3_occupant_modes() {
+    let s = ok(&[
+        "calibrate",
+        FV,
+        "--free",
+        "seat.mount_half_spacing_x",
+        "--free",
+        "seat.mount_half_spacing_y",
+        "--target",
+        "seat_pitch=6.5",
+        "--target",
+        "seat_roll=4",
+        "--format",
+        "json",
+    ]);
+    let j: serde_json::Value = serde_json::from_str(&s).unwrap();
+    assert!((j["achieved_hz"]["seat_pitch"].as_f64().unwrap() - 6.5).abs() < 0.01);
+    assert!((j["achieved_hz"]["seat_roll"].as_f64().unwrap() - 4.0).abs() < 0.01);
+    // the fixture records the identified values (to 1e-6 m)
+    let text = std::fs::read_to_string(root().join(FV)).unwrap();
+    for (k, key) in [
+        ("seat.mount_half_spacing_x", "mount_half_spacing_x"),
+        ("seat.mount_half_spacing_y", "mount_half_spacing_y"),
+    ] {
+        let fixture: f64 = text
+            .lines()
+            .find(|l| l.starts_with(key))
+            .unwrap()
+            .split('=')
+            .nth(1)
+            .unwrap()
+            .split('#')
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap();
+        assert!((j["values"][k].as_f64().unwrap() - fixture).abs() < 1e-6, "{k}");
+    }
+    fails(
+        &["calibrate", FV, "--free", "seat.mount_half_spacing_y", "--target", "seat_roll=400"],
+        &["calibration failed", "not reached"],
+    );
+    fails(&["calibrate", FV, "--free", "seat.nope", "--target", "seat_roll=4"], &["seat.nope"]);
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    fails(&["frf", MX, "--set", "seat.mass=-1"], &["seat.mass = -1", "> 0 kg", MX]);
+    fails(&["frf", MX, "--set", "wheel.mass=0"], &["wheel.mass = 0"]);
+    fails(&["frf", MX, "--set", "seat.mass=nan"], &["seat.mass = NaN"]);
+    fails(&["frf", MX, "--set", "seat.mass=inf"], &["seat.mass = inf"]);
+    fails(&["frf", MX, "--set", "seat.mas=3"], &["seat.mas", "unknown field `mas`"]);
+    fails(&["frf", MX, "--set", "nope.x=1"], &["no table `nope`"]);
+    fails(&["frf", MX, "--set", "novalue"], &["KEY=VALUE"]);
+    fails(
+        &["frf", MX, "--f-min", "5", "--f-max", "1"],
+        &["--f-min = 5 Hz must be below --f-max = 1 Hz"],
+    );
+    fails(&["frf", MX, "--points", "0"], &["--points = 0"]);
+    fails(&["frf", MX, "--freqs", "3,-1"], &["--freqs"]);
+    fails(&["frf", MX, "--input", "pitch"], &["--input pitch", "heave"]);
+    fails(&["frf", "fixtures/vehicles/none.toml"], &["none.toml"]);
+    fails(
+        &["sweep", MX, "--param", "suspension.damping=1:0:1", "--output", "wheel"],
+        &["START ≤ STOP"],
+    );
+    fails(&["sweep", MX, "--param", "suspension.dampng=1:2:1", "--output", "wheel"], &["dampng"]);
+    fails(
+        &["sweep", MX, "--param", "suspension.damping=1:2:1", "--output", "tyre"],
+        &["--output tyre"],
+    );
+    let missing = tmp_model("missing.toml", "kind = \"quarter_car\"\n[tyre]\nstiffness = 1.6e5\n");
+    fails(&["frf", missing.to_str().unwrap()], &["missing.toml", "missing field `wheel`"]);
+    let nested = tmp_model(
+        "nested.toml",
+        &std::fs::read_to_string(root().join(MX)).unwrap().replace("stiffness = 2.84e4", ""),
+    );
+    fails(&["frf", nested.to_str().unwrap()], &["seat", "missing field `stiffness`"]);
+    let unknown = tmp_model(
+        "unknown.toml",
+        &format!("{}\n[extra]\nx = 1\n", std::fs::read_to_string(root().join(MX)).unwrap()),
+    );
+    fails(&["frf", unknown.to_str().unwrap()], &["unknown field `extra`"]);
+    let typed = tmp_model(
+        "typed.toml",
+        &std::fs::read_to_string(root().join(MX))
+            .unwrap()
+            .replace("mass = 45.0", "mass = \"heavy\""),
+    );
+    fails(&["frf", typed.to_str().unwrap()], &["wheel.mass", "expected f64"]);
+    let nokind = tmp_model(
+        "nokind.toml",
+        &std::fs::read_to_string(root().join(MX)).unwrap().replace("kind = \"quarter_car\"", ""),
+    );
+    fails(&["frf", nokind.to_str().unwrap()], &["missing key `kind`"]);
+    let badfv = tmp_model(
+        "badfv.toml",
+        &std::fs::read_to_string(root().join(FV))
+            .unwrap()
+            .replace("hub_mass = 35.0", "hub_mass = -35.0"),
+    );
+    fails(&["modes", badfv.to_str().unwrap()], &["rear.hub_mass = -35"]);
+}
+
+#[test]
+fn failed_run_leaves_no_output_file() {
+    let dir = std::env::temp_dir().join(format!("ride-cli-out-{}", std::process::id()));
+    let out = dir.join("frf.csv");
+    let plot = dir.join("frf.svg");
+    fails(
+        &[
+            "frf",
+            MX,
+            "--set",
+            "seat.mass=-1",
+            "--out",
+            out.to_str().unwrap(),
+            "--plot",
+            plot.to_str().unwrap(),
+        ],
+        &["seat.mass"],
+    );
+    assert!(!out.exists() && !plot.exists());
+    ok(&[
+        "frf",
+        MX,
+        "--freqs",
+        "1,2",
+        "--out",
+        out.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert!(std::fs::read_to_string(&out).unwrap().starts_with("freq_hz,"));
+    assert!(std::fs::read_to_string(&plot).unwrap().starts_with("<svg"));
+}

@@ -1,0 +1,377 @@
+//! The data behind every figure of the paper, and the summary numbers of the reproduction report.
+//!
+//! [`figures`] reads the fixtures (vehicle files and the synthetic Stevens ratings) and returns
+//! every figure as a [`Figure`] (a table and a plot description) plus a JSON summary. It touches
+//! no output file: `ride figures` in `ride-cli` writes them.
+
+use crate::grid::{FrequencyGrid, Spacing};
+use crate::modes::{Target, calibrate_doc, vehicle_modes};
+use crate::response::{frf, golden_max, peak};
+use crate::table::{Figure, Plot, Scale, Series, Table};
+use crate::vehicle::{Override, Vehicle, VehicleDoc};
+use crate::{Error, Result};
+use rayon::prelude::*;
+use serde_json::{Map, Value, json};
+use std::path::{Path, PathBuf};
+
+/// The fixtures the figures are computed from.
+#[derive(Debug, Clone)]
+pub struct Fixtures {
+    root: PathBuf,
+}
+
+impl Fixtures {
+    /// Fixtures under `root` (the repository's `fixtures/`).
+    pub fn new(root: &Path) -> Self {
+        Self { root: root.into() }
+    }
+    /// Path of a fixture file relative to the root.
+    pub fn path(&self, rel: &str) -> PathBuf {
+        self.root.join(rel)
+    }
+    fn vehicle(&self, name: &str) -> Result<VehicleDoc> {
+        VehicleDoc::read(&self.path(&format!("vehicles/{name}.toml")))
+    }
+}
+
+/// Every figure, and the summary.
+#[derive(Debug, Clone)]
+pub struct FigureSet {
+    /// The figures, in paper order.
+    pub figures: Vec<Figure>,
+    /// `summary.json`: headline numbers beside the paper's.
+    pub summary: Map<String, Value>,
+}
+
+/// The figure groups, by the id users pass to `--only`.
+pub const FIGURE_IDS: &[&str] = &["fig06", "fig07", "fig08", "fig09", "fig10", "table3"];
+
+fn grid(f0: f64, f1: f64, step: f64) -> Result<FrequencyGrid> {
+    let n = ((f1 - f0) / step).round() as usize + 1;
+    FrequencyGrid::new(f0, f1, n, Spacing::Linear)
+}
+
+fn lines(x: &str, series: Vec<Series>, x_label: &str, y_label: &str, y_scale: Scale) -> Plot {
+    Plot::Lines {
+        x: x.into(),
+        series,
+        x_label: x_label.into(),
+        y_label: y_label.into(),
+        x_scale: Scale::Linear,
+        y_scale,
+    }
+}
+
+/// Computes the figures (all, or those whose id starts with `only`).
+///
+/// # Errors
+/// Any error reading a fixture or computing a figure.
+pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
+    if let Some(o) = only
+        && !FIGURE_IDS.iter().any(|id| id.starts_with(o) || o.starts_with(id))
+    {
+        return Err(Error::Settings(format!(
+            "--only {o}: expected one of {}",
+            FIGURE_IDS.join(", ")
+        )));
+    }
+    let want = |id: &str| only.is_none_or(|o| id.starts_with(o) || o.starts_with(id));
+    let mut out = FigureSet { figures: vec![], summary: Map::new() };
+    if want("fig06") {
+        out.figures.extend(fig06(fx)?);
+    }
+    if want("fig07") {
+        let (figs, summary) = fig07(fx)?;
+        out.figures.extend(figs);
+        out.summary.extend(summary);
+    }
+    for (id, input) in [("fig08", "heave"), ("fig09", "pitch"), ("fig10", "roll")] {
+        if want(id) {
+            let figs = full_vehicle_transmissibility(fx, id, input)?;
+            for f in &figs {
+                out.summary.insert(format!("{}_local_maxima", f.id), local_maxima(&f.table));
+            }
+            out.figures.extend(figs);
+        }
+    }
+    if want("table3") {
+        let (fig, summary) = table3(fx)?;
+        out.figures.push(fig);
+        out.summary.extend(summary);
+    }
+    for f in &out.figures {
+        if let Some((r, c)) = f.table.first_non_finite() {
+            return Err(Error::Settings(format!(
+                "{}: non-finite value in row {r}, column {c}",
+                f.id
+            )));
+        }
+    }
+    Ok(out)
+}
+
+/// Figure 6b, 6c: body and wheel transmissibility, Kelvin-Voigt (Table 1) against Maxwell
+/// (Table 2), c = 2000 N·s/m, 0.1–30 Hz.
+fn fig06(fx: &Fixtures) -> Result<Vec<Figure>> {
+    let kv = fx.vehicle("quarter-car-kelvin-voigt")?.build()?;
+    let mx = fx.vehicle("quarter-car-maxwell")?.build()?;
+    let g = grid(0.1, 30.0, 0.05)?;
+    let r_kv = frf(&kv, &kv.input("heave")?, &g)?;
+    let r_mx = frf(&mx, &mx.input("heave")?, &g)?;
+    let mut figs = vec![];
+    for (id, dof, what) in [("fig06b", "body", "Vehicle body"), ("fig06c", "wheel", "Wheel")] {
+        let mut t = Table::new(&["freq_hz", "kelvin_voigt", "maxwell"]);
+        let (a, b) = (r_kv.dof(dof).unwrap_or_default(), r_mx.dof(dof).unwrap_or_default());
+        for (k, f) in g.freqs().iter().enumerate() {
+            t.push(vec![*f, a[k].norm(), b[k].norm()]);
+        }
+        figs.push(Figure {
+            id: id.into(),
+            title: format!("Figure 6{}: {what} transmissibility, c = 2000 N·s/m", &id[5..]),
+            table: t,
+            plot: lines(
+                "freq_hz",
+                vec![
+                    Series::line("kelvin_voigt", "Kelvin-Voigt (Table 1)"),
+                    Series::line("maxwell", "Maxwell, top mount (Table 2)"),
+                ],
+                "Frequency (Hz)",
+                &format!("{what} displacement / road displacement (m/m)"),
+                Scale::Log,
+            ),
+        });
+    }
+    Ok(figs)
+}
+
+/// Damping values of Figure 7: 200–6000 N·s/m in steps of 50.
+fn fig07_dampings() -> Vec<f64> {
+    (0..=116).map(|i| 200.0 + 50.0 * i as f64).collect()
+}
+
+/// Wheel-hop peak (largest wheel magnitude above 5 Hz) at damping `c`.
+fn wheel_hop_peak(doc: &VehicleDoc, c: f64, band: &FrequencyGrid) -> Result<f64> {
+    let mut d = doc.clone();
+    d.set(&Override::number("suspension.damping", c))?;
+    let v = d.build()?;
+    Ok(peak(&v, &v.input("heave")?, "wheel", band)?.magnitude)
+}
+
+/// The damping that minimises the wheel-hop peak, located by a scan at 50 N·s/m and
+/// golden-section refinement to 0.1 N·s/m.
+fn optimal_damping(doc: &VehicleDoc, scan: &[(f64, f64)]) -> Result<(f64, f64)> {
+    let band = grid(5.0, 30.0, 0.05)?;
+    let k = (0..scan.len()).min_by(|&a, &b| scan[a].1.total_cmp(&scan[b].1)).unwrap_or(0);
+    if k == 0 || k == scan.len() - 1 {
+        return Ok(scan[k]);
+    }
+    let mut neg = |c: f64| wheel_hop_peak(doc, c, &band).map(|m| -m);
+    let (lo, hi) = (scan[k - 1].0, scan[k + 1].0);
+    let (c, m) = golden_max(&mut neg, lo, hi, 0.05 / (lo + hi))?;
+    Ok((c, -m))
+}
+
+/// Figure 7: wheel response magnitude over damping and frequency, both models, and the optimal
+/// damping of each.
+fn fig07(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)> {
+    let g = grid(0.1, 30.0, 0.1)?;
+    let band = grid(5.0, 30.0, 0.05)?;
+    let cs = fig07_dampings();
+    let mut figs = vec![];
+    let mut summary = Map::new();
+    for (id, name, key, label) in [
+        ("fig07a", "quarter-car-kelvin-voigt", "kelvin_voigt", "ordinary (Kelvin-Voigt) model"),
+        ("fig07b", "quarter-car-maxwell", "maxwell", "damper with a spring in series (Maxwell)"),
+    ] {
+        let doc = fx.vehicle(name)?;
+        let per_c: Vec<(Vec<f64>, f64)> = cs
+            .par_iter()
+            .map(|&c| {
+                let mut d = doc.clone();
+                d.set(&Override::number("suspension.damping", c))?;
+                let v: Vehicle = d.build()?;
+                let r = frf(&v, &v.input("heave")?, &g)?;
+                let mags = r.dof("wheel").unwrap_or_default().iter().map(|z| z.norm()).collect();
+                Ok((mags, peak(&v, &v.input("heave")?, "wheel", &band)?.magnitude))
+            })
+            .collect::<Result<_>>()?;
+        let mut t = Table::new(&["damping_ns_per_m", "freq_hz", "wheel_mag"]);
+        for (c, (mags, _)) in cs.iter().zip(&per_c) {
+            for (f, m) in g.freqs().iter().zip(mags) {
+                t.push(vec![*c, *f, *m]);
+            }
+        }
+        let scan: Vec<(f64, f64)> = cs.iter().zip(&per_c).map(|(c, p)| (*c, p.1)).collect();
+        let (c_opt, m_opt) = optimal_damping(&doc, &scan)?;
+        summary.insert(format!("optimal_damping_{key}_ns_per_m"), json!(round_to(c_opt, 0.1)));
+        summary.insert(format!("optimal_damping_{key}_wheel_hop_peak"), json!(m_opt));
+        let mut at_opt = doc.clone();
+        at_opt.set(&Override::number("suspension.damping", c_opt))?;
+        let v_opt = at_opt.build()?;
+        let p_opt = peak(&v_opt, &v_opt.input("heave")?, "wheel", &band)?;
+        summary.insert(format!("optimal_damping_{key}_peak_freq_hz"), json!(p_opt.freq_hz));
+        for c in [1700.0, 2000.0] {
+            summary.insert(
+                format!("wheel_hop_peak_at_{c}_{key}"),
+                json!(wheel_hop_peak(&doc, c, &band)?),
+            );
+        }
+        figs.push(Figure {
+            id: id.into(),
+            title: format!("Figure 7{}: wheel response magnitude, {label}", &id[5..]),
+            table: t,
+            plot: Plot::Heatmap {
+                x: "freq_hz".into(),
+                y: "damping_ns_per_m".into(),
+                z: "wheel_mag".into(),
+                x_label: "Frequency (Hz)".into(),
+                y_label: "Suspension damping (N·s/m)".into(),
+                z_label: "Wheel displacement / road displacement (m/m)".into(),
+                z_scale: Scale::Log,
+            },
+        });
+    }
+    // the paper's Figure 6a statement: body transmissibility about 0.4 at the wheel-hop mode,
+    // read here at the frequency of the wheel's peak above 5 Hz (c = 2000 N·s/m)
+    for (name, key) in
+        [("quarter-car-kelvin-voigt", "kelvin_voigt"), ("quarter-car-maxwell", "maxwell")]
+    {
+        let v = fx.vehicle(name)?.build()?;
+        let heave = v.input("heave")?;
+        let hop = peak(&v, &heave, "wheel", &band)?;
+        let body = frf(&v, &heave, &FrequencyGrid::from_list(vec![hop.freq_hz])?)?
+            .dof("body")
+            .unwrap_or_default();
+        summary.insert(
+            format!("wheel_hop_body_transmissibility_{key}"),
+            json!({"magnitude": body.first().map(|z| z.norm()), "wheel_hop_freq_hz": hop.freq_hz}),
+        );
+    }
+    Ok((figs, summary))
+}
+
+/// The interior local maxima `[freq_hz, magnitude]` of every column after the first, for the
+/// report ("the seat bounce peak near 9 Hz").
+fn local_maxima(t: &Table) -> Value {
+    let x = &t.columns[0];
+    let xs = t.column(x).unwrap_or_default();
+    let mut m = Map::new();
+    for c in &t.columns[1..] {
+        let y = t.column(c).unwrap_or_default();
+        let peaks: Vec<Value> = (1..y.len().saturating_sub(1))
+            .filter(|&k| y[k] > y[k - 1] && y[k] >= y[k + 1])
+            .map(|k| json!([xs[k], y[k]]))
+            .collect();
+        m.insert(c.clone(), Value::Array(peaks));
+    }
+    Value::Object(m)
+}
+
+fn round_to(v: f64, q: f64) -> f64 {
+    (v / q).round() * q
+}
+
+/// Figures 8–10: body and seat-occupant transmissibilities of the full vehicle for heave, pitch
+/// and roll input, 0.5–20 Hz.
+fn full_vehicle_transmissibility(fx: &Fixtures, id: &str, input: &str) -> Result<Vec<Figure>> {
+    let v = fx.vehicle("full-vehicle")?.build()?;
+    let g = grid(0.5, 20.0, 0.025)?;
+    let r = frf(&v, &v.input(input)?, &g)?;
+    let n = &id[3..];
+    let mut figs = vec![];
+    for (suffix, part, what, dofs) in [
+        ("a", "vehicle body", "body", ["body_heave", "body_pitch", "body_roll"]),
+        ("b", "seat-occupant", "seat", ["seat_bounce", "seat_pitch", "seat_roll"]),
+    ] {
+        let mut t = Table::new(&["freq_hz", "bounce", "pitch", "roll"]);
+        let cols: Vec<Vec<f64>> = dofs
+            .iter()
+            .map(|d| r.dof(d).unwrap_or_default().iter().map(|z| z.norm()).collect())
+            .collect();
+        for (k, f) in g.freqs().iter().enumerate() {
+            t.push(vec![*f, cols[0][k], cols[1][k], cols[2][k]]);
+        }
+        let _ = what;
+        figs.push(Figure {
+            id: format!("{id}{suffix}"),
+            title: format!("Figure {}{suffix}: {part} response to {input} input (unit displacement at every wheel)", n.trim_start_matches('0')),
+            table: t,
+            plot: lines(
+                "freq_hz",
+                vec![Series::line("bounce", "bounce (m/m)"), Series::line("pitch", "pitch (rad/m)"), Series::line("roll", "roll (rad/m)")],
+                "Frequency (Hz)",
+                "Transmissibility (m/m, rad/m)",
+                Scale::Log,
+            ),
+        });
+    }
+    Ok(figs)
+}
+
+/// Table 3 of the paper: natural frequencies, measured (paper) against the model, and the
+/// identification of the seat mount spacing.
+fn table3(fx: &Fixtures) -> Result<(Figure, Map<String, Value>)> {
+    let doc = fx.vehicle("full-vehicle")?;
+    let v = doc.build()?;
+    let m = vehicle_modes(&v)?;
+    let rows: [(&str, f64, &str); 10] = [
+        ("body heave", 1.75, "body_heave"),
+        ("body pitch", 2.0, "body_pitch"),
+        ("body roll", 2.5, "body_roll"),
+        ("wheel hop front left", 13.0, "wheel_fl"),
+        ("wheel hop front right", 13.0, "wheel_fr"),
+        ("wheel hop rear left", 14.0, "wheel_rl"),
+        ("wheel hop rear right", 14.0, "wheel_rr"),
+        ("occupant bounce", 9.0, "seat_bounce"),
+        ("occupant pitch", 6.5, "seat_pitch"),
+        ("occupant roll", 4.0, "seat_roll"),
+    ];
+    let mut t = Table::new(&["paper_hz", "model_natural_hz", "model_damped_hz", "damping_ratio"]);
+    let mut labels = vec![];
+    for (name, paper, dof) in rows {
+        let md =
+            m.mode_of(dof).ok_or_else(|| Error::Settings(format!("no mode dominated by {dof}")))?;
+        labels.push(name.to_string());
+        t.push(vec![paper, md.natural_freq_hz, md.damped_freq_hz, md.damping_ratio]);
+    }
+    t.labels = Some(("mode".into(), labels));
+    // seat geometry: the fixture's identified values, and a fresh identification from 0.2 m
+    let keys = ["seat.mount_half_spacing_x".to_string(), "seat.mount_half_spacing_y".to_string()];
+    let targets = [
+        Target { dof: "seat_pitch".into(), freq_hz: 6.5 },
+        Target { dof: "seat_roll".into(), freq_hz: 4.0 },
+    ];
+    let mut fresh = doc.clone();
+    for k in &keys {
+        fresh.set(&Override::number(k, 0.2))?;
+    }
+    let cal = calibrate_doc(&fresh, &keys, &targets, 1e-6)?;
+    let mut summary = Map::new();
+    summary.insert(
+        "seat_geometry".into(),
+        json!({
+            "r_p_m": doc.number(&keys[0]),
+            "r_r_m": doc.number(&keys[1]),
+            "identified_from_0_2_m": {"r_p_m": cal.values[0], "r_r_m": cal.values[1], "pitch_hz": cal.achieved[0], "roll_hz": cal.achieved[1]},
+        }),
+    );
+    let fig = Figure {
+        id: "table3".into(),
+        title: "Table 3: natural frequencies, paper against model".into(),
+        table: t,
+        plot: Plot::Lines {
+            x: "paper_hz".into(),
+            series: vec![Series {
+                column: "model_natural_hz".into(),
+                label: "model natural frequency".into(),
+                error: None,
+                markers: true,
+            }],
+            x_label: "Paper (Table 3) frequency (Hz)".into(),
+            y_label: "Model natural frequency (Hz)".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    Ok((fig, summary))
+}

@@ -1,0 +1,55 @@
+//! Orchestration for `ride`: from a vehicle file to responses, modes, sweeps and the data behind
+//! every figure of the paper.
+//!
+//! This crate glues the layers together and is, with the binaries, the only one that touches the
+//! filesystem (it reads vehicle files and fixtures; writing output is `ride-cli`'s job).
+//!
+//! | Module | What it does |
+//! |---|---|
+//! | [`vehicle`] | TOML vehicle files, `--set` overrides on dotted paths, input patterns |
+//! | [`grid`] | checked frequency grids |
+//! | [`response`] | frequency responses in parallel over frequencies, refined resonance peaks |
+//! | [`sweep`] | one-factor parameter sweeps in parallel over values |
+//! | [`modes`] | modal analysis and calibration of vehicle files |
+//! | [`figures`] | every figure of the paper as a table and a plot, and `summary.json` |
+//! | [`table`] | tables and plot descriptions |
+//!
+//! # Example
+//! ```
+//! use ride::vehicle::VehicleDoc;
+//! use ride::grid::FrequencyGrid;
+//! let text = r#"
+//! kind = "quarter_car"
+//! [tyre]
+//! stiffness = 1.6e5
+//! [wheel]
+//! mass = 45.0
+//! [body]
+//! mass = 225.0
+//! [suspension]
+//! stiffness = 4.8e4
+//! damping = 2000.0
+//! top_mount_stiffness = 1.6e5
+//! [seat]
+//! mass = 20.0
+//! stiffness = 2.84e4
+//! damping = 200.0
+//! "#;
+//! let vehicle = VehicleDoc::parse(text, "inline.toml".as_ref())?.build()?;
+//! let grid = FrequencyGrid::from_list(vec![2.0, 13.0])?;
+//! let r = ride::response::frf(&vehicle, &vehicle.input("heave")?, &grid)?;
+//! assert_eq!(r.dofs, ["wheel", "body", "seat"]);
+//! # Ok::<(), ride::Error>(())
+//! ```
+#![warn(rustdoc::broken_intra_doc_links)]
+
+mod error;
+pub mod figures;
+pub mod grid;
+pub mod modes;
+pub mod response;
+pub mod sweep;
+pub mod table;
+pub mod vehicle;
+
+pub use error::{Error, Result};

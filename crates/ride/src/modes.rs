@@ -1,0 +1,91 @@
+//! Modal analysis and calibration of vehicle files.
+
+use crate::vehicle::{Override, Vehicle, VehicleDoc};
+use crate::{Error, Result};
+use ride_model::{CalibrationReport, MaxwellForm, ModalAnalysis, ModelError, calibrate, modes};
+
+/// Modes of a vehicle, from the explicit (first-order) form.
+///
+/// # Errors
+/// [`Error::Model`] if the eigen-decomposition fails.
+pub fn vehicle_modes(v: &Vehicle) -> Result<ModalAnalysis> {
+    Ok(modes(&v.system(MaxwellForm::Explicit))?)
+}
+
+/// A calibration target: the natural frequency of the mode named by its dominant DOF.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Target {
+    /// DOF naming the mode, for example `seat_pitch`.
+    pub dof: String,
+    /// Target undamped natural frequency, Hz.
+    pub freq_hz: f64,
+}
+
+impl Target {
+    /// Parses `DOF=HZ`.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] for a malformed target.
+    pub fn parse(s: &str) -> Result<Self> {
+        let bad = || {
+            Error::Settings(format!("--target {s}: expected DOF=HZ, for example seat_pitch=6.5"))
+        };
+        let (d, f) = s.split_once('=').ok_or_else(bad)?;
+        let f: f64 = f.trim().parse().map_err(|_| bad())?;
+        if !(f.is_finite() && f > 0.0) {
+            return Err(bad());
+        }
+        Ok(Self { dof: d.trim().into(), freq_hz: f })
+    }
+}
+
+/// The natural frequency of the mode named by each target's DOF.
+fn target_freqs(v: &Vehicle, targets: &[Target]) -> ride_model::Result<Vec<f64>> {
+    let m = modes(&v.system(MaxwellForm::Explicit))?;
+    targets
+        .iter()
+        .map(|t| {
+            m.mode_of(&t.dof).map(|md| md.natural_freq_hz).ok_or_else(|| {
+                ModelError::Calibration(format!(
+                    "no mode is dominated by `{}`; DOFs are {}",
+                    t.dof,
+                    m.massed_dofs.join(", ")
+                ))
+            })
+        })
+        .collect()
+}
+
+/// Finds values of the `free` keys (positive parameters, started from the file's values) that
+/// put each target's mode at its frequency, to within `tolerance_hz`.
+///
+/// # Errors
+/// [`Error::Override`] for a free key the file does not hold as a number, [`Error::Model`] when the
+/// targets cannot be reached.
+pub fn calibrate_doc(
+    doc: &VehicleDoc,
+    free: &[String],
+    targets: &[Target],
+    tolerance_hz: f64,
+) -> Result<CalibrationReport> {
+    let start: Vec<f64> = free
+        .iter()
+        .map(|k| {
+            doc.number(k).ok_or_else(|| Error::Override {
+                spec: k.clone(),
+                message: format!("{} has no numeric key `{k}` to calibrate", doc.path().display()),
+            })
+        })
+        .collect::<Result<_>>()?;
+    target_freqs(&doc.build()?, targets)?;
+    let eval = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
+        let mut d = doc.clone();
+        for (k, v) in free.iter().zip(x) {
+            d.set(&Override::number(k, *v)).map_err(|e| ModelError::Calibration(e.to_string()))?;
+        }
+        let v = d.build().map_err(|e| ModelError::Calibration(e.to_string()))?;
+        target_freqs(&v, targets)
+    };
+    let t: Vec<f64> = targets.iter().map(|t| t.freq_hz).collect();
+    Ok(calibrate(eval, &start, &t, tolerance_hz)?)
+}

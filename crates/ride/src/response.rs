@@ -1,0 +1,172 @@
+//! Frequency responses of a vehicle to an input pattern, in parallel over frequencies, and
+//! resonance peaks refined beyond the grid.
+
+use crate::grid::FrequencyGrid;
+use crate::vehicle::{InputPattern, Vehicle};
+use crate::{Error, Result};
+use rayon::prelude::*;
+use ride_model::{C64, Harmonic, MaxwellForm, System};
+use std::f64::consts::PI;
+
+/// Complex responses of every physical DOF to one input pattern, per frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frf {
+    /// DOF names, model order.
+    pub dofs: Vec<String>,
+    /// DOF units (`m` or `rad`).
+    pub units: Vec<&'static str>,
+    /// Frequencies, Hz.
+    pub freqs: Vec<f64>,
+    /// `values[k][i]`: response of DOF i at frequency k per unit input displacement, m/m or
+    /// rad/m.
+    pub values: Vec<Vec<C64>>,
+}
+
+impl Frf {
+    /// Column of DOF `name`.
+    pub fn dof(&self, name: &str) -> Option<Vec<C64>> {
+        let i = self.dofs.iter().position(|d| d == name)?;
+        Some(self.values.iter().map(|row| row[i]).collect())
+    }
+}
+
+/// The combined response `H(ω)·p` of the physical DOFs to a pattern, into `out`.
+pub(crate) fn pattern_response(
+    h: &mut Harmonic<'_>,
+    omega: f64,
+    p: &[f64],
+    out: &mut [C64],
+) -> Result<()> {
+    let np = h.system().physical_dofs();
+    let x = h.receptance(omega)?;
+    for (i, o) in out.iter_mut().enumerate().take(np) {
+        *o = (0..p.len()).map(|w| x[(i, w)] * p[w]).sum();
+    }
+    Ok(())
+}
+
+/// Evaluates `f(harmonic, freq)` over the grid in parallel, one [`Harmonic`] (and so one set of
+/// buffers) per chunk of frequencies: nothing is allocated per frequency inside the solve.
+pub(crate) fn par_map_freqs<T: Send>(
+    sys: &System,
+    freqs: &[f64],
+    f: impl Fn(&mut Harmonic<'_>, f64) -> Result<T> + Sync,
+) -> Result<Vec<T>> {
+    let chunk = freqs.len().div_ceil(rayon::current_num_threads().max(1) * 4).max(16);
+    let parts: Vec<Result<Vec<T>>> = freqs
+        .par_chunks(chunk)
+        .map(|c| {
+            let mut h = Harmonic::new(sys);
+            c.iter().map(|&fr| f(&mut h, fr)).collect()
+        })
+        .collect();
+    let mut out = Vec::with_capacity(freqs.len());
+    for p in parts {
+        out.extend(p?);
+    }
+    Ok(out)
+}
+
+/// Frequency response of every physical DOF to `input`, over `grid`.
+///
+/// # Errors
+/// [`Error::Model`] if the system is singular at a frequency.
+pub fn frf(vehicle: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> Result<Frf> {
+    let sys = vehicle.system(MaxwellForm::Condensed);
+    let np = sys.physical_dofs();
+    let values = par_map_freqs(&sys, grid.freqs(), |h, f| {
+        let mut out = vec![C64::new(0.0, 0.0); np];
+        pattern_response(h, 2.0 * PI * f, &input.weights, &mut out)?;
+        Ok(out)
+    })?;
+    Ok(Frf {
+        dofs: sys.dofs()[..np].iter().map(|d| d.name.clone()).collect(),
+        units: sys.dofs()[..np].iter().map(|d| d.unit.symbol()).collect(),
+        freqs: grid.freqs().to_vec(),
+        values,
+    })
+}
+
+/// A resonance peak of one DOF's magnitude.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Peak {
+    /// Peak magnitude, m/m or rad/m.
+    pub magnitude: f64,
+    /// Frequency of the peak, Hz, refined by golden-section search to 1e-7 relative.
+    pub freq_hz: f64,
+    /// True when the maximum lies on an end of the band (no interior peak).
+    pub at_band_edge: bool,
+}
+
+/// The largest magnitude of DOF `dof` for `input` within the band of `grid`, located on the grid
+/// and refined by golden-section search between the neighbouring grid points.
+///
+/// # Errors
+/// [`Error::Settings`] for an unknown DOF, [`Error::Model`] for a singular system.
+pub fn peak(
+    vehicle: &Vehicle,
+    input: &InputPattern,
+    dof: &str,
+    grid: &FrequencyGrid,
+) -> Result<Peak> {
+    let sys = vehicle.system(MaxwellForm::Condensed);
+    let i = sys.dof_index(dof).filter(|&i| i < sys.physical_dofs()).ok_or_else(|| {
+        Error::Settings(format!(
+            "--output {dof}: expected one of {}",
+            vehicle.dof_names().join(", ")
+        ))
+    })?;
+    let mut h = Harmonic::new(&sys);
+    let mut out = vec![C64::new(0.0, 0.0); sys.physical_dofs()];
+    let mut mag = |f: f64| -> Result<f64> {
+        pattern_response(&mut h, 2.0 * PI * f, &input.weights, &mut out)?;
+        Ok(out[i].norm())
+    };
+    let freqs = grid.freqs();
+    let mut best = (0, f64::NEG_INFINITY);
+    for (k, &f) in freqs.iter().enumerate() {
+        let m = mag(f)?;
+        if m > best.1 {
+            best = (k, m);
+        }
+    }
+    let k = best.0;
+    if k == 0 || k == freqs.len() - 1 {
+        return Ok(Peak { magnitude: best.1, freq_hz: freqs[k], at_band_edge: true });
+    }
+    let (f, m) = golden_max(&mut mag, freqs[k - 1], freqs[k + 1], 1e-7)?;
+    Ok(if m >= best.1 {
+        Peak { magnitude: m, freq_hz: f, at_band_edge: false }
+    } else {
+        Peak { magnitude: best.1, freq_hz: freqs[k], at_band_edge: false }
+    })
+}
+
+/// Golden-section search for the maximum of a unimodal `g` on [a, b], to `rtol` relative in x.
+pub(crate) fn golden_max(
+    g: &mut impl FnMut(f64) -> Result<f64>,
+    mut a: f64,
+    mut b: f64,
+    rtol: f64,
+) -> Result<(f64, f64)> {
+    let r = (5f64.sqrt() - 1.0) / 2.0;
+    let mut c = b - r * (b - a);
+    let mut d = a + r * (b - a);
+    let (mut gc, mut gd) = (g(c)?, g(d)?);
+    while (b - a) > rtol * (a.abs() + b.abs()) {
+        if gc > gd {
+            b = d;
+            d = c;
+            gd = gc;
+            c = b - r * (b - a);
+            gc = g(c)?;
+        } else {
+            a = c;
+            c = d;
+            gc = gd;
+            d = a + r * (b - a);
+            gd = g(d)?;
+        }
+    }
+    Ok(if gc > gd { (c, gc) } else { (d, gd) })
+}

@@ -1,0 +1,91 @@
+//! One-factor parameter sweeps of a vehicle file.
+
+use crate::grid::FrequencyGrid;
+use crate::response::{Peak, peak};
+use crate::vehicle::{Override, VehicleDoc};
+use crate::{Error, Result};
+use rayon::prelude::*;
+
+/// A parameter range `KEY=START:STOP:STEP` (inclusive of STOP when it falls on the grid).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamRange {
+    /// Dotted key path.
+    pub key: String,
+    /// The values, ascending.
+    pub values: Vec<f64>,
+}
+
+impl ParamRange {
+    /// Parses `KEY=START:STOP:STEP`.
+    ///
+    /// # Errors
+    /// [`Error::Override`] when the form is wrong, a number does not parse, STEP ≤ 0 or
+    /// START > STOP, or the range has more than 100 000 values.
+    pub fn parse(spec: &str) -> Result<Self> {
+        let bad = |m: &str| Error::Override { spec: spec.into(), message: m.into() };
+        let (key, range) =
+            spec.split_once('=').ok_or_else(|| bad("expected KEY=START:STOP:STEP"))?;
+        let nums: Vec<&str> = range.split(':').collect();
+        if nums.len() != 3 {
+            return Err(bad("expected KEY=START:STOP:STEP"));
+        }
+        let mut v = [0.0; 3];
+        for (slot, s) in v.iter_mut().zip(&nums) {
+            *slot = s.trim().parse::<f64>().map_err(|_| bad(&format!("`{s}` is not a number")))?;
+            if !slot.is_finite() {
+                return Err(bad(&format!("`{s}` is not finite")));
+            }
+        }
+        let [start, stop, step] = v;
+        if step <= 0.0 || start > stop {
+            return Err(bad("expected START ≤ STOP and STEP > 0"));
+        }
+        let n = ((stop - start) / step + 1e-9).floor() as usize + 1;
+        if n > 100_000 {
+            return Err(bad(&format!("{n} values: at most 100000")));
+        }
+        Ok(Self {
+            key: key.trim().into(),
+            values: (0..n).map(|i| start + step * i as f64).collect(),
+        })
+    }
+}
+
+/// The peak of one output DOF for each value of a parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepPoint {
+    /// The parameter value.
+    pub value: f64,
+    /// The peak in the band.
+    pub peak: Peak,
+}
+
+/// For each value of `range`, the peak magnitude of `output` for the named input over `grid`.
+/// Runs in parallel over the values.
+///
+/// # Errors
+/// Any error of building a variant (the first key path that does not exist, a value out of
+/// range) or of solving it.
+pub fn sweep_peak(
+    doc: &VehicleDoc,
+    range: &ParamRange,
+    input: &str,
+    output: &str,
+    grid: &FrequencyGrid,
+) -> Result<Vec<SweepPoint>> {
+    // check the path once, up front, so that a typo is one clear error
+    let mut probe = doc.clone();
+    probe.set(&Override::number(&range.key, range.values[0]))?;
+    probe.build()?;
+    range
+        .values
+        .par_iter()
+        .map(|&value| {
+            let mut d = doc.clone();
+            d.set(&Override::number(&range.key, value))?;
+            let v = d.build()?;
+            let p = v.input(input)?;
+            Ok(SweepPoint { value, peak: peak(&v, &p, output, grid)? })
+        })
+        .collect()
+}

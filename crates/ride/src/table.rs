@@ -1,0 +1,160 @@
+//! Tables of numbers and the plot that goes with each: what `ride` hands to writers and
+//! renderers. Rendering and file output live in `ride-cli`.
+
+use serde::Serialize;
+
+/// A rectangular table of finite numbers with named columns.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table {
+    /// An optional first column of text labels: its name and one label per row.
+    pub labels: Option<(String, Vec<String>)>,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// Rows; every row has one value per column.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Table {
+    /// An empty table with these columns.
+    pub fn new(columns: &[&str]) -> Self {
+        Self {
+            labels: None,
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            rows: vec![],
+        }
+    }
+
+    /// Appends a row.
+    ///
+    /// # Panics
+    /// If the row has the wrong length (a programming error).
+    #[track_caller]
+    pub fn push(&mut self, row: Vec<f64>) {
+        assert_eq!(row.len(), self.columns.len(), "row length");
+        self.rows.push(row);
+    }
+
+    /// Index of a column.
+    pub fn col(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c == name)
+    }
+
+    /// The values of a column.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.col(name)?;
+        Some(self.rows.iter().map(|r| r[i]).collect())
+    }
+
+    /// The first non-finite entry, as (row, column name), if any.
+    pub fn first_non_finite(&self) -> Option<(usize, &str)> {
+        for (r, row) in self.rows.iter().enumerate() {
+            if let Some(c) = row.iter().position(|v| !v.is_finite()) {
+                return Some((r, &self.columns[c]));
+            }
+        }
+        None
+    }
+
+    /// CSV text: a header line, then one line per row, numbers in shortest round-trip form.
+    pub fn to_csv(&self) -> String {
+        let mut head: Vec<&str> = self.labels.iter().map(|l| l.0.as_str()).collect();
+        head.extend(self.columns.iter().map(String::as_str));
+        let mut s = head.join(",");
+        s.push('\n');
+        for (r, row) in self.rows.iter().enumerate() {
+            let mut cells: Vec<String> = self.labels.iter().map(|l| l.1[r].clone()).collect();
+            cells.extend(row.iter().map(|v| format_number(*v)));
+            s.push_str(&cells.join(","));
+            s.push('\n');
+        }
+        s
+    }
+}
+
+/// Formats a number for CSV with 10 significant digits, in plain notation between 1e-5 and
+/// 1e15 and in scientific notation outside.
+pub fn format_number(v: f64) -> String {
+    // rounding through the scientific form keeps 10 significant digits exactly
+    let r: f64 = format!("{v:.9e}").parse().unwrap_or(v);
+    if r == 0.0 || (1e-5..1e15).contains(&r.abs()) { format!("{r}") } else { format!("{r:e}") }
+}
+
+/// Axis scale.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Scale {
+    /// Linear axis.
+    Linear,
+    /// Logarithmic axis.
+    Log,
+}
+
+/// One line of a line plot.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Series {
+    /// Column holding y.
+    pub column: String,
+    /// Legend label.
+    pub label: String,
+    /// Column holding the half-width of an error bar at each point, if any.
+    pub error: Option<String>,
+    /// Draw markers instead of a line.
+    pub markers: bool,
+}
+
+impl Series {
+    /// A line from a column, labelled.
+    pub fn line(column: &str, label: &str) -> Self {
+        Self { column: column.into(), label: label.into(), error: None, markers: false }
+    }
+}
+
+/// How to draw a table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Plot {
+    /// Lines (or markers) of y columns against an x column.
+    Lines {
+        /// Column holding x.
+        x: String,
+        /// The lines.
+        series: Vec<Series>,
+        /// x-axis label with unit.
+        x_label: String,
+        /// y-axis label with unit.
+        y_label: String,
+        /// x scale.
+        x_scale: Scale,
+        /// y scale.
+        y_scale: Scale,
+    },
+    /// A heat map of z over a regular (x, y) grid given in long form.
+    Heatmap {
+        /// Column holding x.
+        x: String,
+        /// Column holding y.
+        y: String,
+        /// Column holding the value.
+        z: String,
+        /// x-axis label with unit.
+        x_label: String,
+        /// y-axis label with unit.
+        y_label: String,
+        /// Colour-bar label with unit.
+        z_label: String,
+        /// Colour scale of z.
+        z_scale: Scale,
+    },
+}
+
+/// A figure: its data and how to draw it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Figure {
+    /// File stem, for example `fig06b`.
+    pub id: String,
+    /// Title.
+    pub title: String,
+    /// The data, written as `<id>.csv`.
+    pub table: Table,
+    /// The plot, written as `<id>.svg`.
+    pub plot: Plot,
+}

@@ -1,0 +1,314 @@
+//! Vehicle files: TOML with a `kind`, an optional `[meta]` table and the model's parameters,
+//! plus `--set KEY=VALUE` overrides on dotted paths.
+
+use crate::{Error, Result};
+use ride_model::{
+    FULL_VEHICLE_DOFS, FullVehicle, FullVehicleParams, MaxwellForm, QuarterCar, QuarterCarParams,
+    System,
+};
+use std::path::{Path, PathBuf};
+
+/// One `KEY=VALUE` override. The value is read as a TOML value (a number, a string, a boolean).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Override {
+    /// Dotted key path, for example `front.damping`.
+    pub key: String,
+    /// The new value.
+    pub value: toml::Value,
+}
+
+impl Override {
+    /// Parses `KEY=VALUE`.
+    ///
+    /// # Errors
+    /// [`Error::Override`] if there is no `=`, the key is empty, or the value is not a TOML value.
+    pub fn parse(spec: &str) -> Result<Self> {
+        let bad = |m: &str| Error::Override { spec: spec.into(), message: m.into() };
+        let (key, value) = spec.split_once('=').ok_or_else(|| bad("expected KEY=VALUE"))?;
+        let key = key.trim();
+        if key.is_empty() || key.split('.').any(str::is_empty) {
+            return Err(bad("expected a dotted key path such as front.damping"));
+        }
+        let value = parse_value(value.trim())
+            .ok_or_else(|| bad("the value is not a number, string or boolean"))?;
+        Ok(Self { key: key.into(), value })
+    }
+
+    /// A numeric override.
+    pub fn number(key: &str, value: f64) -> Self {
+        Self { key: key.into(), value: toml::Value::Float(value) }
+    }
+}
+
+fn parse_value(s: &str) -> Option<toml::Value> {
+    let t: toml::Table = toml::from_str(&format!("v = {s}"))
+        .ok()
+        .or_else(|| toml::from_str(&format!("v = \"{s}\"")).ok())?;
+    t.get("v").cloned()
+}
+
+/// The model held by a vehicle file.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Vehicle {
+    /// `kind = "quarter_car"`: 3 DOF, Tables 1 and 2.
+    QuarterCar(QuarterCar),
+    /// `kind = "full_vehicle"`: 10 DOF, Table 4.
+    FullVehicle(FullVehicle),
+}
+
+/// A named input pattern over the road inputs of a vehicle (NOTES.md note 11).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputPattern {
+    /// Name (`heave`, `pitch`, `roll`, `wheel_fl`, …).
+    pub name: String,
+    /// Displacement per road input, m (unit amplitude at every wheel involved).
+    pub weights: Vec<f64>,
+}
+
+impl Vehicle {
+    /// Assembles the model.
+    pub fn system(&self, form: MaxwellForm) -> System {
+        match self {
+            Vehicle::QuarterCar(q) => q.assemble(form),
+            Vehicle::FullVehicle(v) => v.assemble(form),
+        }
+    }
+
+    /// Names of the physical DOFs in model order.
+    pub fn dof_names(&self) -> Vec<&'static str> {
+        match self {
+            Vehicle::QuarterCar(_) => vec!["wheel", "body", "seat"],
+            Vehicle::FullVehicle(_) => FULL_VEHICLE_DOFS.to_vec(),
+        }
+    }
+
+    /// The names accepted by [`Vehicle::input`].
+    pub fn input_names(&self) -> Vec<&'static str> {
+        match self {
+            Vehicle::QuarterCar(_) => vec!["heave"],
+            Vehicle::FullVehicle(_) => {
+                vec!["heave", "pitch", "roll", "wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"]
+            }
+        }
+    }
+
+    /// An input pattern by name. For the full vehicle, wheel order FL, RL, RR, FR and ISO 8855
+    /// signs as in eq. (10): `pitch` lowers the front wheels and raises the rear ones, `roll`
+    /// raises the left wheels and lowers the right ones.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] for an unknown name, listing the valid ones.
+    pub fn input(&self, name: &str) -> Result<InputPattern> {
+        let w = match (self, name) {
+            (Vehicle::QuarterCar(_), "heave") => vec![1.0],
+            (Vehicle::FullVehicle(_), "heave") => vec![1.0, 1.0, 1.0, 1.0],
+            (Vehicle::FullVehicle(_), "pitch") => vec![-1.0, 1.0, 1.0, -1.0],
+            (Vehicle::FullVehicle(_), "roll") => vec![1.0, 1.0, -1.0, -1.0],
+            (Vehicle::FullVehicle(_), "wheel_fl") => vec![1.0, 0.0, 0.0, 0.0],
+            (Vehicle::FullVehicle(_), "wheel_rl") => vec![0.0, 1.0, 0.0, 0.0],
+            (Vehicle::FullVehicle(_), "wheel_rr") => vec![0.0, 0.0, 1.0, 0.0],
+            (Vehicle::FullVehicle(_), "wheel_fr") => vec![0.0, 0.0, 0.0, 1.0],
+            _ => {
+                return Err(Error::Settings(format!(
+                    "--input {name}: expected one of {}",
+                    self.input_names().join(", ")
+                )));
+            }
+        };
+        Ok(InputPattern { name: name.into(), weights: w })
+    }
+
+    /// The full-vehicle model, or an error naming the command that needs it.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] for a quarter car.
+    pub fn as_full_vehicle(&self, what: &str) -> Result<&FullVehicle> {
+        match self {
+            Vehicle::FullVehicle(v) => Ok(v),
+            Vehicle::QuarterCar(_) => Err(Error::Settings(format!(
+                "{what} needs a full_vehicle model, got a quarter_car"
+            ))),
+        }
+    }
+}
+
+/// A vehicle file as a TOML document, before it is turned into a model: overrides are applied
+/// here, and [`VehicleDoc::build`] checks it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleDoc {
+    path: PathBuf,
+    table: toml::Table,
+}
+
+impl VehicleDoc {
+    /// Reads and parses a vehicle file.
+    ///
+    /// # Errors
+    /// [`Error::Io`] if it cannot be read, [`Error::File`] if it is not TOML.
+    pub fn read(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|reason| Error::Io { path: path.into(), reason })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses vehicle-file text; `path` names it in error messages.
+    ///
+    /// # Errors
+    /// [`Error::File`] if the text is not TOML.
+    pub fn parse(text: &str, path: &Path) -> Result<Self> {
+        let table: toml::Table = toml::from_str(text).map_err(|e| Error::File {
+            path: path.into(),
+            message: e.to_string().trim_end().into(),
+        })?;
+        Ok(Self { path: path.into(), table })
+    }
+
+    /// The file the document came from.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The numeric value at a dotted key path, if there is one.
+    pub fn number(&self, key: &str) -> Option<f64> {
+        let mut t = &self.table;
+        let parts: Vec<&str> = key.split('.').collect();
+        for p in &parts[..parts.len() - 1] {
+            t = t.get(*p)?.as_table()?;
+        }
+        match t.get(parts[parts.len() - 1])? {
+            toml::Value::Float(f) => Some(*f),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        }
+    }
+
+    /// Applies one override. Every table on the path must exist; the last key may be new (an
+    /// optional key the file leaves out), and [`VehicleDoc::build`] rejects it if the model does
+    /// not know it.
+    ///
+    /// # Errors
+    /// [`Error::Override`] when a table on the path is missing or is not a table.
+    pub fn set(&mut self, o: &Override) -> Result<()> {
+        let spec = format!("{}={}", o.key, o.value);
+        let parts: Vec<&str> = o.key.split('.').collect();
+        if parts.len() == 1 || parts[0] == "kind" || parts[0] == "meta" {
+            return Err(Error::Override {
+                spec,
+                message: "expected a model parameter such as suspension.damping or front.damping"
+                    .into(),
+            });
+        }
+        let mut t = &mut self.table;
+        for (i, p) in parts[..parts.len() - 1].iter().enumerate() {
+            let here = parts[..=i].join(".");
+            t = match t.get_mut(*p) {
+                Some(toml::Value::Table(next)) => next,
+                Some(_) => {
+                    return Err(Error::Override {
+                        spec,
+                        message: format!("`{here}` is a value, not a table"),
+                    });
+                }
+                None => {
+                    return Err(Error::Override {
+                        spec,
+                        message: format!("{} has no table `{here}`", self.path.display()),
+                    });
+                }
+            };
+        }
+        let leaf = parts[parts.len() - 1];
+        let value = match (&o.value, t.get(leaf)) {
+            (toml::Value::Integer(i), Some(toml::Value::Float(_)) | None) => {
+                toml::Value::Float(*i as f64)
+            }
+            (v, _) => v.clone(),
+        };
+        let is_new = t.insert(leaf.into(), value).is_none();
+        if is_new {
+            // a key the file leaves out: fine if the model knows it, an error naming it if not
+            if let Err(Error::File { message, .. }) = self.build()
+                && message.contains(&format!("unknown field `{leaf}`"))
+            {
+                return Err(Error::Override { spec, message: format!("no such key: {message}") });
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the document and builds the model.
+    ///
+    /// # Errors
+    /// [`Error::File`] for a missing or unknown `kind`, a missing or unknown key, or a value of
+    /// the wrong type (each naming the key path); [`Error::Param`] for a value out of range.
+    pub fn build(&self) -> Result<Vehicle> {
+        let file_err = |m: String| Error::File { path: self.path.clone(), message: m };
+        let mut t = self.table.clone();
+        let kind = match t.remove("kind") {
+            Some(toml::Value::String(s)) => s,
+            Some(v) => {
+                return Err(file_err(format!(
+                    "kind = {v}: expected \"quarter_car\" or \"full_vehicle\""
+                )));
+            }
+            None => {
+                return Err(file_err(
+                    "missing key `kind` (expected \"quarter_car\" or \"full_vehicle\")".into(),
+                ));
+            }
+        };
+        if let Some(meta) = t.remove("meta") {
+            check_meta(&meta).map_err(file_err)?;
+        }
+        let param = |reason| Error::Param { path: self.path.clone(), reason };
+        match kind.as_str() {
+            "quarter_car" => {
+                let p: QuarterCarParams = deserialize(t).map_err(file_err)?;
+                Ok(Vehicle::QuarterCar(p.check().map_err(param)?))
+            }
+            "full_vehicle" => {
+                let p: FullVehicleParams = deserialize(t).map_err(file_err)?;
+                Ok(Vehicle::FullVehicle(p.check().map_err(param)?))
+            }
+            other => Err(file_err(format!(
+                "kind = \"{other}\": expected \"quarter_car\" or \"full_vehicle\""
+            ))),
+        }
+    }
+}
+
+fn check_meta(meta: &toml::Value) -> std::result::Result<(), String> {
+    let t = meta.as_table().ok_or("`meta` must be a table")?;
+    for (k, v) in t {
+        if !v.is_str() {
+            return Err(format!("meta.{k} = {v}: expected a string"));
+        }
+    }
+    Ok(())
+}
+
+fn deserialize<T: serde::de::DeserializeOwned>(t: toml::Table) -> std::result::Result<T, String> {
+    serde_path_to_error::deserialize(toml::Value::Table(t)).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner().to_string();
+        // toml appends "in `table`" on a second line; the path already says where
+        let inner = inner.lines().next().unwrap_or("").trim_end();
+        if path == "." || path.is_empty() {
+            inner.to_string()
+        } else {
+            format!("key `{path}`: {inner}")
+        }
+    })
+}
+
+/// Reads a vehicle file, applies the overrides in order and builds the model.
+///
+/// # Errors
+/// As [`VehicleDoc::read`], [`VehicleDoc::set`] and [`VehicleDoc::build`].
+pub fn load(path: &Path, overrides: &[Override]) -> Result<Vehicle> {
+    let mut doc = VehicleDoc::read(path)?;
+    for o in overrides {
+        doc.set(o)?;
+    }
+    doc.build()
+}
