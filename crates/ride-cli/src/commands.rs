@@ -31,6 +31,57 @@ enum Command {
     Calibrate(CalibrateArgs),
     /// Compute every figure of the paper (CSV, SVG) and summary.json.
     Figures(FiguresArgs),
+    /// Fit Stevens power-law parameters per motion and frequency to a ratings CSV.
+    FitStevens(FitStevensArgs),
+    /// ISO 2631-1 frequency weightings.
+    Iso2631 {
+        #[command(subcommand)]
+        what: Iso2631Command,
+    },
+    /// Write the synthetic Stevens ratings fixture (seeded, labelled synthetic) and its fit.
+    MakeFixtures(MakeFixturesArgs),
+}
+
+#[derive(Debug, Args)]
+struct FitStevensArgs {
+    /// Ratings CSV with columns motion,freq_hz,accel,dci (any order, extra columns allowed).
+    ratings: PathBuf,
+    /// Output format: csv (the fitted-parameter file) or json (with the χ statistics).
+    #[arg(long, value_enum, default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Subcommand)]
+enum Iso2631Command {
+    /// Magnitude and phase of a weighting at given frequencies.
+    Weighting(WeightingArgs),
+}
+
+#[derive(Debug, Args)]
+struct WeightingArgs {
+    /// Wk, Wd, Wf, Wc, We, Wj or Wb.
+    #[arg(long)]
+    curve: String,
+    /// Frequencies, Hz, comma separated.
+    #[arg(long, value_delimiter = ',', required = true)]
+    freqs: Vec<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Args)]
+struct MakeFixturesArgs {
+    /// Folder to write synthetic-ratings.csv and synthetic-params.csv into.
+    #[arg(long, default_value = "fixtures/stevens")]
+    out: PathBuf,
+    /// Seed of the generator (the committed fixture uses the default).
+    #[arg(long, default_value_t = ride_psycho::synthetic::SEED)]
+    seed: u64,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum, PartialEq, Eq)]
@@ -231,7 +282,123 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Modes(a) => modes(a),
         Command::Calibrate(a) => calibrate(a),
         Command::Figures(a) => run_figures(a),
+        Command::FitStevens(a) => fit_stevens(a),
+        Command::Iso2631 { what: Iso2631Command::Weighting(a) } => weighting(a),
+        Command::MakeFixtures(a) => make_fixtures(a),
     }
+}
+
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))
+}
+
+fn fit_stevens(a: FitStevensArgs) -> Result<()> {
+    let text = read(&a.ratings)?;
+    let ctx = || format!("{}", a.ratings.display());
+    let ratings = ride_psycho::stevens::parse_ratings(&text).with_context(ctx)?;
+    let fits = ride_psycho::stevens::fit(&ratings).with_context(ctx)?;
+    let out = match a.format {
+        Format::Json => json_text(&json!({
+            "parameters": fits,
+            "summary": ride_psycho::stevens::summarize(&fits),
+        })),
+        _ => ride_psycho::stevens::params_to_csv(&fits),
+    };
+    let mut t = Table::new(&["freq_hz", "chi", "chi_err"]);
+    let mut series = vec![];
+    // one plot of χ per motion, side by side in one table: freq, then chi and error per motion
+    let motions: Vec<_> = ride_psycho::stevens::Motion::ALL
+        .into_iter()
+        .filter(|m| fits.iter().any(|f| f.motion == *m))
+        .collect();
+    if motions.len() == 1 {
+        for f in &fits {
+            t.push(vec![f.freq_hz, f.chi, 0.5 * (f.chi_ci95_hi - f.chi_ci95_lo)]);
+        }
+        series.push(Series {
+            column: "chi".into(),
+            label: format!("{} χ (95 % interval)", motions[0]),
+            error: Some("chi_err".into()),
+            markers: true,
+            colour: None,
+        });
+    } else {
+        t = Table::new(&["freq_hz", "chi"]);
+        for f in &fits {
+            t.push(vec![f.freq_hz, f.chi]);
+        }
+        series.push(Series {
+            column: "chi".into(),
+            label: "χ, all motions".into(),
+            error: None,
+            markers: true,
+            colour: None,
+        });
+    }
+    let fig = Figure {
+        id: "stevens".into(),
+        title: format!("Stevens exponent fitted to {}", a.ratings.display()),
+        table: t,
+        plot: Plot::Lines {
+            x: "freq_hz".into(),
+            series,
+            x_label: "Frequency (Hz)".into(),
+            y_label: "Exponent χ".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    a.out.write(&out, Some(fig))
+}
+
+fn weighting(a: WeightingArgs) -> Result<()> {
+    let w = ride_psycho::iso2631::Weighting::parse(&a.curve).with_context(|| {
+        format!("--curve {}: expected one of Wk, Wd, Wf, Wc, We, Wj, Wb", a.curve)
+    })?;
+    if let Some(f) = a.freqs.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+        bail!("--freqs: {f} is not a finite frequency > 0 Hz");
+    }
+    let mut t = Table::new(&["freq_hz", "magnitude", "phase_deg"]);
+    for f in &a.freqs {
+        t.push(vec![*f, w.magnitude(*f), w.phase_deg(*f)]);
+    }
+    let text = match a.format {
+        Format::Json => json_text(&json!({
+            "curve": w.name(),
+            "freq_hz": a.freqs,
+            "magnitude": t.column("magnitude"),
+            "phase_deg": t.column("phase_deg"),
+        })),
+        _ => t.to_csv(),
+    };
+    let fig = Figure {
+        id: "weighting".into(),
+        title: format!("ISO 2631-1 weighting {}", w.name()),
+        table: t,
+        plot: Plot::Lines {
+            x: "freq_hz".into(),
+            series: vec![Series::line("magnitude", w.name())],
+            x_label: "Frequency (Hz)".into(),
+            y_label: "|W(f)|".into(),
+            x_scale: Scale::Log,
+            y_scale: Scale::Log,
+        },
+    };
+    a.out.write(&text, Some(fig))
+}
+
+fn make_fixtures(a: MakeFixturesArgs) -> Result<()> {
+    let ratings = ride_psycho::synthetic::ratings_csv(a.seed);
+    let fits = ride_psycho::stevens::fit(&ride_psycho::stevens::parse_ratings(&ratings)?)?;
+    let params = ride_psycho::stevens::params_to_csv(&fits);
+    write_atomic(&a.out.join("synthetic-ratings.csv"), &ratings)?;
+    write_atomic(&a.out.join("synthetic-params.csv"), &params)?;
+    eprintln!(
+        "wrote SYNTHETIC ratings (seed {}) and their fitted parameters to {}",
+        a.seed,
+        a.out.display()
+    );
+    Ok(())
 }
 
 fn json_text(v: &serde_json::Value) -> String {

@@ -46,7 +46,7 @@ impl Axis {
                 if hi <= lo {
                     hi = lo + 1.0;
                 }
-                let pad = 0.0;
+                let pad = 0.04 * (hi - lo);
                 lo -= pad;
                 hi += pad;
             }
@@ -202,7 +202,7 @@ fn lines(
     let px = |v: f64| L + xa.frac(v).clamp(-0.01, 1.01) * pw;
     let py = |v: f64| T + ph - ya.frac(v).clamp(-0.01, 1.01) * ph;
     for (k, se) in series.iter().enumerate() {
-        let c = COLOURS[k % COLOURS.len()];
+        let c = COLOURS[se.colour.unwrap_or(k) % COLOURS.len()];
         let yv = col(t, &se.column);
         if se.markers {
             for (a, b) in xv.iter().zip(&yv) {
@@ -236,12 +236,16 @@ fn lines(
         }
         let ly = T + 16.0 + 20.0 * k as f64;
         let lx = W - R + 12.0;
-        let _ = write!(
-            s,
-            r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{c}" stroke-width="2" stroke-dasharray="{}"/>"#,
-            lx + 28.0,
-            DASHES[k % DASHES.len()]
-        );
+        if se.markers {
+            let _ = write!(s, r#"<circle cx="{}" cy="{ly}" r="3" fill="{c}"/>"#, lx + 14.0);
+        } else {
+            let _ = write!(
+                s,
+                r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{c}" stroke-width="2" stroke-dasharray="{}"/>"#,
+                lx + 28.0,
+                DASHES[k % DASHES.len()]
+            );
+        }
         let _ = write!(s, r#"<text x="{}" y="{}">{}</text>"#, lx + 34.0, ly + 4.0, esc(&se.label));
     }
     s.push_str("</svg>\n");

@@ -268,3 +268,47 @@ fn failed_run_leaves_no_output_file() {
     assert!(std::fs::read_to_string(&out).unwrap().starts_with("freq_hz,"));
     assert!(std::fs::read_to_string(&plot).unwrap().starts_with("<svg"));
 }
+
+#[test]
+fn fit_stevens_writes_the_parameter_file_and_rejects_bad_files() {
+    let s = ok(&["fit-stevens", "fixtures/stevens/synthetic-ratings.csv"]);
+    assert!(s.starts_with("motion,freq_hz,p,chi,r2,n,"));
+    assert_eq!(s.lines().count(), 1 + 87);
+    let j: serde_json::Value = serde_json::from_str(&ok(&[
+        "fit-stevens",
+        "fixtures/stevens/synthetic-ratings.csv",
+        "--format",
+        "json",
+    ]))
+    .unwrap();
+    assert_eq!(j["summary"].as_array().unwrap().len(), 3);
+    let cases: [(&str, &str, &[&str]); 6] = [
+        ("nocol.csv", "motion,freq_hz,accel\nheave,1,2\n", &["missing column `dci`"]),
+        ("text.csv", "motion,freq_hz,accel,dci\nheave,1,x,2\n", &["row 2", "accel = `x`"]),
+        ("motion.csv", "motion,freq_hz,accel,dci\nsway,1,1,2\n", &["row 2", "motion = `sway`"]),
+        ("zero.csv", "motion,freq_hz,accel,dci\nheave,1,1,0\n", &["row 2", "dci = 0"]),
+        (
+            "level.csv",
+            "motion,freq_hz,accel,dci\nheave,4,1,2\nheave,4,1,3\nheave,4,1,2.5\n",
+            &["group heave at 4 Hz", "equal"],
+        ),
+        ("empty.csv", "", &["empty"]),
+    ];
+    for (name, text, needles) in cases {
+        let p = tmp_model(name, text);
+        let mut n = vec![name];
+        n.extend_from_slice(needles);
+        fails(&["fit-stevens", p.to_str().unwrap()], &n);
+    }
+}
+
+#[test]
+fn iso2631_weighting_table() {
+    let s = ok(&["iso2631", "weighting", "--curve", "Wk", "--freqs", "1,8"]);
+    let (head, rows) = parse_csv(&s);
+    assert_eq!(head, ["freq_hz", "magnitude", "phase_deg"]);
+    // ISO 8041-1 Annex B: Wk(1 Hz) = 0.4825
+    assert!((rows[0][1] - 0.4825).abs() < 1e-3 * 0.4825);
+    fails(&["iso2631", "weighting", "--curve", "Wz", "--freqs", "1"], &["--curve Wz"]);
+    fails(&["iso2631", "weighting", "--curve", "Wd", "--freqs", "0"], &["--freqs"]);
+}

@@ -11,6 +11,7 @@ use crate::table::{Figure, Plot, Scale, Series, Table};
 use crate::vehicle::{Override, Vehicle, VehicleDoc};
 use crate::{Error, Result};
 use rayon::prelude::*;
+use ride_psycho::stevens::{self, Motion, StevensFit, StevensModel};
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 
@@ -44,7 +45,8 @@ pub struct FigureSet {
 }
 
 /// The figure groups, by the id users pass to `--only`.
-pub const FIGURE_IDS: &[&str] = &["fig06", "fig07", "fig08", "fig09", "fig10", "table3"];
+pub const FIGURE_IDS: &[&str] =
+    &["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "table3"];
 
 fn grid(f0: f64, f1: f64, step: f64) -> Result<FrequencyGrid> {
     let n = ((f1 - f0) / step).round() as usize + 1;
@@ -77,6 +79,11 @@ pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
     }
     let want = |id: &str| only.is_none_or(|o| id.starts_with(o) || o.starts_with(id));
     let mut out = FigureSet { figures: vec![], summary: Map::new() };
+    if want("fig04") || want("fig05") {
+        let (figs, summary) = stevens_figures(fx)?;
+        out.figures.extend(figs.into_iter().filter(|f| want(&f.id)));
+        out.summary.extend(summary);
+    }
     if want("fig06") {
         out.figures.extend(fig06(fx)?);
     }
@@ -108,6 +115,146 @@ pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
         }
     }
     Ok(out)
+}
+
+/// Reads a text fixture.
+fn read_fixture(fx: &Fixtures, rel: &str) -> Result<String> {
+    let path = fx.path(rel);
+    std::fs::read_to_string(&path).map_err(|reason| Error::Io { path, reason })
+}
+
+/// The synthetic ratings fitted per motion and frequency.
+pub fn synthetic_fits(fx: &Fixtures) -> Result<Vec<StevensFit>> {
+    let rel = "stevens/synthetic-ratings.csv";
+    let text = read_fixture(fx, rel)?;
+    let err =
+        |e: ride_psycho::PsychoError| Error::File { path: fx.path(rel), message: e.to_string() };
+    stevens::fit(&stevens::parse_ratings(&text).map_err(err)?).map_err(err)
+}
+
+/// Figures 4 and 5: the Stevens exponent and constant per frequency, fitted to the synthetic
+/// ratings, with 95 % intervals, and the smooth p(f).
+fn stevens_figures(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)> {
+    let fits = synthetic_fits(fx)?;
+    let model = StevensModel::new(&fits).map_err(|e| Error::Settings(e.to_string()))?;
+    let freqs: Vec<f64> = {
+        let mut f: Vec<f64> = fits.iter().map(|f| f.freq_hz).collect();
+        f.sort_by(f64::total_cmp);
+        f.dedup();
+        f
+    };
+    let get = |m: Motion, f: f64| {
+        fits.iter().find(|x| x.motion == m && (x.freq_hz - f).abs() <= 1e-9 * f)
+    };
+    let mut chi =
+        Table::new(&["freq_hz", "heave", "pitch", "roll", "heave_err", "pitch_err", "roll_err"]);
+    let mut p = Table::new(&[
+        "freq_hz",
+        "heave",
+        "pitch",
+        "roll",
+        "heave_smooth",
+        "pitch_smooth",
+        "roll_smooth",
+        "heave_err",
+        "pitch_err",
+        "roll_err",
+    ]);
+    for &f in &freqs {
+        let row: Vec<&StevensFit> = Motion::ALL.iter().filter_map(|m| get(*m, f)).collect();
+        if row.len() != 3 {
+            return Err(Error::Settings(format!(
+                "synthetic ratings: not every motion was rated at {f} Hz"
+            )));
+        }
+        chi.push(vec![
+            f,
+            row[0].chi,
+            row[1].chi,
+            row[2].chi,
+            half(row[0].chi_ci95_lo, row[0].chi_ci95_hi),
+            half(row[1].chi_ci95_lo, row[1].chi_ci95_hi),
+            half(row[2].chi_ci95_lo, row[2].chi_ci95_hi),
+        ]);
+        let sm: Vec<f64> =
+            Motion::ALL.iter().map(|m| model.p_smooth(*m, f).unwrap_or(f64::NAN)).collect();
+        p.push(vec![
+            f,
+            row[0].p,
+            row[1].p,
+            row[2].p,
+            sm[0],
+            sm[1],
+            sm[2],
+            half(row[0].p_ci95_lo, row[0].p_ci95_hi),
+            half(row[1].p_ci95_lo, row[1].p_ci95_hi),
+            half(row[2].p_ci95_lo, row[2].p_ci95_hi),
+        ]);
+    }
+    let err_series = |col: &str, label: &str| Series {
+        column: col.into(),
+        label: label.into(),
+        error: Some(format!("{col}_err")),
+        markers: true,
+        colour: None,
+    };
+    let mut summary = Map::new();
+    let stats: Map<String, Value> = stevens::summarize(&fits)
+        .iter()
+        .map(|s| (s.motion.to_string(), json!({"chi_mean": s.chi_mean, "chi_sd": s.chi_sd, "chi_min": s.chi_min, "chi_max": s.chi_max, "frequencies": s.frequencies})))
+        .collect();
+    let mut st = stats;
+    st.insert("data".into(), json!("SYNTHETIC ratings (fixtures/stevens/synthetic-ratings.csv), not the paper's measurements"));
+    summary.insert("stevens".into(), Value::Object(st));
+    let figs = vec![
+        Figure {
+            id: "fig04".into(),
+            title: "Figure 4: Stevens exponent χ (SYNTHETIC ratings), 95 % intervals".into(),
+            table: chi,
+            plot: lines(
+                "freq_hz",
+                vec![
+                    err_series("heave", "heave"),
+                    err_series("pitch", "pitch"),
+                    err_series("roll", "roll"),
+                ],
+                "Frequency (Hz)",
+                "Exponent χ",
+                Scale::Linear,
+            ),
+        },
+        Figure {
+            id: "fig05".into(),
+            title: "Figure 5: Stevens constant p and its smooth approximation (SYNTHETIC ratings)"
+                .into(),
+            table: p,
+            plot: lines(
+                "freq_hz",
+                vec![
+                    err_series("heave", "heave"),
+                    err_series("pitch", "pitch"),
+                    err_series("roll", "roll"),
+                    Series {
+                        colour: Some(0),
+                        ..Series::line("heave_smooth", "heave, smooth p(f)")
+                    },
+                    Series {
+                        colour: Some(1),
+                        ..Series::line("pitch_smooth", "pitch, smooth p(f)")
+                    },
+                    Series { colour: Some(2), ..Series::line("roll_smooth", "roll, smooth p(f)") },
+                ],
+                "Frequency (Hz)",
+                "Constant p",
+                Scale::Linear,
+            ),
+        },
+    ];
+    Ok((figs, summary))
+}
+
+fn half(lo: f64, hi: f64) -> f64 {
+    0.5 * (hi - lo)
 }
 
 /// Figure 6b, 6c: body and wheel transmissibility, Kelvin-Voigt (Table 1) against Maxwell
@@ -366,6 +513,7 @@ fn table3(fx: &Fixtures) -> Result<(Figure, Map<String, Value>)> {
                 label: "model natural frequency".into(),
                 error: None,
                 markers: true,
+                colour: None,
             }],
             x_label: "Paper (Table 3) frequency (Hz)".into(),
             y_label: "Model natural frequency (Hz)".into(),

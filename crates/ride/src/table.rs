@@ -100,12 +100,21 @@ pub struct Series {
     pub error: Option<String>,
     /// Draw markers instead of a line.
     pub markers: bool,
+    /// Colour index to share with another series (for example a fit drawn over its data);
+    /// `None` takes the series' own position.
+    pub colour: Option<usize>,
 }
 
 impl Series {
     /// A line from a column, labelled.
     pub fn line(column: &str, label: &str) -> Self {
-        Self { column: column.into(), label: label.into(), error: None, markers: false }
+        Self {
+            column: column.into(),
+            label: label.into(),
+            error: None,
+            markers: false,
+            colour: None,
+        }
     }
 }
 

@@ -1,0 +1,334 @@
+//! ISO 2631-1 frequency weightings from the analog transfer functions of ISO 8041-1, and the
+//! metrics built on them.
+//!
+//! Each weighting is the product of four stages in s = j2πf (ISO 8041-1:2017 clause 5,
+//! Table 3; ISO 2631-1:1997 Annex A):
+//!
+//! | stage | transfer function |
+//! |---|---|
+//! | high-pass band limit | H_h = s² / (s² + ω₁ s/Q₁ + ω₁²), Q₁ = 1/√2 |
+//! | low-pass band limit | H_l = ω₂² / (s² + ω₂ s/Q₂ + ω₂²), Q₂ = 1/√2 |
+//! | acceleration-velocity transition | H_t = (1 + s/ω₃) / (1 + s/(Q₄ω₄) + s²/ω₄²) |
+//! | upward step | H_s = (s² + ω₅ s/Q₅ + ω₅²)/(s² + ω₆ s/Q₆ + ω₆²) |
+//!
+//! times a gain K. A stage whose frequency is given as ∞ is 1 (H_t reduces to its denominator
+//! when only f₃ is infinite).
+//!
+//! | curve | use | f₁ | f₂ | f₃ | f₄ | Q₄ | f₅ | Q₅ | f₆ | Q₆ | K |
+//! |---|---|---|---|---|---|---|---|---|---|---|---|
+//! | Wk | z seat, vertical | 0.4 | 100 | 12.5 | 12.5 | 0.63 | 2.37 | 0.91 | 3.35 | 0.91 | 1 |
+//! | Wd | x, y seat | 0.4 | 100 | 2.0 | 2.0 | 0.63 | ∞ | | ∞ | | 1 |
+//! | Wf | motion sickness | 0.08 | 0.63 | ∞ | 0.25 | 0.86 | 0.0625 | 0.80 | 0.1 | 0.80 | 1 |
+//! | Wc | seat back x | 0.4 | 100 | 8.0 | 8.0 | 0.63 | ∞ | | ∞ | | 1 |
+//! | We | rotations | 0.4 | 100 | 1.0 | 1.0 | 0.63 | ∞ | | ∞ | | 1 |
+//! | Wj | head, recumbent | 0.4 | 100 | ∞ | ∞ | | 3.75 | 0.91 | 5.32 | 0.91 | 1 |
+//! | Wb | vertical, railway (ISO 2631-4, BS 6841) | 0.4 | 100 | 16 | 16 | 0.55 | 2.5 | 0.9 | 4.0 | 0.95 | 1.024 |
+//!
+//! Wk, Wd and We are checked against ISO 8041-1 Annex B to 1e-3 relative; Wb, Wc, Wf and Wj
+//! against their asymptotes only (no table ships with the toolkit).
+
+use crate::{PsychoError, Result};
+use num_complex::Complex64 as C64;
+use std::f64::consts::{FRAC_1_SQRT_2, PI};
+
+/// An ISO 2631 frequency weighting.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+pub enum Weighting {
+    /// Vertical (z) acceleration, seated or standing: comfort and health.
+    Wk,
+    /// Horizontal (x, y) acceleration.
+    Wd,
+    /// Motion sickness, vertical.
+    Wf,
+    /// Seat-back x acceleration.
+    Wc,
+    /// Rotational acceleration (roll, pitch, yaw), rad/s².
+    We,
+    /// Vertical head vibration, recumbent.
+    Wj,
+    /// Vertical acceleration, railway vehicles (ISO 2631-4).
+    Wb,
+}
+
+/// The parameters of one weighting, frequencies in Hz (`f64::INFINITY` for an absent stage).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parameters {
+    /// High-pass band-limit corner, Hz.
+    pub f1: f64,
+    /// Low-pass band-limit corner, Hz.
+    pub f2: f64,
+    /// Transition numerator corner, Hz.
+    pub f3: f64,
+    /// Transition denominator corner, Hz.
+    pub f4: f64,
+    /// Transition quality factor.
+    pub q4: f64,
+    /// Upward-step numerator corner, Hz.
+    pub f5: f64,
+    /// Upward-step numerator quality factor.
+    pub q5: f64,
+    /// Upward-step denominator corner, Hz.
+    pub f6: f64,
+    /// Upward-step denominator quality factor.
+    pub q6: f64,
+    /// Gain.
+    pub k: f64,
+}
+
+const INF: f64 = f64::INFINITY;
+
+impl Weighting {
+    /// All seven.
+    pub const ALL: [Weighting; 7] = [
+        Weighting::Wk,
+        Weighting::Wd,
+        Weighting::Wf,
+        Weighting::Wc,
+        Weighting::We,
+        Weighting::Wj,
+        Weighting::Wb,
+    ];
+
+    /// Parses `Wk`, `wk`, …
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|w| w.name().eq_ignore_ascii_case(s))
+    }
+
+    /// `Wk`, `Wd`, …
+    pub fn name(self) -> &'static str {
+        match self {
+            Weighting::Wk => "Wk",
+            Weighting::Wd => "Wd",
+            Weighting::Wf => "Wf",
+            Weighting::Wc => "Wc",
+            Weighting::We => "We",
+            Weighting::Wj => "Wj",
+            Weighting::Wb => "Wb",
+        }
+    }
+
+    /// The ISO 8041-1 parameters (table in the module docs).
+    pub fn parameters(self) -> Parameters {
+        let p = |f1, f2, f3, f4, q4, f5, q5, f6, q6, k| Parameters {
+            f1,
+            f2,
+            f3,
+            f4,
+            q4,
+            f5,
+            q5,
+            f6,
+            q6,
+            k,
+        };
+        match self {
+            Weighting::Wk => p(0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91, 1.0),
+            Weighting::Wd => p(0.4, 100.0, 2.0, 2.0, 0.63, INF, 1.0, INF, 1.0, 1.0),
+            Weighting::Wf => p(0.08, 0.63, INF, 0.25, 0.86, 0.0625, 0.80, 0.1, 0.80, 1.0),
+            Weighting::Wc => p(0.4, 100.0, 8.0, 8.0, 0.63, INF, 1.0, INF, 1.0, 1.0),
+            Weighting::We => p(0.4, 100.0, 1.0, 1.0, 0.63, INF, 1.0, INF, 1.0, 1.0),
+            Weighting::Wj => p(0.4, 100.0, INF, INF, 1.0, 3.75, 0.91, 5.32, 0.91, 1.0),
+            Weighting::Wb => p(0.4, 100.0, 16.0, 16.0, 0.55, 2.5, 0.9, 4.0, 0.95, 1.024),
+        }
+    }
+
+    /// The band-limiting stages H_h·H_l at `freq_hz`.
+    pub fn band_limit(self, freq_hz: f64) -> C64 {
+        let p = self.parameters();
+        let s = C64::new(0.0, 2.0 * PI * freq_hz);
+        high_pass(s, p.f1) * low_pass(s, p.f2)
+    }
+
+    /// The complex weighting W(j2πf) at `freq_hz`.
+    pub fn response(self, freq_hz: f64) -> C64 {
+        let p = self.parameters();
+        let s = C64::new(0.0, 2.0 * PI * freq_hz);
+        let ht = if p.f4.is_infinite() {
+            C64::new(1.0, 0.0)
+        } else {
+            let w4 = 2.0 * PI * p.f4;
+            let num =
+                if p.f3.is_infinite() { C64::new(1.0, 0.0) } else { 1.0 + s / (2.0 * PI * p.f3) };
+            num / (1.0 + s / (p.q4 * w4) + s * s / (w4 * w4))
+        };
+        let hs = if p.f5.is_infinite() {
+            C64::new(1.0, 0.0)
+        } else {
+            let (w5, w6) = (2.0 * PI * p.f5, 2.0 * PI * p.f6);
+            (s * s + s * w5 / p.q5 + w5 * w5) / (s * s + s * w6 / p.q6 + w6 * w6)
+        };
+        p.k * high_pass(s, p.f1) * low_pass(s, p.f2) * ht * hs
+    }
+
+    /// |W(f)|.
+    pub fn magnitude(self, freq_hz: f64) -> f64 {
+        self.response(freq_hz).norm()
+    }
+
+    /// arg W(f), degrees.
+    pub fn phase_deg(self, freq_hz: f64) -> f64 {
+        self.response(freq_hz).arg().to_degrees()
+    }
+}
+
+fn high_pass(s: C64, f1: f64) -> C64 {
+    let w1 = 2.0 * PI * f1;
+    s * s / (s * s + s * w1 / FRAC_1_SQRT_2 + w1 * w1)
+}
+
+fn low_pass(s: C64, f2: f64) -> C64 {
+    if f2.is_infinite() {
+        return C64::new(1.0, 0.0);
+    }
+    let w2 = 2.0 * PI * f2;
+    C64::new(w2 * w2, 0.0) / (s * s + s * w2 / FRAC_1_SQRT_2 + w2 * w2)
+}
+
+/// Weighted r.m.s. a_w = √(∫ |W(f)|² S(f) df) of a one-sided acceleration PSD S (m²/s⁴/Hz)
+/// given on increasing frequencies, by the trapezoidal rule.
+///
+/// # Errors
+/// [`PsychoError::Invalid`] for mismatched lengths, fewer than two points, non-increasing
+/// frequencies or a negative or non-finite PSD value.
+pub fn weighted_rms_from_psd(w: Option<Weighting>, freqs: &[f64], psd: &[f64]) -> Result<f64> {
+    if freqs.len() != psd.len() || freqs.len() < 2 {
+        return Err(PsychoError::Invalid(format!(
+            "{} frequencies for {} PSD values: need equal lengths ≥ 2",
+            freqs.len(),
+            psd.len()
+        )));
+    }
+    if freqs.iter().any(|f| !f.is_finite()) || freqs.windows(2).any(|p| p[1] <= p[0]) {
+        return Err(PsychoError::Invalid(
+            "frequencies must be finite and strictly increasing".into(),
+        ));
+    }
+    if let Some(v) = psd.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
+        return Err(PsychoError::Invalid(format!("PSD value {v}: expected finite and ≥ 0")));
+    }
+    let g = |i: usize| w.map_or(1.0, |w| w.magnitude(freqs[i]).powi(2)) * psd[i];
+    let mut sum = 0.0;
+    for i in 1..freqs.len() {
+        sum += 0.5 * (g(i) + g(i - 1)) * (freqs[i] - freqs[i - 1]);
+    }
+    Ok(sum.sqrt())
+}
+
+/// Weighted r.m.s. from one-third-octave band r.m.s. values: a_w = √(Σ (W_i a_i)²), with W_i the
+/// weighting at each band centre (ISO 2631-1 eq. 1).
+///
+/// # Errors
+/// [`PsychoError::Invalid`] for mismatched lengths or a non-finite or negative value.
+pub fn weighted_rms_from_bands(w: Weighting, centres_hz: &[f64], band_rms: &[f64]) -> Result<f64> {
+    if centres_hz.len() != band_rms.len() || centres_hz.is_empty() {
+        return Err(PsychoError::Invalid("need one r.m.s. value per band centre".into()));
+    }
+    if let Some(v) = band_rms.iter().chain(centres_hz).find(|v| !(v.is_finite() && **v >= 0.0)) {
+        return Err(PsychoError::Invalid(format!("value {v}: expected finite and ≥ 0")));
+    }
+    Ok(centres_hz
+        .iter()
+        .zip(band_rms)
+        .map(|(f, a)| (w.magnitude(*f) * a).powi(2))
+        .sum::<f64>()
+        .sqrt())
+}
+
+/// Vibration total value √(Σ (k_i a_wi)²) over axes given as (multiplier k, weighted r.m.s.)
+/// (ISO 2631-1 eq. 9; for a seated person's comfort, k = 1 for x, y, z at the seat).
+///
+/// # Errors
+/// [`PsychoError::Invalid`] for a non-finite or negative value.
+pub fn vibration_total_value(axes: &[(f64, f64)]) -> Result<f64> {
+    if let Some((k, a)) =
+        axes.iter().find(|(k, a)| !(k.is_finite() && a.is_finite() && *k >= 0.0 && *a >= 0.0))
+    {
+        return Err(PsychoError::Invalid(format!(
+            "axis (k = {k}, a_w = {a}): expected finite values ≥ 0"
+        )));
+    }
+    Ok(axes.iter().map(|(k, a)| (k * a).powi(2)).sum::<f64>().sqrt())
+}
+
+fn check_series(samples: &[f64]) -> Result<()> {
+    if samples.is_empty() {
+        return Err(PsychoError::Invalid("empty time series".into()));
+    }
+    if let Some(v) = samples.iter().find(|v| !v.is_finite()) {
+        return Err(PsychoError::Invalid(format!("time series holds {v}")));
+    }
+    Ok(())
+}
+
+/// Vibration dose value VDV = (∫ a⁴ dt)^¼ of a (weighted) acceleration series sampled every
+/// `dt` seconds, m/s^1.75 (ISO 2631-1 eq. 8, rectangle rule).
+///
+/// # Errors
+/// [`PsychoError::Invalid`] for an empty series, a non-finite sample or dt ≤ 0.
+pub fn vdv(samples: &[f64], dt: f64) -> Result<f64> {
+    check_series(samples)?;
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(PsychoError::Invalid(format!("dt = {dt} s: expected > 0")));
+    }
+    Ok((samples.iter().map(|a| a.powi(4)).sum::<f64>() * dt).powf(0.25))
+}
+
+/// Crest factor: peak |a| over r.m.s. of a (weighted) acceleration series (ISO 2631-1 6.2.1).
+///
+/// # Errors
+/// [`PsychoError::Invalid`] for an empty series, a non-finite sample or an all-zero series.
+pub fn crest_factor(samples: &[f64]) -> Result<f64> {
+    check_series(samples)?;
+    let rms = (samples.iter().map(|a| a * a).sum::<f64>() / samples.len() as f64).sqrt();
+    if rms == 0.0 {
+        return Err(PsychoError::Invalid("the series is all zero: no crest factor".into()));
+    }
+    Ok(samples.iter().fold(0.0_f64, |m, a| m.max(a.abs())) / rms)
+}
+
+/// Applies a weighting to a time series sampled at `fs` Hz, by the bilinear transform of each
+/// analog stage into a cascade of biquads (as digital instruments do). Accurate to within 1 %
+/// for frequencies below fs/10; use fs ≥ 1 kHz for the full Wk band up to 80 Hz.
+///
+/// # Errors
+/// As [`vdv`], and fs ≤ 0.
+pub fn weight_time_series(w: Weighting, samples: &[f64], fs: f64) -> Result<Vec<f64>> {
+    check_series(samples)?;
+    if !(fs.is_finite() && fs > 0.0) {
+        return Err(PsychoError::Invalid(format!("fs = {fs} Hz: expected > 0")));
+    }
+    let p = w.parameters();
+    let tw = |f: f64| 2.0 * PI * f;
+    // analog sections as (b2, b1, b0, a2, a1, a0) in s² s¹ s⁰
+    let mut secs: Vec<[f64; 6]> = vec![];
+    let w1 = tw(p.f1);
+    secs.push([1.0, 0.0, 0.0, 1.0, w1 / FRAC_1_SQRT_2, w1 * w1]);
+    if p.f2.is_finite() {
+        let w2 = tw(p.f2);
+        secs.push([0.0, 0.0, w2 * w2, 1.0, w2 / FRAC_1_SQRT_2, w2 * w2]);
+    }
+    if p.f4.is_finite() {
+        let w4 = tw(p.f4);
+        let (b1, b0) = if p.f3.is_finite() { (1.0 / tw(p.f3), 1.0) } else { (0.0, 1.0) };
+        secs.push([0.0, b1, b0, 1.0 / (w4 * w4), 1.0 / (p.q4 * w4), 1.0]);
+    }
+    if p.f5.is_finite() {
+        let (w5, w6) = (tw(p.f5), tw(p.f6));
+        secs.push([1.0, w5 / p.q5, w5 * w5, 1.0, w6 / p.q6, w6 * w6]);
+    }
+    let c = 2.0 * fs;
+    let mut x: Vec<f64> = samples.iter().map(|v| v * p.k).collect();
+    for [b2, b1, b0, a2, a1, a0] in secs {
+        // s = c (1 − z⁻¹)/(1 + z⁻¹)
+        let nb = [b2 * c * c + b1 * c + b0, 2.0 * b0 - 2.0 * b2 * c * c, b2 * c * c - b1 * c + b0];
+        let na = [a2 * c * c + a1 * c + a0, 2.0 * a0 - 2.0 * a2 * c * c, a2 * c * c - a1 * c + a0];
+        let (mut x1, mut x2, mut y1, mut y2) = (0.0, 0.0, 0.0, 0.0);
+        for v in x.iter_mut() {
+            let x0 = *v;
+            let y0 = (nb[0] * x0 + nb[1] * x1 + nb[2] * x2 - na[1] * y1 - na[2] * y2) / na[0];
+            (x2, x1, y2, y1) = (x1, x0, y1, y0);
+            *v = y0;
+        }
+    }
+    Ok(x)
+}

@@ -1,0 +1,80 @@
+//! Perception models of `ride`: how strongly a vibration is felt.
+//!
+//! Two models, side by side:
+//!
+//! - **The paper's in-situ Stevens power law** ([`stevens`]): `DCI = p·a^χ` (eq. 1), fitted per
+//!   input pattern (heave, pitch, roll) and frequency by least squares on
+//!   `ln DCI = ln p + χ ln a` (eqs. 2–4), solved by QR through [`ride_solver::least_squares`],
+//!   never by forming (AᵀA)⁻¹. A smooth p(f) (a quintic in ln f, Figure 5) and a piecewise-linear
+//!   χ(f) give predictions between the fitted frequencies, rounded to Table 5's 1–5 scale with
+//!   flags; nothing is clipped or extrapolated silently.
+//! - **ISO 2631-1 frequency weightings** ([`iso2631`]): Wk, Wd, Wf, Wc, We, Wj and Wb from the
+//!   analog transfer functions of ISO 8041-1 (band limiting, acceleration-velocity transition,
+//!   upward step), with the weighted r.m.s. from a PSD or from one-third-octave bands, the
+//!   vibration total value, and VDV and crest factor from a time series.
+//!
+//! [`synthetic`] makes the labelled synthetic ratings of `fixtures/stevens/` from the statistics
+//! the paper reports (the in-situ ratings are not public, NOTES.md note 15).
+//!
+//! The crate knows accelerations (m/s²), frequencies (Hz) and ratings; it knows nothing of
+//! vehicles and touches no file (it parses and writes CSV text).
+//!
+//! # Example
+//! ```
+//! use ride_psycho::stevens::{Motion, Rating, fit};
+//! // noiseless ratings from p = 2, χ = 0.5 at 4 Hz
+//! let ratings: Vec<Rating> = [0.1, 0.4, 1.6, 3.2]
+//!     .iter()
+//!     .enumerate()
+//!     .map(|(i, &a)| Rating { row: i + 2, motion: Motion::Heave, freq_hz: 4.0, accel: a, dci: 2.0 * a.sqrt() })
+//!     .collect();
+//! let fits = fit(&ratings)?;
+//! assert!((fits[0].p - 2.0).abs() < 1e-12 && (fits[0].chi - 0.5).abs() < 1e-12);
+//! let wk = ride_psycho::iso2631::Weighting::Wk.magnitude(8.0);
+//! assert!((wk - 1.037).abs() < 1e-3); // ISO 8041-1 Annex B, band 9 (7.943 Hz): 1.037
+//! # Ok::<(), ride_psycho::PsychoError>(())
+//! ```
+#![warn(rustdoc::broken_intra_doc_links)]
+
+pub mod iso2631;
+mod stats;
+pub mod stevens;
+pub mod synthetic;
+
+/// What can go wrong in the perception layer.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PsychoError {
+    /// A row of a ratings or parameters file is malformed.
+    #[error("row {row}: {message}")]
+    Row {
+        /// Line number in the file (the header is line 1).
+        row: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A (motion, frequency) group cannot be fitted.
+    #[error("group {motion} at {freq_hz} Hz (first row {row}): {message}")]
+    Group {
+        /// The motion.
+        motion: String,
+        /// The frequency, Hz.
+        freq_hz: f64,
+        /// First line of the group in the file.
+        row: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// The file as a whole is unusable (empty, a missing column).
+    #[error("{0}")]
+    File(String),
+    /// A prediction was asked outside what the model covers.
+    #[error("{0}")]
+    OutOfRange(String),
+    /// Invalid input to a metric.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// Result type of this crate.
+pub type Result<T> = std::result::Result<T, PsychoError>;

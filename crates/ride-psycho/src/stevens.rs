@@ -1,0 +1,673 @@
+//! Stevens power law `DCI = p·a^χ`: fitting, summary statistics, the smooth p(f), prediction,
+//! and the ratings and parameters CSV formats.
+//!
+//! ## Fitting (eqs. 2–4)
+//! For each (motion, frequency) group the log-linear model `ln DCI = ln p + χ ln a` is solved by
+//! Householder QR of A = [1, ln a] ([`ride_solver::least_squares`]). The standard errors come from
+//! σ̂²·(AᵀA)⁻¹ = σ̂²·R⁻¹R⁻ᵀ with σ̂² = RSS/(n − 2); the 95 % intervals use Student's t with n − 2
+//! degrees of freedom (the interval of p is exp of the interval of ln p). R² is that of the
+//! log-linear fit.
+//!
+//! ## Smooth p(f) (Figure 5)
+//! `ln p` is fitted, per motion, by a least-squares polynomial of degree 5 (fewer when there are
+//! fewer than seven frequencies) in `ln f`: smooth, positive by construction, and following the
+//! human-body resonances without wiggling between the fitted points.
+//!
+//! ## Prediction
+//! χ(f) is interpolated linearly between fitted frequencies; p(f) is the smooth curve.
+//! `DCI = p(f)·a^χ(f)` is returned raw, rounded to the nearest integer of Table 5's scale, and with
+//! flags: below 1, above 5, acceleration outside the fitted range, frequency outside the fitted
+//! range. A frequency outside the fitted range is an error unless extrapolation is asked for.
+
+use crate::stats::t_quantile;
+use crate::{PsychoError, Result};
+use ride_solver::{Matrix, least_squares};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// The input pattern a rating belongs to (NOTES.md note 11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Motion {
+    /// All wheels in phase.
+    Heave,
+    /// Front and rear out of phase.
+    Pitch,
+    /// Left and right out of phase.
+    Roll,
+}
+
+impl Motion {
+    /// All three, in order.
+    pub const ALL: [Motion; 3] = [Motion::Heave, Motion::Pitch, Motion::Roll];
+
+    /// `heave`, `pitch` or `roll`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Motion::Heave => "heave",
+            Motion::Pitch => "pitch",
+            Motion::Roll => "roll",
+        }
+    }
+
+    /// Parses `heave`, `pitch` or `roll`.
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
+impl fmt::Display for Motion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One rating: a discomfort index given at one acceleration and frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rating {
+    /// Line of the file it came from (for error messages).
+    pub row: usize,
+    /// Input pattern.
+    pub motion: Motion,
+    /// Frequency, Hz.
+    pub freq_hz: f64,
+    /// Acceleration stimulus, m/s² (r.m.s. or amplitude, as the data set defines it).
+    pub accel: f64,
+    /// Discomfort index (Table 5 scale).
+    pub dci: f64,
+}
+
+/// Parses a ratings CSV: header required, columns `motion,freq_hz,accel,dci` in any order, extra
+/// columns (for example `subject`) ignored.
+///
+/// # Errors
+/// [`PsychoError::File`] for an empty file or a missing column, [`PsychoError::Row`] for
+/// non-numeric text, an unknown motion, or a value that is not finite and positive.
+pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
+    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
+    let headers = rdr
+        .headers()
+        .map_err(|e| PsychoError::File(format!("cannot read the header: {e}")))?
+        .clone();
+    if headers.is_empty() || (headers.len() == 1 && headers[0].is_empty()) {
+        return Err(PsychoError::File(
+            "the file is empty: expected a header motion,freq_hz,accel,dci".into(),
+        ));
+    }
+    let col = |name: &str| {
+        headers.iter().position(|h| h == name).ok_or_else(|| {
+            PsychoError::File(format!(
+                "missing column `{name}` (the header has: {})",
+                headers.iter().collect::<Vec<_>>().join(", ")
+            ))
+        })
+    };
+    let (cm, cf, ca, cd) = (col("motion")?, col("freq_hz")?, col("accel")?, col("dci")?);
+    let mut out = vec![];
+    for (i, rec) in rdr.records().enumerate() {
+        let row = i + 2;
+        let rec = rec.map_err(|e| PsychoError::Row { row, message: e.to_string() })?;
+        let get = |c: usize, name: &str| -> Result<f64> {
+            let s = rec.get(c).unwrap_or("");
+            let v: f64 = s.parse().map_err(|_| PsychoError::Row {
+                row,
+                message: format!("{name} = `{s}` is not a number"),
+            })?;
+            if !(v.is_finite() && v > 0.0) {
+                return Err(PsychoError::Row {
+                    row,
+                    message: format!("{name} = {v}: expected a finite value > 0"),
+                });
+            }
+            Ok(v)
+        };
+        let m = rec.get(cm).unwrap_or("");
+        let motion = Motion::parse(m).ok_or_else(|| PsychoError::Row {
+            row,
+            message: format!("motion = `{m}`: expected heave, pitch or roll"),
+        })?;
+        out.push(Rating {
+            row,
+            motion,
+            freq_hz: get(cf, "freq_hz")?,
+            accel: get(ca, "accel")?,
+            dci: get(cd, "dci")?,
+        });
+    }
+    if out.is_empty() {
+        return Err(PsychoError::File("the file has a header but no ratings".into()));
+    }
+    Ok(out)
+}
+
+/// The fitted power law of one (motion, frequency) group.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StevensFit {
+    /// Input pattern.
+    pub motion: Motion,
+    /// Frequency, Hz.
+    pub freq_hz: f64,
+    /// Constant p.
+    pub p: f64,
+    /// Exponent χ.
+    pub chi: f64,
+    /// R² of the log-linear fit.
+    pub r2: f64,
+    /// Number of ratings.
+    pub n: usize,
+    /// Standard error of ln p.
+    pub se_ln_p: f64,
+    /// Standard error of χ.
+    pub se_chi: f64,
+    /// 95 % interval of χ, lower end.
+    pub chi_ci95_lo: f64,
+    /// 95 % interval of χ, upper end.
+    pub chi_ci95_hi: f64,
+    /// 95 % interval of p, lower end.
+    pub p_ci95_lo: f64,
+    /// 95 % interval of p, upper end.
+    pub p_ci95_hi: f64,
+    /// Smallest acceleration in the group, m/s².
+    pub accel_min: f64,
+    /// Largest acceleration in the group, m/s².
+    pub accel_max: f64,
+}
+
+/// Frequencies closer than this (relative) belong to one group.
+const FREQ_KEY_RTOL: f64 = 1e-9;
+
+/// Fits the power law to every (motion, frequency) group, sorted by motion then frequency.
+///
+/// # Errors
+/// [`PsychoError::Group`] for a group with fewer than 3 ratings or whose accelerations all
+/// coincide (rank-deficient), naming the group and its first row; [`PsychoError::Row`] for a
+/// non-positive or non-finite value; [`PsychoError::File`] for no ratings at all.
+pub fn fit(ratings: &[Rating]) -> Result<Vec<StevensFit>> {
+    if ratings.is_empty() {
+        return Err(PsychoError::File("no ratings to fit".into()));
+    }
+    for r in ratings {
+        for (name, v) in [("freq_hz", r.freq_hz), ("accel", r.accel), ("dci", r.dci)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(PsychoError::Row {
+                    row: r.row,
+                    message: format!("{name} = {v}: expected a finite value > 0"),
+                });
+            }
+        }
+    }
+    let mut groups: BTreeMap<(Motion, i64), Vec<&Rating>> = BTreeMap::new();
+    for r in ratings {
+        let key = (r.freq_hz.ln() / FREQ_KEY_RTOL).round() as i64;
+        groups.entry((r.motion, key)).or_default().push(r);
+    }
+    groups.values().map(|g| fit_group(g)).collect()
+}
+
+fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
+    let first = g[0];
+    let err = |m: String| PsychoError::Group {
+        motion: first.motion.to_string(),
+        freq_hz: first.freq_hz,
+        row: first.row,
+        message: m,
+    };
+    let n = g.len();
+    if n < 3 {
+        return Err(err(format!(
+            "{n} rating(s): at least 3 are needed to fit p and χ and estimate their errors"
+        )));
+    }
+    let la: Vec<f64> = g.iter().map(|r| r.accel.ln()).collect();
+    let ly: Vec<f64> = g.iter().map(|r| r.dci.ln()).collect();
+    let spread = la.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
+        - la.iter().fold(f64::INFINITY, |m, v| m.min(*v));
+    if spread <= 1e-12 {
+        return Err(err(format!(
+            "all {n} accelerations are equal ({} m/s²): χ cannot be fitted",
+            first.accel
+        )));
+    }
+    let a = Matrix::from_fn(n, 2, |i, j| if j == 0 { 1.0 } else { la[i] });
+    let ls = least_squares(&a, &ly).map_err(|e| err(e.to_string()))?;
+    let (lnp, chi) = (ls.x[0], ls.x[1]);
+    let mean = ly.iter().sum::<f64>() / n as f64;
+    let tss: f64 = ly.iter().map(|y| (y - mean).powi(2)).sum();
+    let r2 = if tss > 0.0 { 1.0 - ls.rss / tss } else { 1.0 };
+    let dof = (n - 2) as f64;
+    let s2 = if n > 2 { ls.rss / dof } else { 0.0 };
+    let cov = ls.unscaled_covariance();
+    let (se_ln_p, se_chi) = ((s2 * cov[(0, 0)]).sqrt(), (s2 * cov[(1, 1)]).sqrt());
+    let t = t_quantile(0.975, dof);
+    Ok(StevensFit {
+        motion: first.motion,
+        freq_hz: first.freq_hz,
+        p: lnp.exp(),
+        chi,
+        r2,
+        n,
+        se_ln_p,
+        se_chi,
+        chi_ci95_lo: chi - t * se_chi,
+        chi_ci95_hi: chi + t * se_chi,
+        p_ci95_lo: (lnp - t * se_ln_p).exp(),
+        p_ci95_hi: (lnp + t * se_ln_p).exp(),
+        accel_min: g.iter().map(|r| r.accel).fold(f64::INFINITY, f64::min),
+        accel_max: g.iter().map(|r| r.accel).fold(f64::NEG_INFINITY, f64::max),
+    })
+}
+
+/// Mean, sample standard deviation, minimum and maximum of χ over frequency for one motion.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChiSummary {
+    /// Input pattern.
+    pub motion: Motion,
+    /// Number of frequencies.
+    pub frequencies: usize,
+    /// Mean of χ.
+    pub chi_mean: f64,
+    /// Sample standard deviation of χ (n − 1).
+    pub chi_sd: f64,
+    /// Smallest χ.
+    pub chi_min: f64,
+    /// Largest χ.
+    pub chi_max: f64,
+}
+
+/// Per-motion statistics of χ over frequency (the numbers section 3.1 quotes).
+pub fn summarize(fits: &[StevensFit]) -> Vec<ChiSummary> {
+    Motion::ALL
+        .into_iter()
+        .filter_map(|m| {
+            let c: Vec<f64> = fits.iter().filter(|f| f.motion == m).map(|f| f.chi).collect();
+            if c.is_empty() {
+                return None;
+            }
+            let n = c.len() as f64;
+            let mean = c.iter().sum::<f64>() / n;
+            let sd = if c.len() > 1 {
+                (c.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+            } else {
+                0.0
+            };
+            Some(ChiSummary {
+                motion: m,
+                frequencies: c.len(),
+                chi_mean: mean,
+                chi_sd: sd,
+                chi_min: c.iter().copied().fold(f64::INFINITY, f64::min),
+                chi_max: c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            })
+        })
+        .collect()
+}
+
+/// Column names of the fitted-parameter file, in order.
+pub const PARAMS_COLUMNS: [&str; 14] = [
+    "motion",
+    "freq_hz",
+    "p",
+    "chi",
+    "r2",
+    "n",
+    "se_ln_p",
+    "se_chi",
+    "chi_ci95_lo",
+    "chi_ci95_hi",
+    "p_ci95_lo",
+    "p_ci95_hi",
+    "accel_min",
+    "accel_max",
+];
+
+/// Writes fitted parameters as CSV (columns [`PARAMS_COLUMNS`]).
+pub fn params_to_csv(fits: &[StevensFit]) -> String {
+    let mut s = PARAMS_COLUMNS.join(",");
+    s.push('\n');
+    for f in fits {
+        let v = [
+            f.freq_hz,
+            f.p,
+            f.chi,
+            f.r2,
+            f.n as f64,
+            f.se_ln_p,
+            f.se_chi,
+            f.chi_ci95_lo,
+            f.chi_ci95_hi,
+            f.p_ci95_lo,
+            f.p_ci95_hi,
+            f.accel_min,
+            f.accel_max,
+        ];
+        let cells: Vec<String> = v.iter().map(|x| fmt10(*x)).collect();
+        s.push_str(&format!("{},{}\n", f.motion, cells.join(",")));
+    }
+    s
+}
+
+fn fmt10(v: f64) -> String {
+    let r: f64 = format!("{v:.9e}").parse().unwrap_or(v);
+    format!("{r}")
+}
+
+/// Parses a fitted-parameter file. Required columns: `motion,freq_hz,p,chi`; `r2`, `n` and the
+/// uncertainty and range columns are read when present (a hand-written file may give p and χ
+/// only; its acceleration range is then unknown and never flagged).
+///
+/// # Errors
+/// [`PsychoError::File`] for an empty file or a missing column, [`PsychoError::Row`] for a bad
+/// value or a repeated (motion, frequency).
+pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
+    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
+    let headers = rdr
+        .headers()
+        .map_err(|e| PsychoError::File(format!("cannot read the header: {e}")))?
+        .clone();
+    let col = |name: &str| headers.iter().position(|h| h == name);
+    let need = |name: &str| {
+        col(name).ok_or_else(|| {
+            PsychoError::File(format!(
+                "missing column `{name}` (expected at least motion,freq_hz,p,chi)"
+            ))
+        })
+    };
+    let (cm, cf, cp, cc) = (need("motion")?, need("freq_hz")?, need("p")?, need("chi")?);
+    let mut out: Vec<StevensFit> = vec![];
+    for (i, rec) in rdr.records().enumerate() {
+        let row = i + 2;
+        let rec = rec.map_err(|e| PsychoError::Row { row, message: e.to_string() })?;
+        let num = |c: usize, name: &str| -> Result<f64> {
+            let s = rec.get(c).unwrap_or("");
+            let v: f64 = s.parse().map_err(|_| PsychoError::Row {
+                row,
+                message: format!("{name} = `{s}` is not a number"),
+            })?;
+            if !v.is_finite() {
+                return Err(PsychoError::Row {
+                    row,
+                    message: format!("{name} = {v}: expected a finite value"),
+                });
+            }
+            Ok(v)
+        };
+        let opt = |name: &str, default: f64| -> Result<f64> {
+            col(name).map(|c| num(c, name)).unwrap_or(Ok(default))
+        };
+        let m = rec.get(cm).unwrap_or("");
+        let motion = Motion::parse(m).ok_or_else(|| PsychoError::Row {
+            row,
+            message: format!("motion = `{m}`: expected heave, pitch or roll"),
+        })?;
+        let (freq_hz, p, chi) = (num(cf, "freq_hz")?, num(cp, "p")?, num(cc, "chi")?);
+        if freq_hz <= 0.0 || p <= 0.0 {
+            return Err(PsychoError::Row {
+                row,
+                message: format!("freq_hz = {freq_hz}, p = {p}: expected both > 0"),
+            });
+        }
+        if out
+            .iter()
+            .any(|f| f.motion == motion && (f.freq_hz - freq_hz).abs() <= FREQ_KEY_RTOL * freq_hz)
+        {
+            return Err(PsychoError::Row {
+                row,
+                message: format!("{motion} at {freq_hz} Hz appears twice"),
+            });
+        }
+        out.push(StevensFit {
+            motion,
+            freq_hz,
+            p,
+            chi,
+            r2: opt("r2", f64::NAN)?,
+            n: opt("n", 0.0)? as usize,
+            se_ln_p: opt("se_ln_p", 0.0)?,
+            se_chi: opt("se_chi", 0.0)?,
+            chi_ci95_lo: opt("chi_ci95_lo", chi)?,
+            chi_ci95_hi: opt("chi_ci95_hi", chi)?,
+            p_ci95_lo: opt("p_ci95_lo", p)?,
+            p_ci95_hi: opt("p_ci95_hi", p)?,
+            accel_min: opt("accel_min", 0.0)?,
+            accel_max: opt("accel_max", f64::INFINITY)?,
+        });
+    }
+    if out.is_empty() {
+        return Err(PsychoError::File("the parameters file has no rows".into()));
+    }
+    Ok(out)
+}
+
+/// Flags of a prediction. Each says why the value needs care; none changes it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub struct Flags {
+    /// The raw DCI is below 1, the bottom of Table 5's scale.
+    pub below_scale: bool,
+    /// The raw DCI is above 5, the top of Table 5's scale.
+    pub above_scale: bool,
+    /// The acceleration is outside the range of the fitted ratings at this frequency.
+    pub accel_outside_fit: bool,
+    /// The frequency is outside the fitted frequencies (only with extrapolation allowed).
+    pub freq_outside_fit: bool,
+}
+
+impl Flags {
+    /// `;`-separated names of the raised flags, empty if none.
+    pub fn to_text(self) -> String {
+        let mut v = vec![];
+        if self.below_scale {
+            v.push("below_scale");
+        }
+        if self.above_scale {
+            v.push("above_scale");
+        }
+        if self.accel_outside_fit {
+            v.push("accel_outside_fit");
+        }
+        if self.freq_outside_fit {
+            v.push("freq_outside_fit");
+        }
+        v.join(";")
+    }
+}
+
+/// A predicted discomfort index.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Prediction {
+    /// p(f)·a^χ(f).
+    pub raw: f64,
+    /// `raw` rounded to the nearest integer (Table 5's scale), not clipped.
+    pub rounded: f64,
+    /// Why the value needs care.
+    pub flags: Flags,
+    /// The constant used, p(f).
+    pub p: f64,
+    /// The exponent used, χ(f).
+    pub chi: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct MotionModel {
+    freqs: Vec<f64>,
+    chi: Vec<f64>,
+    accel_min: Vec<f64>,
+    accel_max: Vec<f64>,
+    /// Coefficients of ln p as a polynomial in ln f, lowest order first.
+    ln_p_poly: Vec<f64>,
+}
+
+/// Stevens parameters as a function of frequency, per motion: the model predictions use.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StevensModel {
+    motions: BTreeMap<Motion, MotionModel>,
+}
+
+/// Degree of the smooth ln p(ln f) polynomial.
+pub const SMOOTH_DEGREE: usize = 5;
+
+impl StevensModel {
+    /// Builds the model from fitted (or hand-written) parameters.
+    ///
+    /// # Errors
+    /// [`PsychoError::File`] if no parameters are given, or the smooth fit of p fails.
+    pub fn new(fits: &[StevensFit]) -> Result<Self> {
+        if fits.is_empty() {
+            return Err(PsychoError::File("no Stevens parameters".into()));
+        }
+        let mut motions = BTreeMap::new();
+        for m in Motion::ALL {
+            let mut f: Vec<&StevensFit> = fits.iter().filter(|x| x.motion == m).collect();
+            if f.is_empty() {
+                continue;
+            }
+            f.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
+            let lf: Vec<f64> = f.iter().map(|x| x.freq_hz.ln()).collect();
+            let lp: Vec<f64> = f.iter().map(|x| x.p.ln()).collect();
+            let deg = SMOOTH_DEGREE.min(f.len().saturating_sub(2)).min(f.len() - 1);
+            let ln_p_poly = poly_fit(&lf, &lp, deg)
+                .map_err(|e| PsychoError::File(format!("smooth p(f) for {m}: {e}")))?;
+            motions.insert(
+                m,
+                MotionModel {
+                    freqs: f.iter().map(|x| x.freq_hz).collect(),
+                    chi: f.iter().map(|x| x.chi).collect(),
+                    accel_min: f.iter().map(|x| x.accel_min).collect(),
+                    accel_max: f.iter().map(|x| x.accel_max).collect(),
+                    ln_p_poly,
+                },
+            );
+        }
+        Ok(Self { motions })
+    }
+
+    /// The motions the model covers.
+    pub fn motions(&self) -> Vec<Motion> {
+        self.motions.keys().copied().collect()
+    }
+
+    /// The fitted frequency range of a motion, Hz.
+    pub fn freq_range(&self, m: Motion) -> Option<(f64, f64)> {
+        let mm = self.motions.get(&m)?;
+        Some((mm.freqs[0], *mm.freqs.last()?))
+    }
+
+    /// The smooth constant p(f).
+    pub fn p_smooth(&self, m: Motion, freq_hz: f64) -> Option<f64> {
+        let mm = self.motions.get(&m)?;
+        let x = freq_hz.ln();
+        Some(mm.ln_p_poly.iter().rev().fold(0.0, |acc, c| acc * x + c).exp())
+    }
+
+    /// The exponent χ(f), linear between fitted frequencies (constant beyond the ends).
+    pub fn chi(&self, m: Motion, freq_hz: f64) -> Option<f64> {
+        let mm = self.motions.get(&m)?;
+        Some(interp(&mm.freqs, &mm.chi, freq_hz))
+    }
+
+    /// Predicts the discomfort index for motion `m` at `freq_hz` and acceleration `accel` (m/s²).
+    ///
+    /// # Errors
+    /// [`PsychoError::OutOfRange`] when the model has no parameters for `m`, when `accel` is not
+    /// finite and positive, or when `freq_hz` lies outside the fitted range and `extrapolate` is
+    /// false.
+    pub fn predict(
+        &self,
+        m: Motion,
+        freq_hz: f64,
+        accel: f64,
+        extrapolate: bool,
+    ) -> Result<Prediction> {
+        let mm = self
+            .motions
+            .get(&m)
+            .ok_or_else(|| PsychoError::OutOfRange(format!("no Stevens parameters for {m}")))?;
+        if !(accel.is_finite() && accel > 0.0) {
+            return Err(PsychoError::OutOfRange(format!(
+                "acceleration {accel} m/s² at {freq_hz} Hz ({m}): expected a finite value > 0"
+            )));
+        }
+        let (lo, hi) = (mm.freqs[0], mm.freqs[mm.freqs.len() - 1]);
+        let outside = freq_hz < lo * (1.0 - 1e-12) || freq_hz > hi * (1.0 + 1e-12);
+        if outside && !extrapolate {
+            return Err(PsychoError::OutOfRange(format!(
+                "{freq_hz} Hz is outside the fitted {m} frequencies {lo}–{hi} Hz (allow extrapolation to predict there)"
+            )));
+        }
+        let p = self.p_smooth(m, freq_hz).unwrap_or(f64::NAN);
+        let chi = interp(&mm.freqs, &mm.chi, freq_hz);
+        let raw = p * accel.powf(chi);
+        let amin = interp(&mm.freqs, &mm.accel_min, freq_hz);
+        let amax = interp(&mm.freqs, &mm.accel_max, freq_hz);
+        let flags = Flags {
+            below_scale: raw < 1.0,
+            above_scale: raw > 5.0,
+            accel_outside_fit: accel < amin || accel > amax,
+            freq_outside_fit: outside,
+        };
+        Ok(Prediction { raw, rounded: raw.round(), flags, p, chi })
+    }
+}
+
+/// Piecewise-linear interpolation, constant beyond the ends.
+fn interp(x: &[f64], y: &[f64], v: f64) -> f64 {
+    if v <= x[0] {
+        return y[0];
+    }
+    if v >= x[x.len() - 1] {
+        return y[y.len() - 1];
+    }
+    let k = x.partition_point(|a| *a <= v);
+    let (x0, x1, y0, y1) = (x[k - 1], x[k], y[k - 1], y[k]);
+    if !y0.is_finite() || !y1.is_finite() {
+        return if v - x0 < x1 - v { y0 } else { y1 };
+    }
+    y0 + (y1 - y0) * (v - x0) / (x1 - x0)
+}
+
+/// Least-squares polynomial of degree `deg` through (x, y), by QR on a scaled Vandermonde matrix.
+fn poly_fit(
+    x: &[f64],
+    y: &[f64],
+    deg: usize,
+) -> std::result::Result<Vec<f64>, ride_solver::SolveError> {
+    // centre and scale x for conditioning, then expand back to powers of x
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let half = x.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max).max(1e-12);
+    let u: Vec<f64> = x.iter().map(|v| (v - mean) / half).collect();
+    let a = Matrix::from_fn(n, deg + 1, |i, j| u[i].powi(j as i32));
+    let c = least_squares(&a, y)?.x;
+    // p(x) = Σ c_j ((x − mean)/half)^j, expanded by the binomial theorem
+    let mut out = vec![0.0; deg + 1];
+    for (j, cj) in c.iter().enumerate() {
+        for (k, o) in out.iter_mut().enumerate().take(j + 1) {
+            let binom = (0..k).fold(1.0, |b, i| b * (j - i) as f64 / (i + 1) as f64);
+            *o += cj * binom * (-mean).powi((j - k) as i32) / half.powi(j as i32);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn poly_fit_recovers_a_cubic() {
+        let x: Vec<f64> = (0..10).map(|i| 0.2 * i as f64).collect();
+        let y: Vec<f64> = x.iter().map(|v| 1.0 - 2.0 * v + 0.5 * v * v + 0.1 * v * v * v).collect();
+        let c = poly_fit(&x, &y, 3).unwrap();
+        for (a, b) in c.iter().zip([1.0, -2.0, 0.5, 0.1]) {
+            assert!((a - b).abs() < 1e-10, "{c:?}");
+        }
+    }
+
+    #[test]
+    fn interp_is_linear_inside_and_constant_outside() {
+        let (x, y) = ([1.0, 2.0, 4.0], [0.0, 1.0, 3.0]);
+        assert!((interp(&x, &y, 3.0) - 2.0).abs() < 1e-15);
+        assert!((interp(&x, &y, 0.5) - 0.0).abs() < 1e-15);
+        assert!((interp(&x, &y, 9.0) - 3.0).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,93 @@
+//! The synthetic in-situ ratings of `fixtures/stevens/`, **synthetic data**.
+//!
+//! Ibicek and Thite (2012, 2014) published discomfort curves, not ratings (NOTES.md note 15), so
+//! the toolkit ships a synthetic data set made from the statistics the paper reports:
+//!
+//! - exponents χ(f) = mean + A·sin(2π(f − 1)/9.5) over 1–15 Hz, with means 0.51 (heave), 0.47
+//!   (pitch), 0.57 (roll) and amplitudes chosen so that the standard deviation over frequency is
+//!   the paper's 0.05, 0.02 and 0.03 (A = sd·√2);
+//! - constants below 10: heave p = 0.5 + 3·|Wk(f)| (the ISO 2631-1 Wk shape, largest at 4–8 Hz),
+//!   pitch p = 2 + exp(−(ln(f/3)/0.5)²), roll p = 3 + 3·exp(−(f − 1)/3) (highest at low
+//!   frequency);
+//! - frequencies 1–15 Hz in 0.5 Hz steps; 7 acceleration levels per frequency, chosen so that the
+//!   true DCI runs from 1.2 to 4.8; 8 simulated subjects, each with a personal scale factor
+//!   exp(N(0, 0.08²)), and a rating noise exp(N(0, 0.06²)) on every rating.
+//!
+//! The generator is deterministic: ChaCha8 seeded with [`SEED`], normals by Box–Muller.
+
+use crate::iso2631::Weighting;
+use crate::stevens::Motion;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The seed of the committed fixture.
+pub const SEED: u64 = 20_140_801;
+
+/// Number of simulated subjects.
+pub const SUBJECTS: usize = 8;
+
+/// Acceleration levels per frequency.
+pub const LEVELS: usize = 7;
+
+/// The frequencies of the data set, Hz: 1–15 in 0.5 steps.
+pub fn frequencies() -> Vec<f64> {
+    (0..=28).map(|i| 1.0 + 0.5 * i as f64).collect()
+}
+
+/// The true exponent χ(f) of the generator.
+pub fn true_chi(m: Motion, f: f64) -> f64 {
+    let (mean, sd) = match m {
+        Motion::Heave => (0.51, 0.05),
+        Motion::Pitch => (0.47, 0.02),
+        Motion::Roll => (0.57, 0.03),
+    };
+    mean + sd * std::f64::consts::SQRT_2 * (2.0 * std::f64::consts::PI * (f - 1.0) / 9.5).sin()
+}
+
+/// The true constant p(f) of the generator.
+pub fn true_p(m: Motion, f: f64) -> f64 {
+    match m {
+        Motion::Heave => 0.5 + 3.0 * Weighting::Wk.magnitude(f),
+        Motion::Pitch => 2.0 + (-((f / 3.0).ln() / 0.5).powi(2)).exp(),
+        Motion::Roll => 3.0 + 3.0 * (-(f - 1.0) / 3.0).exp(),
+    }
+}
+
+fn normal(rng: &mut ChaCha8Rng) -> f64 {
+    // Box–Muller; 1 − u keeps the logarithm finite
+    let u1: f64 = 1.0 - rng.r#gen::<f64>();
+    let u2: f64 = rng.r#gen::<f64>();
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+}
+
+/// The synthetic ratings CSV: `subject,motion,freq_hz,accel,dci`, accelerations in m/s².
+pub fn ratings_csv(seed: u64) -> String {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let scale: Vec<f64> = (0..SUBJECTS).map(|_| (0.08 * normal(&mut rng)).exp()).collect();
+    let mut s = String::from("subject,motion,freq_hz,accel,dci\n");
+    for m in Motion::ALL {
+        for f in frequencies() {
+            let (p, chi) = (true_p(m, f), true_chi(m, f));
+            for (subject, k) in scale.iter().enumerate() {
+                for l in 0..LEVELS {
+                    let target = 1.2 + 3.6 * l as f64 / (LEVELS - 1) as f64;
+                    let a = (target / p).powf(1.0 / chi);
+                    let dci = k * p * a.powf(chi) * (0.06 * normal(&mut rng)).exp();
+                    s.push_str(&format!(
+                        "s{:02},{m},{f},{:.6},{:.4}\n",
+                        subject + 1,
+                        sig(a, 6),
+                        dci
+                    ));
+                }
+            }
+        }
+    }
+    s
+}
+
+fn sig(v: f64, digits: i32) -> f64 {
+    let e = v.abs().log10().floor() as i32;
+    let q = 10f64.powi(digits - 1 - e);
+    (v * q).round() / q
+}
