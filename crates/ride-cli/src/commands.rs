@@ -40,6 +40,70 @@ enum Command {
     },
     /// Write the synthetic Stevens ratings fixture (seeded, labelled synthetic) and its fit.
     MakeFixtures(MakeFixturesArgs),
+    /// Decompose four wheel inputs (FL RL RR FR) into heave, pitch, roll and the warp residual.
+    Decompose(DecomposeArgs),
+    /// Seat acceleration PSD and r.m.s. on an ISO 8608 random road.
+    RandomRoad(RandomRoadArgs),
+}
+
+#[derive(Debug, Args)]
+struct DecomposeArgs {
+    /// Track a, m.
+    #[arg(long)]
+    track: f64,
+    /// Wheelbase b, m.
+    #[arg(long)]
+    wheelbase: f64,
+    /// Wheel displacements x1 x2 x3 x4 (front-left, rear-left, rear-right, front-right), m.
+    #[arg(num_args = 4, required = true, allow_negative_numbers = true)]
+    wheels: Vec<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    format: Format,
+}
+
+#[derive(Debug, Args)]
+struct RandomRoadArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// ISO 8608 class A–H (geometric mean of the class).
+    #[arg(long, default_value = "C")]
+    class: String,
+    /// G_d(n0) in m³ instead of a class (n0 = 0.1 cycles/m).
+    #[arg(long)]
+    gd_n0: Option<f64>,
+    /// Waviness w.
+    #[arg(long, default_value_t = 2.0)]
+    waviness: f64,
+    /// Spatial band, cycles/m: lower end.
+    #[arg(long, default_value_t = 0.011)]
+    n_min: f64,
+    /// Spatial band, cycles/m: upper end.
+    #[arg(long, default_value_t = 2.83)]
+    n_max: f64,
+    /// Speed, m/s.
+    #[arg(long)]
+    speed: f64,
+    /// Left and right tracks: independent (same PSD, uncorrelated) or identical.
+    #[arg(long, default_value = "independent")]
+    tracks: String,
+    /// Lowest frequency, Hz (the band is also limited to the road's band at this speed).
+    #[arg(long, default_value_t = 0.5)]
+    f_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 80.0)]
+    f_max: f64,
+    /// Number of log-spaced frequencies.
+    #[arg(long, default_value_t = ride::random_road::DEFAULT_POINTS)]
+    points: usize,
+    /// Fitted Stevens parameters: adds the heave DCI of each one-third-octave band (JSON).
+    #[arg(long)]
+    stevens: Option<PathBuf>,
+    /// Output format: json (r.m.s. values) or csv (the PSD table).
+    #[arg(long, value_enum, default_value = "json")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
 }
 
 #[derive(Debug, Args)]
@@ -285,7 +349,118 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::FitStevens(a) => fit_stevens(a),
         Command::Iso2631 { what: Iso2631Command::Weighting(a) } => weighting(a),
         Command::MakeFixtures(a) => make_fixtures(a),
+        Command::Decompose(a) => decompose(a),
+        Command::RandomRoad(a) => random_road(a),
     }
+}
+
+fn decompose(a: DecomposeArgs) -> Result<()> {
+    let map = ride_road::wheel_map::WheelMap::new(a.track, a.wheelbase)
+        .map_err(|e| anyhow::anyhow!("--{e}"))?;
+    if let Some(x) = a.wheels.iter().find(|x| !x.is_finite()) {
+        bail!("wheel input {x}: expected finite displacements in m");
+    }
+    let d = map.decompose([a.wheels[0], a.wheels[1], a.wheels[2], a.wheels[3]]);
+    let text = match a.format {
+        Format::Csv => format!(
+            "heave,pitch,roll,residual_fl,residual_rl,residual_rr,residual_fr,residual_norm\n{}\n",
+            [
+                d.heave,
+                d.pitch,
+                d.roll,
+                d.residual[0],
+                d.residual[1],
+                d.residual[2],
+                d.residual[3],
+                d.residual_norm
+            ]
+            .map(ride::table::format_number)
+            .join(",")
+        ),
+        _ => json_text(&json!({
+            "heave": d.heave, "pitch": d.pitch, "roll": d.roll,
+            "residual": d.residual, "residual_norm": d.residual_norm,
+            "units": {"heave": "m", "pitch": "rad", "roll": "rad", "residual": "m"},
+        })),
+    };
+    emit(None, &text)
+}
+
+fn random_road(a: RandomRoadArgs) -> Result<()> {
+    use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+    let v = a.model.doc()?.build()?;
+    let gd = match a.gd_n0 {
+        Some(g) => g,
+        None => RoadClass::parse(&a.class).map_err(|e| anyhow::anyhow!("--class: {e}"))?.gd_n0(),
+    };
+    let road =
+        Iso8608::new(gd, a.waviness, a.n_min, a.n_max).map_err(|e| anyhow::anyhow!("road: {e}"))?;
+    let tracks = Tracks::parse(&a.tracks)
+        .with_context(|| format!("--tracks {}: expected independent or identical", a.tracks))?;
+    if !(a.speed.is_finite() && a.speed > 0.0) {
+        bail!("--speed = {}: expected a finite speed > 0 m/s", a.speed);
+    }
+    if a.points < 2 {
+        bail!("--points = {}: expected at least 2 points", a.points);
+    }
+    let r =
+        ride::random_road::seat_response(&v, &road, a.speed, tracks, a.f_min, a.f_max, a.points)?;
+    let mut t = Table::new(&["freq_hz", "road_psd", "seat_accel_psd"]);
+    for k in 0..r.freq_hz.len() {
+        t.push(vec![r.freq_hz[k], r.road_psd[k], r.seat_accel_psd[k]]);
+    }
+    let sig3 = |x: f64| -> f64 { format!("{x:.2e}").parse().unwrap_or(x) };
+    let text = match a.format {
+        Format::Csv => t.to_csv(),
+        _ => {
+            let mut j = json!({
+                "model": a.model.model,
+                "road": {"gd_n0_m3": road.gd_n0, "n0_cycles_per_m": road.n0, "waviness": road.waviness, "band_cycles_per_m": [road.n_min, road.n_max]},
+                "speed_mps": a.speed,
+                "tracks": a.tracks,
+                "band_hz": [r.band_hz.0, r.band_hz.1],
+                "points": r.freq_hz.len(),
+                "seat_accel_rms": sig3(r.seat_accel_rms),
+                "seat_accel_rms_wk": sig3(r.seat_accel_rms_wk),
+                "units": {"seat_accel_rms": "m/s²", "seat_accel_rms_wk": "m/s²"},
+            });
+            if let Some(p) = &a.stevens {
+                let model = load_stevens(p)?;
+                let bands = ride::random_road::third_octave_rms(&r, 1.0, 15.0);
+                let mut out = vec![];
+                for (c, rms) in bands {
+                    match model.predict(ride_psycho::stevens::Motion::Heave, c, rms, false) {
+                        Ok(pr) => out.push(json!({"centre_hz": c, "accel_rms": rms, "dci": pr.raw, "dci_rounded": pr.rounded, "flags": pr.flags.to_text()})),
+                        Err(e) => out.push(json!({"centre_hz": c, "accel_rms": rms, "error": e.to_string()})),
+                    }
+                }
+                j["dci_third_octave_heave"] = json!(out);
+            }
+            json_text(&j)
+        }
+    };
+    let fig = Figure {
+        id: "random-road".into(),
+        title: format!("Seat acceleration PSD at {} m/s", a.speed),
+        table: t,
+        plot: Plot::Lines {
+            x: "freq_hz".into(),
+            series: vec![Series::line("seat_accel_psd", "seat vertical acceleration")],
+            x_label: "Frequency (Hz)".into(),
+            y_label: "PSD ((m/s²)²/Hz)".into(),
+            x_scale: Scale::Log,
+            y_scale: Scale::Log,
+        },
+    };
+    a.out.write(&text, Some(fig))
+}
+
+/// Reads a fitted-parameter file into a prediction model.
+fn load_stevens(p: &Path) -> Result<ride_psycho::stevens::StevensModel> {
+    let text = read(p)?;
+    let fits =
+        ride_psycho::stevens::parse_params(&text).with_context(|| format!("{}", p.display()))?;
+    ride_psycho::stevens::StevensModel::new(&fits).with_context(|| format!("{}", p.display()))
 }
 
 fn read(path: &Path) -> Result<String> {

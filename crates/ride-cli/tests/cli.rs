@@ -312,3 +312,49 @@ fn iso2631_weighting_table() {
     fails(&["iso2631", "weighting", "--curve", "Wz", "--freqs", "1"], &["--curve Wz"]);
     fails(&["iso2631", "weighting", "--curve", "Wd", "--freqs", "0"], &["--freqs"]);
 }
+
+#[test]
+fn decompose_and_random_road() {
+    let j: serde_json::Value = serde_json::from_str(&ok(&[
+        "decompose",
+        "--track",
+        "1.5",
+        "--wheelbase",
+        "2.6",
+        "0.02",
+        "0.02",
+        "0.02",
+        "0.02",
+    ]))
+    .unwrap();
+    assert!((j["heave"].as_f64().unwrap() - 0.02).abs() < 1e-15);
+    assert_eq!(j["residual"].as_array().unwrap().len(), 4);
+    let j: serde_json::Value =
+        serde_json::from_str(&ok(&["random-road", FV, "--class", "C", "--speed", "20"])).unwrap();
+    assert!(
+        j["seat_accel_rms"].as_f64().unwrap() > 0.0
+            && j["seat_accel_rms_wk"].as_f64().unwrap() > 0.0
+    );
+    let csv = ok(&[
+        "random-road",
+        FV,
+        "--class",
+        "C",
+        "--speed",
+        "20",
+        "--points",
+        "100",
+        "--format",
+        "csv",
+    ]);
+    assert!(csv.starts_with("freq_hz,road_psd,seat_accel_psd\n"));
+    fails(&["decompose", "--track", "0", "--wheelbase", "2.6", "0", "0", "0", "0"], &["track = 0"]);
+    fails(&["random-road", FV, "--class", "Q", "--speed", "20"], &["road class `Q`"]);
+    fails(&["random-road", FV, "--speed=-3"], &["--speed = -3"]);
+    fails(
+        &["random-road", FV, "--speed", "20", "--f-min", "60", "--f-max", "40"],
+        &["--f-min = 60"],
+    );
+    fails(&["random-road", FV, "--speed", "nan"], &["--speed"]);
+    fails(&["random-road", MX, "--speed", "20"], &["full_vehicle"]);
+}

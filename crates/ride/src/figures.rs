@@ -46,7 +46,7 @@ pub struct FigureSet {
 
 /// The figure groups, by the id users pass to `--only`.
 pub const FIGURE_IDS: &[&str] =
-    &["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "table3"];
+    &["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "table3", "roadC"];
 
 fn grid(f0: f64, f1: f64, step: f64) -> Result<FrequencyGrid> {
     let n = ((f1 - f0) / step).round() as usize + 1;
@@ -103,6 +103,11 @@ pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
     }
     if want("table3") {
         let (fig, summary) = table3(fx)?;
+        out.figures.push(fig);
+        out.summary.extend(summary);
+    }
+    if want("roadC") {
+        let (fig, summary) = road_c(fx)?;
         out.figures.push(fig);
         out.summary.extend(summary);
     }
@@ -519,6 +524,56 @@ fn table3(fx: &Fixtures) -> Result<(Figure, Map<String, Value>)> {
             y_label: "Model natural frequency (Hz)".into(),
             x_scale: Scale::Linear,
             y_scale: Scale::Linear,
+        },
+    };
+    Ok((fig, summary))
+}
+
+/// Beyond the paper: seat vertical acceleration PSD on an ISO 8608 class C road at 20 m/s
+/// (independent tracks), Table 4 vehicle with and without top mounts.
+fn road_c(fx: &Fixtures) -> Result<(Figure, Map<String, Value>)> {
+    use crate::random_road::{DEFAULT_POINTS, seat_response};
+    use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+    let doc = fx.vehicle("full-vehicle")?;
+    let with = doc.build()?;
+    let mut no_tm = doc.clone();
+    for axle in ["front", "rear"] {
+        no_tm.remove(&format!("{axle}.top_mount_stiffness"));
+    }
+    let without = no_tm.build()?;
+    let road = Iso8608::class(RoadClass::C);
+    let a = seat_response(&with, &road, 20.0, Tracks::Independent, 0.5, 80.0, DEFAULT_POINTS)?;
+    let b = seat_response(&without, &road, 20.0, Tracks::Independent, 0.5, 80.0, DEFAULT_POINTS)?;
+    let mut t = Table::new(&["freq_hz", "road_psd", "with_top_mount", "without_top_mount"]);
+    for k in 0..a.freq_hz.len() {
+        t.push(vec![a.freq_hz[k], a.road_psd[k], a.seat_accel_psd[k], b.seat_accel_psd[k]]);
+    }
+    let mut summary = Map::new();
+    summary.insert(
+        "random_road_class_c_20mps".into(),
+        json!({
+            "tracks": "independent",
+            "band_hz": [a.band_hz.0, a.band_hz.1],
+            "with_top_mount": {"seat_accel_rms": a.seat_accel_rms, "seat_accel_rms_wk": a.seat_accel_rms_wk},
+            "without_top_mount": {"seat_accel_rms": b.seat_accel_rms, "seat_accel_rms_wk": b.seat_accel_rms_wk},
+        }),
+    );
+    let fig = Figure {
+        id: "roadC".into(),
+        title:
+            "Seat vertical acceleration PSD, ISO 8608 class C road at 20 m/s (independent tracks)"
+                .into(),
+        table: t,
+        plot: Plot::Lines {
+            x: "freq_hz".into(),
+            series: vec![
+                Series::line("with_top_mount", "with top mounts (Maxwell)"),
+                Series::line("without_top_mount", "without top mounts (Kelvin-Voigt)"),
+            ],
+            x_label: "Frequency (Hz)".into(),
+            y_label: "Seat acceleration PSD ((m/s²)²/Hz)".into(),
+            x_scale: Scale::Log,
+            y_scale: Scale::Log,
         },
     };
     Ok((fig, summary))

@@ -11,6 +11,7 @@
 //! | [`response`] | frequency responses in parallel over frequencies, refined resonance peaks |
 //! | [`sweep`] | one-factor parameter sweeps in parallel over values |
 //! | [`modes`] | modal analysis and calibration of vehicle files |
+//! | [`random_road`] | seat acceleration PSD and r.m.s. on ISO 8608 random roads |
 //! | [`figures`] | every figure of the paper as a table and a plot, and `summary.json` |
 //! | [`table`] | tables and plot descriptions |
 //!
@@ -47,6 +48,7 @@ mod error;
 pub mod figures;
 pub mod grid;
 pub mod modes;
+pub mod random_road;
 pub mod response;
 pub mod sweep;
 pub mod table;

@@ -236,6 +236,20 @@ impl VehicleDoc {
         Ok(())
     }
 
+    /// Removes an optional key (for example `front.top_mount_stiffness`, which turns a Maxwell
+    /// corner into a Kelvin-Voigt one). Returns whether it was there.
+    pub fn remove(&mut self, key: &str) -> bool {
+        let parts: Vec<&str> = key.split('.').collect();
+        let mut t = &mut self.table;
+        for p in &parts[..parts.len() - 1] {
+            match t.get_mut(*p) {
+                Some(toml::Value::Table(next)) => t = next,
+                _ => return false,
+            }
+        }
+        t.remove(parts[parts.len() - 1]).is_some()
+    }
+
     /// Checks the document and builds the model.
     ///
     /// # Errors

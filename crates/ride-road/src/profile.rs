@@ -1,0 +1,95 @@
+//! Time- or space-domain road profiles and their spectra.
+
+use crate::spectrum::Iso8608;
+use crate::{Result, RoadError, positive};
+use num_complex::Complex64 as C64;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rustfft::FftPlanner;
+use std::f64::consts::PI;
+
+/// A profile z(x) of a road of length `length` m sampled every `dx` m, as a sum of harmonics at
+/// n_k = k/L with amplitudes √(2·G_d(n_k)·Δn) and phases uniform on [0, 2π) from a ChaCha8 RNG
+/// seeded with `seed`. Computed by one inverse FFT; periodic over L.
+///
+/// # Errors
+/// [`RoadError::Invalid`] for a non-positive length or step, or a step above the band's Nyquist
+/// spacing 1/(2·n_max).
+pub fn generate(road: &Iso8608, length: f64, dx: f64, seed: u64) -> Result<Vec<f64>> {
+    positive("length", length, "m")?;
+    positive("dx", dx, "m")?;
+    if dx > 0.5 / road.n_max {
+        return Err(RoadError::Invalid {
+            name: "dx".into(),
+            value: dx,
+            expected: format!(
+                "≤ {} m (half the shortest wavelength of the band)",
+                0.5 / road.n_max
+            ),
+        });
+    }
+    let n = (length / dx).round() as usize;
+    let dn = 1.0 / (n as f64 * dx);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut spec = vec![C64::new(0.0, 0.0); n];
+    for (k, s) in spec.iter_mut().enumerate().take(n / 2).skip(1) {
+        let nk = k as f64 * dn;
+        let phase = 2.0 * PI * rng.r#gen::<f64>();
+        let amp = (2.0 * road.spatial_psd(nk) * dn).sqrt();
+        *s = C64::from_polar(amp, phase);
+    }
+    FftPlanner::new().plan_fft_inverse(n).process(&mut spec);
+    Ok(spec.iter().map(|z| z.re).collect())
+}
+
+/// One-sided PSD of a sampled signal by Welch's method: Hann windows of `segment` samples with
+/// 50 % overlap, averaged. Returns (frequencies, PSD) with the frequency in cycles per unit of
+/// `dx` (cycles/m for a profile sampled every dx m, Hz for a time series sampled every dt s) and
+/// the PSD in units²·(unit of dx).
+///
+/// # Errors
+/// [`RoadError::Invalid`] if the segment is shorter than 8 samples or longer than the signal, or
+/// dx ≤ 0.
+pub fn welch(x: &[f64], dx: f64, segment: usize) -> Result<(Vec<f64>, Vec<f64>)> {
+    positive("dx", dx, "m")?;
+    if segment < 8 || segment > x.len() {
+        return Err(RoadError::Invalid {
+            name: "segment".into(),
+            value: segment as f64,
+            expected: format!("8 to {} samples", x.len()),
+        });
+    }
+    let w: Vec<f64> =
+        (0..segment).map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / segment as f64).cos()).collect();
+    let u: f64 = w.iter().map(|v| v * v).sum();
+    let fft = FftPlanner::new().plan_fft_forward(segment);
+    let step = segment / 2;
+    let mut acc = vec![0.0; segment / 2 + 1];
+    let mut count = 0;
+    let mut buf = vec![C64::new(0.0, 0.0); segment];
+    let mut start = 0;
+    while start + segment <= x.len() {
+        let seg = &x[start..start + segment];
+        let mean = seg.iter().sum::<f64>() / segment as f64;
+        for (b, (v, wi)) in buf.iter_mut().zip(seg.iter().zip(&w)) {
+            *b = C64::new((v - mean) * wi, 0.0);
+        }
+        fft.process(&mut buf);
+        for (k, a) in acc.iter_mut().enumerate() {
+            *a += buf[k].norm_sqr();
+        }
+        count += 1;
+        start += step;
+    }
+    let scale = dx / (u * count as f64);
+    let freqs: Vec<f64> = (0..acc.len()).map(|k| k as f64 / (segment as f64 * dx)).collect();
+    let psd: Vec<f64> = acc
+        .iter()
+        .enumerate()
+        .map(|(k, a)| {
+            let one_sided = if k == 0 || 2 * k == segment { 1.0 } else { 2.0 };
+            one_sided * a * scale
+        })
+        .collect();
+    Ok((freqs, psd))
+}

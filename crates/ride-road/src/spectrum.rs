@@ -1,0 +1,195 @@
+//! Road input spectra: constant-velocity harmonics and ISO 8608 random roads.
+//!
+//! ISO 8608 gives the one-sided displacement PSD of a road profile over spatial frequency n
+//! (cycles/m) as `G_d(n) = G_d(n₀)·(n/n₀)^(−w)`, n₀ = 0.1 cycles/m, w = 2 by default, over a band
+//! (default 0.011–2.83 cycles/m, the standard's tables). At speed V (m/s) the temporal
+//! frequency is f = V·n and the one-sided temporal PSD is `G(f) = G_d(f/V)/V` (m²/Hz). For w = 2
+//! the velocity PSD (2πf)²·G(f) = (2π n₀)²·G_d(n₀)·V is flat: the paper's constant velocity road.
+//! Classes stand for their geometric mean unless G_d(n₀) is given.
+
+use crate::{Result, RoadError, positive};
+use std::f64::consts::PI;
+
+/// An ISO 8608 road class.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum RoadClass {
+    /// G_d(n₀) = 16e-6 m³.
+    A,
+    /// 64e-6 m³.
+    B,
+    /// 256e-6 m³.
+    C,
+    /// 1024e-6 m³.
+    D,
+    /// 4096e-6 m³.
+    E,
+    /// 16384e-6 m³.
+    F,
+    /// 65536e-6 m³.
+    G,
+    /// 262144e-6 m³.
+    H,
+}
+
+impl RoadClass {
+    /// Parses `A` … `H` (either case).
+    ///
+    /// # Errors
+    /// [`RoadError::UnknownClass`] otherwise.
+    pub fn parse(s: &str) -> Result<Self> {
+        Ok(match s.trim().to_ascii_uppercase().as_str() {
+            "A" => Self::A,
+            "B" => Self::B,
+            "C" => Self::C,
+            "D" => Self::D,
+            "E" => Self::E,
+            "F" => Self::F,
+            "G" => Self::G,
+            "H" => Self::H,
+            _ => return Err(RoadError::UnknownClass(s.into())),
+        })
+    }
+
+    /// The geometric-mean G_d(n₀) of the class, m³ (ISO 8608 table; 16e-6·4^k for class k).
+    pub fn gd_n0(self) -> f64 {
+        16e-6 * 4f64.powi(self as i32)
+    }
+}
+
+/// An ISO 8608 random road.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Iso8608 {
+    /// G_d(n₀), m³.
+    pub gd_n0: f64,
+    /// Reference spatial frequency n₀, cycles/m.
+    pub n0: f64,
+    /// Waviness w.
+    pub waviness: f64,
+    /// Lower end of the spatial band, cycles/m.
+    pub n_min: f64,
+    /// Upper end of the spatial band, cycles/m.
+    pub n_max: f64,
+}
+
+/// The standard's default spatial band, cycles/m.
+pub const DEFAULT_BAND: (f64, f64) = (0.011, 2.83);
+
+impl Iso8608 {
+    /// A road of the given class (geometric mean), w = 2, default band.
+    pub fn class(c: RoadClass) -> Self {
+        Self {
+            gd_n0: c.gd_n0(),
+            n0: 0.1,
+            waviness: 2.0,
+            n_min: DEFAULT_BAND.0,
+            n_max: DEFAULT_BAND.1,
+        }
+    }
+
+    /// A road with a given G_d(n₀) (m³), waviness and band.
+    ///
+    /// # Errors
+    /// [`RoadError::Invalid`] for a non-positive G_d(n₀) or band end, or a non-finite waviness;
+    /// [`RoadError::Band`] unless n_min < n_max.
+    pub fn new(gd_n0: f64, waviness: f64, n_min: f64, n_max: f64) -> Result<Self> {
+        positive("gd_n0", gd_n0, "m³")?;
+        positive("n_min", n_min, "cycles/m")?;
+        positive("n_max", n_max, "cycles/m")?;
+        if !waviness.is_finite() {
+            return Err(RoadError::Invalid {
+                name: "waviness".into(),
+                value: waviness,
+                expected: "a finite value".into(),
+            });
+        }
+        if n_min >= n_max {
+            return Err(RoadError::Band(format!(
+                "spatial band {n_min}–{n_max} cycles/m: expected n_min < n_max"
+            )));
+        }
+        Ok(Self { gd_n0, n0: 0.1, waviness, n_min, n_max })
+    }
+
+    /// Spatial displacement PSD G_d(n), m³ (zero outside the band).
+    pub fn spatial_psd(&self, n: f64) -> f64 {
+        if n < self.n_min || n > self.n_max {
+            0.0
+        } else {
+            self.gd_n0 * (n / self.n0).powf(-self.waviness)
+        }
+    }
+
+    /// Temporal displacement PSD G(f) = G_d(f/V)/V at speed V, m²/Hz (zero outside the band).
+    pub fn temporal_psd(&self, f: f64, speed: f64) -> f64 {
+        self.spatial_psd(f / speed) / speed
+    }
+
+    /// The temporal band [V·n_min, V·n_max], Hz.
+    pub fn temporal_band(&self, speed: f64) -> (f64, f64) {
+        (self.n_min * speed, self.n_max * speed)
+    }
+
+    /// Variance of the profile elevation over the band, ∫ G_d(n) dn, m² (closed form).
+    pub fn displacement_variance(&self) -> f64 {
+        let (w, a, b) = (self.waviness, self.n_min, self.n_max);
+        let c = self.gd_n0 * self.n0.powf(w);
+        if (w - 1.0).abs() < 1e-12 {
+            c * (b / a).ln()
+        } else {
+            c * (b.powf(1.0 - w) - a.powf(1.0 - w)) / (1.0 - w)
+        }
+    }
+
+    /// Variance of the vertical velocity at speed V over the temporal band between f1 and f2 (Hz,
+    /// clipped to the band), ∫ (2πf)² G(f) df, (m/s)² (closed form).
+    pub fn velocity_variance(&self, speed: f64, f1: f64, f2: f64) -> f64 {
+        let (lo, hi) = self.temporal_band(speed);
+        let (a, b) = (f1.max(lo), f2.min(hi));
+        if a >= b {
+            return 0.0;
+        }
+        // (2πf)²·G_d(n₀)(f/(V n₀))^(−w)/V integrated in f
+        let w = self.waviness;
+        let c = (2.0 * PI).powi(2) * self.gd_n0 * (speed * self.n0).powf(w) / speed;
+        let e = 3.0 - w;
+        if e.abs() < 1e-12 { c * (b / a).ln() } else { c * (b.powf(e) - a.powf(e)) / e }
+    }
+}
+
+/// Left and right tracks of a random road.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Tracks {
+    /// Both tracks see the same profile (fully coherent).
+    Identical,
+    /// Same PSD, uncorrelated (the default: the other bound).
+    #[default]
+    Independent,
+}
+
+impl Tracks {
+    /// Parses `identical` or `independent`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "identical" => Some(Self::Identical),
+            "independent" => Some(Self::Independent),
+            _ => None,
+        }
+    }
+}
+
+/// The delay of the rear wheels behind the front ones, wheelbase/V, s.
+///
+/// # Errors
+/// [`RoadError::Invalid`] for a non-positive wheelbase or speed.
+pub fn wheelbase_delay(wheelbase: f64, speed: f64) -> Result<f64> {
+    positive("wheelbase", wheelbase, "m")?;
+    positive("speed", speed, "m/s")?;
+    Ok(wheelbase / speed)
+}
+
+/// Displacement amplitude v/ω (m) of a harmonic with constant velocity amplitude v (m/s) at
+/// `freq_hz` (eq. 9 and NOTES.md note 11; the paper uses v = 0.05 m/s).
+pub fn constant_velocity_displacement(v: f64, freq_hz: f64) -> f64 {
+    v / (2.0 * PI * freq_hz)
+}
