@@ -44,6 +44,59 @@ enum Command {
     Decompose(DecomposeArgs),
     /// Seat acceleration PSD and r.m.s. on an ISO 8608 random road.
     RandomRoad(RandomRoadArgs),
+    /// Seat acceleration and predicted discomfort per frequency for heave, pitch or roll input.
+    Predict(PredictArgs),
+    /// Run a study file of variants (named, swept or full-factorial) and compare them.
+    Study(StudyArgs),
+}
+
+#[derive(Debug, Args)]
+struct PredictArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Fitted Stevens parameters (columns motion,freq_hz,p,chi,...), e.g. from `ride fit-stevens`.
+    #[arg(long)]
+    stevens: PathBuf,
+    /// heave, pitch, roll or all.
+    #[arg(long, default_value = "all")]
+    input: String,
+    /// Velocity amplitude at each wheel, m/s.
+    #[arg(long, default_value_t = ride::pipeline::DEFAULT_VELOCITY)]
+    velocity: f64,
+    /// The stimulus DOF whose acceleration is rated (default: seat_bounce, the occupant's vertical acceleration).
+    #[arg(long, default_value = "seat_bounce")]
+    stimulus: String,
+    /// Predict at frequencies outside the fitted range (flagged) instead of failing.
+    #[arg(long)]
+    extrapolate: bool,
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 1.0)]
+    f_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 15.0)]
+    f_max: f64,
+    /// Number of frequencies.
+    #[arg(long, default_value_t = 281)]
+    points: usize,
+    /// Explicit frequencies, Hz, comma separated.
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["f_min", "f_max", "points"])]
+    freqs: Option<Vec<f64>>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Args)]
+struct StudyArgs {
+    /// The study file (TOML); see `ride_study` docs or fixtures/studies/.
+    study: PathBuf,
+    /// Write the per-variant summary (JSON) here.
+    #[arg(long, value_name = "FILE.json")]
+    summary: Option<PathBuf>,
+    #[command(flatten)]
+    out: OutArgs,
 }
 
 #[derive(Debug, Args)]
@@ -351,7 +404,176 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::MakeFixtures(a) => make_fixtures(a),
         Command::Decompose(a) => decompose(a),
         Command::RandomRoad(a) => random_road(a),
+        Command::Predict(a) => predict(a),
+        Command::Study(a) => study(a),
     }
+}
+
+fn predict(a: PredictArgs) -> Result<()> {
+    use ride::pipeline::{Settings, Stimulus, predict_patterns};
+    use ride_psycho::stevens::Motion;
+    let v = a.model.doc()?.build()?;
+    let model = load_stevens(&a.stevens)?;
+    let inputs: Vec<Motion> = match a.input.as_str() {
+        "all" => Motion::ALL.to_vec(),
+        s => vec![
+            Motion::parse(s)
+                .with_context(|| format!("--input {s}: expected heave, pitch, roll or all"))?,
+        ],
+    };
+    let grid = match &a.freqs {
+        Some(f) => FrequencyGrid::from_list(f.clone())?,
+        None => FrequencyGrid::new(a.f_min, a.f_max, a.points, Spacing::Linear)?,
+    };
+    let stimulus = if a.stimulus == "seat_bounce" {
+        Stimulus::SeatVertical
+    } else {
+        Stimulus::Dof(a.stimulus.clone())
+    };
+    let s = Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate };
+    let curves = predict_patterns(&v, &inputs, &model, &s)?;
+    let text = match a.format {
+        Format::Json => json_text(&json!({
+            "model": a.model.model,
+            "stevens": a.stevens,
+            "velocity_mps": a.velocity,
+            "stimulus": a.stimulus,
+            "curves": curves.iter().map(|c| json!({
+                "input": c.input.to_string(),
+                "peak_dci": c.peak_dci(),
+                "mean_dci": c.mean_dci(),
+                "points": c.points.iter().map(|p| json!({
+                    "freq_hz": p.freq_hz, "accel": p.accel, "accel_wk": p.accel_wk,
+                    "dci": p.dci.raw, "dci_rounded": p.dci.rounded, "flags": p.dci.flags.to_text(),
+                    "p": p.dci.p, "chi": p.dci.chi,
+                })).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+        })),
+        _ => {
+            let mut s = String::from("input,freq_hz,accel,dci,dci_rounded,flags,accel_wk\n");
+            for c in &curves {
+                for p in &c.points {
+                    let n = ride::table::format_number;
+                    s.push_str(&format!(
+                        "{},{},{},{},{},{},{}\n",
+                        c.input,
+                        n(p.freq_hz),
+                        n(p.accel),
+                        n(p.dci.raw),
+                        n(p.dci.rounded),
+                        p.dci.flags.to_text(),
+                        n(p.accel_wk)
+                    ));
+                }
+            }
+            s
+        }
+    };
+    let mut t = Table::new(&["freq_hz", "heave", "pitch", "roll"]);
+    let get = |m: Motion, k: usize| {
+        curves.iter().find(|c| c.input == m).map_or(f64::NAN, |c| c.points[k].dci.raw)
+    };
+    for (k, f) in s.grid.freqs().iter().enumerate() {
+        t.push(vec![*f, get(Motion::Heave, k), get(Motion::Pitch, k), get(Motion::Roll, k)]);
+    }
+    let series = inputs.iter().map(|m| Series::line(m.name(), &format!("{m} input"))).collect();
+    let fig = Figure {
+        id: "predict".into(),
+        title: format!("Predicted DCI, {} m/s at every wheel", a.velocity),
+        table: t,
+        plot: Plot::Lines {
+            x: "freq_hz".into(),
+            series,
+            x_label: "Frequency (Hz)".into(),
+            y_label: "DCI (raw)".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    a.out.write(&text, Some(fig))
+}
+
+fn study(a: StudyArgs) -> Result<()> {
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+    use std::io::IsTerminal;
+    let st = ride::study::Study::read(&a.study)?;
+    // a progress bar on a terminal, shown once the run has taken a second
+    let bar =
+        ProgressBar::with_draw_target(Some(st.variants.len() as u64), ProgressDrawTarget::hidden());
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} variants ({elapsed})")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message("study");
+    let start = std::time::Instant::now();
+    let tty = std::io::stderr().is_terminal();
+    let shown = std::sync::atomic::AtomicBool::new(false);
+    let tick = || {
+        if tty
+            && start.elapsed().as_secs_f64() > 1.0
+            && !shown.swap(true, std::sync::atomic::Ordering::Relaxed)
+        {
+            bar.set_draw_target(ProgressDrawTarget::stderr());
+        }
+        bar.inc(1);
+    };
+    let results = st.run(&tick)?;
+    bar.finish_and_clear();
+    let mut csv = String::from("variant,freq_hz,accel,accel_wk,dci,dci_rounded,flags\n");
+    let n = ride::table::format_number;
+    for r in &results {
+        for p in &r.curve.points {
+            csv.push_str(&format!(
+                "{},{},{},{},{},{},{}\n",
+                r.name,
+                n(p.freq_hz),
+                n(p.accel),
+                n(p.accel_wk),
+                n(p.dci.raw),
+                n(p.dci.rounded),
+                p.dci.flags.to_text()
+            ));
+        }
+    }
+    let summary = json_text(&json!({
+        "study": a.study,
+        "input": st.input.to_string(),
+        "stevens": st.stevens_path,
+        "variants": results.iter().map(|r| json!({
+            "name": r.name, "overrides": r.overrides, "peak_dci": r.peak_dci, "mean_dci": r.mean_dci,
+            "better_than_baseline_hz": r.better_than_baseline_hz,
+        })).collect::<Vec<_>>(),
+    }));
+    let cols: Vec<String> = std::iter::once("freq_hz".to_string())
+        .chain(results.iter().map(|r| r.name.clone()))
+        .collect();
+    let mut t = Table::new(&cols.iter().map(String::as_str).collect::<Vec<_>>());
+    for (k, f) in st.settings.grid.freqs().iter().enumerate() {
+        let mut row = vec![*f];
+        row.extend(results.iter().map(|r| r.curve.points[k].dci.raw));
+        t.push(row);
+    }
+    let fig = Figure {
+        id: "study".into(),
+        title: format!("{}: predicted DCI per variant ({} input)", a.study.display(), st.input),
+        table: t,
+        plot: Plot::Lines {
+            x: "freq_hz".into(),
+            series: results.iter().map(|r| Series::line(&r.name, &r.name)).collect(),
+            x_label: "Frequency (Hz)".into(),
+            y_label: "DCI (raw)".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    // everything is computed: write the summary, then the table and the plot
+    if let Some(p) = &a.summary {
+        write_atomic(p, &summary)?;
+    } else {
+        eprint!("{summary}");
+    }
+    a.out.write(&csv, Some(fig))
 }
 
 fn decompose(a: DecomposeArgs) -> Result<()> {

@@ -358,3 +358,92 @@ fn decompose_and_random_road() {
     fails(&["random-road", FV, "--speed", "nan"], &["--speed"]);
     fails(&["random-road", MX, "--speed", "20"], &["full_vehicle"]);
 }
+
+#[test]
+fn predict_gives_two_root_a_for_a_constant_power_law() {
+    let params = tmp_model(
+        "p2.csv",
+        "motion,freq_hz,p,chi\nheave,1,2,0.5\nheave,15,2,0.5\npitch,1,2,0.5\npitch,15,2,0.5\nroll,1,2,0.5\nroll,15,2,0.5\n",
+    );
+    let s = ok(&[
+        "predict",
+        FV,
+        "--stevens",
+        params.to_str().unwrap(),
+        "--input",
+        "all",
+        "--f-min",
+        "1",
+        "--f-max",
+        "15",
+        "--points",
+        "29",
+    ]);
+    let mut lines = s.lines();
+    assert_eq!(lines.next().unwrap(), "input,freq_hz,accel,dci,dci_rounded,flags,accel_wk");
+    let mut n = 0;
+    for l in lines {
+        let c: Vec<&str> = l.split(',').collect();
+        let (a, d, r): (f64, f64, f64) =
+            (c[2].parse().unwrap(), c[3].parse().unwrap(), c[4].parse().unwrap());
+        // printed to 10 significant digits
+        assert!((d - 2.0 * a.sqrt()).abs() <= 2e-9 * d, "{l}");
+        assert!((r - d.round()).abs() < 1e-12);
+        assert_eq!(c[5].contains("below_scale"), d < 1.0, "{l}");
+        assert_eq!(c[5].contains("above_scale"), d > 5.0, "{l}");
+        n += 1;
+    }
+    assert_eq!(n, 3 * 29);
+}
+
+#[test]
+fn predict_and_study_errors_leave_no_output() {
+    let dir = std::env::temp_dir().join(format!("ride-cli-pred-{}", std::process::id()));
+    let out = dir.join("p.csv");
+    let o = out.to_str().unwrap();
+    let sp = "fixtures/stevens/synthetic-params.csv";
+    fails(&["predict", FV, "--stevens", "fixtures/stevens/none.csv", "--out", o], &["none.csv"]);
+    let bad = tmp_model("badp.csv", "motion,freq_hz,chi\nheave,1,0.5\n");
+    fails(
+        &["predict", FV, "--stevens", bad.to_str().unwrap(), "--out", o],
+        &["badp.csv", "missing column `p`"],
+    );
+    fails(
+        &["predict", FV, "--stevens", sp, "--f-min", "0.5", "--f-max", "10", "--out", o],
+        &["0.5 Hz is outside", "--extrapolate"],
+    );
+    fails(&["predict", FV, "--stevens", sp, "--set", "seat.nope=1", "--out", o], &["seat.nope"]);
+    fails(&["predict", FV, "--stevens", sp, "--velocity", "0", "--out", o], &["--velocity = 0"]);
+    fails(&["predict", FV, "--stevens", sp, "--input", "yaw", "--out", o], &["--input yaw"]);
+    assert!(!out.exists(), "a failed run leaves no output file");
+    ok(&[
+        "predict",
+        FV,
+        "--stevens",
+        sp,
+        "--f-min",
+        "0.5",
+        "--f-max",
+        "10",
+        "--extrapolate",
+        "--out",
+        o,
+    ]);
+    assert!(std::fs::read_to_string(&out).unwrap().contains("freq_outside_fit"));
+    let study = tmp_model("s.toml", "[study]\nvehicle = \"x.toml\"\n");
+    fails(
+        &["study", study.to_str().unwrap(), "--out", dir.join("s.csv").to_str().unwrap()],
+        &["s.toml", "missing field `stevens`"],
+    );
+    assert!(!dir.join("s.csv").exists());
+    let s = ok(&[
+        "study",
+        "fixtures/studies/seat-variants.toml",
+        "--summary",
+        dir.join("s.json").to_str().unwrap(),
+    ]);
+    assert!(s.starts_with("variant,freq_hz,accel,accel_wk,dci,dci_rounded,flags\n"));
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("s.json")).unwrap()).unwrap();
+    assert_eq!(j["variants"].as_array().unwrap().len(), 3);
+}

@@ -569,7 +569,7 @@ impl StevensModel {
     ///
     /// # Errors
     /// [`PsychoError::OutOfRange`] when the model has no parameters for `m`, when `accel` is not
-    /// finite and positive, or when `freq_hz` lies outside the fitted range and `extrapolate` is
+    /// finite and ≥ 0, or when `freq_hz` lies outside the fitted range and `extrapolate` is
     /// false.
     pub fn predict(
         &self,
@@ -582,16 +582,17 @@ impl StevensModel {
             .motions
             .get(&m)
             .ok_or_else(|| PsychoError::OutOfRange(format!("no Stevens parameters for {m}")))?;
-        if !(accel.is_finite() && accel > 0.0) {
+        // a = 0 (no stimulus, e.g. the pitch part of a pure heave input) predicts DCI = 0, flagged
+        if !(accel.is_finite() && accel >= 0.0) {
             return Err(PsychoError::OutOfRange(format!(
-                "acceleration {accel} m/s² at {freq_hz} Hz ({m}): expected a finite value > 0"
+                "acceleration {accel} m/s² at {freq_hz} Hz ({m}): expected a finite value ≥ 0"
             )));
         }
         let (lo, hi) = (mm.freqs[0], mm.freqs[mm.freqs.len() - 1]);
         let outside = freq_hz < lo * (1.0 - 1e-12) || freq_hz > hi * (1.0 + 1e-12);
         if outside && !extrapolate {
             return Err(PsychoError::OutOfRange(format!(
-                "{freq_hz} Hz is outside the fitted {m} frequencies {lo}–{hi} Hz (allow extrapolation to predict there)"
+                "{freq_hz} Hz is outside the fitted {m} frequencies {lo}–{hi} Hz; extrapolation must be asked for explicitly (--extrapolate)"
             )));
         }
         let p = self.p_smooth(m, freq_hz).unwrap_or(f64::NAN);

@@ -67,7 +67,7 @@ pub enum SolveError {
         n: usize,
         /// Smallest |U_ii| of the LU factor.
         min_pivot: f64,
-        /// The tolerance it was compared against, n·ε·max|D_ij|·16.
+        /// The tolerance it was compared against, 1024·n·ε·max|D_ij|.
         tolerance: f64,
     },
     /// The matrix has no columns of full rank for a least-squares problem.
@@ -92,8 +92,10 @@ pub enum SolveError {
 /// Result type of this crate.
 pub type Result<T> = std::result::Result<T, SolveError>;
 
-/// Relative pivot tolerance factor: a pivot below `PIVOT_FACTOR·n·ε·max|D_ij|` is singular.
-const PIVOT_FACTOR: f64 = 16.0;
+/// Relative pivot tolerance factor: a pivot below `PIVOT_FACTOR·n·ε·max|D_ij|` (≈ 2e-12·max|D_ij| at n = 10) is singular: a
+/// rank-deficient matrix rounded to floating point keeps pivots of a few hundred ε, while the
+/// vehicle systems stay above 1e-6 of their largest entry even at resonance.
+const PIVOT_FACTOR: f64 = 1024.0;
 
 pub(crate) fn check_finite_c(what: &'static str, m: &Matrix<C64>) -> Result<()> {
     match m.data().iter().position(|z| !(z.re.is_finite() && z.im.is_finite())) {

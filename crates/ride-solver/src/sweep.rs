@@ -71,7 +71,7 @@ impl SweepSolver {
     /// [`SolveError::Shape`] when `d`, `f` or `x` do not have the sizes given to
     /// [`SweepSolver::new`], [`SolveError::NonFinite`] for NaN or infinite input and
     /// [`SolveError::Singular`] when the smallest pivot of the LU factor is below
-    /// `16·n·ε·max|D_ij|`. `x` is unspecified after an error.
+    /// `1024·n·ε·max|D_ij|`. `x` is unspecified after an error.
     pub fn solve_into(
         &mut self,
         d: &Matrix<C64>,

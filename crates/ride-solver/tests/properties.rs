@@ -104,11 +104,15 @@ proptest! {
     }
 
     #[test]
-    fn rank_deficient_matrix_is_singular(n in 2usize..=10, seed in prop::collection::vec(-1.0..1.0f64, 200)) {
-        // D = U V with U n×(n−1) and V (n−1)×n has rank n − 1 exactly (up to rounding)
-        let u = Matrix::from_fn(n, n - 1, |i, j| C64::new(seed[(i * 7 + j) % 200], seed[(i * 3 + 2 * j + 1) % 200]));
-        let v = Matrix::from_fn(n - 1, n, |i, j| C64::new(seed[(i * 5 + j + 11) % 200], 0.0) + 0.1);
-        let d = Matrix::from_fn(n, n, |i, j| (0..n - 1).map(|k| u[(i, k)] * v[(k, j)]).sum());
+    fn rank_deficient_matrix_is_singular(n in 2usize..=10, seed in prop::collection::vec(-1.0..1.0f64, 200), perm in 0usize..10) {
+        // D = U·V with U = [I; uᵀ] (n × n−1) and V = [I | v] (n−1 × n): rank n − 1 exactly, and
+        // otherwise well conditioned (the leading block is I), so rounding leaves a last pivot of
+        // a few ε. A cyclic row shift hides the zero pivot from the elimination order.
+        let m = n - 1;
+        let u = Matrix::from_fn(n, m, |i, j| if i < m { C64::new(if i == j { 1.0 } else { 0.0 }, 0.0) } else { C64::new(seed[j], seed[j + 20]) });
+        let v = Matrix::from_fn(m, n, |i, j| if j < m { C64::new(if i == j { 1.0 } else { 0.0 }, 0.0) } else { C64::new(seed[i + 40], seed[i + 60]) });
+        let d0 = Matrix::from_fn(n, n, |i, j| (0..m).map(|k| u[(i, k)] * v[(k, j)]).sum());
+        let d = Matrix::from_fn(n, n, |i, j| d0[((i + perm) % n, j)]);
         let f = Matrix::from_fn(n, 1, |_, _| C64::new(1.0, 0.0));
         let singular = matches!(solve(&d, &f), Err(SolveError::Singular { .. }));
         prop_assert!(singular, "rank-deficient matrix was not flagged");

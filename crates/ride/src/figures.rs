@@ -45,8 +45,10 @@ pub struct FigureSet {
 }
 
 /// The figure groups, by the id users pass to `--only`.
-pub const FIGURE_IDS: &[&str] =
-    &["fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "table3", "roadC"];
+pub const FIGURE_IDS: &[&str] = &[
+    "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "table3", "fig11", "fig12",
+    "fig13", "roadC",
+];
 
 fn grid(f0: f64, f1: f64, step: f64) -> Result<FrequencyGrid> {
     let n = ((f1 - f0) / step).round() as usize + 1;
@@ -104,6 +106,11 @@ pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
     if want("table3") {
         let (fig, summary) = table3(fx)?;
         out.figures.push(fig);
+        out.summary.extend(summary);
+    }
+    if want("fig11") || want("fig12") || want("fig13") {
+        let (figs, summary) = prediction_figures(fx)?;
+        out.figures.extend(figs.into_iter().filter(|f| want(&f.id)));
         out.summary.extend(summary);
     }
     if want("roadC") {
@@ -577,4 +584,203 @@ fn road_c(fx: &Fixtures) -> Result<(Figure, Map<String, Value>)> {
         },
     };
     Ok((fig, summary))
+}
+
+/// Figures 11–13 (section 3.4): seat vertical acceleration and predicted DCI at v = 0.05 m/s,
+/// 1–15 Hz, for heave, pitch and roll input, and the seat variants of Figure 13.
+fn prediction_figures(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)> {
+    use crate::pipeline::{Settings, predict_patterns};
+    let fits = synthetic_fits(fx)?;
+    let model = StevensModel::new(&fits).map_err(|e| Error::Settings(e.to_string()))?;
+    let doc = fx.vehicle("full-vehicle")?;
+    let v = doc.build()?;
+    let s = Settings::new(grid(1.0, 15.0, 0.05)?);
+    let curves = predict_patterns(&v, &Motion::ALL, &model, &s)?;
+    let freqs = s.grid.freqs();
+    let mut f11 = Table::new(&["freq_hz", "heave", "pitch", "roll"]);
+    let mut f12 =
+        Table::new(&["freq_hz", "heave", "pitch", "roll", "heave_raw", "pitch_raw", "roll_raw"]);
+    for (k, f) in freqs.iter().enumerate() {
+        let p = |m: usize| &curves[m].points[k];
+        f11.push(vec![*f, p(0).accel, p(1).accel, p(2).accel]);
+        f12.push(vec![
+            *f,
+            p(0).dci.rounded,
+            p(1).dci.rounded,
+            p(2).dci.rounded,
+            p(0).dci.raw,
+            p(1).dci.raw,
+            p(2).dci.raw,
+        ]);
+    }
+    let mut summary = Map::new();
+    // Figure 11: the order of the inputs, band by band
+    let mean_in = |c: usize, lo: f64, hi: f64| {
+        let pts: Vec<f64> = curves[c]
+            .points
+            .iter()
+            .filter(|p| p.freq_hz >= lo && p.freq_hz <= hi)
+            .map(|p| p.accel)
+            .collect();
+        pts.iter().sum::<f64>() / pts.len() as f64
+    };
+    let mut order = Map::new();
+    for (lo, hi) in [(1.0, 4.0), (4.0, 8.0), (8.0, 12.0), (12.0, 15.0), (1.0, 15.0)] {
+        order.insert(format!("{lo}-{hi}_hz"), json!({"heave": mean_in(0, lo, hi), "pitch": mean_in(1, lo, hi), "roll": mean_in(2, lo, hi)}));
+    }
+    summary.insert("fig11_mean_seat_accel_mps2".into(), Value::Object(order));
+    let mut dci = Map::new();
+    for c in &curves {
+        dci.insert(
+            c.input.to_string(),
+            json!({"peak_dci": c.peak_dci(), "mean_dci": c.mean_dci()}),
+        );
+    }
+    summary.insert("fig12_dci".into(), Value::Object(dci));
+    summary.insert("fig11_12_stevens".into(), json!("SYNTHETIC ratings (fixtures/stevens/synthetic-ratings.csv) fitted per motion and frequency"));
+
+    // Wheel-hop amplification: seat acceleration near the wheel hop, with and without top mounts
+    let mut no_tm = doc.clone();
+    for axle in ["front", "rear"] {
+        no_tm.remove(&format!("{axle}.top_mount_stiffness"));
+    }
+    let kv = no_tm.build()?;
+    // each model's front wheel-hop frequency from its modes (the Kelvin-Voigt response has no
+    // wheel-hop peak of its own at the seat, so a peak search would find the band edge)
+    let f_with =
+        vehicle_modes(&v)?.mode_of("wheel_fl").map(|m| m.natural_freq_hz).unwrap_or(f64::NAN);
+    let f_without =
+        vehicle_modes(&kv)?.mode_of("wheel_fl").map(|m| m.natural_freq_hz).unwrap_or(f64::NAN);
+    let at = |x: &Vehicle, f: f64| -> Result<f64> {
+        Ok(seat_accel(x, &FrequencyGrid::from_list(vec![f])?)?[0])
+    };
+    let (aw, ak, ak_same) = (at(&v, f_with)?, at(&kv, f_without)?, at(&kv, f_with)?);
+    // the headline ratio is taken at the wheel-hop frequency of the car with top mounts, where
+    // the paper's Figure 11 shows the wheel-hop peak; both readings are reported
+    summary.insert("wheel_hop_seat_accel_ratio".into(), json!(aw / ak_same));
+    summary.insert(
+        "wheel_hop_seat_accel".into(),
+        json!({
+            "with_top_mount": {"wheel_hop_hz": f_with, "seat_accel_mps2": aw},
+            "without_top_mount": {"wheel_hop_hz": f_without, "seat_accel_mps2": ak},
+            "without_top_mount_at_the_same_frequency_mps2": ak_same,
+            "ratio_at_the_same_frequency": aw / ak_same,
+            "ratio_at_each_models_own_wheel_hop": aw / ak,
+            "definition": "seat vertical acceleration, heave input at 0.05 m/s, at the front wheel-hop natural frequency of the vehicle with top mounts, divided by that of the vehicle without (Kelvin-Voigt corners, same hub masses) at the same frequency",
+        }),
+    );
+
+    // Figure 13: seat vertical stiffness at 20 %, then also seat vertical damping at 175 %
+    let ks = doc
+        .number("seat.mount_stiffness")
+        .ok_or_else(|| Error::Settings("seat.mount_stiffness missing".into()))?;
+    let cs = doc
+        .number("seat.mount_damping")
+        .ok_or_else(|| Error::Settings("seat.mount_damping missing".into()))?;
+    let mut soft = doc.clone();
+    soft.set(&Override::number("seat.mount_stiffness", 0.2 * ks))?;
+    let mut soft_damped = soft.clone();
+    soft_damped.set(&Override::number("seat.mount_damping", 1.75 * cs))?;
+    let variants = [v.clone(), soft.build()?, soft_damped.build()?];
+    let vc: Vec<crate::pipeline::Curve> = variants
+        .par_iter()
+        .map(|x| Ok(predict_patterns(x, &[Motion::Heave], &model, &s)?.remove(0)))
+        .collect::<Result<_>>()?;
+    let cols = ["freq_hz", "baseline", "stiffness_20pct", "stiffness_20pct_damping_175pct"];
+    let mut f13 = Table::new(&cols);
+    let mut f13a = Table::new(&cols);
+    for (k, f) in freqs.iter().enumerate() {
+        f13.push(vec![
+            *f,
+            vc[0].points[k].dci.raw,
+            vc[1].points[k].dci.raw,
+            vc[2].points[k].dci.raw,
+        ]);
+        f13a.push(vec![*f, vc[0].points[k].accel, vc[1].points[k].accel, vc[2].points[k].accel]);
+    }
+    let band_mean = |c: &crate::pipeline::Curve, lo: f64, hi: f64| {
+        let p: Vec<f64> = c
+            .points
+            .iter()
+            .filter(|p| p.freq_hz >= lo && p.freq_hz <= hi)
+            .map(|p| p.dci.raw)
+            .collect();
+        p.iter().sum::<f64>() / p.len() as f64
+    };
+    let mut m13 = Map::new();
+    for (c, name) in vc.iter().zip(&cols[1..]) {
+        m13.insert(
+            (*name).into(),
+            json!({
+                "peak_dci": c.peak_dci(), "mean_dci_1_15_hz": c.mean_dci(),
+                "mean_dci_4_6_hz": band_mean(c, 4.0, 6.0), "mean_dci_6_12_hz": band_mean(c, 6.0, 12.0), "mean_dci_12_15_hz": band_mean(c, 12.0, 15.0),
+            }),
+        );
+    }
+    summary.insert("fig13".into(), Value::Object(m13));
+
+    let three = |y: &str| {
+        lines(
+            "freq_hz",
+            vec![
+                Series::line("heave", "heave input"),
+                Series::line("pitch", "pitch input"),
+                Series::line("roll", "roll input"),
+            ],
+            "Frequency (Hz)",
+            y,
+            Scale::Linear,
+        )
+    };
+    let var_series = vec![
+        Series::line("baseline", "baseline (Table 4)"),
+        Series::line("stiffness_20pct", "seat stiffness 20 %"),
+        Series::line("stiffness_20pct_damping_175pct", "seat stiffness 20 %, damping 175 %"),
+    ];
+    let figs = vec![
+        Figure { id: "fig11".into(), title: "Figure 11: seat vertical acceleration, 0.05 m/s at every wheel".into(), table: f11, plot: three("Seat vertical acceleration (m/s²)") },
+        Figure {
+            id: "fig12".into(),
+            title: "Figure 12: predicted DCI, rounded (SYNTHETIC Stevens parameters)".into(),
+            table: f12,
+            plot: lines(
+                "freq_hz",
+                vec![
+                    Series::line("heave", "heave, rounded"),
+                    Series::line("pitch", "pitch, rounded"),
+                    Series::line("roll", "roll, rounded"),
+                    Series { colour: Some(0), ..Series::line("heave_raw", "heave, raw") },
+                    Series { colour: Some(1), ..Series::line("pitch_raw", "pitch, raw") },
+                    Series { colour: Some(2), ..Series::line("roll_raw", "roll, raw") },
+                ],
+                "Frequency (Hz)",
+                "DCI (Table 5 scale)",
+                Scale::Linear,
+            ),
+        },
+        Figure {
+            id: "fig13".into(),
+            title: "Figure 13: seat variants, heave input: predicted DCI (raw, SYNTHETIC Stevens parameters)".into(),
+            table: f13,
+            plot: lines("freq_hz", var_series.clone(), "Frequency (Hz)", "DCI (raw)", Scale::Linear),
+        },
+        Figure {
+            id: "fig13_accel".into(),
+            title: "Figure 13: seat variants, heave input: seat vertical acceleration".into(),
+            table: f13a,
+            plot: lines("freq_hz", var_series, "Frequency (Hz)", "Seat vertical acceleration (m/s²)", Scale::Linear),
+        },
+    ];
+    Ok((figs, summary))
+}
+
+/// Seat vertical acceleration for heave input at 0.05 m/s, per frequency.
+fn seat_accel(v: &Vehicle, g: &FrequencyGrid) -> Result<Vec<f64>> {
+    let r = frf(v, &v.input("heave")?, g)?;
+    let seat = r.dof("seat_bounce").unwrap_or_default();
+    Ok(g.freqs()
+        .iter()
+        .zip(seat)
+        .map(|(f, z)| 2.0 * std::f64::consts::PI * f * crate::pipeline::DEFAULT_VELOCITY * z.norm())
+        .collect())
 }

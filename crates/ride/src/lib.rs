@@ -9,8 +9,10 @@
 //! | [`vehicle`] | TOML vehicle files, `--set` overrides on dotted paths, input patterns |
 //! | [`grid`] | checked frequency grids |
 //! | [`response`] | frequency responses in parallel over frequencies, refined resonance peaks |
+//! | [`study`] | parametric studies: variants, sweeps, full-factorial grids, summaries |
 //! | [`sweep`] | one-factor parameter sweeps in parallel over values |
 //! | [`modes`] | modal analysis and calibration of vehicle files |
+//! | [`pipeline`] | seat accelerations and the predicted DCI per frequency (section 3.4) |
 //! | [`random_road`] | seat acceleration PSD and r.m.s. on ISO 8608 random roads |
 //! | [`figures`] | every figure of the paper as a table and a plot, and `summary.json` |
 //! | [`table`] | tables and plot descriptions |
@@ -48,8 +50,10 @@ mod error;
 pub mod figures;
 pub mod grid;
 pub mod modes;
+pub mod pipeline;
 pub mod random_road;
 pub mod response;
+pub mod study;
 pub mod sweep;
 pub mod table;
 pub mod vehicle;

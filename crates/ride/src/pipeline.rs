@@ -1,0 +1,284 @@
+//! The prediction pipeline of section 3.4: from a vehicle and an input to seat accelerations and
+//! the predicted discomfort index per frequency.
+//!
+//! For an input pattern (heave, pitch or roll, NOTES.md note 11) every wheel involved moves with
+//! the velocity amplitude v (default 0.05 m/s), that is a displacement amplitude v/ω (eq. 9). The
+//! stimulus (by default the occupant's vertical acceleration |z̈| = ω²·|X_seat_bounce|, note 12) is
+//! rated with the Stevens parameters of that pattern at that frequency: DCI = p(f)·a^χ(f).
+//!
+//! An arbitrary four-wheel input spectrum is first decomposed by eq. (10)'s pseudo-inverse
+//! ([`ride_road::wheel_map`]) into heave, pitch and roll; each part drives the vehicle on its own
+//! and is rated with its own parameters, and the warp part that eq. (10) cannot represent is
+//! reported with the acceleration it causes. The ISO 2631-1 Wk-weighted acceleration
+//! |Wk(f)|·a of the same response is reported beside the DCI.
+
+use crate::grid::FrequencyGrid;
+use crate::response::par_map_freqs;
+use crate::vehicle::Vehicle;
+use crate::{Error, Result};
+use ride_model::{C64, MaxwellForm};
+use ride_psycho::iso2631::Weighting;
+use ride_psycho::stevens::{Motion, Prediction, StevensModel};
+use ride_road::wheel_map::WheelMap;
+use std::f64::consts::PI;
+
+/// The paper's velocity amplitude, m/s.
+pub const DEFAULT_VELOCITY: f64 = 0.05;
+
+/// Which acceleration is the stimulus `a` of eq. (1).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum Stimulus {
+    /// The occupant's vertical acceleration ω²|X_seat_bounce| (m/s²): the paper's choice.
+    #[default]
+    SeatVertical,
+    /// The acceleration ω²|X| of any DOF by name (m/s² or rad/s²), for example `seat_pitch`.
+    Dof(String),
+}
+
+impl Stimulus {
+    fn dof(&self) -> &str {
+        match self {
+            Stimulus::SeatVertical => "seat_bounce",
+            Stimulus::Dof(d) => d,
+        }
+    }
+}
+
+/// Settings of a prediction. Numerical settings only: the vehicle and the perception model are
+/// arguments.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// Velocity amplitude at each wheel, m/s (default 0.05).
+    pub velocity: f64,
+    /// Frequencies, Hz.
+    pub grid: FrequencyGrid,
+    /// The stimulus (default: seat vertical acceleration).
+    pub stimulus: Stimulus,
+    /// Predict outside the fitted frequency range (flagged) instead of failing.
+    pub extrapolate: bool,
+}
+
+impl Settings {
+    /// v = 0.05 m/s, seat vertical acceleration, no extrapolation, on `grid`.
+    pub fn new(grid: FrequencyGrid) -> Self {
+        Self {
+            velocity: DEFAULT_VELOCITY,
+            grid,
+            stimulus: Stimulus::SeatVertical,
+            extrapolate: false,
+        }
+    }
+}
+
+/// One predicted point.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Point {
+    /// Frequency, Hz.
+    pub freq_hz: f64,
+    /// Stimulus acceleration amplitude, m/s² (rad/s² for an angular stimulus).
+    pub accel: f64,
+    /// |Wk(f)|·accel, the ISO 2631-1 weighted acceleration of the same response.
+    pub accel_wk: f64,
+    /// The predicted DCI (raw, rounded, flags).
+    pub dci: Prediction,
+}
+
+/// The prediction for one input pattern (or one part of a decomposed input).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Curve {
+    /// `heave`, `pitch` or `roll`.
+    pub input: Motion,
+    /// One point per frequency.
+    pub points: Vec<Point>,
+}
+
+impl Curve {
+    /// Largest raw DCI over the grid.
+    pub fn peak_dci(&self) -> f64 {
+        self.points.iter().map(|p| p.dci.raw).fold(f64::NEG_INFINITY, f64::max)
+    }
+    /// Frequency average of the raw DCI (trapezoidal in frequency over the grid).
+    pub fn mean_dci(&self) -> f64 {
+        let p = &self.points;
+        if p.len() < 2 {
+            return p.first().map_or(f64::NAN, |x| x.dci.raw);
+        }
+        let area: f64 = p
+            .windows(2)
+            .map(|w| 0.5 * (w[0].dci.raw + w[1].dci.raw) * (w[1].freq_hz - w[0].freq_hz))
+            .sum();
+        area / (p[p.len() - 1].freq_hz - p[0].freq_hz)
+    }
+}
+
+fn check_velocity(v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::Settings(format!(
+            "--velocity = {v}: expected a finite velocity amplitude > 0 m/s"
+        )))
+    }
+}
+
+/// Stimulus amplitude per unit road displacement amplitude pattern `weights`, per frequency:
+/// ω²·|X_dof|, computed in parallel over frequencies.
+fn stimulus_per_metre(
+    vehicle: &Vehicle,
+    stimulus: &Stimulus,
+    freqs: &[f64],
+    weights: &[[f64; 4]],
+) -> Result<Vec<Vec<f64>>> {
+    let sys = vehicle.system(MaxwellForm::Condensed);
+    let dof = stimulus.dof();
+    let i = sys.dof_index(dof).filter(|&i| i < sys.physical_dofs()).ok_or_else(|| {
+        Error::Settings(format!(
+            "stimulus `{dof}`: expected one of {}",
+            vehicle.dof_names().join(", ")
+        ))
+    })?;
+    if sys.road_inputs().len() != 4 {
+        return Err(Error::Settings(
+            "the prediction pipeline needs a full_vehicle model (four wheels)".into(),
+        ));
+    }
+    par_map_freqs(&sys, freqs, |h, f| {
+        let w = 2.0 * PI * f;
+        let x = h.receptance(w)?;
+        Ok(weights
+            .iter()
+            .map(|p| w * w * (0..4).map(|k| x[(i, k)] * p[k]).sum::<C64>().norm())
+            .collect())
+    })
+}
+
+fn rate(
+    m: Motion,
+    freqs: &[f64],
+    accel: &[f64],
+    model: &StevensModel,
+    extrapolate: bool,
+) -> Result<Curve> {
+    let points = freqs
+        .iter()
+        .zip(accel)
+        .map(|(&f, &a)| {
+            let dci = model
+                .predict(m, f, a, extrapolate)
+                .map_err(|e| Error::Settings(format!("{m} input: {e}")))?;
+            Ok(Point { freq_hz: f, accel: a, accel_wk: Weighting::Wk.magnitude(f) * a, dci })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Curve { input: m, points })
+}
+
+/// The wheel pattern of a motion, unit displacement at every wheel (FL, RL, RR, FR).
+pub fn pattern(m: Motion) -> [f64; 4] {
+    match m {
+        Motion::Heave => [1.0, 1.0, 1.0, 1.0],
+        Motion::Pitch => [-1.0, 1.0, 1.0, -1.0],
+        Motion::Roll => [1.0, 1.0, -1.0, -1.0],
+    }
+}
+
+/// Seat accelerations and DCI for pure heave, pitch or roll inputs at constant velocity amplitude.
+///
+/// # Errors
+/// [`Error::Settings`] for a quarter car, a bad velocity or stimulus, or a frequency outside the
+/// fitted range without extrapolation; [`Error::Model`] for a singular system.
+pub fn predict_patterns(
+    vehicle: &Vehicle,
+    inputs: &[Motion],
+    model: &StevensModel,
+    s: &Settings,
+) -> Result<Vec<Curve>> {
+    check_velocity(s.velocity)?;
+    let freqs = s.grid.freqs();
+    let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m)).collect();
+    let per_m = stimulus_per_metre(vehicle, &s.stimulus, freqs, &weights)?;
+    inputs
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            // displacement amplitude v/ω at each wheel
+            let accel: Vec<f64> = freqs
+                .iter()
+                .zip(&per_m)
+                .map(|(f, row)| row[k] * s.velocity / (2.0 * PI * f))
+                .collect();
+            rate(*m, freqs, &accel, model, s.extrapolate)
+        })
+        .collect()
+}
+
+/// The prediction for an arbitrary four-wheel input.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Decomposed {
+    /// Heave, pitch and roll parts, each rated with its own parameters.
+    pub parts: Vec<Curve>,
+    /// ‖x − A·y‖ per frequency, m: the warp part eq. (10) cannot represent.
+    pub warp_norm: Vec<f64>,
+    /// The stimulus acceleration the warp part causes on its own, per frequency.
+    pub warp_accel: Vec<f64>,
+}
+
+/// Decomposes a four-wheel complex displacement spectrum (m; one `[FL, RL, RR, FR]` per grid
+/// frequency) with eq. (10) and rates each part.
+///
+/// # Errors
+/// As [`predict_patterns`], and [`Error::Settings`] when the spectrum's length differs from the
+/// grid's.
+pub fn predict_spectrum(
+    vehicle: &Vehicle,
+    wheels: &[[C64; 4]],
+    model: &StevensModel,
+    s: &Settings,
+) -> Result<Decomposed> {
+    let freqs = s.grid.freqs();
+    if wheels.len() != freqs.len() {
+        return Err(Error::Settings(format!(
+            "{} wheel spectra for {} frequencies",
+            wheels.len(),
+            freqs.len()
+        )));
+    }
+    let fv = vehicle.as_full_vehicle("a four-wheel input")?;
+    let g = &fv.params().geometry;
+    let map = WheelMap::new(
+        g.cg_to_left_wheels + g.cg_to_right_wheels,
+        g.cg_to_front_axle + g.cg_to_rear_axle,
+    )
+    .map_err(|e| Error::Settings(e.to_string()))?;
+    let sys = vehicle.system(MaxwellForm::Condensed);
+    let i = sys
+        .dof_index(s.stimulus.dof())
+        .ok_or_else(|| Error::Settings(format!("stimulus `{}` is not a DOF", s.stimulus.dof())))?;
+    // per frequency: accelerations of heave, pitch, roll parts and of the warp residual
+    let rows = par_map_freqs(&sys, freqs, |h, f| {
+        let k = freqs.partition_point(|x| *x < f);
+        let d = map.decompose_complex(wheels[k]);
+        let w = 2.0 * PI * f;
+        let x = h.receptance(w)?;
+        let resp = |u: [C64; 4]| w * w * (0..4).map(|j| x[(i, j)] * u[j]).sum::<C64>().norm();
+        let z = C64::new(0.0, 0.0);
+        Ok([
+            resp(map.compose_complex(d.heave, z, z)),
+            resp(map.compose_complex(z, d.pitch, z)),
+            resp(map.compose_complex(z, z, d.roll)),
+            resp(d.residual),
+            d.residual_norm,
+        ])
+    })?;
+    let parts = Motion::ALL
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            rate(*m, freqs, &rows.iter().map(|r| r[k]).collect::<Vec<_>>(), model, s.extrapolate)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Decomposed {
+        parts,
+        warp_norm: rows.iter().map(|r| r[4]).collect(),
+        warp_accel: rows.iter().map(|r| r[3]).collect(),
+    })
+}

@@ -1,0 +1,182 @@
+//! The prediction pipeline: exact power law, decomposition against a hand composition, studies.
+
+use ride::grid::FrequencyGrid;
+use ride::pipeline::{Settings, pattern, predict_patterns, predict_spectrum};
+use ride::study::Study;
+use ride::vehicle::{Vehicle, VehicleDoc};
+use ride_model::{C64, Harmonic, MaxwellForm};
+use ride_psycho::stevens::{Motion, StevensModel, parse_params};
+use ride_road::wheel_map::WheelMap;
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+
+fn fixtures() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")
+}
+
+fn table4() -> Vehicle {
+    VehicleDoc::read(&fixtures().join("vehicles/full-vehicle.toml")).unwrap().build().unwrap()
+}
+
+/// p = 2 and χ = 0.5 at every frequency, for every motion.
+fn constant_model() -> StevensModel {
+    let mut s = String::from("motion,freq_hz,p,chi\n");
+    for m in ["heave", "pitch", "roll"] {
+        for f in [1.0, 4.0, 9.0, 15.0] {
+            s.push_str(&format!("{m},{f},2,0.5\n"));
+        }
+    }
+    StevensModel::new(&parse_params(&s).unwrap()).unwrap()
+}
+
+#[test]
+fn constant_power_law_gives_two_root_a() {
+    let v = table4();
+    let s = Settings::new(FrequencyGrid::new(1.0, 15.0, 57, ride::grid::Spacing::Linear).unwrap());
+    let curves = predict_patterns(&v, &Motion::ALL, &constant_model(), &s).unwrap();
+    for c in &curves {
+        for p in &c.points {
+            assert!(
+                (p.dci.raw - 2.0 * p.accel.sqrt()).abs() <= 1e-12 * p.dci.raw,
+                "{} at {} Hz",
+                c.input,
+                p.freq_hz
+            );
+            assert!((p.dci.rounded - p.dci.raw.round()).abs() < 1e-15);
+            assert_eq!(p.dci.flags.below_scale, p.dci.raw < 1.0);
+            assert_eq!(p.dci.flags.above_scale, p.dci.raw > 5.0);
+        }
+    }
+    // eq. (9): |z̈| = ω·v·T, with T the seat transmissibility of the pattern
+    let sys = v.system(MaxwellForm::Condensed);
+    let mut h = Harmonic::new(&sys);
+    let seat = sys.dof_index("seat_bounce").unwrap();
+    for p in &curves[0].points {
+        let w = 2.0 * PI * p.freq_hz;
+        let x = h.receptance(w).unwrap();
+        let t: C64 = (0..4).map(|k| x[(seat, k)]).sum();
+        assert!((p.accel - w * 0.05 * t.norm()).abs() <= 1e-12 * p.accel);
+    }
+}
+
+#[test]
+fn decomposed_input_equals_hand_composition() {
+    let v = table4();
+    let model = StevensModel::new(
+        &parse_params(
+            &std::fs::read_to_string(fixtures().join("stevens/synthetic-params.csv")).unwrap(),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let grid = FrequencyGrid::from_list(vec![2.0, 5.5, 13.0]).unwrap();
+    let s = Settings::new(grid.clone());
+    // an arbitrary input: different complex amplitudes at each wheel, with some warp
+    let wheels: Vec<[C64; 4]> = grid
+        .freqs()
+        .iter()
+        .map(|f| {
+            [
+                C64::new(0.004, 0.001),
+                C64::new(-0.002, 0.003),
+                C64::new(0.001, -0.002),
+                C64::new(0.003, 0.0),
+            ]
+            .map(|z| z / *f)
+        })
+        .collect();
+    let out = predict_spectrum(&v, &wheels, &model, &s).unwrap();
+    // by hand: pseudo-inverse, pattern responses, Stevens
+    let map = WheelMap::new(2.2, 2.46).unwrap();
+    let sys = v.system(MaxwellForm::Explicit);
+    let mut h = Harmonic::new(&sys);
+    let seat = sys.dof_index("seat_bounce").unwrap();
+    for (k, f) in grid.freqs().iter().enumerate() {
+        let w = 2.0 * PI * f;
+        let x = h.receptance(w).unwrap();
+        let resp = |u: [f64; 4]| -> C64 { (0..4).map(|j| x[(seat, j)] * u[j]).sum() };
+        let d = map.decompose_complex(wheels[k]);
+        // a unit pattern is ±1 at each wheel, i.e. heave 1 m, pitch 2/b rad, roll 2/a rad
+        let parts = [d.heave, d.pitch * (2.46 / 2.0), d.roll * (2.2 / 2.0)];
+        for (i, m) in Motion::ALL.iter().enumerate() {
+            let accel = w * w * (resp(pattern(*m)) * parts[i]).norm();
+            let got = &out.parts[i].points[k];
+            assert!(
+                (got.accel - accel).abs() <= 1e-10 * accel,
+                "{m} at {f} Hz: {} vs {accel}",
+                got.accel
+            );
+            let dci = model.predict(*m, *f, accel, false).unwrap().raw;
+            assert!((got.dci.raw - dci).abs() <= 1e-10 * dci);
+        }
+        assert!((out.warp_norm[k] - d.residual_norm).abs() < 1e-15);
+        assert!(out.warp_norm[k] > 0.0, "this input has a warp part, and it is reported");
+    }
+    // a pure heave spectrum v/ω at every wheel is the heave pattern prediction
+    let heave: Vec<[C64; 4]> =
+        grid.freqs().iter().map(|f| [C64::new(0.05 / (2.0 * PI * f), 0.0); 4]).collect();
+    let a = predict_spectrum(&v, &heave, &model, &s).unwrap();
+    let b = predict_patterns(&v, &[Motion::Heave], &model, &s).unwrap();
+    for (p, q) in a.parts[0].points.iter().zip(&b[0].points) {
+        assert!((p.accel - q.accel).abs() <= 1e-12 * q.accel);
+    }
+    assert!(a.parts[1].points.iter().all(|p| p.accel < 1e-12 * b[0].points[0].accel));
+}
+
+#[test]
+fn frequency_outside_the_fit_needs_extrapolate() {
+    let v = table4();
+    let mut s = Settings::new(FrequencyGrid::from_list(vec![0.5, 2.0]).unwrap());
+    let e = predict_patterns(&v, &[Motion::Heave], &constant_model(), &s).unwrap_err().to_string();
+    assert!(e.contains("0.5 Hz is outside"), "{e}");
+    s.extrapolate = true;
+    let c = predict_patterns(&v, &[Motion::Heave], &constant_model(), &s).unwrap();
+    assert!(
+        c[0].points[0].dci.flags.freq_outside_fit && !c[0].points[1].dci.flags.freq_outside_fit
+    );
+}
+
+#[test]
+fn study_runs_variants_and_rejects_unknown_keys() {
+    let st = Study::read(&fixtures().join("studies/seat-variants.toml")).unwrap();
+    let r = st.run(&|| {}).unwrap();
+    assert_eq!(r.len(), 3);
+    assert!(r[0].better_than_baseline_hz.is_empty(), "the baseline never beats itself");
+    // softening the seat lowers the DCI above the seat resonance (paper: after ~6 Hz)
+    assert!(r[1].better_than_baseline_hz.iter().any(|b| b[0] <= 6.0 && b[1] >= 12.0));
+    let dir = std::env::temp_dir().join(format!("ride-study-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let base = std::fs::read_to_string(fixtures().join("studies/seat-variants.toml"))
+        .unwrap()
+        .replace("../", &format!("{}/", fixtures().display()));
+    for (name, text, needle) in [
+        (
+            "unknown.toml",
+            base.replace("points = 281", "points = 281\ncolour = 1"),
+            "unknown field `colour`",
+        ),
+        (
+            "badpath.toml",
+            base.replace("seat.mount_stiffness\" = 0.2 }", "seat.mount_stifness\" = 0.2 }"),
+            "seat.mount_stifness",
+        ),
+        (
+            "badset.toml",
+            format!("{base}\n[[variant]]\nname = \"x\"\nset = {{ \"seat.mass\" = -1.0 }}\n"),
+            "seat.mass = -1",
+        ),
+        ("dup.toml", format!("{base}\n[[variant]]\nname = \"baseline\"\n"), "used twice"),
+    ] {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        let e = Study::read(&p).unwrap_err().to_string();
+        assert!(e.contains(needle) && e.contains(name), "{name}: {e}");
+    }
+    // full factorial: 2 × 3 combinations on top of the baseline
+    let p = dir.join("grid.toml");
+    let text = base.split("[[variant]]").next().unwrap().to_string()
+        + "[[factor]]\nkey = \"front.damping\"\nvalues = [3000.0, 4000.0]\n[[factor]]\nkey = \"seat.mount_damping\"\nvalues = [200.0, 300.0, 400.0]\n";
+    std::fs::write(&p, text).unwrap();
+    let st = Study::read(&p).unwrap();
+    assert_eq!(st.variants.len(), 1 + 6);
+}
