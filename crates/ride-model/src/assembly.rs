@@ -393,22 +393,20 @@ impl System {
     /// Writes D(ω) = K − ω²M + jωC + Σ Z_m(ω) g gᵀ into `d` (n × n), without allocating.
     pub fn dynamic_matrix_into(&self, omega: f64, d: &mut Matrix<C64>) {
         let n = self.dofs.len();
-        for i in 0..n {
-            for j in 0..n {
-                d[(i, j)] = C64::new(
-                    self.k[(i, j)] - omega * omega * self.m[(i, j)],
-                    omega * self.c[(i, j)],
-                );
-            }
+        let w2 = omega * omega;
+        let (k, m, c) = (self.k.data(), self.m.data(), self.c.data());
+        for (idx, out) in d.data_mut().iter_mut().enumerate() {
+            *out = C64::new(k[idx] - w2 * m[idx], omega * c[idx]);
         }
+        let dd = d.data_mut();
         for t in &self.maxwell {
             let z = t.impedance(omega);
-            for i in 0..n {
-                if t.g[i] == 0.0 {
+            for (i, gi) in t.g.iter().enumerate() {
+                if *gi == 0.0 {
                     continue;
                 }
-                for j in 0..n {
-                    d[(i, j)] += z * (t.g[i] * t.g[j]);
+                for (j, gj) in t.g.iter().enumerate() {
+                    dd[i * n + j] += z * (gi * gj);
                 }
             }
         }

@@ -98,15 +98,21 @@ impl SweepSolver {
         }
         check_finite_c("matrix", d)?;
         check_finite_c("right-hand side", f)?;
+        // copy into faer's column-major storage through column slices (no per-entry bounds checks)
+        let dd = d.data();
         let mut dmax = 0.0_f64;
-        for i in 0..n {
-            for j in 0..n {
-                let v = d[(i, j)];
-                dmax = dmax.max(v.norm());
-                self.lu[(i, j)] = v;
+        for j in 0..n {
+            let col = self.lu.col_as_slice_mut(j);
+            for (i, c) in col.iter_mut().enumerate() {
+                let v = dd[i * n + j];
+                dmax = dmax.max(v.re.abs().max(v.im.abs()));
+                *c = v;
             }
-            for j in 0..nrhs {
-                self.rhs[(i, j)] = f[(i, j)];
+        }
+        let fd = f.data();
+        for j in 0..nrhs {
+            for (i, c) in self.rhs.col_as_slice_mut(j).iter_mut().enumerate() {
+                *c = fd[i * nrhs + j];
             }
         }
         let tolerance = PIVOT_FACTOR * (n as f64) * f64::EPSILON * dmax;
@@ -134,13 +140,13 @@ impl SweepSolver {
             Par::Seq,
             stack,
         );
-        for i in 0..n {
-            for j in 0..nrhs {
-                let v = self.rhs[(i, j)];
+        let xd = x.data_mut();
+        for j in 0..nrhs {
+            for (i, v) in self.rhs.col_as_slice(j).iter().enumerate() {
                 if !(v.re.is_finite() && v.im.is_finite()) {
                     return Err(SolveError::Singular { n, min_pivot, tolerance });
                 }
-                x[(i, j)] = v;
+                xd[i * nrhs + j] = *v;
             }
         }
         Ok(())
