@@ -113,6 +113,8 @@ struct DecomposeArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
+    #[command(flatten)]
+    out: OutArgs,
 }
 
 #[derive(Debug, Args)]
@@ -605,7 +607,29 @@ fn decompose(a: DecomposeArgs) -> Result<()> {
             "units": {"heave": "m", "pitch": "rad", "roll": "rad", "residual": "m"},
         })),
     };
-    emit(None, &text)
+    let back = map.compose(d.heave, d.pitch, d.roll);
+    let mut pt = Table::new(&["wheel", "input", "heave_pitch_roll", "residual"]);
+    for w in 0..4 {
+        pt.push(vec![(w + 1) as f64, a.wheels[w], back[w], d.residual[w]]);
+    }
+    let fig = Figure {
+        id: "decompose".into(),
+        title: "Wheel inputs (1 FL, 2 RL, 3 RR, 4 FR): heave + pitch + roll and the warp residual"
+            .into(),
+        table: pt,
+        plot: Plot::Lines {
+            x: "wheel".into(),
+            series: ["input", "heave_pitch_roll", "residual"]
+                .iter()
+                .map(|c| Series { markers: true, ..Series::line(c, c) })
+                .collect(),
+            x_label: "Wheel".into(),
+            y_label: "Displacement (m)".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    a.out.write(&text, Some(fig))
 }
 
 fn random_road(a: RandomRoadArgs) -> Result<()> {
@@ -956,7 +980,27 @@ fn modes(a: ModesArgs) -> Result<()> {
             s
         }
     };
-    a.out.write(&text, None)
+    let mut pt = Table::new(&["natural_freq_hz", "damping_ratio"]);
+    for md in &m.modes {
+        pt.push(vec![md.natural_freq_hz, md.damping_ratio]);
+    }
+    let fig = Figure {
+        id: "modes".into(),
+        title: format!("{}: modes (first-order form)", a.model.model.display()),
+        table: pt,
+        plot: Plot::Lines {
+            x: "natural_freq_hz".into(),
+            series: vec![Series {
+                markers: true,
+                ..Series::line("damping_ratio", "oscillatory modes")
+            }],
+            x_label: "Undamped natural frequency (Hz)".into(),
+            y_label: "Damping ratio".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    a.out.write(&text, Some(fig))
 }
 
 fn calibrate(a: CalibrateArgs) -> Result<()> {
@@ -989,7 +1033,24 @@ fn calibrate(a: CalibrateArgs) -> Result<()> {
             s
         }
     };
-    a.out.write(&text, None)
+    let mut pt = Table::new(&["target_hz", "achieved_hz"]);
+    for (t, v) in targets.iter().zip(&r.achieved) {
+        pt.push(vec![t.freq_hz, *v]);
+    }
+    let fig = Figure {
+        id: "calibrate".into(),
+        title: "Calibration: achieved against target natural frequencies".into(),
+        table: pt,
+        plot: Plot::Lines {
+            x: "target_hz".into(),
+            series: vec![Series { markers: true, ..Series::line("achieved_hz", "achieved") }],
+            x_label: "Target natural frequency (Hz)".into(),
+            y_label: "Achieved natural frequency (Hz)".into(),
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+        },
+    };
+    a.out.write(&text, Some(fig))
 }
 
 fn run_figures(a: FiguresArgs) -> Result<()> {

@@ -25,8 +25,8 @@ proptest! {
     fn noiseless_data_recovers_p_and_chi(p in 0.1..10.0f64, chi in 0.2..1.2f64, a in prop::collection::btree_set(1u32..5000, 3..15)) {
         let accels: Vec<f64> = a.into_iter().map(|v| v as f64 / 1000.0).collect();
         let f = &fit(&ratings(p, chi, &accels)).unwrap()[0];
-        prop_assert!((f.p - p).abs() <= 1e-12 * p * 50.0, "p {} vs {}", f.p, p);
-        prop_assert!((f.chi - chi).abs() <= 1e-12 * chi * 50.0, "chi {} vs {}", f.chi, chi);
+        prop_assert!((f.p - p).abs() <= 1e-12 * p, "p {} vs {}", f.p, p);
+        prop_assert!((f.chi - chi).abs() <= 1e-12 * chi, "chi {} vs {}", f.chi, chi);
         prop_assert!((f.r2 - 1.0).abs() < 1e-9);
     }
 
