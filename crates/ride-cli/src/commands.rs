@@ -609,8 +609,8 @@ fn decompose(a: DecomposeArgs) -> Result<()> {
     };
     let back = map.compose(d.heave, d.pitch, d.roll);
     let mut pt = Table::new(&["wheel", "input", "heave_pitch_roll", "residual"]);
-    for w in 0..4 {
-        pt.push(vec![(w + 1) as f64, a.wheels[w], back[w], d.residual[w]]);
+    for (w, (x, b)) in a.wheels.iter().zip(back).enumerate() {
+        pt.push(vec![(w + 1) as f64, *x, b, d.residual[w]]);
     }
     let fig = Figure {
         id: "decompose".into(),
