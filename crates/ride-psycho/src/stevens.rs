@@ -78,6 +78,31 @@ pub struct Rating {
     pub dci: f64,
 }
 
+/// The finite number in column `c` of a CSV record, or an error naming the row and column.
+fn cell_number(rec: &csv::StringRecord, c: usize, name: &str, row: usize) -> Result<f64> {
+    let s = rec.get(c).unwrap_or("");
+    let v: f64 = s.parse().map_err(|_| PsychoError::Row {
+        row,
+        message: format!("{name} = `{s}` is not a number"),
+    })?;
+    if !v.is_finite() {
+        return Err(PsychoError::Row {
+            row,
+            message: format!("{name} = {v}: expected a finite value"),
+        });
+    }
+    Ok(v)
+}
+
+/// The motion in column `c` of a CSV record, or an error naming the row.
+fn cell_motion(rec: &csv::StringRecord, c: usize, row: usize) -> Result<Motion> {
+    let m = rec.get(c).unwrap_or("");
+    Motion::parse(m).ok_or_else(|| PsychoError::Row {
+        row,
+        message: format!("motion = `{m}`: expected heave, pitch or roll"),
+    })
+}
+
 /// Parses a ratings CSV: header required, columns `motion,freq_hz,accel,dci` in any order, extra
 /// columns (for example `subject`) ignored.
 ///
@@ -109,12 +134,8 @@ pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
         let row = i + 2;
         let rec = rec.map_err(|e| PsychoError::Row { row, message: e.to_string() })?;
         let get = |c: usize, name: &str| -> Result<f64> {
-            let s = rec.get(c).unwrap_or("");
-            let v: f64 = s.parse().map_err(|_| PsychoError::Row {
-                row,
-                message: format!("{name} = `{s}` is not a number"),
-            })?;
-            if !(v.is_finite() && v > 0.0) {
+            let v = cell_number(&rec, c, name, row)?;
+            if v <= 0.0 {
                 return Err(PsychoError::Row {
                     row,
                     message: format!("{name} = {v}: expected a finite value > 0"),
@@ -122,11 +143,7 @@ pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
             }
             Ok(v)
         };
-        let m = rec.get(cm).unwrap_or("");
-        let motion = Motion::parse(m).ok_or_else(|| PsychoError::Row {
-            row,
-            message: format!("motion = `{m}`: expected heave, pitch or roll"),
-        })?;
+        let motion = cell_motion(&rec, cm, row)?;
         out.push(Rating {
             row,
             motion,
@@ -378,28 +395,11 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
     for (i, rec) in rdr.records().enumerate() {
         let row = i + 2;
         let rec = rec.map_err(|e| PsychoError::Row { row, message: e.to_string() })?;
-        let num = |c: usize, name: &str| -> Result<f64> {
-            let s = rec.get(c).unwrap_or("");
-            let v: f64 = s.parse().map_err(|_| PsychoError::Row {
-                row,
-                message: format!("{name} = `{s}` is not a number"),
-            })?;
-            if !v.is_finite() {
-                return Err(PsychoError::Row {
-                    row,
-                    message: format!("{name} = {v}: expected a finite value"),
-                });
-            }
-            Ok(v)
-        };
+        let num = |c: usize, name: &str| cell_number(&rec, c, name, row);
         let opt = |name: &str, default: f64| -> Result<f64> {
             col(name).map(|c| num(c, name)).unwrap_or(Ok(default))
         };
-        let m = rec.get(cm).unwrap_or("");
-        let motion = Motion::parse(m).ok_or_else(|| PsychoError::Row {
-            row,
-            message: format!("motion = `{m}`: expected heave, pitch or roll"),
-        })?;
+        let motion = cell_motion(&rec, cm, row)?;
         let (freq_hz, p, chi) = (num(cf, "freq_hz")?, num(cp, "p")?, num(cc, "chi")?);
         if freq_hz <= 0.0 || p <= 0.0 {
             return Err(PsychoError::Row {

@@ -210,6 +210,9 @@ fn stevens_figures(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)> {
         markers: true,
         colour: None,
     };
+    let errs = || {
+        vec![err_series("heave", "heave"), err_series("pitch", "pitch"), err_series("roll", "roll")]
+    };
     let mut summary = Map::new();
     let stats: Map<String, Value> = stevens::summarize(&fits)
         .iter()
@@ -223,17 +226,7 @@ fn stevens_figures(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)> {
             id: "fig04".into(),
             title: "Figure 4: Stevens exponent χ (SYNTHETIC ratings), 95 % intervals".into(),
             table: chi,
-            plot: lines(
-                "freq_hz",
-                vec![
-                    err_series("heave", "heave"),
-                    err_series("pitch", "pitch"),
-                    err_series("roll", "roll"),
-                ],
-                "Frequency (Hz)",
-                "Exponent χ",
-                Scale::Linear,
-            ),
+            plot: lines("freq_hz", errs(), "Frequency (Hz)", "Exponent χ", Scale::Linear),
         },
         Figure {
             id: "fig05".into(),
@@ -242,20 +235,24 @@ fn stevens_figures(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)> {
             table: p,
             plot: lines(
                 "freq_hz",
-                vec![
-                    err_series("heave", "heave"),
-                    err_series("pitch", "pitch"),
-                    err_series("roll", "roll"),
-                    Series {
-                        colour: Some(0),
-                        ..Series::line("heave_smooth", "heave, smooth p(f)")
-                    },
-                    Series {
-                        colour: Some(1),
-                        ..Series::line("pitch_smooth", "pitch, smooth p(f)")
-                    },
-                    Series { colour: Some(2), ..Series::line("roll_smooth", "roll, smooth p(f)") },
-                ],
+                [
+                    errs(),
+                    vec![
+                        Series {
+                            colour: Some(0),
+                            ..Series::line("heave_smooth", "heave, smooth p(f)")
+                        },
+                        Series {
+                            colour: Some(1),
+                            ..Series::line("pitch_smooth", "pitch, smooth p(f)")
+                        },
+                        Series {
+                            colour: Some(2),
+                            ..Series::line("roll_smooth", "roll, smooth p(f)")
+                        },
+                    ],
+                ]
+                .concat(),
                 "Frequency (Hz)",
                 "Constant p",
                 Scale::Linear,
