@@ -473,3 +473,43 @@ impl<'a> Harmonic<'a> {
         Ok(&self.x)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rigid_body_points_follow_iso_8855() {
+        // positive pitch lowers the nose, positive roll lifts the left side
+        let b = RigidBody { heave: 0, pitch: Some(1), roll: Some(2), origin: (0.0, 0.0) };
+        let front_left = b.point(1.0, 0.5);
+        assert_eq!(front_left.dofs, vec![(0, 1.0), (1, -1.0), (2, 0.5)]);
+        let seat = RigidBody { heave: 3, pitch: Some(4), roll: Some(5), origin: (0.4, -0.6) };
+        assert_eq!(seat.point(0.4, -0.6).dofs, vec![(3, 1.0), (4, -0.0), (5, 0.0)]);
+    }
+
+    #[test]
+    fn a_spring_to_the_road_stamps_k_and_the_input() {
+        // one mass on a spring k to the road: K = [k], B = [k]
+        let mut b = ModelBuilder::new();
+        let x = Lin::dof(b.dof("x", Unit::Metre, 2.0));
+        let r = b.road_input("road");
+        b.spring("k", 50.0, x, r);
+        let s = b.assemble(MaxwellForm::Condensed);
+        assert_eq!(s.stiffness().data(), &[50.0]);
+        let mut f = Matrix::zeros(1, 1);
+        s.input_matrix_into(3.0, &mut f);
+        assert_eq!(f.data(), &[C64::new(50.0, 0.0)]);
+    }
+
+    #[test]
+    fn maxwell_impedance_limits() {
+        // Z → jωc for ω → 0 (the damper dominates), → k for ω → ∞ (the spring dominates)
+        let t = MaxwellTerm { c: 1000.0, k: 1e5, g: vec![], gr: vec![] };
+        let lo = t.impedance(1e-3);
+        // Z − jωc ≈ (ωc)²/k = 1e-5 here (first term of the expansion in ωc/k)
+        assert!((lo - C64::new(0.0, 1.0)).norm() < 2e-5);
+        let hi = t.impedance(1e9);
+        assert!((hi - C64::new(1e5, 0.0)).norm() < 1e-3 * 1e5);
+    }
+}

@@ -598,6 +598,12 @@ impl StevensModel {
         let p = self.p_smooth(m, freq_hz).unwrap_or(f64::NAN);
         let chi = interp(&mm.freqs, &mm.chi, freq_hz);
         let raw = p * accel.powf(chi);
+        if !raw.is_finite() {
+            // e.g. a = 0 with a hand-written χ ≤ 0: no number to report
+            return Err(PsychoError::OutOfRange(format!(
+                "{m} at {freq_hz} Hz: p·a^χ = {p}·{accel}^{chi} is not finite"
+            )));
+        }
         let amin = interp(&mm.freqs, &mm.accel_min, freq_hz);
         let amax = interp(&mm.freqs, &mm.accel_max, freq_hz);
         let flags = Flags {

@@ -193,3 +193,24 @@ pub fn wheelbase_delay(wheelbase: f64, speed: f64) -> Result<f64> {
 pub fn constant_velocity_displacement(v: f64, freq_hz: f64) -> f64 {
     v / (2.0 * PI * freq_hz)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn temporal_psd_is_spatial_over_speed_inside_the_band() {
+        let r = Iso8608::class(RoadClass::C);
+        // G(f) = Gd(f/V)/V; for w = 2: Gd(n0)·n0²·V/f² (ISO 8608, reference sheet)
+        let (f, v) = (5.0, 20.0);
+        assert!((r.temporal_psd(f, v) - 256e-6 * 0.01 * v / (f * f)).abs() < 1e-18);
+        assert_eq!(r.temporal_psd(0.1, v), 0.0, "0.005 cycles/m is below the band");
+        assert_eq!(r.temporal_psd(60.0, v), 0.0, "3 cycles/m is above the band");
+    }
+
+    #[test]
+    fn constant_velocity_is_v_over_omega() {
+        assert!((constant_velocity_displacement(0.05, 1.0) - 0.05 / (2.0 * PI)).abs() < 1e-18);
+        assert!((wheelbase_delay(2.46, 20.0).unwrap() - 0.123).abs() < 1e-15);
+    }
+}

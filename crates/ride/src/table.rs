@@ -167,3 +167,25 @@ pub struct Figure {
     /// The plot, written as `<id>.svg`.
     pub plot: Plot,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_keep_ten_significant_digits() {
+        assert_eq!(format_number(0.1), "0.1");
+        assert_eq!(format_number(2.0), "2");
+        assert_eq!(format_number(1.0 / 3.0), "0.3333333333");
+        assert_eq!(format_number(1.234567890123e-7), "1.23456789e-7");
+        assert_eq!(format_number(-2.5e20), "-2.5e20");
+    }
+
+    #[test]
+    fn csv_has_labels_first() {
+        let mut t = Table::new(&["a", "b"]);
+        t.push(vec![1.0, 0.5]);
+        t.labels = Some(("mode".into(), vec!["body heave".into()]));
+        assert_eq!(t.to_csv(), "mode,a,b\nbody heave,1,0.5\n");
+    }
+}
