@@ -204,8 +204,10 @@ mod tests {
         // G(f) = Gd(f/V)/V; for w = 2: Gd(n0)·n0²·V/f² (ISO 8608, reference sheet)
         let (f, v) = (5.0, 20.0);
         assert!((r.temporal_psd(f, v) - 256e-6 * 0.01 * v / (f * f)).abs() < 1e-18);
-        assert_eq!(r.temporal_psd(0.1, v), 0.0, "0.005 cycles/m is below the band");
-        assert_eq!(r.temporal_psd(60.0, v), 0.0, "3 cycles/m is above the band");
+        assert!(
+            r.temporal_psd(0.1, v) == 0.0 && r.temporal_psd(60.0, v) == 0.0,
+            "0.005 and 3 cycles/m lie outside the band"
+        );
     }
 
     #[test]
