@@ -139,7 +139,8 @@ struct RandomRoadArgs {
     /// Speed, m/s.
     #[arg(long)]
     speed: f64,
-    /// Left and right tracks: independent (same PSD, uncorrelated) or identical.
+    /// Left and right tracks: independent (same PSD, uncorrelated), identical, or correlated=RHO
+    /// (cross-spectrum RHO·G, 0 ≤ RHO ≤ 1).
     #[arg(long, default_value = "independent")]
     tracks: String,
     /// Lowest frequency, Hz (the band is also limited to the road's band at this speed).
@@ -641,8 +642,12 @@ fn random_road(a: RandomRoadArgs) -> Result<()> {
     };
     let road =
         Iso8608::new(gd, a.waviness, a.n_min, a.n_max).map_err(|e| anyhow::anyhow!("road: {e}"))?;
-    let tracks = Tracks::parse(&a.tracks)
-        .with_context(|| format!("--tracks {}: expected independent or identical", a.tracks))?;
+    let tracks = Tracks::parse(&a.tracks).with_context(|| {
+        format!(
+            "--tracks {}: expected independent, identical or correlated=RHO with 0 ≤ RHO ≤ 1",
+            a.tracks
+        )
+    })?;
     if !(a.speed.is_finite() && a.speed > 0.0) {
         bail!("--speed = {}: expected a finite speed > 0 m/s", a.speed);
     }

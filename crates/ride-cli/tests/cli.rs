@@ -357,6 +357,27 @@ fn decompose_and_random_road() {
     );
     fails(&["random-road", FV, "--speed", "nan"], &["--speed"]);
     fails(&["random-road", MX, "--speed", "20"], &["full_vehicle"]);
+    // correlated tracks lie between the two bounds
+    let rms = |t: &str| -> f64 {
+        let j: serde_json::Value = serde_json::from_str(&ok(&[
+            "random-road",
+            FV,
+            "--speed",
+            "20",
+            "--points",
+            "800",
+            "--tracks",
+            t,
+        ]))
+        .unwrap();
+        j["seat_accel_rms"].as_f64().unwrap()
+    };
+    let (lo, mid, hi) = (rms("independent"), rms("correlated=0.5"), rms("identical"));
+    assert!(lo.min(hi) <= mid && mid <= lo.max(hi), "{lo} {mid} {hi}");
+    fails(
+        &["random-road", FV, "--speed", "20", "--tracks", "correlated=2"],
+        &["--tracks correlated=2"],
+    );
 }
 
 #[test]

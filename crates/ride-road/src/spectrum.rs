@@ -8,6 +8,7 @@
 //! Classes stand for their geometric mean unless G_d(n₀) is given.
 
 use crate::{Result, RoadError, positive};
+use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 
 /// An ISO 8608 road class.
@@ -157,24 +158,49 @@ impl Iso8608 {
 }
 
 /// Left and right tracks of a random road.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+///
+/// The two tracks have the same PSD G(f). Their cross-spectrum is G_LR(f) = ρ·G(f) with a real
+/// correlation coefficient ρ ∈ [0, 1] (coherence ρ²): ρ = 1 is `Identical`, ρ = 0 `Independent`,
+/// and `Correlated(ρ)` anything between, constant over frequency. (Measured roads show a coherence
+/// that falls with the spatial frequency times the track; a constant ρ brackets such a model.)
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Tracks {
-    /// Both tracks see the same profile (fully coherent).
+    /// Both tracks see the same profile (ρ = 1).
     Identical,
-    /// Same PSD, uncorrelated (the default: the other bound).
+    /// Same PSD, uncorrelated (ρ = 0, the default).
     #[default]
     Independent,
+    /// Same PSD, correlation coefficient ρ between 0 and 1.
+    Correlated(f64),
 }
 
 impl Tracks {
-    /// Parses `identical` or `independent`.
+    /// Parses `identical`, `independent` or `correlated=RHO` with 0 ≤ RHO ≤ 1.
     pub fn parse(s: &str) -> Option<Self> {
         match s {
             "identical" => Some(Self::Identical),
             "independent" => Some(Self::Independent),
-            _ => None,
+            _ => {
+                let rho: f64 = s.strip_prefix("correlated=")?.parse().ok()?;
+                (0.0..=1.0).contains(&rho).then_some(Self::Correlated(rho))
+            }
         }
+    }
+
+    /// The correlation coefficient ρ of the two tracks.
+    pub fn rho(self) -> f64 {
+        match self {
+            Self::Identical => 1.0,
+            Self::Independent => 0.0,
+            Self::Correlated(r) => r,
+        }
+    }
+
+    /// The PSD gain |H_L|² + |H_R|² + 2ρ·Re(H_L·H_R*) of a response driven by the left and right
+    /// tracks through the transfer functions `h_left` and `h_right`.
+    pub fn gain(self, h_left: C64, h_right: C64) -> f64 {
+        h_left.norm_sqr() + h_right.norm_sqr() + 2.0 * self.rho() * (h_left * h_right.conj()).re
     }
 }
 
@@ -208,6 +234,17 @@ mod tests {
             r.temporal_psd(0.1, v) == 0.0 && r.temporal_psd(60.0, v) == 0.0,
             "0.005 and 3 cycles/m lie outside the band"
         );
+    }
+
+    #[test]
+    fn track_gain_spans_the_two_bounds() {
+        let (l, r) = (C64::new(0.3, -0.2), C64::new(-0.1, 0.4));
+        assert!((Tracks::Identical.gain(l, r) - (l + r).norm_sqr()).abs() < 1e-15);
+        assert!((Tracks::Independent.gain(l, r) - (l.norm_sqr() + r.norm_sqr())).abs() < 1e-15);
+        let half = Tracks::parse("correlated=0.5").unwrap().gain(l, r);
+        let (a, b) = (Tracks::Identical.gain(l, r), Tracks::Independent.gain(l, r));
+        assert!((half - 0.5 * (a + b)).abs() < 1e-15, "linear in ρ");
+        assert!(Tracks::parse("correlated=1.5").is_none() && Tracks::parse("sideways").is_none());
     }
 
     #[test]

@@ -5,7 +5,10 @@
 //! G(f) the temporal road PSD of one track:
 //!
 //! - independent tracks: S_a(f) = (2πf)⁴·G(f)·(|H_fl + H_rl·e^(−j2πfτ)|² + |H_fr + H_rr·e^(−j2πfτ)|²);
-//! - identical tracks: S_a(f) = (2πf)⁴·G(f)·|H_fl + H_fr + (H_rl + H_rr)·e^(−j2πfτ)|².
+//! - identical tracks: S_a(f) = (2πf)⁴·G(f)·|H_fl + H_fr + (H_rl + H_rr)·e^(−j2πfτ)|²;
+//! - tracks with correlation coefficient ρ: S_a = (2πf)⁴·G·(|H_L|² + |H_R|² + 2ρ·Re(H_L·H_R*)),
+//!   with H_L = H_fl + H_rl·e^(−j2πfτ) and H_R = H_fr + H_rr·e^(−j2πfτ), which gives the two
+//!   bounds above at ρ = 0 and 1.
 //!
 //! The r.m.s. are integrated by the trapezoidal rule on a log-spaced grid over the intersection
 //! of the requested band with the road's temporal band [V·n_min, V·n_max]; the default of 4000
@@ -79,13 +82,10 @@ pub fn seat_response(
     let psd = par_map_freqs(&sys, grid.freqs(), |h, f| {
         let w = 2.0 * PI * f;
         let x = h.receptance(w)?;
-        let hw: Vec<C64> = (0..4).map(|k| x[(seat, k)]).collect();
+        let hw: [C64; 4] = std::array::from_fn(|k| x[(seat, k)]);
         let d = C64::from_polar(1.0, -w * tau);
-        // wheel order FL, RL, RR, FR
-        let gain = match tracks {
-            Tracks::Independent => (hw[0] + hw[1] * d).norm_sqr() + (hw[3] + hw[2] * d).norm_sqr(),
-            Tracks::Identical => (hw[0] + hw[3] + (hw[1] + hw[2]) * d).norm_sqr(),
-        };
+        // wheel order FL, RL, RR, FR; each track drives its front wheel and, τ later, its rear one
+        let gain = tracks.gain(hw[0] + hw[1] * d, hw[3] + hw[2] * d);
         Ok(w.powi(4) * road.temporal_psd(f, speed) * gain)
     })?;
     let freqs = grid.freqs().to_vec();
