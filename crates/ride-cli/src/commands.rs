@@ -484,14 +484,14 @@ fn predict(a: PredictArgs) -> Result<()> {
         id: "predict".into(),
         title: format!("Predicted DCI, {} m/s at every wheel", a.velocity),
         table: t,
-        plot: Plot::Lines {
-            x: "freq_hz".into(),
+        plot: Plot::lines(
+            "freq_hz",
             series,
-            x_label: "Frequency (Hz)".into(),
-            y_label: "DCI (raw)".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+            "Frequency (Hz)",
+            "DCI (raw)",
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     a.out.write(&text, Some(fig))
 }
@@ -561,14 +561,14 @@ fn study(a: StudyArgs) -> Result<()> {
         id: "study".into(),
         title: format!("{}: predicted DCI per variant ({} input)", a.study.display(), st.input),
         table: t,
-        plot: Plot::Lines {
-            x: "freq_hz".into(),
-            series: results.iter().map(|r| Series::line(&r.name, &r.name)).collect(),
-            x_label: "Frequency (Hz)".into(),
-            y_label: "DCI (raw)".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+        plot: Plot::lines(
+            "freq_hz",
+            results.iter().map(|r| Series::line(&r.name, &r.name)).collect(),
+            "Frequency (Hz)",
+            "DCI (raw)",
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     // everything is computed: write the summary, then the table and the plot
     if let Some(p) = &a.summary {
@@ -618,17 +618,17 @@ fn decompose(a: DecomposeArgs) -> Result<()> {
         title: "Wheel inputs (1 FL, 2 RL, 3 RR, 4 FR): heave + pitch + roll and the warp residual"
             .into(),
         table: pt,
-        plot: Plot::Lines {
-            x: "wheel".into(),
-            series: ["input", "heave_pitch_roll", "residual"]
+        plot: Plot::lines(
+            "wheel",
+            ["input", "heave_pitch_roll", "residual"]
                 .iter()
                 .map(|c| Series { markers: true, ..Series::line(c, c) })
                 .collect(),
-            x_label: "Wheel".into(),
-            y_label: "Displacement (m)".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+            "Wheel",
+            "Displacement (m)",
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     a.out.write(&text, Some(fig))
 }
@@ -694,14 +694,14 @@ fn random_road(a: RandomRoadArgs) -> Result<()> {
         id: "random-road".into(),
         title: format!("Seat acceleration PSD at {} m/s", a.speed),
         table: t,
-        plot: Plot::Lines {
-            x: "freq_hz".into(),
-            series: vec![Series::line("seat_accel_psd", "seat vertical acceleration")],
-            x_label: "Frequency (Hz)".into(),
-            y_label: "PSD ((m/s²)²/Hz)".into(),
-            x_scale: Scale::Log,
-            y_scale: Scale::Log,
-        },
+        plot: Plot::lines(
+            "freq_hz",
+            vec![Series::line("seat_accel_psd", "seat vertical acceleration")],
+            "Frequency (Hz)",
+            "PSD ((m/s²)²/Hz)",
+            Scale::Log,
+            Scale::Log,
+        ),
     };
     a.out.write(&text, Some(fig))
 }
@@ -765,14 +765,14 @@ fn fit_stevens(a: FitStevensArgs) -> Result<()> {
         id: "stevens".into(),
         title: format!("Stevens exponent fitted to {}", a.ratings.display()),
         table: t,
-        plot: Plot::Lines {
-            x: "freq_hz".into(),
+        plot: Plot::lines(
+            "freq_hz",
             series,
-            x_label: "Frequency (Hz)".into(),
-            y_label: "Exponent χ".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+            "Frequency (Hz)",
+            "Exponent χ",
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     a.out.write(&out, Some(fig))
 }
@@ -801,14 +801,14 @@ fn weighting(a: WeightingArgs) -> Result<()> {
         id: "weighting".into(),
         title: format!("ISO 2631-1 weighting {}", w.name()),
         table: t,
-        plot: Plot::Lines {
-            x: "freq_hz".into(),
-            series: vec![Series::line("magnitude", w.name())],
-            x_label: "Frequency (Hz)".into(),
-            y_label: "|W(f)|".into(),
-            x_scale: Scale::Log,
-            y_scale: Scale::Log,
-        },
+        plot: Plot::lines(
+            "freq_hz",
+            vec![Series::line("magnitude", w.name())],
+            "Frequency (Hz)",
+            "|W(f)|",
+            Scale::Log,
+            Scale::Log,
+        ),
     };
     a.out.write(&text, Some(fig))
 }
@@ -876,14 +876,14 @@ fn frf(a: FrfArgs) -> Result<()> {
         id: "frf".into(),
         title: format!("{}: response to {} input", a.model.model.display(), a.input),
         table: t,
-        plot: Plot::Lines {
-            x: "freq_hz".into(),
+        plot: Plot::lines(
+            "freq_hz",
             series,
-            x_label: "Frequency (Hz)".into(),
-            y_label: "Magnitude per unit road displacement (m/m, rad/m)".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Log,
-        },
+            "Frequency (Hz)",
+            "Magnitude per unit road displacement (m/m, rad/m)",
+            Scale::Linear,
+            Scale::Log,
+        ),
     };
     a.out.write(&text, Some(fig))
 }
@@ -918,14 +918,14 @@ fn sweep(a: SweepArgs) -> Result<()> {
         id: "sweep".into(),
         title: format!("Peak {dof} response against {}", range.key),
         table: t,
-        plot: Plot::Lines {
-            x: range.key.clone(),
-            series: vec![Series::line("peak_mag", "peak magnitude")],
-            x_label: range.key.clone(),
-            y_label: format!("Peak {dof} magnitude per unit road displacement"),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+        plot: Plot::lines(
+            range.key.clone(),
+            vec![Series::line("peak_mag", "peak magnitude")],
+            range.key.clone(),
+            format!("Peak {dof} magnitude per unit road displacement"),
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     a.out.write(&text, Some(fig))
 }
@@ -993,17 +993,14 @@ fn modes(a: ModesArgs) -> Result<()> {
         id: "modes".into(),
         title: format!("{}: modes (first-order form)", a.model.model.display()),
         table: pt,
-        plot: Plot::Lines {
-            x: "natural_freq_hz".into(),
-            series: vec![Series {
-                markers: true,
-                ..Series::line("damping_ratio", "oscillatory modes")
-            }],
-            x_label: "Undamped natural frequency (Hz)".into(),
-            y_label: "Damping ratio".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+        plot: Plot::lines(
+            "natural_freq_hz",
+            vec![Series { markers: true, ..Series::line("damping_ratio", "oscillatory modes") }],
+            "Undamped natural frequency (Hz)",
+            "Damping ratio",
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     a.out.write(&text, Some(fig))
 }
@@ -1046,14 +1043,14 @@ fn calibrate(a: CalibrateArgs) -> Result<()> {
         id: "calibrate".into(),
         title: "Calibration: achieved against target natural frequencies".into(),
         table: pt,
-        plot: Plot::Lines {
-            x: "target_hz".into(),
-            series: vec![Series { markers: true, ..Series::line("achieved_hz", "achieved") }],
-            x_label: "Target natural frequency (Hz)".into(),
-            y_label: "Achieved natural frequency (Hz)".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+        plot: Plot::lines(
+            "target_hz",
+            vec![Series { markers: true, ..Series::line("achieved_hz", "achieved") }],
+            "Target natural frequency (Hz)",
+            "Achieved natural frequency (Hz)",
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     a.out.write(&text, Some(fig))
 }

@@ -56,14 +56,7 @@ fn grid(f0: f64, f1: f64, step: f64) -> Result<FrequencyGrid> {
 }
 
 fn lines(x: &str, series: Vec<Series>, x_label: &str, y_label: &str, y_scale: Scale) -> Plot {
-    Plot::Lines {
-        x: x.into(),
-        series,
-        x_label: x_label.into(),
-        y_label: y_label.into(),
-        x_scale: Scale::Linear,
-        y_scale,
-    }
+    Plot::lines(x, series, x_label, y_label, Scale::Linear, y_scale)
 }
 
 /// Computes the figures (all, or those whose id starts with `only`).
@@ -515,20 +508,17 @@ fn table3(fx: &Fixtures) -> Result<(Figure, Map<String, Value>)> {
         id: "table3".into(),
         title: "Table 3: natural frequencies, paper against model".into(),
         table: t,
-        plot: Plot::Lines {
-            x: "paper_hz".into(),
-            series: vec![Series {
-                column: "model_natural_hz".into(),
-                label: "model natural frequency".into(),
-                error: None,
+        plot: Plot::lines(
+            "paper_hz",
+            vec![Series {
                 markers: true,
-                colour: None,
+                ..Series::line("model_natural_hz", "model natural frequency")
             }],
-            x_label: "Paper (Table 3) frequency (Hz)".into(),
-            y_label: "Model natural frequency (Hz)".into(),
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
-        },
+            "Paper (Table 3) frequency (Hz)",
+            "Model natural frequency (Hz)",
+            Scale::Linear,
+            Scale::Linear,
+        ),
     };
     Ok((fig, summary))
 }
@@ -568,17 +558,17 @@ fn road_c(fx: &Fixtures) -> Result<(Figure, Map<String, Value>)> {
             "Seat vertical acceleration PSD, ISO 8608 class C road at 20 m/s (independent tracks)"
                 .into(),
         table: t,
-        plot: Plot::Lines {
-            x: "freq_hz".into(),
-            series: vec![
+        plot: Plot::lines(
+            "freq_hz",
+            vec![
                 Series::line("with_top_mount", "with top mounts (Maxwell)"),
                 Series::line("without_top_mount", "without top mounts (Kelvin-Voigt)"),
             ],
-            x_label: "Frequency (Hz)".into(),
-            y_label: "Seat acceleration PSD ((m/s²)²/Hz)".into(),
-            x_scale: Scale::Log,
-            y_scale: Scale::Log,
-        },
+            "Frequency (Hz)",
+            "Seat acceleration PSD ((m/s²)²/Hz)",
+            Scale::Log,
+            Scale::Log,
+        ),
     };
     Ok((fig, summary))
 }

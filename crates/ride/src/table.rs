@@ -155,6 +155,27 @@ pub enum Plot {
     },
 }
 
+impl Plot {
+    /// A line plot of `series` against column `x`.
+    pub fn lines(
+        x: impl Into<String>,
+        series: Vec<Series>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+        x_scale: Scale,
+        y_scale: Scale,
+    ) -> Self {
+        Plot::Lines {
+            x: x.into(),
+            series,
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            x_scale,
+            y_scale,
+        }
+    }
+}
+
 /// A figure: its data and how to draw it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Figure {
