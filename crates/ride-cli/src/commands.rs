@@ -1076,12 +1076,15 @@ fn run_figures(a: FiguresArgs) -> Result<()> {
         }
         _ => serde_json::Map::new(),
     };
-    summary.extend(set.summary);
+    summary.extend(set.summary.clone());
     files.push((summary_path, json_text(&serde_json::Value::Object(summary))));
+    let report = ride::figures::report(&set);
+    files.push((a.out.join("report.md"), report.clone()));
     for (p, text) in &files {
         write_atomic(p, text)?;
     }
     eprintln!("wrote {} files to {}", files.len(), a.out.display());
+    print!("{report}");
     Ok(())
 }
 

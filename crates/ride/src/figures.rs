@@ -771,3 +771,165 @@ fn seat_accel(v: &Vehicle, g: &FrequencyGrid) -> Result<Vec<f64>> {
         .map(|(f, z)| 2.0 * std::f64::consts::PI * f * crate::pipeline::DEFAULT_VELOCITY * z.norm())
         .collect())
 }
+
+/// One line of the paper-against-toolkit report.
+struct ReportRow {
+    what: String,
+    source: &'static str,
+    paper: String,
+    ours: String,
+}
+
+fn get<'a>(v: &'a Value, path: &[&str]) -> Option<&'a Value> {
+    path.iter().try_fold(v, |v, k| v.get(*k))
+}
+
+fn num(v: &Value, path: &[&str]) -> Option<f64> {
+    get(v, path).and_then(Value::as_f64)
+}
+
+/// The paper's numbers beside the toolkit's, as Markdown, from the figures computed in `set`
+/// (rows whose figures were not computed are left out). `docs/reproduction.md` explains each.
+pub fn report(set: &FigureSet) -> String {
+    let s = Value::Object(set.summary.clone());
+    let mut rows: Vec<ReportRow> = vec![];
+    fn row(
+        rows: &mut Vec<ReportRow>,
+        what: &str,
+        source: &'static str,
+        paper: &str,
+        ours: Option<String>,
+    ) {
+        if let Some(ours) = ours {
+            rows.push(ReportRow { what: what.into(), source, paper: paper.into(), ours });
+        }
+    }
+    let f = |path: &[&str], digits: usize| num(&s, path).map(|x| format!("{x:.digits$}"));
+    for m in ["heave", "pitch", "roll"] {
+        let (pm, psd) = match m {
+            "heave" => ("0.51", "0.05"),
+            "pitch" => ("0.47", "0.02"),
+            _ => ("0.57", "0.03"),
+        };
+        row(
+            &mut rows,
+            &format!("Stevens χ mean, {m} (SYNTHETIC ratings)"),
+            "§3.1, Fig. 4",
+            pm,
+            f(&["stevens", m, "chi_mean"], 3),
+        );
+        row(
+            &mut rows,
+            &format!("Stevens χ sd over frequency, {m} (SYNTHETIC ratings)"),
+            "§3.1, Fig. 4",
+            psd,
+            f(&["stevens", m, "chi_sd"], 3),
+        );
+    }
+    row(
+        &mut rows,
+        "wheel-hop body transmissibility, Maxwell quarter car",
+        "§3.2, Fig. 6a (measured car)",
+        "≈ 0.4",
+        f(&["wheel_hop_body_transmissibility_maxwell", "magnitude"], 3),
+    );
+    row(
+        &mut rows,
+        "optimal damping for the wheel-hop peak, Maxwell (N·s/m)",
+        "§3.2, Fig. 7b",
+        "≈ 1700",
+        f(&["optimal_damping_maxwell_ns_per_m"], 1),
+    );
+    row(
+        &mut rows,
+        "wheel-hop peak at 1700 / at the optimum, Maxwell",
+        "§3.2, Fig. 7b",
+        "minimum near 1700",
+        num(&s, &["wheel_hop_peak_at_1700_maxwell"])
+            .zip(num(&s, &["optimal_damping_maxwell_wheel_hop_peak"]))
+            .map(|(a, b)| format!("{a:.3} / {b:.3}")),
+    );
+    if let Some(t) = set.figures.iter().find(|x| x.id == "table3")
+        && let Some((_, labels)) = &t.table.labels
+    {
+        for (l, r) in labels.iter().zip(&t.table.rows) {
+            rows.push(ReportRow {
+                what: format!("Table 3 {l} (Hz, model: undamped natural)"),
+                source: "Table 3",
+                paper: format!("{}", r[0]),
+                ours: format!("{:.2}", r[1]),
+            });
+        }
+    }
+    row(
+        &mut rows,
+        "seat mount half-spacing r_p, r_r (m), identified",
+        "not given; NOTES.md note 8",
+        "–",
+        num(&s, &["seat_geometry", "r_p_m"])
+            .zip(num(&s, &["seat_geometry", "r_r_m"]))
+            .map(|(a, b)| format!("{a:.4}, {b:.4}")),
+    );
+    row(
+        &mut rows,
+        "seat acceleration at the wheel hop, with / without top mount",
+        "abstract, §3.4",
+        "≈ 3",
+        f(&["wheel_hop_seat_accel_ratio"], 2),
+    );
+    row(
+        &mut rows,
+        "mean seat acceleration 1–15 Hz, heave / pitch / roll (m/s²)",
+        "§3.4, Fig. 11: pitch lowest, roll broad",
+        "pitch lowest",
+        ["heave", "pitch", "roll"]
+            .iter()
+            .map(|m| num(&s, &["fig11_mean_seat_accel_mps2", "1-15_hz", m]))
+            .collect::<Option<Vec<f64>>>()
+            .map(|v| format!("{:.2} / {:.2} / {:.2}", v[0], v[1], v[2])),
+    );
+    let b = |v: &str, band: &str| num(&s, &["fig13", v, band]);
+    row(
+        &mut rows,
+        "Fig. 13, mean DCI 4–6 Hz: soft seat → soft + damped",
+        "§3.4: slight improvement",
+        "decreases",
+        b("stiffness_20pct", "mean_dci_4_6_hz")
+            .zip(b("stiffness_20pct_damping_175pct", "mean_dci_4_6_hz"))
+            .map(|(a, c)| format!("{a:.2} → {c:.2}")),
+    );
+    row(
+        &mut rows,
+        "Fig. 13, mean DCI 12–15 Hz: soft seat → soft + damped",
+        "§3.4: poorer beyond ~12 Hz",
+        "increases",
+        b("stiffness_20pct", "mean_dci_12_15_hz")
+            .zip(b("stiffness_20pct_damping_175pct", "mean_dci_12_15_hz"))
+            .map(|(a, c)| format!("{a:.2} → {c:.2}")),
+    );
+    row(
+        &mut rows,
+        "Fig. 13, mean DCI 6–12 Hz: baseline → soft seat",
+        "§3.4: comfort improves after ~6 Hz",
+        "decreases",
+        b("baseline", "mean_dci_6_12_hz")
+            .zip(b("stiffness_20pct", "mean_dci_6_12_hz"))
+            .map(|(a, c)| format!("{a:.2} → {c:.2}")),
+    );
+    row(
+        &mut rows,
+        "class C road at 20 m/s, seat r.m.s. with / without top mounts (m/s²)",
+        "beyond the paper",
+        "–",
+        num(&s, &["random_road_class_c_20mps", "with_top_mount", "seat_accel_rms"])
+            .zip(num(&s, &["random_road_class_c_20mps", "without_top_mount", "seat_accel_rms"]))
+            .map(|(a, c)| format!("{a:.3} / {c:.3}")),
+    );
+    let mut out = String::from(
+        "# The paper's numbers beside ours\n\nComputed by `ride figures`; docs/reproduction.md says, for each, whether it agrees and why not.\nStevens results rest on SYNTHETIC ratings (fixtures/stevens/README.md).\n\n| quantity | source | paper | toolkit |\n|---|---|---|---|\n",
+    );
+    for r in rows {
+        out.push_str(&format!("| {} | {} | {} | {} |\n", r.what, r.source, r.paper, r.ours));
+    }
+    out
+}
