@@ -368,6 +368,10 @@ struct CalibrateArgs {
     /// Tolerance on each target, Hz.
     #[arg(long, default_value_t = 1e-4)]
     tolerance: f64,
+    /// Write a copy of the vehicle file with the identified values (and any --set overrides),
+    /// comments kept, and a `meta.calibration` note saying how they were obtained.
+    #[arg(long, value_name = "FILE.toml")]
+    write: Option<PathBuf>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     format: Format,
@@ -1013,6 +1017,34 @@ fn calibrate(a: CalibrateArgs) -> Result<()> {
         bail!("--tolerance = {}: expected a finite value > 0 Hz", a.tolerance);
     }
     let r = ride::modes::calibrate_doc(&doc, &a.free, &targets, a.tolerance)?;
+    if let Some(out) = &a.write {
+        let text = read(&a.model.model)?;
+        let mut values: Vec<(String, f64)> = vec![];
+        for o in &a.model.set {
+            let o = Override::parse(o)?;
+            if let Some(v) = o.value.as_float().or(o.value.as_integer().map(|i| i as f64)) {
+                values.push((o.key.clone(), v));
+            }
+        }
+        values.extend(a.free.iter().cloned().zip(r.values.iter().copied()));
+        let note = format!(
+            "{} identified by `ride calibrate` (Gauss-Newton in log-parameters on the first-order modes) so that {}; largest error {:.1e} Hz",
+            a.free.join(", "),
+            targets
+                .iter()
+                .zip(&r.achieved)
+                .map(|(t, v)| format!(
+                    "the {} mode is at {v:.4} Hz (target {} Hz)",
+                    t.dof, t.freq_hz
+                ))
+                .collect::<Vec<_>>()
+                .join(" and "),
+            r.max_error
+        );
+        let edited =
+            ride::vehicle::edit_text(&text, &a.model.model, &values, "calibration", &note)?;
+        write_atomic(out, &edited)?;
+    }
     let text = match a.format {
         Format::Json => json_text(&json!({
             "values": a.free.iter().zip(&r.values).map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),

@@ -468,3 +468,55 @@ fn predict_and_study_errors_leave_no_output() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("s.json")).unwrap()).unwrap();
     assert_eq!(j["variants"].as_array().unwrap().len(), 3);
 }
+
+#[test]
+fn calibrate_writes_a_commented_vehicle_file_that_hits_the_targets() {
+    let dir = std::env::temp_dir().join(format!("ride-cli-cal-{}", std::process::id()));
+    let out = dir.join("car.toml");
+    let o = out.to_str().unwrap();
+    let args = [
+        "calibrate",
+        FV,
+        "--free",
+        "seat.mount_half_spacing_y",
+        "--target",
+        "seat_roll=4.5",
+        "--set",
+        "seat.mass=90",
+        "--write",
+        o,
+    ];
+    ok(&args);
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        text.contains("# r_r, m (identified")
+            && text.contains("calibration = \"seat.mount_half_spacing_y identified")
+    );
+    assert!(text.contains("mass = 90.0"), "the --set override is kept");
+    let j: serde_json::Value =
+        serde_json::from_str(&ok(&["modes", o, "--format", "json"])).unwrap();
+    let roll = j["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["dominant_dof"] == "seat_roll")
+        .unwrap()["natural_freq_hz"]
+        .as_f64()
+        .unwrap();
+    assert!((roll - 4.5).abs() < 1e-3, "{roll}");
+    let bad = dir.join("bad.toml");
+    fails(
+        &[
+            "calibrate",
+            FV,
+            "--free",
+            "seat.mount_half_spacing_y",
+            "--target",
+            "seat_roll=400",
+            "--write",
+            bad.to_str().unwrap(),
+        ],
+        &["not reached"],
+    );
+    assert!(!bad.exists());
+}

@@ -315,6 +315,52 @@ fn deserialize<T: serde::de::DeserializeOwned>(t: toml::Table) -> std::result::R
     })
 }
 
+/// The text of a vehicle file with numeric keys changed and a `meta` note added, keeping every
+/// comment and the layout of the rest (for `ride calibrate --write`).
+///
+/// # Errors
+/// [`Error::File`] if `text` is not TOML, or a key's table is missing.
+pub fn edit_text(
+    text: &str,
+    path: &Path,
+    values: &[(String, f64)],
+    meta_key: &str,
+    meta_note: &str,
+) -> Result<String> {
+    let err = |m: String| Error::File { path: path.into(), message: m };
+    let mut doc: toml_edit::DocumentMut =
+        text.parse().map_err(|e: toml_edit::TomlError| err(e.to_string()))?;
+    for (key, v) in values {
+        let parts: Vec<&str> = key.split('.').collect();
+        let mut item = doc.as_item_mut();
+        for p in &parts[..parts.len() - 1] {
+            item = item
+                .get_mut(*p)
+                .filter(|i| i.is_table_like())
+                .ok_or_else(|| err(format!("no table for `{key}`")))?;
+        }
+        let leaf = parts[parts.len() - 1];
+        let table = item.as_table_like_mut().ok_or_else(|| err(format!("no table for `{key}`")))?;
+        // keep the comment that follows the old value
+        let decor = table.get(leaf).and_then(|i| i.as_value()).map(|v| v.decor().clone());
+        let mut value = toml_edit::Value::from(*v);
+        if let Some(d) = decor {
+            *value.decor_mut() = d;
+        }
+        table.insert(leaf, toml_edit::Item::Value(value));
+    }
+    if !doc.contains_key("meta") {
+        doc.insert("meta", toml_edit::table());
+    }
+    let meta =
+        doc["meta"].as_table_like_mut().ok_or_else(|| err("`meta` is not a table".into()))?;
+    meta.insert(meta_key, toml_edit::value(meta_note));
+    let out = doc.to_string();
+    // the result must still be a valid vehicle file
+    VehicleDoc::parse(&out, path)?.build()?;
+    Ok(out)
+}
+
 /// Reads a vehicle file, applies the overrides in order and builds the model.
 ///
 /// # Errors
