@@ -47,7 +47,7 @@ pub struct FigureSet {
 /// The figure groups, by the id users pass to `--only`.
 pub const FIGURE_IDS: &[&str] = &[
     "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "table3", "fig11", "fig12",
-    "fig13", "roadC",
+    "fig13", "iso2631", "roadC",
 ];
 
 fn grid(f0: f64, f1: f64, step: f64) -> Result<FrequencyGrid> {
@@ -101,7 +101,7 @@ pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
         out.figures.push(fig);
         out.summary.extend(summary);
     }
-    if want("fig11") || want("fig12") || want("fig13") {
+    if want("fig11") || want("fig12") || want("fig13") || want("iso2631") {
         let (figs, summary) = prediction_figures(fx)?;
         out.figures.extend(figs.into_iter().filter(|f| want(&f.id)));
         out.summary.extend(summary);
@@ -757,8 +757,40 @@ fn prediction_figures(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)
             table: f13a,
             plot: lines("freq_hz", var_series, "Frequency (Hz)", "Seat vertical acceleration (m/s²)", Scale::Linear),
         },
+        iso_against_stevens(&curves[0]),
     ];
     Ok((figs, summary))
+}
+
+/// Beyond the paper: the industry baseline beside the in-situ model for heave input. Each curve
+/// is divided by its own maximum over 1–15 Hz, since DCI and m/s² have no common scale: what
+/// matters is where each puts the worst frequencies.
+fn iso_against_stevens(heave: &crate::pipeline::Curve) -> Figure {
+    let pts = &heave.points;
+    let max = |f: &dyn Fn(&crate::pipeline::Point) -> f64| {
+        pts.iter().map(f).fold(f64::MIN_POSITIVE, f64::max)
+    };
+    let (m_dci, m_wk, m_a) = (max(&|p| p.dci.raw), max(&|p| p.accel_wk), max(&|p| p.accel));
+    let mut t = Table::new(&["freq_hz", "stevens_dci", "iso_wk_accel", "unweighted_accel"]);
+    for p in pts {
+        t.push(vec![p.freq_hz, p.dci.raw / m_dci, p.accel_wk / m_wk, p.accel / m_a]);
+    }
+    Figure {
+        id: "iso2631".into(),
+        title: "Heave input: Stevens DCI against ISO 2631-1 Wk (each / its maximum)".into(),
+        table: t,
+        plot: lines(
+            "freq_hz",
+            vec![
+                Series::line("stevens_dci", "Stevens DCI (synthetic)"),
+                Series::line("iso_wk_accel", "ISO 2631-1 Wk-weighted"),
+                Series::line("unweighted_accel", "unweighted acceleration"),
+            ],
+            "Frequency (Hz)",
+            "Relative to its maximum over 1-15 Hz",
+            Scale::Linear,
+        ),
+    }
 }
 
 /// Seat vertical acceleration for heave input at 0.05 m/s, per frequency.
