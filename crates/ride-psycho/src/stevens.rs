@@ -207,9 +207,12 @@ pub fn fit(ratings: &[Rating]) -> Result<Vec<StevensFit>> {
     for r in ratings {
         for (name, v) in [("freq_hz", r.freq_hz), ("accel", r.accel), ("dci", r.dci)] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(PsychoError::Row {
+                // name the group and the row: the value is never fitted, skipped or turned into NaN
+                return Err(PsychoError::Group {
+                    motion: r.motion.to_string(),
+                    freq_hz: r.freq_hz,
                     row: r.row,
-                    message: format!("{name} = {v}: expected a finite value > 0"),
+                    message: format!("row {}: {name} = {v}: expected a finite value > 0", r.row),
                 });
             }
         }

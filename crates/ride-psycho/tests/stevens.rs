@@ -159,4 +159,8 @@ fn bad_ratings_files_name_the_row_or_group() {
     let e = err("motion,freq_hz,accel,dci\nroll,3,1,2\nroll,3,2,2.5\n");
     assert!(e.contains("group roll at 3 Hz") && e.contains("at least 3"), "{e}");
     assert!(err("motion,freq_hz,accel,dci\n").contains("no ratings"));
+    // ratings built in code (not parsed) are checked by fit itself, naming group and row
+    let r = vec![Rating { row: 7, motion: Motion::Roll, freq_hz: 3.0, accel: f64::NAN, dci: 2.0 }];
+    let e = fit(&r).unwrap_err().to_string();
+    assert!(e.contains("group roll at 3 Hz") && e.contains("row 7: accel = NaN"), "{e}");
 }
