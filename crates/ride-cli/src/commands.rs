@@ -734,37 +734,48 @@ fn fit_stevens(a: FitStevensArgs) -> Result<()> {
         })),
         _ => ride_psycho::stevens::params_to_csv(&fits),
     };
-    let mut t = Table::new(&["freq_hz", "chi", "chi_err"]);
-    let mut series = vec![];
-    // one plot of χ per motion, side by side in one table: freq, then chi and error per motion
+    // χ with its 95 % interval, one series per motion when the motions share their frequencies
+    // (the usual design), else one series of all fits
     let motions: Vec<_> = ride_psycho::stevens::Motion::ALL
         .into_iter()
         .filter(|m| fits.iter().any(|f| f.motion == *m))
         .collect();
-    if motions.len() == 1 {
-        for f in &fits {
-            t.push(vec![f.freq_hz, f.chi, 0.5 * (f.chi_ci95_hi - f.chi_ci95_lo)]);
+    let freqs_of = |m: ride_psycho::stevens::Motion| -> Vec<f64> {
+        fits.iter().filter(|f| f.motion == m).map(|f| f.freq_hz).collect()
+    };
+    let shared = motions.windows(2).all(|w| freqs_of(w[0]) == freqs_of(w[1]));
+    let (t, series) = if shared {
+        let mut cols = vec!["freq_hz".to_string()];
+        for m in &motions {
+            cols.push(m.to_string());
+            cols.push(format!("{m}_err"));
         }
-        series.push(Series {
-            column: "chi".into(),
-            label: format!("{} χ (95 % interval)", motions[0]),
-            error: Some("chi_err".into()),
-            markers: true,
-            colour: None,
-        });
+        let mut t = Table::new(&cols.iter().map(String::as_str).collect::<Vec<_>>());
+        for f0 in freqs_of(motions[0]) {
+            let mut row = vec![f0];
+            for m in &motions {
+                let f = fits.iter().find(|f| f.motion == *m && f.freq_hz.to_bits() == f0.to_bits());
+                let f = f.with_context(|| format!("no {m} fit at {f0} Hz"))?;
+                row.extend([f.chi, 0.5 * (f.chi_ci95_hi - f.chi_ci95_lo)]);
+            }
+            t.push(row);
+        }
+        let series = motions
+            .iter()
+            .map(|m| Series {
+                error: Some(format!("{m}_err")),
+                markers: true,
+                ..Series::line(m.name(), &format!("{m} (95 % interval)"))
+            })
+            .collect();
+        (t, series)
     } else {
-        t = Table::new(&["freq_hz", "chi"]);
+        let mut t = Table::new(&["freq_hz", "chi"]);
         for f in &fits {
             t.push(vec![f.freq_hz, f.chi]);
         }
-        series.push(Series {
-            column: "chi".into(),
-            label: "χ, all motions".into(),
-            error: None,
-            markers: true,
-            colour: None,
-        });
-    }
+        (t, vec![Series { markers: true, ..Series::line("chi", "χ, all motions") }])
+    };
     let fig = Figure {
         id: "stevens".into(),
         title: format!("Stevens exponent fitted to {}", a.ratings.display()),
