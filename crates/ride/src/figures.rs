@@ -893,6 +893,24 @@ pub fn report(set: &FigureSet) -> String {
             });
         }
     }
+    if let Some(t) = set.figures.iter().find(|x| x.id == "table3") {
+        // §2.2.2 after eq. (9): wheel-hop acceleration amplified ~7× over body bounce, as the
+        // ratio of the two natural frequencies
+        let hz = |label: &str| {
+            t.table
+                .labels
+                .as_ref()
+                .and_then(|(_, l)| l.iter().position(|x| x == label))
+                .map(|k| t.table.rows[k][1])
+        };
+        row(
+            &mut rows,
+            "front wheel-hop / body heave natural frequency",
+            "§2.2.2, after eq. (9)",
+            "≈ 7",
+            hz("wheel hop front left").zip(hz("body heave")).map(|(a, b)| format!("{:.2}", a / b)),
+        );
+    }
     row(
         &mut rows,
         "seat mount half-spacing r_p, r_r (m), identified",
