@@ -337,6 +337,40 @@ proptest! {
     }
 
     #[test]
+    fn receptance_is_reciprocal_for_random_vehicles(p in full_vehicle_params(), kt_rear in 1e5..3e5f64, f in 0.3..40.0f64) {
+        let mut p = p;
+        p.rear.tyre_stiffness = kt_rear;
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        let kt = [1.6e5, kt_rear, kt_rear, 1.6e5];
+        let wheels: Vec<usize> = ["wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"].iter().map(|n| sys.dof_index(n).unwrap()).collect();
+        let x = &responses(&sys, &[f])[0];
+        for i in 0..4 {
+            for j in 0..4 {
+                let (a, b) = (x[(wheels[i], j)] / kt[j], x[(wheels[j], i)] / kt[i]);
+                prop_assert!((a - b).norm() <= 1e-9 * a.norm().max(b.norm()), "({}, {})", i, j);
+            }
+        }
+    }
+
+    #[test]
+    fn quarter_car_static_limit_for_random_parameters(
+        kt in 5e4..5e5f64, mu in 10.0..80.0f64, mv in 100.0..600.0f64, k1 in 1e4..1e5f64, c in 0.0..8000.0f64,
+        kd in prop::option::of(3e4..1e6f64), mo in 10.0..120.0f64, ks in 1e4..1e5f64, cs in 0.0..1000.0f64,
+    ) {
+        let p = QuarterCarParams {
+            tyre: Stiffness { stiffness: kt },
+            wheel: Mass { mass: mu },
+            body: Mass { mass: mv },
+            suspension: Suspension { stiffness: k1, damping: c, top_mount_stiffness: kd },
+            seat: Seat3 { mass: mo, stiffness: ks, damping: cs },
+        };
+        let x = &responses(&p.check().unwrap().assemble(MaxwellForm::Condensed), &[1e-5])[0];
+        for i in 0..3 {
+            prop_assert!((x[(i, 0)] - C64::new(1.0, 0.0)).norm() < 1e-5, "DOF {}: {}", i, x[(i, 0)]);
+        }
+    }
+
+    #[test]
     fn static_limit_for_random_vehicles(p in full_vehicle_params()) {
         let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
         let x = &responses(&sys, &[1e-5])[0];
