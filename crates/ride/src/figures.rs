@@ -122,6 +122,16 @@ pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
     Ok(out)
 }
 
+/// The response of one DOF, or an error naming it (a fixture of the wrong kind).
+fn dof_col(r: &crate::response::Frf, name: &str) -> Result<Vec<ride_model::C64>> {
+    r.dof(name).ok_or_else(|| {
+        Error::Settings(format!(
+            "the fixture's model has no DOF `{name}` (DOFs: {})",
+            r.dofs.join(", ")
+        ))
+    })
+}
+
 /// Reads a text fixture.
 fn read_fixture(fx: &Fixtures, rel: &str) -> Result<String> {
     let path = fx.path(rel);
@@ -270,7 +280,7 @@ fn fig06(fx: &Fixtures) -> Result<Vec<Figure>> {
     let mut figs = vec![];
     for (id, dof, what) in [("fig06b", "body", "Vehicle body"), ("fig06c", "wheel", "Wheel")] {
         let mut t = Table::new(&["freq_hz", "kelvin_voigt", "maxwell"]);
-        let (a, b) = (r_kv.dof(dof).unwrap_or_default(), r_mx.dof(dof).unwrap_or_default());
+        let (a, b) = (dof_col(&r_kv, dof)?, dof_col(&r_mx, dof)?);
         for (k, f) in g.freqs().iter().enumerate() {
             t.push(vec![*f, a[k].norm(), b[k].norm()]);
         }
@@ -340,7 +350,7 @@ fn fig07(fx: &Fixtures) -> Result<(Vec<Figure>, Map<String, Value>)> {
                 d.set(&Override::number("suspension.damping", c))?;
                 let v: Vehicle = d.build()?;
                 let r = frf(&v, &v.input("heave")?, &g)?;
-                let mags = r.dof("wheel").unwrap_or_default().iter().map(|z| z.norm()).collect();
+                let mags = dof_col(&r, "wheel")?.iter().map(|z| z.norm()).collect();
                 Ok((mags, peak(&v, &v.input("heave")?, "wheel", &band)?.magnitude))
             })
             .collect::<Result<_>>()?;
@@ -428,19 +438,18 @@ fn full_vehicle_transmissibility(fx: &Fixtures, id: &str, input: &str) -> Result
     let r = frf(&v, &v.input(input)?, &g)?;
     let n = &id[3..];
     let mut figs = vec![];
-    for (suffix, part, what, dofs) in [
-        ("a", "vehicle body", "body", ["body_heave", "body_pitch", "body_roll"]),
-        ("b", "seat-occupant", "seat", ["seat_bounce", "seat_pitch", "seat_roll"]),
+    for (suffix, part, dofs) in [
+        ("a", "vehicle body", ["body_heave", "body_pitch", "body_roll"]),
+        ("b", "seat-occupant", ["seat_bounce", "seat_pitch", "seat_roll"]),
     ] {
         let mut t = Table::new(&["freq_hz", "bounce", "pitch", "roll"]);
         let cols: Vec<Vec<f64>> = dofs
             .iter()
-            .map(|d| r.dof(d).unwrap_or_default().iter().map(|z| z.norm()).collect())
-            .collect();
+            .map(|d| Ok(dof_col(&r, d)?.iter().map(|z| z.norm()).collect()))
+            .collect::<Result<_>>()?;
         for (k, f) in g.freqs().iter().enumerate() {
             t.push(vec![*f, cols[0][k], cols[1][k], cols[2][k]]);
         }
-        let _ = what;
         figs.push(Figure {
             id: format!("{id}{suffix}"),
             title: format!("Figure {}{suffix}: {part} response to {input} input (unit displacement at every wheel)", n.trim_start_matches('0')),
@@ -796,7 +805,7 @@ fn iso_against_stevens(heave: &crate::pipeline::Curve) -> Figure {
 /// Seat vertical acceleration for heave input at 0.05 m/s, per frequency.
 fn seat_accel(v: &Vehicle, g: &FrequencyGrid) -> Result<Vec<f64>> {
     let r = frf(v, &v.input("heave")?, g)?;
-    let seat = r.dof("seat_bounce").unwrap_or_default();
+    let seat = dof_col(&r, "seat_bounce")?;
     Ok(g.freqs()
         .iter()
         .zip(seat)
