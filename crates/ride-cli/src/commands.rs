@@ -285,6 +285,13 @@ struct OutArgs {
 impl OutArgs {
     /// Writes the text and, if asked, the plot; the plot is rendered before anything is written.
     fn write(&self, text: &str, fig: Option<Figure>) -> Result<()> {
+        // a result is never printed as NaN or infinity: the figure's table holds the numbers
+        if let Some((row, col)) = fig.as_ref().and_then(|f| f.table.first_non_finite()) {
+            bail!(
+                "the result has a non-finite value (row {}, column `{col}`): refusing to write it",
+                row + 1
+            );
+        }
         let svg = match (&self.plot, fig) {
             (Some(_), Some(f)) => Some(plot::render(&f)),
             (Some(_), None) => bail!("--plot: this command has nothing to plot"),

@@ -191,6 +191,8 @@ fn bad_input_is_a_clear_error() {
         &["--f-min = 5 Hz must be below --f-max = 1 Hz"],
     );
     fails(&["frf", MX, "--points", "0"], &["--points = 0"]);
+    fails(&["frf", MX, "--points", "100000000000"], &["--points = 100000000000"]);
+    fails(&["iso2631", "weighting", "--curve", "Wk", "--freqs", "1e300"], &["non-finite"]);
     fails(&["frf", MX, "--freqs", "3,-1"], &["--freqs"]);
     fails(&["frf", MX, "--input", "pitch"], &["--input pitch", "heave"]);
     fails(&["frf", "fixtures/vehicles/none.toml"], &["none.toml"]);

@@ -14,6 +14,9 @@ pub enum Spacing {
     Log,
 }
 
+/// The largest grid accepted, so that a typo cannot exhaust memory.
+pub const MAX_POINTS: usize = 1_000_000;
+
 /// A checked, strictly increasing list of positive frequencies, Hz.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyGrid(Vec<f64>);
@@ -34,9 +37,9 @@ impl FrequencyGrid {
                 "--f-min = {f_min} Hz must be below --f-max = {f_max} Hz"
             )));
         }
-        if points < 2 {
+        if !(2..=MAX_POINTS).contains(&points) {
             return Err(Error::Settings(format!(
-                "--points = {points}: expected at least 2 points"
+                "--points = {points}: expected 2 to {MAX_POINTS} points"
             )));
         }
         let t = |i: usize| i as f64 / (points - 1) as f64;
