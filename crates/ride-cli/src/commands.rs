@@ -659,12 +659,6 @@ fn random_road(a: RandomRoadArgs) -> Result<()> {
             a.tracks
         )
     })?;
-    if !(a.speed.is_finite() && a.speed > 0.0) {
-        bail!("--speed = {}: expected a finite speed > 0 m/s", a.speed);
-    }
-    if a.points < 2 {
-        bail!("--points = {}: expected at least 2 points", a.points);
-    }
     let r =
         ride::random_road::seat_response(&v, &road, a.speed, tracks, a.f_min, a.f_max, a.points)?;
     let mut t = Table::new(&["freq_hz", "road_psd", "seat_accel_psd"]);

@@ -352,7 +352,7 @@ fn decompose_and_random_road() {
     assert!(csv.starts_with("freq_hz,road_psd,seat_accel_psd\n"));
     fails(&["decompose", "--track", "0", "--wheelbase", "2.6", "0", "0", "0", "0"], &["track = 0"]);
     fails(&["random-road", FV, "--class", "Q", "--speed", "20"], &["road class `Q`"]);
-    fails(&["random-road", FV, "--speed=-3"], &["--speed = -3"]);
+    fails(&["random-road", FV, "--speed=-3"], &["--speed", "speed = -3"]);
     fails(
         &["random-road", FV, "--speed", "20", "--f-min", "60", "--f-max", "40"],
         &["--f-min = 60"],
