@@ -483,12 +483,12 @@ fn predict(a: PredictArgs) -> Result<()> {
             s
         }
     };
-    let mut t = Table::new(&["freq_hz", "heave", "pitch", "roll"]);
-    let get = |m: Motion, k: usize| {
-        curves.iter().find(|c| c.input == m).map_or(f64::NAN, |c| c.points[k].dci.raw)
-    };
+    // one column per requested input (curves come in the order of `inputs`)
+    let cols: Vec<&str> =
+        std::iter::once("freq_hz").chain(curves.iter().map(|c| c.input.name())).collect();
+    let mut t = Table::new(&cols);
     for (k, f) in s.grid.freqs().iter().enumerate() {
-        t.push(vec![*f, get(Motion::Heave, k), get(Motion::Pitch, k), get(Motion::Roll, k)]);
+        t.push(std::iter::once(*f).chain(curves.iter().map(|c| c.points[k].dci.raw)).collect());
     }
     let series = inputs.iter().map(|m| Series::line(m.name(), &format!("{m} input"))).collect();
     let fig = Figure {

@@ -417,6 +417,20 @@ fn predict_gives_two_root_a_for_a_constant_power_law() {
         n += 1;
     }
     assert_eq!(n, 3 * 29);
+    // one input with a plot: the plot holds only that input (regression: the other two columns
+    // were NaN, and the run refused to write)
+    let plot = std::env::temp_dir().join(format!("ride-cli-p2-{}.svg", std::process::id()));
+    ok(&[
+        "predict",
+        FV,
+        "--stevens",
+        params.to_str().unwrap(),
+        "--input",
+        "pitch",
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert!(std::fs::read_to_string(&plot).unwrap().contains("pitch input"));
 }
 
 #[test]
