@@ -78,6 +78,16 @@ pub struct Rating {
     pub dci: f64,
 }
 
+/// A CSV reader over `text` (fields trimmed) and its header row.
+fn open_csv(text: &str) -> Result<(csv::Reader<&[u8]>, csv::StringRecord)> {
+    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
+    let headers = rdr
+        .headers()
+        .map_err(|e| PsychoError::File(format!("cannot read the header: {e}")))?
+        .clone();
+    Ok((rdr, headers))
+}
+
 /// The finite number in column `c` of a CSV record, or an error naming the row and column.
 fn cell_number(rec: &csv::StringRecord, c: usize, name: &str, row: usize) -> Result<f64> {
     let s = rec.get(c).unwrap_or("");
@@ -110,11 +120,7 @@ fn cell_motion(rec: &csv::StringRecord, c: usize, row: usize) -> Result<Motion> 
 /// [`PsychoError::File`] for an empty file or a missing column, [`PsychoError::Row`] for
 /// non-numeric text, an unknown motion, or a value that is not finite and positive.
 pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
-    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
-    let headers = rdr
-        .headers()
-        .map_err(|e| PsychoError::File(format!("cannot read the header: {e}")))?
-        .clone();
+    let (mut rdr, headers) = open_csv(text)?;
     if headers.is_empty() || (headers.len() == 1 && headers[0].is_empty()) {
         return Err(PsychoError::File(
             "the file is empty: expected a header motion,freq_hz,accel,dci".into(),
@@ -380,11 +386,7 @@ fn fmt10(v: f64) -> String {
 /// [`PsychoError::File`] for an empty file or a missing column, [`PsychoError::Row`] for a bad
 /// value or a repeated (motion, frequency).
 pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
-    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
-    let headers = rdr
-        .headers()
-        .map_err(|e| PsychoError::File(format!("cannot read the header: {e}")))?
-        .clone();
+    let (mut rdr, headers) = open_csv(text)?;
     let col = |name: &str| headers.iter().position(|h| h == name);
     let need = |name: &str| {
         col(name).ok_or_else(|| {
