@@ -947,33 +947,32 @@ pub fn report(set: &FigureSet) -> String {
             .collect::<Option<Vec<f64>>>()
             .map(|v| format!("{:.2} / {:.2} / {:.2}", v[0], v[1], v[2])),
     );
-    let b = |v: &str, band: &str| num(&s, &["fig13", v, band]);
+    // the mean DCI of one Figure 13 band, from one variant to another
+    let shift = |from: &str, to: &str, band: &str| {
+        num(&s, &["fig13", from, band])
+            .zip(num(&s, &["fig13", to, band]))
+            .map(|(a, c)| format!("{a:.2} → {c:.2}"))
+    };
     row(
         &mut rows,
         "Fig. 13, mean DCI 4–6 Hz: soft seat → soft + damped",
         "§3.4: slight improvement",
         "decreases",
-        b("stiffness_20pct", "mean_dci_4_6_hz")
-            .zip(b("stiffness_20pct_damping_175pct", "mean_dci_4_6_hz"))
-            .map(|(a, c)| format!("{a:.2} → {c:.2}")),
+        shift("stiffness_20pct", "stiffness_20pct_damping_175pct", "mean_dci_4_6_hz"),
     );
     row(
         &mut rows,
         "Fig. 13, mean DCI 12–15 Hz: soft seat → soft + damped",
         "§3.4: poorer beyond ~12 Hz",
         "increases",
-        b("stiffness_20pct", "mean_dci_12_15_hz")
-            .zip(b("stiffness_20pct_damping_175pct", "mean_dci_12_15_hz"))
-            .map(|(a, c)| format!("{a:.2} → {c:.2}")),
+        shift("stiffness_20pct", "stiffness_20pct_damping_175pct", "mean_dci_12_15_hz"),
     );
     row(
         &mut rows,
         "Fig. 13, mean DCI 6–12 Hz: baseline → soft seat",
         "§3.4: comfort improves after ~6 Hz",
         "decreases",
-        b("baseline", "mean_dci_6_12_hz")
-            .zip(b("stiffness_20pct", "mean_dci_6_12_hz"))
-            .map(|(a, c)| format!("{a:.2} → {c:.2}")),
+        shift("baseline", "stiffness_20pct", "mean_dci_6_12_hz"),
     );
     row(
         &mut rows,
