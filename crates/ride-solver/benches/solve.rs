@@ -6,6 +6,16 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ride_solver::{C64, Matrix, SweepSolver};
 use std::hint::black_box;
 
+/// faer's one-shot convenience LU, allocating per call and unchecked: the reference the checked,
+/// allocation-free path is timed against. It lives here, not in the library, so that no unchecked
+/// solve is public API.
+fn faer_convenience(d: &Matrix<C64>, f: &Matrix<C64>) -> faer::Mat<C64> {
+    use faer::linalg::solvers::Solve;
+    let fd = faer::Mat::from_fn(d.nrows(), d.ncols(), |i, j| d[(i, j)]);
+    let ff = faer::Mat::from_fn(f.nrows(), f.ncols(), |i, j| f[(i, j)]);
+    fd.partial_piv_lu().solve(&ff)
+}
+
 /// Deterministic, well-conditioned test matrix (no RNG needed: a fixed LCG).
 fn system(n: usize) -> (Matrix<C64>, Matrix<C64>) {
     let mut s: u64 = 0x5EED;
@@ -31,7 +41,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| solver.solve_into(black_box(&d), black_box(&f), &mut x).unwrap())
         });
         g.bench_with_input(BenchmarkId::new("faer convenience", n), &n, |b, _| {
-            b.iter(|| ride_solver::solve_with_faer_convenience(black_box(&d), black_box(&f)))
+            b.iter(|| faer_convenience(black_box(&d), black_box(&f)))
         });
     }
     g.finish();

@@ -36,7 +36,7 @@ mod sweep;
 pub use matrix::Matrix;
 pub use sweep::SweepSolver;
 
-use faer::linalg::solvers::{Solve, SolveLstsq};
+use faer::linalg::solvers::SolveLstsq;
 use faer::{Mat, MatRef};
 
 /// Complex double, the scalar of every frequency-domain quantity (`num_complex::Complex64`,
@@ -281,16 +281,6 @@ pub fn least_squares(a: &Matrix<f64>, b: &[f64]) -> Result<LeastSquares> {
         })
         .sum();
     Ok(LeastSquares { x, r, rss })
-}
-
-/// A complex solve D X = F is solved through faer's in-place LU; this is the one-shot path used
-/// by tests that want an allocation-per-call reference.
-#[doc(hidden)]
-pub fn solve_with_faer_convenience(d: &Matrix<C64>, f: &Matrix<C64>) -> Matrix<C64> {
-    let fd = Mat::from_fn(d.nrows(), d.ncols(), |i, j| d[(i, j)]);
-    let ff = Mat::from_fn(f.nrows(), f.ncols(), |i, j| f[(i, j)]);
-    let x = fd.partial_piv_lu().solve(&ff);
-    Matrix::from_fn(x.nrows(), x.ncols(), |i, j| x[(i, j)])
 }
 
 /// Inverse of a real square matrix, through the checked complex LU.

@@ -44,16 +44,6 @@ impl<T: Copy + Default> Matrix<T> {
         );
         Self { nrows, ncols, data }
     }
-
-    /// Sets every entry to `T::default()`, keeping the allocation.
-    pub fn fill_zero(&mut self) {
-        self.data.fill(T::default());
-    }
-
-    /// The transpose.
-    pub fn transpose(&self) -> Self {
-        Self::from_fn(self.ncols, self.nrows, |i, j| self[(j, i)])
-    }
 }
 
 impl<T> Matrix<T> {
@@ -72,10 +62,6 @@ impl<T> Matrix<T> {
     /// The entries in row-major order, mutably.
     pub fn data_mut(&mut self) -> &mut [T] {
         &mut self.data
-    }
-    /// Row `i` as a slice.
-    pub fn row(&self, i: usize) -> &[T] {
-        &self.data[i * self.ncols..(i + 1) * self.ncols]
     }
 }
 

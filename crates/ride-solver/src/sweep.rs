@@ -60,11 +60,6 @@ impl SweepSolver {
         }
     }
 
-    /// Order of the systems this solver takes.
-    pub fn n(&self) -> usize {
-        self.n
-    }
-
     /// Solves D X = F into `x`, without allocating.
     ///
     /// # Errors
