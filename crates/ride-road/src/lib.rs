@@ -1,6 +1,8 @@
 //! Road inputs of `ride`: what the road does at the four wheels, in forms the models and the
 //! perception layer understand (section 2.3 of the paper).
 //!
+//! - [`pattern`]: the named input patterns (heave, pitch, roll, single wheels) and their signs,
+//!   owned here and nowhere else.
 //! - [`wheel_map`]: eq. (10)'s 4 × 3 map from heave, pitch and roll to the four wheels, its
 //!   Moore-Penrose pseudo-inverse (by SVD, [`ride_solver::pseudo_inverse`]), decomposition of real
 //!   amplitudes or complex spectra with the warp residual that eq. (10) cannot represent, and
@@ -26,9 +28,12 @@
 //! ```
 #![warn(rustdoc::broken_intra_doc_links)]
 
+pub mod pattern;
 pub mod profile;
 pub mod spectrum;
 pub mod wheel_map;
+
+pub use pattern::Pattern;
 
 /// What can go wrong with road inputs.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -215,7 +215,7 @@ pub fn wheelbase_delay(wheelbase: f64, speed: f64) -> Result<f64> {
 }
 
 /// Displacement amplitude v/ω (m) of a harmonic with constant velocity amplitude v (m/s) at
-/// `freq_hz` (eq. 9 and NOTES.md note 11; the paper uses v = 0.05 m/s).
+/// `freq_hz` (eq. 9 and docs/model.md reading R11; the paper uses v = 0.05 m/s).
 pub fn constant_velocity_displacement(v: f64, freq_hz: f64) -> f64 {
     v / (2.0 * PI * freq_hz)
 }

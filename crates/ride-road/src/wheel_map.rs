@@ -13,6 +13,7 @@
 //! warp (x₁ − x₂ + x₃ − x₄), is orthogonal to the range of A: it is what the decomposition leaves
 //! over, returned as the residual x − A·y and never dropped.
 
+use crate::pattern::Pattern;
 use crate::{Result, positive};
 use num_complex::Complex64 as C64;
 use ride_solver::{Matrix, pseudo_inverse};
@@ -64,8 +65,9 @@ impl WheelMap {
     pub fn new(track: f64, wheelbase: f64) -> Result<Self> {
         positive("track", track, "m")?;
         positive("wheelbase", wheelbase, "m")?;
-        let (h, t) = (wheelbase / 2.0, track / 2.0);
-        let a = Matrix::from_rows(4, 3, vec![1.0, -h, t, 1.0, h, t, 1.0, h, -t, 1.0, -h, -t]);
+        // column j is the sign pattern of motion j scaled by its lever arm: 1, b/2, a/2
+        let arms = [1.0, wheelbase / 2.0, track / 2.0];
+        let a = Matrix::from_fn(4, 3, |i, j| Pattern::MOTIONS[j].wheels()[i] * arms[j]);
         let pinv = pseudo_inverse(&a)?;
         Ok(Self { track, wheelbase, a, pinv })
     }
