@@ -14,7 +14,7 @@
 //!   vibration total value, and VDV and crest factor from a time series.
 //!
 //! [`synthetic`] makes the labelled synthetic ratings of `fixtures/stevens/` from the statistics
-//! the paper reports (the in-situ ratings are not public, NOTES.md note 15).
+//! the paper reports (the in-situ ratings are not public, docs/model.md reading R15).
 //!
 //! The crate knows accelerations (m/s²), frequencies (Hz) and ratings; it knows nothing of
 //! vehicles and touches no file (it parses and writes CSV text).

@@ -26,7 +26,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt;
 
-/// The input pattern a rating belongs to (NOTES.md note 11).
+/// The input pattern a rating belongs to (docs/model.md reading R11).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Motion {
@@ -198,7 +198,7 @@ pub struct StevensFit {
 }
 
 /// Frequencies closer than this (relative) belong to one group.
-const FREQ_KEY_RTOL: f64 = 1e-9;
+pub const FREQ_KEY_RTOL: f64 = 1e-9;
 
 /// Fits the power law to every (motion, frequency) group, sorted by motion then frequency.
 ///
@@ -223,12 +223,63 @@ pub fn fit(ratings: &[Rating]) -> Result<Vec<StevensFit>> {
             }
         }
     }
-    let mut groups: BTreeMap<(Motion, i64), Vec<&Rating>> = BTreeMap::new();
-    for r in ratings {
-        let key = (r.freq_hz.ln() / FREQ_KEY_RTOL).round() as i64;
-        groups.entry((r.motion, key)).or_default().push(r);
+    // sort by motion, then frequency, and group neighbours within the tolerance: O(n log n)
+    let mut sorted: Vec<&Rating> = ratings.iter().collect();
+    sorted.sort_by(|a, b| a.motion.cmp(&b.motion).then(a.freq_hz.total_cmp(&b.freq_hz)));
+    let mut groups: Vec<Vec<&Rating>> = vec![];
+    for r in sorted {
+        match groups.last_mut() {
+            Some(g) if g[0].motion == r.motion && same_frequency(g[0].freq_hz, r.freq_hz) => {
+                g.push(r)
+            }
+            _ => groups.push(vec![r]),
+        }
     }
-    groups.values().map(|g| fit_group(g)).collect()
+    groups.iter().map(|g| fit_group(g)).collect()
+}
+
+/// Whether two frequencies are one, to [`FREQ_KEY_RTOL`] relative: the one rule by which
+/// ratings are grouped and fits are matched across motions.
+pub fn same_frequency(a: f64, b: f64) -> bool {
+    (a - b).abs() <= FREQ_KEY_RTOL * a.abs().max(b.abs())
+}
+
+/// Fits arranged by frequency: the fitted frequencies ascending, and for each the fit of every
+/// motion in [`Motion::ALL`] order (`None` where a motion was not fitted there).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitsByFrequency<'a> {
+    /// One row per frequency (Hz), with the fit of heave, pitch and roll.
+    pub rows: Vec<(f64, [Option<&'a StevensFit>; 3])>,
+}
+
+impl FitsByFrequency<'_> {
+    /// Whether every motion that has any fit has one at every frequency.
+    pub fn is_complete(&self) -> bool {
+        let present: Vec<usize> =
+            (0..3).filter(|&m| self.rows.iter().any(|(_, r)| r[m].is_some())).collect();
+        self.rows.iter().all(|(_, r)| present.iter().all(|&m| r[m].is_some()))
+    }
+}
+
+/// Pivots fits by frequency, matching frequencies with [`same_frequency`].
+pub fn by_frequency(fits: &[StevensFit]) -> FitsByFrequency<'_> {
+    let mut sorted: Vec<&StevensFit> = fits.iter().collect();
+    sorted.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
+    let mut rows: Vec<(f64, [Option<&StevensFit>; 3])> = vec![];
+    for f in sorted {
+        let m = Motion::ALL.iter().position(|x| *x == f.motion).unwrap_or(0);
+        match rows.last_mut() {
+            Some((freq, row)) if same_frequency(*freq, f.freq_hz) && row[m].is_none() => {
+                row[m] = Some(f)
+            }
+            _ => {
+                let mut row = [None; 3];
+                row[m] = Some(f);
+                rows.push((f.freq_hz, row));
+            }
+        }
+    }
+    FitsByFrequency { rows }
 }
 
 fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
@@ -265,7 +316,7 @@ fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
     let s2 = if n > 2 { ls.rss / dof } else { 0.0 };
     let cov = ls.unscaled_covariance();
     let (se_ln_p, se_chi) = ((s2 * cov[(0, 0)]).sqrt(), (s2 * cov[(1, 1)]).sqrt());
-    let t = t_quantile(0.975, dof);
+    let t = t_quantile(0.975, dof)?;
     Ok(StevensFit {
         motion: first.motion,
         freq_hz: first.freq_hz,
@@ -347,30 +398,39 @@ pub const PARAMS_COLUMNS: [&str; 14] = [
     "accel_max",
 ];
 
-/// Writes fitted parameters as CSV (columns [`PARAMS_COLUMNS`]).
+/// Writes fitted parameters as CSV (columns [`PARAMS_COLUMNS`]), numbers with 10 significant
+/// digits.
 pub fn params_to_csv(fits: &[StevensFit]) -> String {
-    let mut s = PARAMS_COLUMNS.join(",");
-    s.push('\n');
+    let mut w = csv::Writer::from_writer(vec![]);
+    // writing to memory cannot fail; a failure would only drop the rows after it
+    let _ = w.write_record(PARAMS_COLUMNS);
     for f in fits {
-        let v = [
-            f.freq_hz,
-            f.p,
-            f.chi,
-            f.r2,
-            f.n as f64,
-            f.se_ln_p,
-            f.se_chi,
-            f.chi_ci95_lo,
-            f.chi_ci95_hi,
-            f.p_ci95_lo,
-            f.p_ci95_hi,
-            f.accel_min,
-            f.accel_max,
-        ];
-        let cells: Vec<String> = v.iter().map(|x| fmt10(*x)).collect();
-        s.push_str(&format!("{},{}\n", f.motion, cells.join(",")));
+        let mut rec = vec![f.motion.to_string()];
+        rec.extend(f.values().iter().map(|x| fmt10(*x)));
+        let _ = w.write_record(&rec);
     }
-    s
+    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+}
+
+impl StevensFit {
+    /// The numeric columns of [`PARAMS_COLUMNS`] (all but `motion`), in that order.
+    pub fn values(&self) -> [f64; 13] {
+        [
+            self.freq_hz,
+            self.p,
+            self.chi,
+            self.r2,
+            self.n as f64,
+            self.se_ln_p,
+            self.se_chi,
+            self.chi_ci95_lo,
+            self.chi_ci95_hi,
+            self.p_ci95_lo,
+            self.p_ci95_hi,
+            self.accel_min,
+            self.accel_max,
+        ]
+    }
 }
 
 fn fmt10(v: f64) -> String {
@@ -412,15 +472,6 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
                 message: format!("freq_hz = {freq_hz}, p = {p}: expected both > 0"),
             });
         }
-        if out
-            .iter()
-            .any(|f| f.motion == motion && (f.freq_hz - freq_hz).abs() <= FREQ_KEY_RTOL * freq_hz)
-        {
-            return Err(PsychoError::Row {
-                row,
-                message: format!("{motion} at {freq_hz} Hz appears twice"),
-            });
-        }
         out.push(StevensFit {
             motion,
             freq_hz,
@@ -440,6 +491,20 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
     }
     if out.is_empty() {
         return Err(PsychoError::File("the parameters file has no rows".into()));
+    }
+    // a repeated (motion, frequency), found by sorting: O(n log n); row k of `out` is line k + 2
+    let mut order: Vec<usize> = (0..out.len()).collect();
+    order.sort_by(|&a, &b| {
+        out[a].motion.cmp(&out[b].motion).then(out[a].freq_hz.total_cmp(&out[b].freq_hz))
+    });
+    for w in order.windows(2) {
+        let (a, b) = (&out[w[0]], &out[w[1]]);
+        if a.motion == b.motion && same_frequency(a.freq_hz, b.freq_hz) {
+            return Err(PsychoError::Row {
+                row: w[0].max(w[1]) + 2,
+                message: format!("{} at {} Hz appears twice", b.motion, b.freq_hz),
+            });
+        }
     }
     Ok(out)
 }
@@ -546,17 +611,6 @@ impl StevensModel {
         Ok(Self { motions })
     }
 
-    /// The motions the model covers.
-    pub fn motions(&self) -> Vec<Motion> {
-        self.motions.keys().copied().collect()
-    }
-
-    /// The fitted frequency range of a motion, Hz.
-    pub fn freq_range(&self, m: Motion) -> Option<(f64, f64)> {
-        let mm = self.motions.get(&m)?;
-        Some((mm.freqs[0], *mm.freqs.last()?))
-    }
-
     /// The smooth constant p(f).
     pub fn p_smooth(&self, m: Motion, freq_hz: f64) -> Option<f64> {
         let mm = self.motions.get(&m)?;
@@ -597,7 +651,7 @@ impl StevensModel {
         let outside = freq_hz < lo * (1.0 - 1e-12) || freq_hz > hi * (1.0 + 1e-12);
         if outside && !extrapolate {
             return Err(PsychoError::OutOfRange(format!(
-                "{freq_hz} Hz is outside the fitted {m} frequencies {lo}–{hi} Hz; extrapolation must be asked for explicitly (--extrapolate)"
+                "{freq_hz} Hz is outside the fitted {m} frequencies {lo}–{hi} Hz; extrapolation must be asked for explicitly"
             )));
         }
         let p = self.p_smooth(m, freq_hz).unwrap_or(f64::NAN);

@@ -1,6 +1,6 @@
 //! The synthetic in-situ ratings of `fixtures/stevens/`, **synthetic data**.
 //!
-//! Ibicek and Thite (2012, 2014) published discomfort curves, not ratings (NOTES.md note 15), so
+//! Ibicek and Thite (2012, 2014) published discomfort curves, not ratings (docs/model.md reading R15), so
 //! the toolkit ships a synthetic data set made from the statistics the paper reports:
 //!
 //! - exponents χ(f) = mean + A·sin(2π(f − 1)/9.5) over 1–15 Hz, with means 0.51 (heave), 0.47
