@@ -13,9 +13,10 @@ fn bench(c: &mut Criterion) {
     let fv = FullVehicleParams::table4(0.2026, 0.1683).check().expect("Table 4 is valid");
     for (name, form) in [("condensed", MaxwellForm::Condensed), ("explicit", MaxwellForm::Explicit)]
     {
-        for (model, sys) in
-            [("quarter car", qc.assemble(form)), ("full vehicle", fv.assemble(form))]
-        {
+        for (model, sys) in [
+            ("quarter car", qc.assemble(form).unwrap()),
+            ("full vehicle", fv.assemble(form).unwrap()),
+        ] {
             let mut h = Harmonic::new(&sys);
             let mut w = 1.0;
             g.bench_function(BenchmarkId::new(format!("{model} {name}"), sys.dofs().len()), |b| {

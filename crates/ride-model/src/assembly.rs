@@ -186,6 +186,11 @@ impl ModelBuilder {
         Self::default()
     }
 
+    /// The names of the DOFs declared so far, in index order.
+    pub fn dof_names(&self) -> impl Iterator<Item = &str> {
+        self.dofs.iter().map(|d| d.name.as_str())
+    }
+
     /// Adds a DOF with its inertia (kg for `Metre`, kg·m² for `Radian`) and returns its index.
     pub fn dof(&mut self, name: &str, unit: Unit, inertia: f64) -> usize {
         self.dofs.push(Dof { name: name.into(), unit, inertia });
@@ -230,8 +235,71 @@ impl ModelBuilder {
         self.elements.push(Element { name: name.into(), kind: Kind::Maxwell { c, k }, a, b });
     }
 
-    /// Stamps every element into M, C, K and the road-input matrices.
-    pub fn assemble(&self, form: MaxwellForm) -> System {
+    /// Checks the element list: unique, non-empty DOF and road-input names; finite, non-negative
+    /// inertias; every element's points on declared DOFs and road inputs with finite
+    /// coefficients; finite, non-negative spring and damper values, and Maxwell elements with
+    /// c > 0 and k > 0 (a zero would leave their node without a path).
+    ///
+    /// # Errors
+    /// [`ModelError::Assembly`] naming the first offending DOF, input or element.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |m: String| Err(ModelError::Assembly(m));
+        let mut names = std::collections::BTreeSet::new();
+        for d in &self.dofs {
+            if d.name.is_empty() || !names.insert(d.name.as_str()) {
+                return bad(format!("DOF name `{}` is empty or used twice", d.name));
+            }
+            if !(d.inertia.is_finite() && d.inertia >= 0.0) {
+                return bad(format!(
+                    "DOF `{}`: inertia {} is not finite and ≥ 0",
+                    d.name, d.inertia
+                ));
+            }
+        }
+        let mut inputs = std::collections::BTreeSet::new();
+        for r in &self.road {
+            if r.is_empty() || !inputs.insert(r.as_str()) {
+                return bad(format!("road input name `{r}` is empty or used twice"));
+            }
+        }
+        for e in &self.elements {
+            self.validate_element(e)?;
+        }
+        Ok(())
+    }
+
+    fn validate_element(&self, e: &Element) -> Result<()> {
+        let bad = |m: String| Err(ModelError::Assembly(format!("element `{}`: {m}", e.name)));
+        let (n, nr) = (self.dofs.len(), self.road.len());
+        for l in [&e.a, &e.b] {
+            if let Some((i, _)) = l.dofs.iter().find(|(i, _)| *i >= n) {
+                return bad(format!("DOF index {i} out of range ({n} DOFs)"));
+            }
+            if let Some((w, _)) = l.road.iter().find(|(w, _)| *w >= nr) {
+                return bad(format!("road input index {w} out of range ({nr} inputs)"));
+            }
+            if l.dofs.iter().chain(&l.road).any(|(_, v)| !v.is_finite()) {
+                return bad("a point has a non-finite coefficient".into());
+            }
+        }
+        let ok = |v: f64| v.is_finite() && v >= 0.0;
+        match e.kind {
+            Kind::Spring(k) if !ok(k) => bad(format!("stiffness {k} is not finite and ≥ 0")),
+            Kind::Damper(c) if !ok(c) => bad(format!("damping {c} is not finite and ≥ 0")),
+            Kind::Maxwell { c, k } if !(ok(c) && ok(k) && c > 0.0 && k > 0.0) => {
+                bad(format!("Maxwell c = {c}, k = {k}: expected both finite and > 0"))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Validates the element list ([`ModelBuilder::validate`]) and stamps every element into
+    /// M, C, K and the road-input matrices.
+    ///
+    /// # Errors
+    /// [`ModelError::Assembly`] for an element list that does not validate.
+    pub fn assemble(&self, form: MaxwellForm) -> Result<System> {
+        self.validate()?;
         let mut dofs = self.dofs.clone();
         if form == MaxwellForm::Explicit {
             for e in &self.elements {
@@ -277,7 +345,7 @@ impl ModelBuilder {
                 },
             }
         }
-        s
+        Ok(s)
     }
 }
 
@@ -468,7 +536,7 @@ impl<'a> Harmonic<'a> {
         self.system.dynamic_matrix_into(omega, &mut self.d);
         self.system.input_matrix_into(omega, &mut self.f);
         self.solver.solve_into(&self.d, &self.f, &mut self.x).map_err(|source| {
-            ModelError::Solve { freq_hz: omega / (2.0 * std::f64::consts::PI), source }
+            ModelError::Solve { freq_hz: omega / (2.0 * std::f64::consts::PI), reason: source }
         })?;
         Ok(&self.x)
     }
@@ -495,11 +563,37 @@ mod tests {
         let x = Lin::dof(b.dof("x", Unit::Metre, 2.0));
         let r = b.road_input("road");
         b.spring("k", 50.0, x, r);
-        let s = b.assemble(MaxwellForm::Condensed);
+        let s = b.assemble(MaxwellForm::Condensed).unwrap();
         assert_eq!(s.stiffness().data(), &[50.0]);
         let mut f = Matrix::zeros(1, 1);
         s.input_matrix_into(3.0, &mut f);
         assert_eq!(f.data(), &[C64::new(50.0, 0.0)]);
+    }
+
+    #[test]
+    fn an_invalid_element_list_is_an_error_not_a_panic() {
+        // architecture invariant: only a valid element list can be assembled
+        let mut b = ModelBuilder::new();
+        let x = Lin::dof(b.dof("x", Unit::Metre, 2.0));
+        b.spring("to_nowhere", 50.0, x.clone(), Lin::dof(7));
+        let e = b.assemble(MaxwellForm::Condensed).unwrap_err();
+        assert!(e.to_string().contains("to_nowhere") && e.to_string().contains("index 7"), "{e}");
+
+        let mut b = ModelBuilder::new();
+        let x = Lin::dof(b.dof("x", Unit::Metre, 2.0));
+        let r = b.road_input("road");
+        b.maxwell("m", 0.0, 1e5, x.clone(), r.clone());
+        assert!(b.assemble(MaxwellForm::Explicit).is_err(), "c = 0 leaves the node floating");
+
+        let mut b = ModelBuilder::new();
+        b.dof("x", Unit::Metre, 2.0);
+        b.dof("x", Unit::Metre, 1.0);
+        assert!(b.assemble(MaxwellForm::Condensed).is_err(), "duplicate DOF name");
+
+        let mut b = ModelBuilder::new();
+        let x = Lin::dof(b.dof("x", Unit::Metre, 2.0));
+        b.damper("d", f64::NAN, x, Lin::ground());
+        assert!(b.assemble(MaxwellForm::Condensed).is_err(), "NaN damping");
     }
 
     #[test]

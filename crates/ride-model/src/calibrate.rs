@@ -22,6 +22,62 @@ pub struct CalibrationReport {
     pub iterations: usize,
 }
 
+fn to_x(u: &[f64]) -> Vec<f64> {
+    u.iter().map(|v| v.exp()).collect()
+}
+fn resid(g: &[f64], targets: &[f64]) -> Vec<f64> {
+    g.iter().zip(targets).map(|(a, t)| a - t).collect()
+}
+fn norm(r: &[f64]) -> f64 {
+    r.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+fn maxabs(r: &[f64]) -> f64 {
+    r.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// Forward-difference Jacobian of `eval` in the log-parameters `u`, where it gives `g`.
+fn jacobian(
+    eval: &mut impl FnMut(&[f64]) -> Result<Vec<f64>>,
+    u: &[f64],
+    g: &[f64],
+) -> Result<Matrix<f64>> {
+    let h = 1e-6;
+    let mut jac = Matrix::zeros(g.len(), u.len());
+    for j in 0..u.len() {
+        let mut up = u.to_vec();
+        up[j] += h;
+        let gp = eval(&to_x(&up))?;
+        for i in 0..g.len() {
+            jac[(i, j)] = (gp[i] - g[i]) / h;
+        }
+    }
+    Ok(jac)
+}
+
+/// Backtracks along the Gauss-Newton `step` (each component at most ±2 in ln x) until the
+/// residual norm drops: the new (u, g, residual), or `None` if no step improves.
+fn line_search(
+    eval: &mut impl FnMut(&[f64]) -> Result<Vec<f64>>,
+    u: &[f64],
+    step: &[f64],
+    r: &[f64],
+    targets: &[f64],
+) -> Option<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    let mut alpha = 1.0;
+    while alpha > 1e-4 {
+        let trial: Vec<f64> =
+            u.iter().zip(step).map(|(a, s)| a + alpha * s.clamp(-2.0, 2.0)).collect();
+        if let Ok(gt) = eval(&to_x(&trial)) {
+            let rt = resid(&gt, targets);
+            if norm(&rt) < norm(r) {
+                return Some((trial, gt, rt));
+            }
+        }
+        alpha *= 0.5;
+    }
+    None
+}
+
 /// Finds x > 0 with `eval(x) ≈ targets` to within `tolerance` (in the units of the targets).
 ///
 /// # Errors
@@ -46,12 +102,7 @@ pub fn calibrate(
             start.len()
         )));
     }
-    let n = start.len();
     let mut u: Vec<f64> = start.iter().map(|x| x.ln()).collect();
-    let to_x = |u: &[f64]| u.iter().map(|v| v.exp()).collect::<Vec<f64>>();
-    let resid = |g: &[f64]| g.iter().zip(targets).map(|(a, t)| a - t).collect::<Vec<f64>>();
-    let norm = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>().sqrt();
-    let maxabs = |r: &[f64]| r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     let mut g = eval(&to_x(&u))?;
     if g.len() != targets.len() {
         return Err(ModelError::Calibration(format!(
@@ -60,26 +111,10 @@ pub fn calibrate(
             targets.len()
         )));
     }
-    let mut r = resid(&g);
-    for it in 0..100 {
-        if maxabs(&r) <= tolerance {
-            return Ok(CalibrationReport {
-                values: to_x(&u),
-                achieved: g,
-                max_error: maxabs(&r),
-                iterations: it,
-            });
-        }
-        let h = 1e-6;
-        let mut jac = Matrix::zeros(targets.len(), n);
-        for j in 0..n {
-            let mut up = u.clone();
-            up[j] += h;
-            let gp = eval(&to_x(&up))?;
-            for i in 0..targets.len() {
-                jac[(i, j)] = (gp[i] - g[i]) / h;
-            }
-        }
+    let mut r = resid(&g, targets);
+    let mut iterations = 0;
+    while iterations < 100 && maxabs(&r) > tolerance {
+        let jac = jacobian(&mut eval, &u, &g)?;
         let neg: Vec<f64> = r.iter().map(|v| -v).collect();
         let step = least_squares(&jac, &neg)
             .map_err(|e| {
@@ -88,33 +123,18 @@ pub fn calibrate(
                 ))
             })?
             .x;
-        let mut alpha = 1.0;
-        let mut improved = false;
-        while alpha > 1e-4 {
-            let trial: Vec<f64> =
-                u.iter().zip(&step).map(|(a, s)| a + alpha * s.clamp(-2.0, 2.0)).collect();
-            if let Ok(gt) = eval(&to_x(&trial)) {
-                let rt = resid(&gt);
-                if norm(&rt) < norm(&r) {
-                    u = trial;
-                    g = gt;
-                    r = rt;
-                    improved = true;
-                    break;
-                }
-            }
-            alpha *= 0.5;
+        match line_search(&mut eval, &u, &step, &r, targets) {
+            Some((ut, gt, rt)) => (u, g, r) = (ut, gt, rt),
+            None => break,
         }
-        if !improved {
-            break;
-        }
+        iterations += 1;
     }
     if maxabs(&r) <= tolerance {
         return Ok(CalibrationReport {
             values: to_x(&u),
             achieved: g,
             max_error: maxabs(&r),
-            iterations: 100,
+            iterations,
         });
     }
     Err(ModelError::Calibration(format!(

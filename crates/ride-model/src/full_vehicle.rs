@@ -145,23 +145,9 @@ pub struct FullVehicleParams {
     pub seat: Seat,
 }
 
-/// Names of the ten physical DOFs, in model order.
-pub const FULL_VEHICLE_DOFS: [&str; 10] = [
-    "seat_bounce",
-    "seat_pitch",
-    "seat_roll",
-    "body_heave",
-    "body_pitch",
-    "body_roll",
-    "wheel_fl",
-    "wheel_rl",
-    "wheel_rr",
-    "wheel_fr",
-];
-
 impl FullVehicleParams {
     /// Table 4 of the paper, with the seat mount half-spacings `r_p`, `r_r` (m), which the paper
-    /// does not give. Seat values are per mount (NOTES.md note 7); the seat sits on the right.
+    /// does not give. Seat values are per mount (docs/model.md reading R7); the seat sits on the right.
     pub fn table4(r_p: f64, r_r: f64) -> Self {
         let axle = |k_s: f64, c: f64, m: f64| Axle {
             tyre_stiffness: 1.6e5,
@@ -241,7 +227,9 @@ impl FullVehicleParams {
     }
 }
 
-/// A checked full vehicle. DOFs in the order of [`FULL_VEHICLE_DOFS`]; road inputs `road_fl`,
+/// A checked full vehicle. DOFs in model order: `seat_bounce`, `seat_pitch`, `seat_roll`,
+/// `body_heave`, `body_pitch`, `body_roll`, `wheel_fl`, `wheel_rl`, `wheel_rr`, `wheel_fr` (as
+/// [`FullVehicle::builder`] declares them; [`System::dofs`] names them); road inputs `road_fl`,
 /// `road_rl`, `road_rr`, `road_fr` (eq. 10's wheel order: 1 front-left, 2 rear-left,
 /// 3 rear-right, 4 front-right).
 #[derive(Debug, Clone, PartialEq)]
@@ -312,7 +300,10 @@ impl FullVehicle {
     }
 
     /// Assembles M, C, K (and the Maxwell terms) in the given form.
-    pub fn assemble(&self, form: MaxwellForm) -> System {
+    ///
+    /// # Errors
+    /// None for a checked vehicle; [`ModelBuilder::assemble`]'s validation is kept as a guard.
+    pub fn assemble(&self, form: MaxwellForm) -> Result<System> {
         self.builder().assemble(form)
     }
 }
@@ -335,14 +326,13 @@ fn seat_mounts(b: &mut ModelBuilder, seat: &RigidBody, body: &RigidBody, s: &Sea
             body.point(x, y),
         );
     }
-    let (sp, bp) = (
-        Lin::dof(seat.pitch.expect("seat has pitch")),
-        Lin::dof(body.pitch.expect("body has pitch")),
-    );
-    let (sr, br) =
-        (Lin::dof(seat.roll.expect("seat has roll")), Lin::dof(body.roll.expect("body has roll")));
-    b.spring("seat_pitch", s.pitch_stiffness, sp.clone(), bp.clone());
-    b.damper("seat_pitch", s.pitch_damping, sp, bp);
-    b.spring("seat_roll", s.roll_stiffness, sr.clone(), br.clone());
-    b.damper("seat_roll", s.roll_damping, sr, br);
+    // the rotational elements act on the relative angles; both bodies pitch and roll
+    if let (Some(sp), Some(bp)) = (seat.pitch, body.pitch) {
+        b.spring("seat_pitch", s.pitch_stiffness, Lin::dof(sp), Lin::dof(bp));
+        b.damper("seat_pitch", s.pitch_damping, Lin::dof(sp), Lin::dof(bp));
+    }
+    if let (Some(sr), Some(br)) = (seat.roll, body.roll) {
+        b.spring("seat_roll", s.roll_stiffness, Lin::dof(sr), Lin::dof(br));
+        b.damper("seat_roll", s.roll_damping, Lin::dof(sr), Lin::dof(br));
+    }
 }

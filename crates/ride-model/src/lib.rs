@@ -8,8 +8,8 @@
 //!    and roll φ (ISO 8855: x forward, y left, z up) the point at (x, y) moves by
 //!    `u = z − x·θ + y·φ`. Springs, viscous dampers and Maxwell elements (a damper in series with
 //!    a spring, the top mount) join two points. [`ModelBuilder`] collects them and
-//!    [`ModelBuilder::assemble`] stamps `k·g·gᵀ`, `c·g·gᵀ` into K and C. No matrix is typed in
-//!    by hand.
+//!    [`ModelBuilder::assemble`] validates them and stamps `k·g·gᵀ`, `c·g·gᵀ` into K and C. No
+//!    matrix is typed in by hand.
 //! 2. **Builders.** [`QuarterCarParams`] (3 DOF, Kelvin-Voigt or Maxwell corner, Tables 1–2 of
 //!    the paper) and [`FullVehicleParams`] (10 DOF: body heave, pitch and roll, four wheel hops
 //!    and a 3-DOF seat-occupant, Table 4). Parameters are plain serde structs; `check()` validates
@@ -29,7 +29,7 @@
 //! ```
 //! use ride_model::{QuarterCarParams, MaxwellForm, Harmonic};
 //! let params = QuarterCarParams::table2(2000.0); // Table 2 with c = 2000 N·s/m
-//! let system = params.check()?.assemble(MaxwellForm::Condensed);
+//! let system = params.check()?.assemble(MaxwellForm::Condensed)?;
 //! let mut h = Harmonic::new(&system);
 //! let x = h.receptance(2.0 * std::f64::consts::PI * 0.01)?; // 0.01 Hz: static limit
 //! for dof in 0..3 {
@@ -48,8 +48,7 @@ mod quarter_car;
 pub use assembly::{Dof, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
 pub use calibrate::{CalibrationReport, calibrate};
 pub use full_vehicle::{
-    Axle, AxleId, FULL_VEHICLE_DOFS, FullVehicle, FullVehicleParams, Geometry, RollBar,
-    RollBarKind, Seat, SprungBody,
+    Axle, AxleId, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, Seat, SprungBody,
 };
 pub use modal::{ModalAnalysis, Mode, RealRoot, modes};
 pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Stiffness, Suspension};
@@ -70,13 +69,17 @@ pub enum ModelError {
         expected: String,
     },
     /// The harmonic system could not be solved at a frequency.
-    #[error("at {freq_hz} Hz: {source}")]
+    #[error("at {freq_hz} Hz: {reason}")]
     Solve {
         /// The frequency, Hz.
         freq_hz: f64,
-        /// The solver's reason.
-        source: ride_solver::SolveError,
+        /// The solver's reason (printed in the message, so not also a `source()`).
+        reason: ride_solver::SolveError,
     },
+    /// An element list that cannot be assembled: a DOF or road index out of range, a duplicate
+    /// name, or a non-finite or negative coefficient.
+    #[error("assembly: {0}")]
+    Assembly(String),
     /// Modal analysis failed.
     #[error("modal analysis: {0}")]
     Modal(String),

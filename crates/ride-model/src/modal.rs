@@ -12,7 +12,7 @@
 //! The second row gives ṙ (C_rr is invertible when every massless node hangs on a damper), and
 //! the state `s = [q, q̇, r]` obeys `ṡ = A s` with 2·n_q + n_r states. Each complex pair λ of A
 //! is an oscillatory mode with undamped natural frequency |λ|/2π, damped frequency Im λ/2π and
-//! damping ratio −Re λ/|λ| (NOTES.md note 10); real roots are listed apart.
+//! damping ratio −Re λ/|λ| (docs/model.md reading R10); real roots are listed apart.
 
 use crate::assembly::System;
 use crate::{ModelError, Result};
@@ -82,34 +82,45 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     let dofs = sys.dofs();
     let q: Vec<usize> = (0..dofs.len()).filter(|&i| !dofs[i].is_massless()).collect();
     let r: Vec<usize> = (0..dofs.len()).filter(|&i| dofs[i].is_massless()).collect();
+    let a = state_matrix(sys, &q, &r)?;
+    let evd = eigen(&a).map_err(|e| ModelError::Modal(e.to_string()))?;
+    Ok(classify(sys, &q, &r, &evd))
+}
+
+/// The rows of a matrix restricted to `rows` and `cols`.
+fn sub(a: &Matrix<f64>, rows: &[usize], cols: &[usize]) -> Matrix<f64> {
+    Matrix::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
+}
+
+/// The massless nodes' equation solved for their rate: ṙ = Rq q + Rv v + Rr r.
+fn node_rates(sys: &System, q: &[usize], r: &[usize]) -> Result<[Matrix<f64>; 3]> {
+    let (c, k) = (sys.damping(), sys.stiffness());
+    if r.is_empty() {
+        return Ok([Matrix::zeros(0, q.len()), Matrix::zeros(0, q.len()), Matrix::zeros(0, 0)]);
+    }
+    let crr_inv = inverse(&sub(c, r, r)).map_err(|e| {
+        ModelError::Modal(format!(
+            "a massless node has no damper, the first-order form does not exist: {e}"
+        ))
+    })?;
+    let neg = |a: Matrix<f64>| Matrix::from_fn(a.nrows(), a.ncols(), |i, j| -a[(i, j)]);
+    Ok([
+        neg(crr_inv.matmul(&sub(k, r, q))),
+        neg(crr_inv.matmul(&sub(c, r, q))),
+        neg(crr_inv.matmul(&sub(k, r, r))),
+    ])
+}
+
+/// The state matrix A of ṡ = A s, s = [q, q̇, r].
+fn state_matrix(sys: &System, q: &[usize], r: &[usize]) -> Result<Matrix<f64>> {
     let (nq, nr) = (q.len(), r.len());
     let (m, c, k) = (sys.mass(), sys.damping(), sys.stiffness());
-    let sub = |a: &Matrix<f64>, rows: &[usize], cols: &[usize]| {
-        Matrix::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
-    };
     let minv =
-        inverse(&sub(m, &q, &q)).map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?;
-    // ṙ = Rq q + Rv v + Rr r
-    let (rq, rv, rr) = if nr > 0 {
-        let crr_inv = inverse(&sub(c, &r, &r)).map_err(|e| {
-            ModelError::Modal(format!(
-                "a massless node has no damper, the first-order form does not exist: {e}"
-            ))
-        })?;
-        let neg = |a: Matrix<f64>| Matrix::from_fn(a.nrows(), a.ncols(), |i, j| -a[(i, j)]);
-        (
-            neg(crr_inv.matmul(&sub(k, &r, &q))),
-            neg(crr_inv.matmul(&sub(c, &r, &q))),
-            neg(crr_inv.matmul(&sub(k, &r, &r))),
-        )
-    } else {
-        (Matrix::zeros(0, nq), Matrix::zeros(0, nq), Matrix::zeros(0, 0))
-    };
-    let (kqq, cqq, kqr, cqr) = (sub(k, &q, &q), sub(c, &q, &q), sub(k, &q, &r), sub(c, &q, &r));
+        inverse(&sub(m, q, q)).map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?;
+    let [rq, rv, rr] = node_rates(sys, q, r)?;
+    let (kqq, cqq, kqr, cqr) = (sub(k, q, q), sub(c, q, q), sub(k, q, r), sub(c, q, r));
     // v̇ = M⁻¹(−Kqq q − Cqq v − Kqr r − Cqr ṙ)
-    let cqr_rq = cqr.matmul(&rq);
-    let cqr_rv = cqr.matmul(&rv);
-    let cqr_rr = cqr.matmul(&rr);
+    let (cqr_rq, cqr_rv, cqr_rr) = (cqr.matmul(&rq), cqr.matmul(&rv), cqr.matmul(&rr));
     let fq = Matrix::from_fn(nq, nq, |i, j| -kqq[(i, j)] - cqr_rq[(i, j)]);
     let fv = Matrix::from_fn(nq, nq, |i, j| -cqq[(i, j)] - cqr_rv[(i, j)]);
     let fr = Matrix::from_fn(nq, nr, |i, j| -kqr[(i, j)] - cqr_rr[(i, j)]);
@@ -135,10 +146,15 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
             a[(2 * nq + i, 2 * nq + j)] = rr[(i, j)];
         }
     }
-    let evd = eigen(&a).map_err(|e| ModelError::Modal(e.to_string()))?;
+    Ok(a)
+}
+
+/// Sorts the eigenvalues into oscillatory modes (one of each conjugate pair) and real roots.
+fn classify(sys: &System, q: &[usize], r: &[usize], evd: &ride_solver::Eigen) -> ModalAnalysis {
+    let (dofs, m) = (sys.dofs(), sys.mass());
+    let nq = q.len();
+    let ns = 2 * nq + r.len();
     let scale = evd.values().iter().fold(0.0_f64, |s, l| s.max(l.norm()));
-    let mut modes = Vec::new();
-    let mut real_roots = Vec::new();
     let state_name = |i: usize| -> String {
         if i < nq {
             dofs[q[i]].name.clone()
@@ -148,6 +164,7 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
             dofs[r[i - 2 * nq]].name.clone()
         }
     };
+    let (mut modes, mut real_roots) = (Vec::new(), Vec::new());
     for (kidx, &lam) in evd.values().iter().enumerate() {
         let v = |i: usize| -> C64 { evd.vectors()[(i, kidx)] };
         if lam.im.abs() > 1e-9 * scale.max(1.0) {
@@ -181,9 +198,9 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     }
     modes.sort_by(|a, b| a.natural_freq_hz.total_cmp(&b.natural_freq_hz));
     real_roots.sort_by(|a, b| a.eigenvalue.abs().total_cmp(&b.eigenvalue.abs()));
-    Ok(ModalAnalysis {
+    ModalAnalysis {
         massed_dofs: q.iter().map(|&i| dofs[i].name.clone()).collect(),
         modes,
         real_roots,
-    })
+    }
 }

@@ -146,7 +146,10 @@ impl QuarterCar {
     }
 
     /// Assembles M, C, K (and the Maxwell terms) in the given form.
-    pub fn assemble(&self, form: MaxwellForm) -> System {
+    ///
+    /// # Errors
+    /// None for a checked quarter car; [`ModelBuilder::assemble`]'s validation is kept as a guard.
+    pub fn assemble(&self, form: MaxwellForm) -> Result<System> {
         self.builder().assemble(form)
     }
 }

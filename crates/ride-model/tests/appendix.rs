@@ -8,7 +8,7 @@
 //! 1, …, 1) of the four angles: K_appendix = T·K·T.
 //!
 //! Typos corrected (see docs/model.md, "Appendix corrections"):
-//! - NOTES.md note 4: `x14`, `x15` in the hub 2 and 3 equations are the body displacement at those
+//! - docs/model.md reading R4: `x14`, `x15` in the hub 2 and 3 equations are the body displacement at those
 //!   corners (the "⇒" lines show it).
 //! - Occupant roll equation: the mount parts of the ẋ/x, θ̇/θ and φ̇/φ coefficients carry the wrong
 //!   sign. As printed they break the symmetry with the body heave and body pitch equations (whose
@@ -219,7 +219,7 @@ fn assert_close(name: &str, ours: &Matrix<f64>, theirs: &Matrix<f64>, t: &[f64])
 #[test]
 fn assembled_matrices_equal_the_appendix_equations() {
     let (p, v) = params();
-    let sys = v.check().unwrap().assemble(MaxwellForm::Explicit);
+    let sys = v.check().unwrap().assemble(MaxwellForm::Explicit).unwrap();
     let names: Vec<&str> = sys.dofs().iter().map(|d| d.name.as_str()).collect();
     assert_eq!(
         names,

@@ -43,8 +43,8 @@ fn quarter_car_maxwell_forms_agree_over_0_1_to_100_hz() {
     let freqs = log_grid(0.1, 100.0, 400);
     for c in [200.0, 2000.0, 6000.0] {
         let qc = QuarterCarParams::table2(c).check().unwrap();
-        let a = responses(&qc.assemble(MaxwellForm::Condensed), &freqs);
-        let b = responses(&qc.assemble(MaxwellForm::Explicit), &freqs);
+        let a = responses(&qc.assemble(MaxwellForm::Condensed).unwrap(), &freqs);
+        let b = responses(&qc.assemble(MaxwellForm::Explicit).unwrap(), &freqs);
         let d = max_rel_diff(&a, &b);
         assert!(d < 1e-9, "c = {c}: condensed vs explicit differ by {d:e}");
     }
@@ -54,8 +54,8 @@ fn quarter_car_maxwell_forms_agree_over_0_1_to_100_hz() {
 fn full_vehicle_maxwell_forms_agree_over_0_1_to_100_hz() {
     let freqs = log_grid(0.1, 100.0, 200);
     let fv = FullVehicleParams::table4(0.2, 0.17).check().unwrap();
-    let a = responses(&fv.assemble(MaxwellForm::Condensed), &freqs);
-    let b = responses(&fv.assemble(MaxwellForm::Explicit), &freqs);
+    let a = responses(&fv.assemble(MaxwellForm::Condensed).unwrap(), &freqs);
+    let b = responses(&fv.assemble(MaxwellForm::Explicit).unwrap(), &freqs);
     let d = max_rel_diff(&a, &b);
     assert!(d < 1e-9, "condensed vs explicit differ by {d:e}");
 }
@@ -64,7 +64,8 @@ fn full_vehicle_maxwell_forms_agree_over_0_1_to_100_hz() {
 fn condensed_quarter_car_matrices_are_eq_5() {
     // eq. (5): the effective C(ω) and K(ω) of the Maxwell quarter car in closed form
     let (c, kd, k1, kt, cs, ks) = (2000.0, 1.6e5, 4.8e4, 1.6e5, 200.0, 2.84e4);
-    let sys = QuarterCarParams::table2(c).check().unwrap().assemble(MaxwellForm::Condensed);
+    let sys =
+        QuarterCarParams::table2(c).check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
     for f in [0.5, 3.0, 13.0, 40.0] {
         let w: f64 = 2.0 * PI * f;
         let den = c * c * w * w + kd * kd;
@@ -92,13 +93,13 @@ fn condensed_quarter_car_matrices_are_eq_5() {
 fn stiff_top_mount_converges_to_kelvin_voigt() {
     let freqs = log_grid(0.1, 30.0, 100);
     let kv = QuarterCarParams { wheel: Mass { mass: 45.0 }, ..QuarterCarParams::table1(2000.0) };
-    let base = responses(&kv.check().unwrap().assemble(MaxwellForm::Condensed), &freqs);
+    let base = responses(&kv.check().unwrap().assemble(MaxwellForm::Condensed).unwrap(), &freqs);
     let mut last = f64::INFINITY;
     for kd in [1e7, 1e9, 1e11] {
         let mut p = QuarterCarParams::table2(2000.0);
         p.suspension.top_mount_stiffness = Some(kd);
         let d = max_rel_diff(
-            &responses(&p.check().unwrap().assemble(MaxwellForm::Condensed), &freqs),
+            &responses(&p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap(), &freqs),
             &base,
         );
         assert!(d < last, "difference must shrink as k_d grows");
@@ -112,7 +113,7 @@ fn stiff_top_mount_converges_to_kelvin_voigt() {
 #[test]
 fn quarter_car_static_limit_is_unit_transmissibility() {
     for p in [QuarterCarParams::table1(2000.0), QuarterCarParams::table2(2000.0)] {
-        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
         let x = responses(&sys, &[1e-4]);
         for i in 0..3 {
             assert!((x[0][(i, 0)] - C64::new(1.0, 0.0)).norm() < 1e-6, "DOF {i}");
@@ -122,8 +123,11 @@ fn quarter_car_static_limit_is_unit_transmissibility() {
 
 #[test]
 fn full_vehicle_static_limit_for_heave_input() {
-    let sys =
-        FullVehicleParams::table4(0.2, 0.17).check().unwrap().assemble(MaxwellForm::Condensed);
+    let sys = FullVehicleParams::table4(0.2, 0.17)
+        .check()
+        .unwrap()
+        .assemble(MaxwellForm::Condensed)
+        .unwrap();
     let x = &responses(&sys, &[1e-4])[0];
     for (i, d) in sys.dofs().iter().enumerate() {
         let heave: C64 = (0..4).map(|w| x[(i, w)]).sum();
@@ -137,7 +141,7 @@ fn wheel_receptance_is_reciprocal() {
     // D⁻¹ is symmetric, so H_ij / k_t,j = H_ji / k_t,i between wheel DOFs and road inputs
     let mut p = FullVehicleParams::table4(0.2, 0.17);
     p.rear.tyre_stiffness = 1.4e5;
-    let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+    let sys = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
     let kt = [1.6e5, 1.4e5, 1.4e5, 1.6e5];
     let wheels: Vec<usize> = ["wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"]
         .iter()
@@ -160,7 +164,7 @@ fn symmetric_vehicle_with_centred_seat_does_not_roll_in_heave() {
         let mut p = FullVehicleParams::table4(0.2, 0.17);
         p.seat.y = 0.0;
         p.roll_bar.kind = kind;
-        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
         for x in responses(&sys, &log_grid(0.5, 20.0, 30)) {
             for name in ["body_roll", "seat_roll"] {
                 let i = sys.dof_index(name).unwrap();
@@ -173,7 +177,11 @@ fn symmetric_vehicle_with_centred_seat_does_not_roll_in_heave() {
 
 #[test]
 fn modes_match_table_3_where_the_paper_says() {
-    let sys = FullVehicleParams::table4(0.2, 0.17).check().unwrap().assemble(MaxwellForm::Explicit);
+    let sys = FullVehicleParams::table4(0.2, 0.17)
+        .check()
+        .unwrap()
+        .assemble(MaxwellForm::Explicit)
+        .unwrap();
     let m = modes(&sys).unwrap();
     assert_eq!(m.modes.len(), 10, "ten oscillatory modes");
     assert_eq!(m.real_roots.len(), 4, "one real root per Maxwell node");
@@ -187,11 +195,11 @@ fn modes_match_table_3_where_the_paper_says() {
 
 #[test]
 fn per_mount_reading_of_the_seat_values_is_the_one_near_9_hz() {
-    // NOTES.md note 7: per-mount 5e4 N/m gives ≈ 9 Hz, the total-of-four reading ≈ 4.5 Hz
+    // docs/model.md reading R7: per-mount 5e4 N/m gives ≈ 9 Hz, the total-of-four reading ≈ 4.5 Hz
     let mut p = FullVehicleParams::table4(0.2, 0.17);
     p.seat.mount_stiffness /= 4.0;
     p.seat.mount_damping /= 4.0;
-    let m = modes(&p.check().unwrap().assemble(MaxwellForm::Explicit)).unwrap();
+    let m = modes(&p.check().unwrap().assemble(MaxwellForm::Explicit).unwrap()).unwrap();
     let f = m.mode_of("seat_bounce").unwrap().natural_freq_hz;
     assert!((4.0..5.0).contains(&f), "total reading gives {f} Hz");
 }
@@ -201,7 +209,7 @@ fn quarter_car_modes_are_undamped_limit_when_damping_vanishes() {
     // with all damping zero, the first-order eigenvalues are ±jω of the undamped problem
     let mut p = QuarterCarParams::table1(0.0);
     p.seat.damping = 0.0;
-    let sys = p.check().unwrap().assemble(MaxwellForm::Explicit);
+    let sys = p.check().unwrap().assemble(MaxwellForm::Explicit).unwrap();
     let m = modes(&sys).unwrap();
     // independent: det(K − ω²M) = 0 by bisection on the characteristic polynomial sign changes
     let (kt, k1, ks, mu, mv, mo) = (1.6e5, 4.8e4, 2.84e4, 32.0, 225.0, 20.0);
@@ -239,7 +247,8 @@ fn quarter_car_modes_are_undamped_limit_when_damping_vanishes() {
 #[test]
 fn calibration_hits_occupant_pitch_and_roll_targets() {
     let eval = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
-        let sys = FullVehicleParams::table4(x[0], x[1]).check()?.assemble(MaxwellForm::Explicit);
+        let sys =
+            FullVehicleParams::table4(x[0], x[1]).check()?.assemble(MaxwellForm::Explicit).unwrap();
         let m = modes(&sys)?;
         Ok(vec![
             m.mode_of("seat_pitch").unwrap().natural_freq_hz,
@@ -253,7 +262,7 @@ fn calibration_hits_occupant_pitch_and_roll_targets() {
     let eval2 = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
         let mut p = FullVehicleParams::table4(0.2, x[0].min(50.0));
         p.seat.mount_half_spacing_y = x[0].min(50.0);
-        let m = modes(&p.check()?.assemble(MaxwellForm::Explicit))?;
+        let m = modes(&p.check()?.assemble(MaxwellForm::Explicit).unwrap())?;
         Ok(vec![m.mode_of("seat_roll").unwrap().natural_freq_hz])
     };
     assert!(matches!(calibrate(eval2, &[0.2], &[500.0], 1e-3), Err(ModelError::Calibration(_))));
@@ -320,7 +329,7 @@ proptest! {
     fn assembled_matrices_are_symmetric(p in full_vehicle_params()) {
         let v = p.check().unwrap();
         for form in [MaxwellForm::Condensed, MaxwellForm::Explicit] {
-            let s = v.assemble(form);
+            let s = v.assemble(form).unwrap();
             prop_assert!(is_symmetric(s.mass()) && is_symmetric(s.damping()) && is_symmetric(s.stiffness()));
             let (c, k) = s.effective_matrices(2.0 * PI * 7.0);
             prop_assert!(is_symmetric(&c) && is_symmetric(&k));
@@ -330,8 +339,8 @@ proptest! {
     #[test]
     fn maxwell_forms_agree_for_random_vehicles(p in full_vehicle_params(), f in 0.1..100.0f64) {
         let v = p.check().unwrap();
-        let a = responses(&v.assemble(MaxwellForm::Condensed), &[f]);
-        let b = responses(&v.assemble(MaxwellForm::Explicit), &[f]);
+        let a = responses(&v.assemble(MaxwellForm::Condensed).unwrap(), &[f]);
+        let b = responses(&v.assemble(MaxwellForm::Explicit).unwrap(), &[f]);
         let d = max_rel_diff(&a, &b);
         prop_assert!(d < 1e-9, "{d:e}");
     }
@@ -340,7 +349,7 @@ proptest! {
     fn receptance_is_reciprocal_for_random_vehicles(p in full_vehicle_params(), kt_rear in 1e5..3e5f64, f in 0.3..40.0f64) {
         let mut p = p;
         p.rear.tyre_stiffness = kt_rear;
-        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
         let kt = [1.6e5, kt_rear, kt_rear, 1.6e5];
         let wheels: Vec<usize> = ["wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"].iter().map(|n| sys.dof_index(n).unwrap()).collect();
         let x = &responses(&sys, &[f])[0];
@@ -364,7 +373,7 @@ proptest! {
             suspension: Suspension { stiffness: k1, damping: c, top_mount_stiffness: kd },
             seat: Seat3 { mass: mo, stiffness: ks, damping: cs },
         };
-        let x = &responses(&p.check().unwrap().assemble(MaxwellForm::Condensed), &[1e-5])[0];
+        let x = &responses(&p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap(), &[1e-5])[0];
         for i in 0..3 {
             prop_assert!((x[(i, 0)] - C64::new(1.0, 0.0)).norm() < 1e-5, "DOF {}: {}", i, x[(i, 0)]);
         }
@@ -372,7 +381,7 @@ proptest! {
 
     #[test]
     fn static_limit_for_random_vehicles(p in full_vehicle_params()) {
-        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed);
+        let sys = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
         let x = &responses(&sys, &[1e-5])[0];
         for (i, d) in sys.dofs().iter().enumerate() {
             let heave: C64 = (0..4).map(|w| x[(i, w)]).sum();
