@@ -29,17 +29,17 @@ impl FrequencyGrid {
     pub fn new(f_min: f64, f_max: f64, points: usize, spacing: Spacing) -> Result<Self> {
         if !(f_min.is_finite() && f_max.is_finite() && f_min > 0.0) {
             return Err(Error::Settings(format!(
-                "--f-min = {f_min}, --f-max = {f_max}: expected finite frequencies > 0 Hz"
+                "f_min = {f_min}, f_max = {f_max}: expected finite frequencies > 0 Hz"
             )));
         }
         if f_min >= f_max {
             return Err(Error::Settings(format!(
-                "--f-min = {f_min} Hz must be below --f-max = {f_max} Hz"
+                "f_min = {f_min} Hz must be below f_max = {f_max} Hz"
             )));
         }
         if !(2..=MAX_POINTS).contains(&points) {
             return Err(Error::Settings(format!(
-                "--points = {points}: expected 2 to {MAX_POINTS} points"
+                "points = {points}: expected 2 to {MAX_POINTS} points"
             )));
         }
         let t = |i: usize| i as f64 / (points - 1) as f64;
@@ -57,13 +57,17 @@ impl FrequencyGrid {
     /// positive, or is not strictly increasing.
     pub fn from_list(freqs: Vec<f64>) -> Result<Self> {
         if freqs.is_empty() {
-            return Err(Error::Settings("--freqs: expected at least one frequency".into()));
+            return Err(Error::Settings("frequency list: expected at least one frequency".into()));
         }
         if let Some(f) = freqs.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-            return Err(Error::Settings(format!("--freqs: {f} is not a finite frequency > 0 Hz")));
+            return Err(Error::Settings(format!(
+                "frequency list: {f} is not a finite frequency > 0 Hz"
+            )));
         }
         if freqs.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(Error::Settings("--freqs: frequencies must be strictly increasing".into()));
+            return Err(Error::Settings(
+                "frequency list: frequencies must be strictly increasing".into(),
+            ));
         }
         Ok(Self(freqs))
     }

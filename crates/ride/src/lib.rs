@@ -1,12 +1,14 @@
-//! Orchestration for `ride`: from a vehicle file to responses, modes, sweeps and the data behind
-//! every figure of the paper.
+//! Orchestration for `ride`: from a vehicle file to responses, modes, sweeps, studies, random
+//! roads and predicted discomfort.
 //!
-//! This crate glues the layers together and is, with the binaries, the only one that touches the
-//! filesystem (it reads vehicle files and fixtures; writing output is `ride-cli`'s job).
+//! This crate glues the layers together. It reads vehicle, study and perception files and never
+//! writes one: writing output is `ride-cli`'s job, and the reproduction of the paper lives in
+//! `ride-paper`. Its messages name files, keys and values, never command-line flags.
 //!
 //! | Module | What it does |
 //! |---|---|
-//! | [`vehicle`] | TOML vehicle files, `--set` overrides on dotted paths, input patterns |
+//! | [`vehicle`] | TOML vehicle files, `KEY=VALUE` overrides on dotted paths, input patterns |
+//! | [`perception`] | ratings and Stevens-parameter files |
 //! | [`grid`] | checked frequency grids |
 //! | [`response`] | frequency responses in parallel over frequencies, refined resonance peaks |
 //! | [`study`] | parametric studies: variants, sweeps, full-factorial grids, summaries |
@@ -14,7 +16,6 @@
 //! | [`modes`] | modal analysis and calibration of vehicle files |
 //! | [`pipeline`] | seat accelerations and the predicted DCI per frequency (section 3.4) |
 //! | [`random_road`] | seat acceleration PSD and r.m.s. on ISO 8608 random roads |
-//! | [`figures`] | every figure of the paper as a table and a plot, and `summary.json` |
 //! | [`table`] | tables and plot descriptions |
 //!
 //! # Example
@@ -47,9 +48,9 @@
 #![warn(rustdoc::broken_intra_doc_links)]
 
 mod error;
-pub mod figures;
 pub mod grid;
 pub mod modes;
+pub mod perception;
 pub mod pipeline;
 pub mod random_road;
 pub mod response;
@@ -59,3 +60,8 @@ pub mod table;
 pub mod vehicle;
 
 pub use error::{Error, Result};
+
+/// Reads a text file, naming it in the error.
+pub(crate) fn read_text(path: &std::path::Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|reason| Error::Io { path: path.into(), reason })
+}

@@ -9,7 +9,7 @@ use ride_model::{CalibrationReport, MaxwellForm, ModalAnalysis, ModelError, cali
 /// # Errors
 /// [`Error::Model`] if the eigen-decomposition fails.
 pub fn vehicle_modes(v: &Vehicle) -> Result<ModalAnalysis> {
-    Ok(modes(&v.system(MaxwellForm::Explicit))?)
+    Ok(modes(&v.system(MaxwellForm::Explicit)?)?)
 }
 
 /// A calibration target: the natural frequency of the mode named by its dominant DOF.
@@ -28,7 +28,7 @@ impl Target {
     /// [`Error::Settings`] for a malformed target.
     pub fn parse(s: &str) -> Result<Self> {
         let bad = || {
-            Error::Settings(format!("--target {s}: expected DOF=HZ, for example seat_pitch=6.5"))
+            Error::Settings(format!("target `{s}`: expected DOF=HZ, for example seat_pitch=6.5"))
         };
         let (d, f) = s.split_once('=').ok_or_else(bad)?;
         let f: f64 = f.trim().parse().map_err(|_| bad())?;
@@ -41,7 +41,10 @@ impl Target {
 
 /// The natural frequency of the mode named by each target's DOF.
 fn target_freqs(v: &Vehicle, targets: &[Target]) -> ride_model::Result<Vec<f64>> {
-    let m = modes(&v.system(MaxwellForm::Explicit))?;
+    let m = match v {
+        Vehicle::QuarterCar(q) => modes(&q.assemble(MaxwellForm::Explicit)?)?,
+        Vehicle::FullVehicle(f) => modes(&f.assemble(MaxwellForm::Explicit)?)?,
+    };
     targets
         .iter()
         .map(|t| {
@@ -88,4 +91,43 @@ pub fn calibrate_doc(
     };
     let t: Vec<f64> = targets.iter().map(|t| t.freq_hz).collect();
     Ok(calibrate(eval, &start, &t, tolerance_hz)?)
+}
+
+/// The text of the vehicle file `text` (read from `path`) with the calibrated values written in:
+/// every numeric or string override in `overrides` (the `--set` values the run used), then the
+/// free keys at their identified values, with a `meta.calibration` note saying how they were
+/// obtained. Comments and layout are kept ([`crate::vehicle::edit_text`]), and the result is
+/// checked to build.
+///
+/// # Errors
+/// [`Error::File`] if `text` is not a vehicle file or a key's table is missing.
+pub fn calibrated_text(
+    text: &str,
+    path: &std::path::Path,
+    overrides: &[Override],
+    free: &[String],
+    targets: &[Target],
+    report: &CalibrationReport,
+) -> Result<String> {
+    // parameters are real numbers: an integer override (`seat.mass=90`) is written as 90.0
+    let mut values: Vec<(String, toml::Value)> = overrides
+        .iter()
+        .map(|o| match o.value {
+            toml::Value::Integer(i) => (o.key.clone(), toml::Value::Float(i as f64)),
+            ref v => (o.key.clone(), v.clone()),
+        })
+        .collect();
+    values.extend(free.iter().cloned().zip(report.values.iter().map(|v| toml::Value::Float(*v))));
+    let reached: Vec<String> = targets
+        .iter()
+        .zip(&report.achieved)
+        .map(|(t, v)| format!("the {} mode is at {v:.4} Hz (target {} Hz)", t.dof, t.freq_hz))
+        .collect();
+    let note = format!(
+        "{} identified by `ride calibrate` (Gauss-Newton in log-parameters on the first-order modes) so that {}; largest error {:.1e} Hz",
+        free.join(", "),
+        reached.join(" and "),
+        report.max_error
+    );
+    crate::vehicle::edit_text(text, path, &values, "calibration", &note)
 }

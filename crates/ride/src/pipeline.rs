@@ -1,9 +1,10 @@
 //! The prediction pipeline of section 3.4: from a vehicle and an input to seat accelerations and
 //! the predicted discomfort index per frequency.
 //!
-//! For an input pattern (heave, pitch or roll, NOTES.md note 11) every wheel involved moves with
-//! the velocity amplitude v (default 0.05 m/s), that is a displacement amplitude v/ω (eq. 9). The
-//! stimulus (by default the occupant's vertical acceleration |z̈| = ω²·|X_seat_bounce|, note 12) is
+//! For an input pattern (heave, pitch or roll, [`ride_road::Pattern`]) every wheel involved moves
+//! with the velocity amplitude v (default 0.05 m/s), that is a displacement amplitude v/ω (eq. 9,
+//! [`constant_velocity_displacement`]). The stimulus (by default the occupant's vertical
+//! acceleration |z̈| = ω²·|X_seat_bounce|, `docs/model.md` "Prediction pipeline") is
 //! rated with the Stevens parameters of that pattern at that frequency: DCI = p(f)·a^χ(f).
 //!
 //! An arbitrary four-wheel input spectrum is first decomposed by eq. (10)'s pseudo-inverse
@@ -13,12 +14,14 @@
 //! |Wk(f)|·a of the same response is reported beside the DCI.
 
 use crate::grid::FrequencyGrid;
-use crate::response::par_map_freqs;
+use crate::response::{par_map_freqs, physical_dof};
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
 use ride_model::{C64, MaxwellForm};
 use ride_psycho::iso2631::Weighting;
 use ride_psycho::stevens::{Motion, Prediction, StevensModel};
+use ride_road::Pattern;
+use ride_road::spectrum::constant_velocity_displacement;
 use ride_road::wheel_map::WheelMap;
 use std::f64::consts::PI;
 
@@ -116,7 +119,7 @@ fn check_velocity(v: f64) -> Result<()> {
         Ok(())
     } else {
         Err(Error::Settings(format!(
-            "--velocity = {v}: expected a finite velocity amplitude > 0 m/s"
+            "velocity = {v}: expected a finite velocity amplitude > 0 m/s"
         )))
     }
 }
@@ -129,14 +132,9 @@ fn stimulus_per_metre(
     freqs: &[f64],
     weights: &[[f64; 4]],
 ) -> Result<Vec<Vec<f64>>> {
-    let sys = vehicle.system(MaxwellForm::Condensed);
-    let dof = stimulus.dof();
-    let i = sys.dof_index(dof).filter(|&i| i < sys.physical_dofs()).ok_or_else(|| {
-        Error::Settings(format!(
-            "stimulus `{dof}`: expected one of {}",
-            vehicle.dof_names().join(", ")
-        ))
-    })?;
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let i = physical_dof(&sys, stimulus.dof())
+        .map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
     if sys.road_inputs().len() != 4 {
         return Err(Error::Settings(
             "the prediction pipeline needs a full_vehicle model (four wheels)".into(),
@@ -172,12 +170,12 @@ fn rate(
     Ok(Curve { input: m, points })
 }
 
-/// The wheel pattern of a motion, unit displacement at every wheel (FL, RL, RR, FR).
-pub fn pattern(m: Motion) -> [f64; 4] {
+/// The road pattern a rated motion belongs to.
+pub fn pattern(m: Motion) -> Pattern {
     match m {
-        Motion::Heave => [1.0, 1.0, 1.0, 1.0],
-        Motion::Pitch => [-1.0, 1.0, 1.0, -1.0],
-        Motion::Roll => [1.0, 1.0, -1.0, -1.0],
+        Motion::Heave => Pattern::Heave,
+        Motion::Pitch => Pattern::Pitch,
+        Motion::Roll => Pattern::Roll,
     }
 }
 
@@ -194,17 +192,16 @@ pub fn predict_patterns(
 ) -> Result<Vec<Curve>> {
     check_velocity(s.velocity)?;
     let freqs = s.grid.freqs();
-    let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m)).collect();
+    let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m).wheels()).collect();
     let per_m = stimulus_per_metre(vehicle, &s.stimulus, freqs, &weights)?;
     inputs
         .iter()
         .enumerate()
         .map(|(k, m)| {
-            // displacement amplitude v/ω at each wheel
             let accel: Vec<f64> = freqs
                 .iter()
                 .zip(&per_m)
-                .map(|(f, row)| row[k] * s.velocity / (2.0 * PI * f))
+                .map(|(f, row)| row[k] * constant_velocity_displacement(s.velocity, *f))
                 .collect();
             rate(*m, freqs, &accel, model, s.extrapolate)
         })
@@ -247,12 +244,10 @@ pub fn predict_spectrum(
     let map = WheelMap::new(
         g.cg_to_left_wheels + g.cg_to_right_wheels,
         g.cg_to_front_axle + g.cg_to_rear_axle,
-    )
-    .map_err(|e| Error::Settings(e.to_string()))?;
-    let sys = vehicle.system(MaxwellForm::Condensed);
-    let i = sys
-        .dof_index(s.stimulus.dof())
-        .ok_or_else(|| Error::Settings(format!("stimulus `{}` is not a DOF", s.stimulus.dof())))?;
+    )?;
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let i = physical_dof(&sys, s.stimulus.dof())
+        .map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
     // per frequency: accelerations of heave, pitch, roll parts and of the warp residual
     let rows = par_map_freqs(&sys, freqs, |h, f| {
         let k = freqs.partition_point(|x| *x < f);

@@ -15,11 +15,12 @@
 //! points changes the r.m.s. by less than 0.1 % when doubled (a test checks it).
 
 use crate::grid::{FrequencyGrid, Spacing};
-use crate::response::par_map_freqs;
+use crate::response::{par_map_freqs, physical_dof};
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
 use ride_model::{C64, MaxwellForm};
 use ride_psycho::iso2631::{Weighting, weighted_rms_from_psd};
+use ride_psycho::stevens::{Motion, Prediction, StevensModel};
 use ride_road::spectrum::{Iso8608, Tracks, wheelbase_delay};
 use std::f64::consts::PI;
 
@@ -61,13 +62,12 @@ pub fn seat_response(
     let tau = wheelbase_delay(
         fv.params().geometry.cg_to_front_axle + fv.params().geometry.cg_to_rear_axle,
         speed,
-    )
-    .map_err(|e| Error::Settings(format!("--speed: {e}")))?;
+    )?;
     let (lo, hi) = road.temporal_band(speed);
     let (a, b) = (f_min.max(lo), f_max.min(hi));
     if !(f_min.is_finite() && f_max.is_finite()) || f_min >= f_max {
         return Err(Error::Settings(format!(
-            "--f-min = {f_min} Hz must be below --f-max = {f_max} Hz"
+            "f_min = {f_min} Hz must be below f_max = {f_max} Hz"
         )));
     }
     if a >= b {
@@ -76,9 +76,8 @@ pub fn seat_response(
         )));
     }
     let grid = FrequencyGrid::new(a, b, points, Spacing::Log)?;
-    let sys = vehicle.system(MaxwellForm::Condensed);
-    let seat =
-        sys.dof_index("seat_bounce").ok_or_else(|| Error::Settings("no seat_bounce DOF".into()))?;
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let seat = physical_dof(&sys, "seat_bounce")?;
     let psd = par_map_freqs(&sys, grid.freqs(), |h, f| {
         let w = 2.0 * PI * f;
         let x = h.receptance(w)?;
@@ -90,10 +89,8 @@ pub fn seat_response(
     })?;
     let freqs = grid.freqs().to_vec();
     let road_psd: Vec<f64> = freqs.iter().map(|f| road.temporal_psd(*f, speed)).collect();
-    let rms =
-        weighted_rms_from_psd(None, &freqs, &psd).map_err(|e| Error::Settings(e.to_string()))?;
-    let rms_wk = weighted_rms_from_psd(Some(Weighting::Wk), &freqs, &psd)
-        .map_err(|e| Error::Settings(e.to_string()))?;
+    let rms = weighted_rms_from_psd(None, &freqs, &psd)?;
+    let rms_wk = weighted_rms_from_psd(Some(Weighting::Wk), &freqs, &psd)?;
     Ok(RandomRoad {
         freq_hz: freqs,
         road_psd,
@@ -129,6 +126,40 @@ pub fn third_octave_rms(r: &RandomRoad, lo: f64, hi: f64) -> Vec<(f64, f64)> {
             let s: f64 =
                 xs.windows(2).map(|w| 0.5 * (interp(w[0]) + interp(w[1])) * (w[1] - w[0])).sum();
             Some((c, s.sqrt()))
+        })
+        .collect()
+}
+
+/// The Stevens rating of one one-third-octave band of a random-road response.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct BandRating {
+    /// Centre frequency, Hz.
+    pub centre_hz: f64,
+    /// The band's r.m.s. seat acceleration, m/s².
+    pub accel_rms: f64,
+    /// The predicted DCI, where the model covers the band.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dci: Option<Prediction>,
+    /// Why there is no prediction (a band outside the fitted frequencies), where there is none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// Rates each one-third-octave band of `r` between `lo` and `hi` Hz ([`third_octave_rms`]) with
+/// the Stevens parameters of `motion`, never extrapolating: a band the model does not cover
+/// carries the reason instead of a number.
+pub fn third_octave_dci(
+    r: &RandomRoad,
+    model: &StevensModel,
+    motion: Motion,
+    lo: f64,
+    hi: f64,
+) -> Vec<BandRating> {
+    third_octave_rms(r, lo, hi)
+        .into_iter()
+        .map(|(centre_hz, accel_rms)| match model.predict(motion, centre_hz, accel_rms, false) {
+            Ok(p) => BandRating { centre_hz, accel_rms, dci: Some(p), error: None },
+            Err(e) => BandRating { centre_hz, accel_rms, dci: None, error: Some(e.to_string()) },
         })
         .collect()
 }

@@ -67,12 +67,21 @@ pub(crate) fn par_map_freqs<T: Send>(
     Ok(out)
 }
 
+/// The index of physical DOF `name`, or an error listing the DOFs.
+pub(crate) fn physical_dof(sys: &System, name: &str) -> Result<usize> {
+    sys.dof_index(name).filter(|&i| i < sys.physical_dofs()).ok_or_else(|| {
+        let names: Vec<&str> =
+            sys.dofs()[..sys.physical_dofs()].iter().map(|d| d.name.as_str()).collect();
+        Error::Settings(format!("DOF `{name}`: expected one of {}", names.join(", ")))
+    })
+}
+
 /// Frequency response of every physical DOF to `input`, over `grid`.
 ///
 /// # Errors
 /// [`Error::Model`] if the system is singular at a frequency.
 pub fn frf(vehicle: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> Result<Frf> {
-    let sys = vehicle.system(MaxwellForm::Condensed);
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
     let np = sys.physical_dofs();
     let values = par_map_freqs(&sys, grid.freqs(), |h, f| {
         let mut out = vec![C64::new(0.0, 0.0); np];
@@ -109,13 +118,8 @@ pub fn peak(
     dof: &str,
     grid: &FrequencyGrid,
 ) -> Result<Peak> {
-    let sys = vehicle.system(MaxwellForm::Condensed);
-    let i = sys.dof_index(dof).filter(|&i| i < sys.physical_dofs()).ok_or_else(|| {
-        Error::Settings(format!(
-            "--output {dof}: expected one of {}",
-            vehicle.dof_names().join(", ")
-        ))
-    })?;
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let i = physical_dof(&sys, dof)?;
     let mut h = Harmonic::new(&sys);
     let mut out = vec![C64::new(0.0, 0.0); sys.physical_dofs()];
     let mut mag = |f: f64| -> Result<f64> {
@@ -142,8 +146,12 @@ pub fn peak(
     })
 }
 
-/// Golden-section search for the maximum of a unimodal `g` on [a, b], to `rtol` relative in x.
-pub(crate) fn golden_max(
+/// Golden-section search for the maximum of a unimodal `g` on [a, b], to `rtol` relative in x:
+/// the (x, g(x)) of the best point evaluated.
+///
+/// # Errors
+/// The first error of `g`.
+pub fn golden_max(
     g: &mut impl FnMut(f64) -> Result<f64>,
     mut a: f64,
     mut b: f64,

@@ -136,25 +136,11 @@ impl Study {
     /// [`Error::File`] naming the study file and key for an unknown or missing key or a bad
     /// value, and any error of the files it names.
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|reason| Error::Io { path: path.into(), reason })?;
-        let table: toml::Table =
-            toml::from_str(&text).map_err(|e| study_err(path, e.to_string().trim_end()))?;
-        let f: StudyFile =
-            serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
-                let p = e.path().to_string();
-                let inner = e.into_inner().to_string();
-                study_err(path, format!("key `{p}`: {}", inner.lines().next().unwrap_or("")))
-            })?;
+        let f = parse_file(path)?;
         let dir = path.parent().unwrap_or(Path::new("."));
         let vehicle = VehicleDoc::read(&dir.join(&f.study.vehicle))?;
         let stevens_path = dir.join(&f.study.stevens);
-        let stext = std::fs::read_to_string(&stevens_path)
-            .map_err(|reason| Error::Io { path: stevens_path.clone(), reason })?;
-        let fits = ride_psycho::stevens::parse_params(&stext)
-            .map_err(|e| study_err(&stevens_path, e.to_string()))?;
-        let stevens =
-            StevensModel::new(&fits).map_err(|e| study_err(&stevens_path, e.to_string()))?;
+        let stevens = crate::perception::read_model(&stevens_path)?;
         let input = Motion::parse(&f.study.input).ok_or_else(|| {
             study_err(
                 path,
@@ -164,72 +150,21 @@ impl Study {
         let grid =
             FrequencyGrid::new(f.study.f_min, f.study.f_max, f.study.points, Spacing::Linear)
                 .map_err(|e| study_err(path, format!("study: {e}")))?;
+        if !(f.study.velocity.is_finite() && f.study.velocity > 0.0) {
+            return Err(study_err(
+                path,
+                format!("study.velocity = {}: expected a finite value > 0 m/s", f.study.velocity),
+            ));
+        }
         let settings = Settings {
             velocity: f.study.velocity,
             extrapolate: f.study.extrapolate,
             ..Settings::new(grid)
         };
-        let mut variants: Vec<(String, Vec<Override>)> = vec![];
-        for v in &f.variant {
-            let mut o = vec![];
-            for (k, x) in &v.set {
-                o.push(Override::number(k, *x));
-            }
-            for (k, s) in &v.scale {
-                let base = vehicle.number(k).ok_or_else(|| {
-                    study_err(
-                        path,
-                        format!(
-                            "variant `{}`: scale of `{k}`, which {} does not hold as a number",
-                            v.name,
-                            vehicle.path().display()
-                        ),
-                    )
-                })?;
-                o.push(Override::number(k, base * s));
-            }
-            variants.push((v.name.clone(), o));
-        }
-        if variants.is_empty() {
-            variants.push(("baseline".into(), vec![]));
-        }
-        // full factorial over the factors, each combination applied on top of the baseline
-        if !f.factor.is_empty() {
-            let mut combos: Vec<Vec<(String, f64)>> = vec![vec![]];
-            for fac in &f.factor {
-                if fac.values.is_empty() {
-                    return Err(study_err(path, format!("factor `{}` has no values", fac.key)));
-                }
-                combos = combos
-                    .into_iter()
-                    .flat_map(|c| {
-                        fac.values.iter().map(move |v| {
-                            let mut c = c.clone();
-                            c.push((fac.key.clone(), *v));
-                            c
-                        })
-                    })
-                    .collect();
-            }
-            let base = variants[0].1.clone();
-            for c in combos {
-                let name = c.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(",");
-                let mut o = base.clone();
-                o.extend(c.into_iter().map(|(k, v)| Override::number(&k, v)));
-                variants.push((name, o));
-            }
-        }
-        let mut seen = std::collections::BTreeSet::new();
-        for (name, o) in &variants {
-            if !seen.insert(name.clone()) {
-                return Err(study_err(path, format!("variant name `{name}` is used twice")));
-            }
-            let mut d = vehicle.clone();
-            for x in o {
-                d.set(x).map_err(|e| study_err(path, format!("variant `{name}`: {e}")))?;
-            }
-            d.build().map_err(|e| study_err(path, format!("variant `{name}`: {e}")))?;
-        }
+        let mut variants = named_variants(path, &f.variant, &vehicle)?;
+        let base = variants[0].1.clone();
+        variants.extend(factorial(path, &f.factor, &base)?);
+        check_variants(path, &vehicle, &variants)?;
         Ok(Self { vehicle, stevens_path, stevens, input, settings, variants })
     }
 
@@ -271,6 +206,121 @@ impl Study {
             .collect())
     }
 }
+
+/// Reads and deserialises a study file, naming the key of any error.
+fn parse_file(path: &Path) -> Result<StudyFile> {
+    let text = crate::read_text(path)?;
+    let table: toml::Table =
+        toml::from_str(&text).map_err(|e| study_err(path, e.to_string().trim_end()))?;
+    serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
+        let p = e.path().to_string();
+        let inner = e.into_inner().to_string();
+        study_err(path, format!("key `{p}`: {}", inner.lines().next().unwrap_or("")))
+    })
+}
+
+/// The `[[variant]]` tables as overrides, baseline first (a plain baseline if there are none).
+fn named_variants(
+    path: &Path,
+    specs: &[VariantSpec],
+    vehicle: &VehicleDoc,
+) -> Result<Vec<(String, Vec<Override>)>> {
+    let mut variants = vec![];
+    for v in specs {
+        if v.name.trim().is_empty() {
+            return Err(study_err(path, "variant name `` is empty: give every variant a name"));
+        }
+        let mut o: Vec<Override> = v.set.iter().map(|(k, x)| Override::number(k, *x)).collect();
+        for (k, s) in &v.scale {
+            let base = vehicle.number(k).ok_or_else(|| {
+                study_err(
+                    path,
+                    format!(
+                        "variant `{}`: scale of `{k}`, which {} does not hold as a number",
+                        v.name,
+                        vehicle.path().display()
+                    ),
+                )
+            })?;
+            o.push(Override::number(k, base * s));
+        }
+        variants.push((v.name.clone(), o));
+    }
+    if variants.is_empty() {
+        variants.push(("baseline".into(), vec![]));
+    }
+    Ok(variants)
+}
+
+/// Every combination of the `[[factor]]` values, each on top of the baseline's overrides and
+/// named `key=value,key=value`. At most [`MAX_VARIANTS`] combinations.
+fn factorial(
+    path: &Path,
+    factors: &[FactorSpec],
+    base: &[Override],
+) -> Result<Vec<(String, Vec<Override>)>> {
+    if factors.is_empty() {
+        return Ok(vec![]);
+    }
+    let mut count = 1.0_f64;
+    for fac in factors {
+        if fac.values.is_empty() {
+            return Err(study_err(path, format!("factor `{}` has no values", fac.key)));
+        }
+        count *= fac.values.len() as f64;
+    }
+    if count > MAX_VARIANTS as f64 {
+        return Err(study_err(
+            path,
+            format!("the factors make {count:.0} combinations: at most {MAX_VARIANTS}"),
+        ));
+    }
+    let mut combos: Vec<Vec<(String, f64)>> = vec![vec![]];
+    for fac in factors {
+        combos = combos
+            .into_iter()
+            .flat_map(|c| {
+                fac.values.iter().map(move |v| {
+                    let mut c = c.clone();
+                    c.push((fac.key.clone(), *v));
+                    c
+                })
+            })
+            .collect();
+    }
+    Ok(combos
+        .into_iter()
+        .map(|c| {
+            let name = c.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(",");
+            let mut o = base.to_vec();
+            o.extend(c.into_iter().map(|(k, v)| Override::number(&k, v)));
+            (name, o)
+        })
+        .collect())
+}
+
+/// Checks that variant names are unique and that every variant builds.
+fn check_variants(
+    path: &Path,
+    vehicle: &VehicleDoc,
+    variants: &[(String, Vec<Override>)],
+) -> Result<()> {
+    let mut seen = std::collections::BTreeSet::new();
+    for (name, o) in variants {
+        if !seen.insert(name.as_str()) {
+            return Err(study_err(path, format!("variant name `{name}` is used twice")));
+        }
+        let mut d = vehicle.clone();
+        for x in o {
+            d.set(x).map_err(|e| study_err(path, format!("variant `{name}`: {e}")))?;
+        }
+        d.build().map_err(|e| study_err(path, format!("variant `{name}`: {e}")))?;
+    }
+    Ok(())
+}
+
+/// The most variants a study may hold (named variants plus factor combinations).
+pub const MAX_VARIANTS: usize = 10_000;
 
 /// Frequency ranges where `c` has a lower raw DCI than `base` (same grid).
 fn better_bands(c: &Curve, base: &Curve) -> Vec<[f64; 2]> {

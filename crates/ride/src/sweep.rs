@@ -6,6 +6,9 @@ use crate::vehicle::{Override, VehicleDoc};
 use crate::{Error, Result};
 use rayon::prelude::*;
 
+/// The largest number of values a range may hold.
+pub const MAX_VALUES: usize = 100_000;
+
 /// A parameter range `KEY=START:STOP:STEP` (inclusive of STOP when it falls on the grid).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamRange {
@@ -20,7 +23,7 @@ impl ParamRange {
     ///
     /// # Errors
     /// [`Error::Override`] when the form is wrong, a number does not parse, STEP ≤ 0 or
-    /// START > STOP, or the range has more than 100 000 values.
+    /// START > STOP, or the range has more than [`MAX_VALUES`] values.
     pub fn parse(spec: &str) -> Result<Self> {
         let bad = |m: &str| Error::Override { spec: spec.into(), message: m.into() };
         let (key, range) =
@@ -40,10 +43,14 @@ impl ParamRange {
         if step <= 0.0 || start > stop {
             return Err(bad("expected START ≤ STOP and STEP > 0"));
         }
-        let n = ((stop - start) / step + 1e-9).floor() as usize + 1;
-        if n > 100_000 {
-            return Err(bad(&format!("{n} values: at most 100000")));
+        // count in floating point first: (STOP − START)/STEP may overflow any integer
+        let count = ((stop - start) / step + 1e-9).floor() + 1.0;
+        if !(count.is_finite() && count <= MAX_VALUES as f64) {
+            return Err(bad(&format!(
+                "(STOP − START)/STEP + 1 = {count:.3e} values: at most {MAX_VALUES}"
+            )));
         }
+        let n = count as usize;
         Ok(Self {
             key: key.trim().into(),
             values: (0..n).map(|i| start + step * i as f64).collect(),
@@ -88,4 +95,20 @@ pub fn sweep_peak(
             Ok(SweepPoint { value, peak: peak(&v, &p, output, grid)? })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_range_whose_count_overflows_is_an_error_not_a_panic() {
+        // regression: 0:1e30:1 overflowed the value count and panicked (exit 101)
+        for spec in ["suspension.damping=0:1e30:1", "k=1:2:1e-300", "k=0:1e308:1e-308"] {
+            let e = ParamRange::parse(spec).unwrap_err().to_string();
+            assert!(e.contains("at most 100000"), "{spec}: {e}");
+        }
+        let r = ParamRange::parse("k=500:600:50").unwrap();
+        assert_eq!(r.values, [500.0, 550.0, 600.0]);
+    }
 }

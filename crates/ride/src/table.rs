@@ -54,21 +54,6 @@ impl Table {
         }
         None
     }
-
-    /// CSV text: a header line, then one line per row, numbers in shortest round-trip form.
-    pub fn to_csv(&self) -> String {
-        let mut head: Vec<&str> = self.labels.iter().map(|l| l.0.as_str()).collect();
-        head.extend(self.columns.iter().map(String::as_str));
-        let mut s = head.join(",");
-        s.push('\n');
-        for (r, row) in self.rows.iter().enumerate() {
-            let mut cells: Vec<String> = self.labels.iter().map(|l| l.1[r].clone()).collect();
-            cells.extend(row.iter().map(|v| format_number(*v)));
-            s.push_str(&cells.join(","));
-            s.push('\n');
-        }
-        s
-    }
 }
 
 /// Formats a number for CSV with 10 significant digits, in plain notation between 1e-5 and
@@ -200,13 +185,5 @@ mod tests {
         assert_eq!(format_number(1.0 / 3.0), "0.3333333333");
         assert_eq!(format_number(1.234567890123e-7), "1.23456789e-7");
         assert_eq!(format_number(-2.5e20), "-2.5e20");
-    }
-
-    #[test]
-    fn csv_has_labels_first() {
-        let mut t = Table::new(&["a", "b"]);
-        t.push(vec![1.0, 0.5]);
-        t.labels = Some(("mode".into(), vec!["body heave".into()]));
-        assert_eq!(t.to_csv(), "mode,a,b\nbody heave,1,0.5\n");
     }
 }

@@ -3,9 +3,9 @@
 
 use crate::{Error, Result};
 use ride_model::{
-    FULL_VEHICLE_DOFS, FullVehicle, FullVehicleParams, MaxwellForm, QuarterCar, QuarterCarParams,
-    System,
+    FullVehicle, FullVehicleParams, MaxwellForm, QuarterCar, QuarterCarParams, System,
 };
+use ride_road::Pattern;
 use std::path::{Path, PathBuf};
 
 /// One `KEY=VALUE` override. The value is read as a TOML value (a number, a string, a boolean).
@@ -56,66 +56,62 @@ pub enum Vehicle {
     FullVehicle(FullVehicle),
 }
 
-/// A named input pattern over the road inputs of a vehicle (NOTES.md note 11).
+/// A named input pattern over the road inputs of a vehicle (`docs/model.md`, "Road inputs").
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputPattern {
-    /// Name (`heave`, `pitch`, `roll`, `wheel_fl`, …).
-    pub name: String,
+    /// The pattern.
+    pub pattern: Pattern,
     /// Displacement per road input, m (unit amplitude at every wheel involved).
     pub weights: Vec<f64>,
 }
 
 impl Vehicle {
     /// Assembles the model.
-    pub fn system(&self, form: MaxwellForm) -> System {
-        match self {
-            Vehicle::QuarterCar(q) => q.assemble(form),
-            Vehicle::FullVehicle(v) => v.assemble(form),
-        }
-    }
-
-    /// Names of the physical DOFs in model order.
-    pub fn dof_names(&self) -> Vec<&'static str> {
-        match self {
-            Vehicle::QuarterCar(_) => vec!["wheel", "body", "seat"],
-            Vehicle::FullVehicle(_) => FULL_VEHICLE_DOFS.to_vec(),
-        }
-    }
-
-    /// The names accepted by [`Vehicle::input`].
-    pub fn input_names(&self) -> Vec<&'static str> {
-        match self {
-            Vehicle::QuarterCar(_) => vec!["heave"],
-            Vehicle::FullVehicle(_) => {
-                vec!["heave", "pitch", "roll", "wheel_fl", "wheel_rl", "wheel_rr", "wheel_fr"]
-            }
-        }
-    }
-
-    /// An input pattern by name. For the full vehicle, wheel order FL, RL, RR, FR and ISO 8855
-    /// signs as in eq. (10): `pitch` lowers the front wheels and raises the rear ones, `roll`
-    /// raises the left wheels and lowers the right ones.
     ///
     /// # Errors
-    /// [`Error::Settings`] for an unknown name, listing the valid ones.
-    pub fn input(&self, name: &str) -> Result<InputPattern> {
-        let w = match (self, name) {
-            (Vehicle::QuarterCar(_), "heave") => vec![1.0],
-            (Vehicle::FullVehicle(_), "heave") => vec![1.0, 1.0, 1.0, 1.0],
-            (Vehicle::FullVehicle(_), "pitch") => vec![-1.0, 1.0, 1.0, -1.0],
-            (Vehicle::FullVehicle(_), "roll") => vec![1.0, 1.0, -1.0, -1.0],
-            (Vehicle::FullVehicle(_), "wheel_fl") => vec![1.0, 0.0, 0.0, 0.0],
-            (Vehicle::FullVehicle(_), "wheel_rl") => vec![0.0, 1.0, 0.0, 0.0],
-            (Vehicle::FullVehicle(_), "wheel_rr") => vec![0.0, 0.0, 1.0, 0.0],
-            (Vehicle::FullVehicle(_), "wheel_fr") => vec![0.0, 0.0, 0.0, 1.0],
-            _ => {
-                return Err(Error::Settings(format!(
-                    "--input {name}: expected one of {}",
-                    self.input_names().join(", ")
-                )));
-            }
+    /// [`Error::Model`] if the element list does not validate (never for a checked vehicle).
+    pub fn system(&self, form: MaxwellForm) -> Result<System> {
+        Ok(match self {
+            Vehicle::QuarterCar(q) => q.assemble(form)?,
+            Vehicle::FullVehicle(v) => v.assemble(form)?,
+        })
+    }
+
+    /// Names of the physical DOFs in model order, as the model's builder declares them.
+    pub fn dof_names(&self) -> Vec<String> {
+        let b = match self {
+            Vehicle::QuarterCar(q) => q.builder(),
+            Vehicle::FullVehicle(v) => v.builder(),
         };
-        Ok(InputPattern { name: name.into(), weights: w })
+        b.dof_names().map(str::to_string).collect()
+    }
+
+    /// The patterns accepted by [`Vehicle::input`]: heave for the quarter car, every
+    /// [`Pattern`] for the full vehicle.
+    pub fn input_patterns(&self) -> &'static [Pattern] {
+        match self {
+            Vehicle::QuarterCar(_) => &Pattern::ALL[..1],
+            Vehicle::FullVehicle(_) => &Pattern::ALL,
+        }
+    }
+
+    /// An input pattern by name, with [`Pattern`]'s wheel order (FL, RL, RR, FR) and ISO 8855
+    /// signs for the full vehicle, and the one road input of the quarter car.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] for a name the model does not take, listing the valid ones.
+    pub fn input(&self, name: &str) -> Result<InputPattern> {
+        let pattern = Pattern::parse(name)
+            .filter(|p| self.input_patterns().contains(p))
+            .ok_or_else(|| {
+                let names: Vec<&str> = self.input_patterns().iter().map(|p| p.name()).collect();
+                Error::Settings(format!("input `{name}`: expected one of {}", names.join(", ")))
+            })?;
+        let weights = match self {
+            Vehicle::QuarterCar(_) => vec![1.0],
+            Vehicle::FullVehicle(_) => pattern.wheels().to_vec(),
+        };
+        Ok(InputPattern { pattern, weights })
     }
 
     /// The full-vehicle model, or an error naming the command that needs it.
@@ -315,15 +311,15 @@ fn deserialize<T: serde::de::DeserializeOwned>(t: toml::Table) -> std::result::R
     })
 }
 
-/// The text of a vehicle file with numeric keys changed and a `meta` note added, keeping every
-/// comment and the layout of the rest (for `ride calibrate --write`).
+/// The text of a vehicle file with keys changed (numbers, strings or booleans) and a `meta` note
+/// added, keeping every comment and the layout of the rest (for `ride calibrate --write`).
 ///
 /// # Errors
 /// [`Error::File`] if `text` is not TOML, or a key's table is missing.
 pub fn edit_text(
     text: &str,
     path: &Path,
-    values: &[(String, f64)],
+    values: &[(String, toml::Value)],
     meta_key: &str,
     meta_note: &str,
 ) -> Result<String> {
@@ -343,7 +339,17 @@ pub fn edit_text(
         let table = item.as_table_like_mut().ok_or_else(|| err(format!("no table for `{key}`")))?;
         // keep the comment that follows the old value
         let decor = table.get(leaf).and_then(|i| i.as_value()).map(|v| v.decor().clone());
-        let mut value = toml_edit::Value::from(*v);
+        let mut value = match v {
+            toml::Value::Float(x) => toml_edit::Value::from(*x),
+            toml::Value::Integer(i) => toml_edit::Value::from(*i),
+            toml::Value::Boolean(b) => toml_edit::Value::from(*b),
+            toml::Value::String(t) => toml_edit::Value::from(t.as_str()),
+            other => {
+                return Err(err(format!(
+                    "`{key}` = {other}: expected a number, string or boolean"
+                )));
+            }
+        };
         if let Some(d) = decor {
             *value.decor_mut() = d;
         }
@@ -359,16 +365,4 @@ pub fn edit_text(
     // the result must still be a valid vehicle file
     VehicleDoc::parse(&out, path)?.build()?;
     Ok(out)
-}
-
-/// Reads a vehicle file, applies the overrides in order and builds the model.
-///
-/// # Errors
-/// As [`VehicleDoc::read`], [`VehicleDoc::set`] and [`VehicleDoc::build`].
-pub fn load(path: &Path, overrides: &[Override]) -> Result<Vehicle> {
-    let mut doc = VehicleDoc::read(path)?;
-    for o in overrides {
-        doc.set(o)?;
-    }
-    doc.build()
 }

@@ -48,7 +48,7 @@ fn constant_power_law_gives_two_root_a() {
         }
     }
     // eq. (9): |z̈| = ω·v·T, with T the seat transmissibility of the pattern
-    let sys = v.system(MaxwellForm::Condensed);
+    let sys = v.system(MaxwellForm::Condensed).unwrap();
     let mut h = Harmonic::new(&sys);
     let seat = sys.dof_index("seat_bounce").unwrap();
     for p in &curves[0].points {
@@ -88,7 +88,7 @@ fn decomposed_input_equals_hand_composition() {
     let out = predict_spectrum(&v, &wheels, &model, &s).unwrap();
     // by hand: pseudo-inverse, pattern responses, Stevens
     let map = WheelMap::new(2.2, 2.46).unwrap();
-    let sys = v.system(MaxwellForm::Explicit);
+    let sys = v.system(MaxwellForm::Explicit).unwrap();
     let mut h = Harmonic::new(&sys);
     let seat = sys.dof_index("seat_bounce").unwrap();
     for (k, f) in grid.freqs().iter().enumerate() {
@@ -99,7 +99,7 @@ fn decomposed_input_equals_hand_composition() {
         // a unit pattern is ±1 at each wheel, i.e. heave 1 m, pitch 2/b rad, roll 2/a rad
         let parts = [d.heave, d.pitch * (2.46 / 2.0), d.roll * (2.2 / 2.0)];
         for (i, m) in Motion::ALL.iter().enumerate() {
-            let accel = w * w * (resp(pattern(*m)) * parts[i]).norm();
+            let accel = w * w * (resp(pattern(*m).wheels()) * parts[i]).norm();
             let got = &out.parts[i].points[k];
             assert!(
                 (got.accel - accel).abs() <= 1e-10 * accel,

@@ -41,7 +41,7 @@ fn psd_is_the_composition_of_single_wheel_responses() {
     let tau = (0.89 + 1.57) / speed;
     let r = seat_response(&v, &road, speed, Tracks::Identical, 1.0, 30.0, 50).unwrap();
     let q = seat_response(&v, &road, speed, Tracks::Independent, 1.0, 30.0, 50).unwrap();
-    let sys = v.system(MaxwellForm::Explicit);
+    let sys = v.system(MaxwellForm::Explicit).unwrap();
     let mut h = Harmonic::new(&sys);
     for k in [0, 17, 49] {
         let f = r.freq_hz[k];

@@ -11,7 +11,7 @@
 use ride::grid::FrequencyGrid;
 use ride::pipeline::{Settings, predict_patterns};
 use ride::vehicle::{Override, VehicleDoc};
-use ride_psycho::stevens::{Motion, StevensModel, parse_params};
+use ride_psycho::stevens::Motion;
 use std::path::Path;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -21,8 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
     let doc = VehicleDoc::read(&fixtures.join("vehicles/full-vehicle.toml"))?;
-    let params = std::fs::read_to_string(fixtures.join("stevens/synthetic-params.csv"))?;
-    let stevens = StevensModel::new(&parse_params(&params)?)?;
+    let stevens = ride::perception::read_model(&fixtures.join("stevens/synthetic-params.csv"))?;
     let settings = Settings::new(FrequencyGrid::from_list(vec![5.0, 13.0])?);
 
     let damping =
