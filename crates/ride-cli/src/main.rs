@@ -1,17 +1,24 @@
 //! `ride`: predicts how uncomfortable a car ride is, frequency by frequency, from a TOML vehicle
 //! file. Run `ride --help` for the commands.
+//!
+//! Exit codes: 0 on success, 2 for a usage error (an unknown flag, or a flag whose value cannot
+//! be used), 1 for an input or numerical error (a file that cannot be read or is invalid, a
+//! parameter out of range, a singular system).
 
-mod commands;
+mod cli;
+mod cmd;
 mod output;
 mod plot;
 
 use clap::Parser;
 
 fn main() {
-    let cli = commands::Cli::parse();
-    if let Err(e) = commands::run(cli) {
+    // clap prints usage errors and exits 2 (help and version exit 0)
+    let cli = cli::Cli::parse();
+    if let Err(e) = cmd::run(cli) {
         // the whole chain: "<context>: <cause>: …"
         eprintln!("error: {e:#}");
-        std::process::exit(1);
+        let usage = e.chain().any(|c| c.downcast_ref::<cli::Usage>().is_some());
+        std::process::exit(if usage { 2 } else { 1 });
     }
 }

@@ -1,11 +1,190 @@
-//! Writing results: to stdout, or atomically to a file (a temporary file in the same folder,
-//! renamed into place), so that a failed run never leaves a half-written output.
+//! The typed output layer: every command returns a [`Report`] (a `Serialize` result with a
+//! tabular view and, where it has one, a plot), and one renderer writes it as `csv` (the `csv`
+//! crate), `json` (serde) or `table` (aligned columns for a terminal). Files are written
+//! atomically (a temporary file in the same folder, renamed into place), so that a failed run
+//! never leaves a half-written output.
 
-use anyhow::{Context, Result};
+use crate::cli::Format;
+use anyhow::{Context, Result, bail};
+use ride::table::{Figure, Table, format_number};
+use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
 
+/// One cell of a tabular result.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cell {
+    /// A number, printed in shortest form with 10 significant digits.
+    Num(f64),
+    /// Text (a name, a flag list).
+    Text(String),
+}
+
+impl Cell {
+    fn text(&self) -> String {
+        match self {
+            Cell::Num(v) => format_number(*v),
+            Cell::Text(s) => s.clone(),
+        }
+    }
+
+    /// For a terminal: numbers to 6 significant digits (csv and json keep 10 and full).
+    fn short(&self) -> String {
+        match self {
+            Cell::Num(v) => {
+                let r: f64 = format!("{v:.5e}").parse().unwrap_or(*v);
+                if r == 0.0 || (1e-4..1e9).contains(&r.abs()) {
+                    format!("{r}")
+                } else {
+                    format!("{r:e}")
+                }
+            }
+            Cell::Text(s) => s.clone(),
+        }
+    }
+}
+
+/// A tabular result: a header and rows of cells.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Rows {
+    /// Column names.
+    pub header: Vec<String>,
+    /// Rows, one cell per column.
+    pub rows: Vec<Vec<Cell>>,
+}
+
+impl Rows {
+    /// Empty rows with these columns.
+    pub fn new<S: AsRef<str>>(header: &[S]) -> Self {
+        Self { header: header.iter().map(|h| h.as_ref().to_string()).collect(), rows: vec![] }
+    }
+
+    /// The first non-finite number, as (row, column name).
+    fn first_non_finite(&self) -> Option<(usize, &str)> {
+        self.rows.iter().enumerate().find_map(|(r, row)| {
+            row.iter()
+                .position(|c| matches!(c, Cell::Num(v) if !v.is_finite()))
+                .map(|c| (r, self.header[c].as_str()))
+        })
+    }
+}
+
+impl From<&Table> for Rows {
+    fn from(t: &Table) -> Self {
+        let mut header: Vec<String> = t.labels.iter().map(|l| l.0.clone()).collect();
+        header.extend(t.columns.iter().cloned());
+        let rows = t
+            .rows
+            .iter()
+            .enumerate()
+            .map(|(r, row)| {
+                let label = t.labels.iter().map(|l| Cell::Text(l.1[r].clone()));
+                label.chain(row.iter().map(|v| Cell::Num(*v))).collect()
+            })
+            .collect();
+        Self { header, rows }
+    }
+}
+
+/// A command's result.
+pub trait Report: Serialize {
+    /// The tabular view, for `csv` and `table`.
+    fn rows(&self) -> Rows;
+    /// The plot, for `--plot`.
+    fn figure(&self) -> Option<Figure> {
+        None
+    }
+    /// Lines printed after the `table` view (what a table cannot hold).
+    fn notes(&self) -> Vec<String> {
+        vec![]
+    }
+}
+
+/// Renders a report in a format. A non-finite number is an error, never printed.
+///
+/// # Errors
+/// A non-finite value in the result.
+pub fn render(format: Format, r: &impl Report) -> Result<String> {
+    let rows = r.rows();
+    if let Some((row, col)) = rows.first_non_finite() {
+        bail!(
+            "the result has a non-finite value (row {}, column `{col}`): refusing to write it",
+            row + 1
+        );
+    }
+    Ok(match format {
+        Format::Csv => csv_text(&rows)?,
+        Format::Json => json_text(r)?,
+        Format::Table => {
+            let mut s = table_text(&rows);
+            for n in r.notes() {
+                s.push_str(&n);
+                s.push('\n');
+            }
+            s
+        }
+    })
+}
+
+/// CSV text, quoted where a cell needs it.
+pub fn csv_text(rows: &Rows) -> Result<String> {
+    let mut w = csv::Writer::from_writer(vec![]);
+    w.write_record(&rows.header)?;
+    for r in &rows.rows {
+        w.write_record(r.iter().map(Cell::text))?;
+    }
+    Ok(String::from_utf8(w.into_inner().context("CSV output")?)?)
+}
+
+/// Pretty JSON with a final newline.
+pub fn json_text(v: &impl Serialize) -> Result<String> {
+    let mut s = serde_json::to_string_pretty(v)?;
+    s.push('\n');
+    Ok(s)
+}
+
+/// Aligned columns: numbers right-aligned, text left-aligned.
+fn table_text(rows: &Rows) -> String {
+    let cells: Vec<Vec<String>> =
+        rows.rows.iter().map(|r| r.iter().map(Cell::short).collect()).collect();
+    let width: Vec<usize> = (0..rows.header.len())
+        .map(|c| {
+            cells
+                .iter()
+                .map(|r| r[c].chars().count())
+                .chain([rows.header[c].chars().count()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let numeric: Vec<bool> = (0..rows.header.len())
+        .map(|c| rows.rows.iter().all(|r| matches!(r[c], Cell::Num(_))))
+        .collect();
+    let line = |v: &[String]| {
+        let parts: Vec<String> = v
+            .iter()
+            .enumerate()
+            .map(|(c, s)| {
+                if numeric[c] {
+                    format!("{s:>w$}", w = width[c])
+                } else {
+                    format!("{s:<w$}", w = width[c])
+                }
+            })
+            .collect();
+        parts.join("  ").trim_end().to_string() + "\n"
+    };
+    let mut s = line(&rows.header);
+    for r in &cells {
+        s.push_str(&line(r));
+    }
+    s
+}
+
 /// Writes `text` to `path` atomically.
+///
+/// # Errors
+/// The folder cannot be created or written, or the rename fails.
 pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
@@ -31,6 +210,9 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
 }
 
 /// Writes to `path` if given, else to stdout.
+///
+/// # Errors
+/// As [`write_atomic`], or stdout cannot be written.
 pub fn emit(path: Option<&Path>, text: &str) -> Result<()> {
     match path {
         Some(p) => write_atomic(p, text),
@@ -39,5 +221,26 @@ pub fn emit(path: Option<&Path>, text: &str) -> Result<()> {
             out.write_all(text.as_bytes()).context("cannot write to stdout")?;
             Ok(())
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_quotes_names_with_commas() {
+        // regression: a two-factor study's variant `a=1,b=2` broke every CSV reader
+        let mut r = Rows::new(&["variant", "dci"]);
+        r.rows.push(vec![Cell::Text("a=1,b=2".into()), Cell::Num(1.5)]);
+        assert_eq!(csv_text(&r).unwrap(), "variant,dci\n\"a=1,b=2\",1.5\n");
+    }
+
+    #[test]
+    fn table_aligns_columns() {
+        let mut r = Rows::new(&["name", "value"]);
+        r.rows.push(vec![Cell::Text("a".into()), Cell::Num(10.0)]);
+        r.rows.push(vec![Cell::Text("long".into()), Cell::Num(1.0 / 3.0)]);
+        assert_eq!(table_text(&r), "name     value\na           10\nlong  0.333333\n");
     }
 }

@@ -34,6 +34,74 @@ fn fails(args: &[&str], needles: &[&str]) {
     }
 }
 
+/// The exit code of a failing command.
+fn code(args: &[&str]) -> Option<i32> {
+    ride(args).status.code()
+}
+
+#[test]
+fn usage_errors_exit_2_and_input_errors_exit_1() {
+    // a flag whose value cannot be used is a usage error, like an unknown flag
+    for args in [
+        &["frf", MX, "--nope"][..],
+        &["frf", MX, "--input", "pitch"],
+        &["frf", MX, "--f-min", "5", "--f-max", "1"],
+        &["frf", MX, "--set", "novalue"],
+        &["frf", MX, "--format", "xml"],
+        &["sweep", MX, "--param", "suspension.damping=0:1e30:1", "--output", "wheel"],
+        &["figures", "--only", "fig99"],
+    ] {
+        assert_eq!(code(args), Some(2), "ride {args:?}");
+    }
+    // a file or a value in it that cannot be used, or a numerical failure, is exit 1
+    for args in [
+        &["frf", "fixtures/vehicles/none.toml"][..],
+        &["frf", MX, "--set", "seat.mass=-1"],
+        &["random-road", MX, "--speed", "20"],
+    ] {
+        assert_eq!(code(args), Some(1), "ride {args:?}");
+    }
+}
+
+#[test]
+fn a_sweep_range_whose_count_overflows_is_a_clear_error() {
+    // regression: `--param suspension.damping=0:1e30:1` overflowed the count and panicked
+    fails(
+        &["sweep", MX, "--param", "suspension.damping=0:1e30:1", "--output", "wheel"],
+        &["--param", "at most 100000"],
+    );
+}
+
+#[test]
+fn a_two_factor_study_writes_csv_that_readers_parse() {
+    // regression: variant names `a=1,b=2` were written unquoted, breaking every CSV reader
+    let dir = std::env::temp_dir().join(format!("ride-cli-study2-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = root();
+    let study = dir.join("two.toml");
+    std::fs::write(
+        &study,
+        format!(
+            "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\nf_min = 2.0\nf_max = 4.0\npoints = 3\n[[factor]]\nkey = \"front.damping\"\nvalues = [3000.0, 4000.0]\n[[factor]]\nkey = \"seat.mount_damping\"\nvalues = [300.0]\n",
+            root.join(FV).display(),
+            root.join("fixtures/stevens/synthetic-params.csv").display()
+        ),
+    )
+    .unwrap();
+    let out = ok(&["study", study.to_str().unwrap()]);
+    let mut rdr = csv::Reader::from_reader(out.as_bytes());
+    let n = rdr.headers().unwrap().len();
+    let names: Vec<String> = rdr
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            assert_eq!(r.len(), n, "equal field counts");
+            r[0].to_string()
+        })
+        .collect();
+    assert!(names.iter().any(|v| v == "front.damping=3000,seat.mount_damping=300"), "{names:?}");
+}
+
 const MX: &str = "fixtures/vehicles/quarter-car-maxwell.toml";
 const FV: &str = "fixtures/vehicles/full-vehicle.toml";
 
@@ -188,13 +256,13 @@ fn bad_input_is_a_clear_error() {
     fails(&["frf", MX, "--set", "novalue"], &["KEY=VALUE"]);
     fails(
         &["frf", MX, "--f-min", "5", "--f-max", "1"],
-        &["--f-min = 5 Hz must be below --f-max = 1 Hz"],
+        &["--f-min, --f-max, --points: f_min = 5 Hz must be below f_max = 1 Hz"],
     );
-    fails(&["frf", MX, "--points", "0"], &["--points = 0"]);
-    fails(&["frf", MX, "--points", "100000000000"], &["--points = 100000000000"]);
+    fails(&["frf", MX, "--points", "0"], &["--points", "points = 0"]);
+    fails(&["frf", MX, "--points", "100000000000"], &["--points", "points = 100000000000"]);
     fails(&["iso2631", "weighting", "--curve", "Wk", "--freqs", "1e300"], &["non-finite"]);
     fails(&["frf", MX, "--freqs", "3,-1"], &["--freqs"]);
-    fails(&["frf", MX, "--input", "pitch"], &["--input pitch", "heave"]);
+    fails(&["frf", MX, "--input", "pitch"], &["--input", "input `pitch`", "heave"]);
     fails(&["frf", "fixtures/vehicles/none.toml"], &["none.toml"]);
     fails(
         &["sweep", MX, "--param", "suspension.damping=1:0:1", "--output", "wheel"],
@@ -203,7 +271,7 @@ fn bad_input_is_a_clear_error() {
     fails(&["sweep", MX, "--param", "suspension.dampng=1:2:1", "--output", "wheel"], &["dampng"]);
     fails(
         &["sweep", MX, "--param", "suspension.damping=1:2:1", "--output", "tyre"],
-        &["--output tyre"],
+        &["--output", "DOF `tyre`"],
     );
     let missing = tmp_model("missing.toml", "kind = \"quarter_car\"\n[tyre]\nstiffness = 1.6e5\n");
     fails(&["frf", missing.to_str().unwrap()], &["missing.toml", "missing field `wheel`"]);
@@ -355,7 +423,7 @@ fn decompose_and_random_road() {
     fails(&["random-road", FV, "--speed=-3"], &["--speed", "speed = -3"]);
     fails(
         &["random-road", FV, "--speed", "20", "--f-min", "60", "--f-max", "40"],
-        &["--f-min = 60"],
+        &["--f-min", "f_min = 60"],
     );
     fails(&["random-road", FV, "--speed", "nan"], &["--speed"]);
     fails(&["random-road", MX, "--speed", "20"], &["full_vehicle"]);
@@ -450,7 +518,10 @@ fn predict_and_study_errors_leave_no_output() {
         &["0.5 Hz is outside", "--extrapolate"],
     );
     fails(&["predict", FV, "--stevens", sp, "--set", "seat.nope=1", "--out", o], &["seat.nope"]);
-    fails(&["predict", FV, "--stevens", sp, "--velocity", "0", "--out", o], &["--velocity = 0"]);
+    fails(
+        &["predict", FV, "--stevens", sp, "--velocity", "0", "--out", o],
+        &["--velocity", "0: expected a finite velocity amplitude > 0"],
+    );
     fails(&["predict", FV, "--stevens", sp, "--input", "yaw", "--out", o], &["--input yaw"]);
     assert!(!out.exists(), "a failed run leaves no output file");
     ok(&[

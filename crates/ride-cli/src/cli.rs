@@ -1,0 +1,212 @@
+//! The command line: the commands, the arguments they share, the output formats each offers,
+//! and the usage error (exit code 2) for a flag whose value cannot be used.
+
+use crate::cmd;
+use crate::output::{Report, emit, render, write_atomic};
+use anyhow::{Result, bail};
+use clap::builder::{PossibleValuesParser, TypedValueParser};
+use clap::{Args, Parser, Subcommand};
+use ride::grid::{FrequencyGrid, Spacing};
+use ride::vehicle::{Override, VehicleDoc};
+use std::path::PathBuf;
+
+/// Predicts how uncomfortable a car ride is, frequency by frequency.
+#[derive(Debug, Parser)]
+#[command(name = "ride", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Frequency response of every DOF to an input pattern (per unit road displacement).
+    Frf(cmd::frf::Args),
+    /// Peak response of one DOF while one parameter varies.
+    Sweep(cmd::sweep::Args),
+    /// Natural frequencies, damping ratios and dominant DOFs (first-order form).
+    Modes(cmd::modes::Args),
+    /// Find parameter values that put named modes at target frequencies.
+    Calibrate(cmd::calibrate::Args),
+    /// Compute every figure of the paper (CSV, SVG), summary.json and report.md.
+    Figures(cmd::figures::Args),
+    /// Fit Stevens power-law parameters per motion and frequency to a ratings CSV.
+    FitStevens(cmd::fit_stevens::Args),
+    /// ISO 2631-1 frequency weightings.
+    Iso2631 {
+        #[command(subcommand)]
+        what: cmd::iso2631::Command,
+    },
+    /// Write the synthetic Stevens ratings fixture (seeded, labelled synthetic) and its fit.
+    MakeFixtures(cmd::make_fixtures::Args),
+    /// Decompose four wheel inputs (FL RL RR FR) into heave, pitch, roll and the warp residual.
+    Decompose(cmd::decompose::Args),
+    /// Seat acceleration PSD and r.m.s. on an ISO 8608 random road.
+    RandomRoad(cmd::random_road::Args),
+    /// Seat acceleration and predicted discomfort per frequency for heave, pitch or roll input.
+    Predict(cmd::predict::Args),
+    /// Run a study file of variants (named, swept or full-factorial) and compare them.
+    Study(cmd::study::Args),
+}
+
+/// A flag whose value cannot be used: printed like any error, but exit code 2.
+#[derive(Debug)]
+pub struct Usage(pub String);
+
+impl std::fmt::Display for Usage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Usage {}
+
+/// The usage error of `flag` with the library's reason.
+pub fn usage(flag: &str, reason: impl std::fmt::Display) -> anyhow::Error {
+    Usage(format!("{flag}: {reason}")).into()
+}
+
+/// An output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// Comma-separated values with a header.
+    Csv,
+    /// JSON.
+    Json,
+    /// Aligned columns for a terminal.
+    Table,
+}
+
+impl Format {
+    fn name(self) -> &'static str {
+        match self {
+            Format::Csv => "csv",
+            Format::Json => "json",
+            Format::Table => "table",
+        }
+    }
+}
+
+/// A `--format` parser that offers only `formats`.
+pub fn formats(formats: &'static [Format]) -> impl TypedValueParser<Value = Format> {
+    PossibleValuesParser::new(formats.iter().map(|f| f.name())).map(|s| {
+        [Format::Csv, Format::Json, Format::Table]
+            .into_iter()
+            .find(|f| f.name() == s)
+            .unwrap_or(Format::Csv)
+    })
+}
+
+/// Every format.
+pub const ALL_FORMATS: &[Format] = &[Format::Csv, Format::Json, Format::Table];
+
+/// The vehicle file and its `--set` overrides.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// Vehicle file (TOML).
+    pub model: PathBuf,
+    /// Override a parameter: KEY=VALUE on a dotted path, e.g. suspension.damping=1000. Repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl ModelArgs {
+    /// The `--set` overrides, parsed.
+    pub fn overrides(&self) -> Result<Vec<Override>> {
+        self.set.iter().map(|s| Override::parse(s).map_err(|e| usage("--set", e))).collect()
+    }
+
+    /// The vehicle file with the overrides applied.
+    pub fn doc(&self) -> Result<VehicleDoc> {
+        let mut doc = VehicleDoc::read(&self.model)?;
+        for o in self.overrides()? {
+            doc.set(&o).map_err(|e| match e {
+                ride::Error::Override { .. } => usage("--set", e),
+                other => other.into(),
+            })?;
+        }
+        Ok(doc)
+    }
+}
+
+/// A frequency grid.
+#[derive(Debug, Args)]
+pub struct GridArgs {
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 0.1)]
+    pub f_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 30.0)]
+    pub f_max: f64,
+    /// Number of frequencies.
+    #[arg(long, default_value_t = 300)]
+    pub points: usize,
+    /// Grid spacing: linear or log.
+    #[arg(long, value_parser = ["linear", "log"], default_value = "linear")]
+    pub spacing: String,
+    /// Explicit frequencies, Hz, comma separated (instead of --f-min/--f-max/--points).
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["f_min", "f_max", "points", "spacing"])]
+    pub freqs: Option<Vec<f64>>,
+}
+
+impl GridArgs {
+    /// The grid, or a usage error naming the flags.
+    pub fn grid(&self) -> Result<FrequencyGrid> {
+        grid(self.f_min, self.f_max, self.points, &self.spacing, self.freqs.as_deref())
+    }
+}
+
+/// A grid from flag values, or a usage error naming the flags.
+pub fn grid(
+    f_min: f64,
+    f_max: f64,
+    points: usize,
+    spacing: &str,
+    freqs: Option<&[f64]>,
+) -> Result<FrequencyGrid> {
+    match freqs {
+        Some(f) => FrequencyGrid::from_list(f.to_vec()).map_err(|e| usage("--freqs", e)),
+        None => {
+            let s = if spacing == "log" { Spacing::Log } else { Spacing::Linear };
+            FrequencyGrid::new(f_min, f_max, points, s)
+                .map_err(|e| usage("--f-min, --f-max, --points", e))
+        }
+    }
+}
+
+/// Where the result goes.
+#[derive(Debug, Args)]
+pub struct OutArgs {
+    /// Write the result to this file (atomically) instead of stdout.
+    #[arg(short = 'o', long = "out", value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Also draw the result as an SVG plot.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
+impl OutArgs {
+    /// Renders the report (and its plot, if asked) before writing anything, then writes the
+    /// plot and the result.
+    pub fn write(&self, format: Format, report: &impl Report) -> Result<()> {
+        let text = render(format, report)?;
+        let svg = match (&self.plot, report.figure()) {
+            (Some(_), Some(f)) => {
+                if let Some((row, col)) = f.table.first_non_finite() {
+                    bail!(
+                        "the plot has a non-finite value (row {}, column `{col}`): refusing to write it",
+                        row + 1
+                    );
+                }
+                Some(crate::plot::render(&f))
+            }
+            (Some(_), None) => bail!("--plot: this command has nothing to plot"),
+            _ => None,
+        };
+        if let (Some(p), Some(svg)) = (&self.plot, &svg) {
+            write_atomic(p, svg)?;
+        }
+        emit(self.output.as_deref(), &text)
+    }
+}

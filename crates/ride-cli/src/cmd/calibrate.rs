@@ -1,0 +1,133 @@
+//! `ride calibrate`: parameter values that put named modes at target frequencies, and
+//! `--write`, a copy of the vehicle file with them.
+
+use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
+use crate::output::{Cell, Report, Rows, write_atomic};
+use anyhow::Result;
+use ride::modes::{Target, calibrate_doc, calibrated_text};
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// The flags of `ride calibrate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// A parameter free to move (dotted path). Repeatable.
+    #[arg(long, required = true)]
+    free: Vec<String>,
+    /// A target: DOF=HZ, the natural frequency of the mode that DOF dominates. Repeatable.
+    #[arg(long, required = true)]
+    target: Vec<String>,
+    /// Tolerance on each target, Hz.
+    #[arg(long, default_value_t = 1e-4)]
+    tolerance: f64,
+    /// Write a copy of the vehicle file with the identified values (and any --set overrides),
+    /// comments kept, and a `meta.calibration` note saying how they were obtained.
+    #[arg(long, value_name = "FILE.toml")]
+    write: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "table")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// The result of `ride calibrate`.
+#[derive(Debug, Serialize)]
+struct CalibrationOut {
+    values: BTreeMap<String, f64>,
+    achieved_hz: BTreeMap<String, f64>,
+    max_error_hz: f64,
+    iterations: usize,
+    #[serde(skip)]
+    targets: Vec<(String, f64, f64)>,
+}
+
+impl Report for CalibrationOut {
+    fn rows(&self) -> Rows {
+        let mut r = Rows::new(&["parameter", "value"]);
+        for (k, v) in &self.values {
+            r.rows.push(vec![Cell::Text(k.clone()), Cell::Num(*v)]);
+        }
+        r
+    }
+    fn notes(&self) -> Vec<String> {
+        let mut n: Vec<String> = self
+            .targets
+            .iter()
+            .map(|(d, t, v)| format!("# {d} mode: {v:.5} Hz (target {t} Hz)"))
+            .collect();
+        n.push(format!(
+            "# {} Gauss-Newton iterations, largest error {:.2e} Hz",
+            self.iterations, self.max_error_hz
+        ));
+        n
+    }
+    fn figure(&self) -> Option<Figure> {
+        let mut t = Table::new(&["target_hz", "achieved_hz"]);
+        for (_, target, achieved) in &self.targets {
+            t.push(vec![*target, *achieved]);
+        }
+        Some(Figure {
+            id: "calibrate".into(),
+            title: "Calibration: achieved against target natural frequencies".into(),
+            table: t,
+            plot: Plot::lines(
+                "target_hz",
+                vec![Series { markers: true, ..Series::line("achieved_hz", "achieved") }],
+                "Target natural frequency (Hz)",
+                "Achieved natural frequency (Hz)",
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        })
+    }
+}
+
+/// Runs `ride calibrate`.
+pub fn run(a: Args) -> Result<()> {
+    let doc = a.model.doc()?;
+    let targets = a
+        .target
+        .iter()
+        .map(|t| Target::parse(t).map_err(|e| usage("--target", e)))
+        .collect::<Result<Vec<_>>>()?;
+    if !(a.tolerance.is_finite() && a.tolerance > 0.0) {
+        return Err(usage(
+            "--tolerance",
+            format!("{}: expected a finite value > 0 Hz", a.tolerance),
+        ));
+    }
+    let r = calibrate_doc(&doc, &a.free, &targets, a.tolerance).map_err(|e| match e {
+        ride::Error::Override { .. } => usage("--free", e),
+        other => other.into(),
+    })?;
+    let report = CalibrationOut {
+        values: a.free.iter().cloned().zip(r.values.iter().copied()).collect(),
+        achieved_hz: targets
+            .iter()
+            .map(|t| t.dof.clone())
+            .zip(r.achieved.iter().copied())
+            .collect(),
+        max_error_hz: r.max_error,
+        iterations: r.iterations,
+        targets: targets
+            .iter()
+            .zip(&r.achieved)
+            .map(|(t, v)| (t.dof.clone(), t.freq_hz, *v))
+            .collect(),
+    };
+    // render before writing anything, so that a failure writes nothing
+    crate::output::render(a.format, &report)?;
+    if let Some(out) = &a.write {
+        let text = std::fs::read_to_string(&a.model.model)
+            .map_err(|reason| ride::Error::Io { path: a.model.model.clone(), reason })?;
+        let edited =
+            calibrated_text(&text, &a.model.model, &a.model.overrides()?, &a.free, &targets, &r)?;
+        write_atomic(out, &edited)?;
+    }
+    a.out.write(a.format, &report)
+}

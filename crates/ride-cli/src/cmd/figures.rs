@@ -1,0 +1,74 @@
+//! `ride figures`: every figure of the paper (CSV, SVG), `summary.json` and `report.md`, or
+//! `--check`, the drift check against committed copies.
+
+use crate::output::{csv_text, json_text, write_atomic};
+use anyhow::{Context, Result};
+use ride_paper::{Fixtures, Summary, check::check, figures, report};
+use std::path::PathBuf;
+
+/// The flags of `ride figures`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The fixtures folder (vehicle files and Stevens ratings).
+    #[arg(long, default_value = "fixtures")]
+    fixtures: PathBuf,
+    /// Output folder.
+    #[arg(long, default_value = "target/figures")]
+    out: PathBuf,
+    /// Only the figures whose id starts with this (fig06, fig07, …, table3).
+    #[arg(long)]
+    only: Option<String>,
+    /// Compare the recomputed data with the CSVs in this folder instead of writing; fail on drift.
+    #[arg(long, value_name = "DIR")]
+    check: Option<PathBuf>,
+    /// Relative tolerance of --check, against the largest magnitude of each column.
+    #[arg(long, default_value_t = 1e-6)]
+    tolerance: f64,
+}
+
+/// Runs `ride figures`.
+pub fn run(a: Args) -> Result<()> {
+    let set = figures(&Fixtures::new(&a.fixtures), a.only.as_deref()).map_err(|e| match e {
+        ride_paper::Error::UnknownFigure { .. } => crate::cli::usage("--only", e),
+        other => other.into(),
+    })?;
+    if let Some(dir) = &a.check {
+        check(&set.figures, dir, a.tolerance)?;
+        eprintln!(
+            "{} figures agree with {} to {} relative",
+            set.figures.len(),
+            dir.display(),
+            a.tolerance
+        );
+        return Ok(());
+    }
+    // render everything first, then write: a failure leaves no partial set of new files
+    let mut files: Vec<(PathBuf, String)> = vec![];
+    for f in &set.figures {
+        files.push((a.out.join(format!("{}.csv", f.id)), csv_text(&(&f.table).into())?));
+        files.push((a.out.join(format!("{}.svg", f.id)), crate::plot::render(f)));
+    }
+    let summary_path = a.out.join("summary.json");
+    let mut summary = Summary::default();
+    if a.only.is_some() && summary_path.exists() {
+        // keep the groups not recomputed; a summary that does not parse is an error, not a reset
+        let text = std::fs::read_to_string(&summary_path)
+            .with_context(|| format!("cannot read {}", summary_path.display()))?;
+        summary = serde_json::from_str(&text).with_context(|| {
+            format!(
+                "{}: not a summary of `ride figures` (remove it or run without --only)",
+                summary_path.display()
+            )
+        })?;
+    }
+    summary.update(set.summary.clone());
+    files.push((summary_path, json_text(&summary)?));
+    let report = report::markdown(&summary);
+    files.push((a.out.join("report.md"), report.clone()));
+    for (p, text) in &files {
+        write_atomic(p, text)?;
+    }
+    eprintln!("wrote {} files to {}", files.len(), a.out.display());
+    print!("{report}");
+    Ok(())
+}

@@ -1,0 +1,114 @@
+//! `ride frf`: the response of every DOF to an input pattern, per unit road displacement.
+
+use crate::cli::{ALL_FORMATS, Format, GridArgs, ModelArgs, OutArgs, formats, usage};
+use crate::output::{Report, Rows};
+use anyhow::Result;
+use ride::response::Frf;
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// The flags of `ride frf`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Input pattern: heave (quarter car); heave, pitch, roll or wheel_fl/rl/rr/fr (full vehicle).
+    #[arg(long, default_value = "heave")]
+    input: String,
+    #[command(flatten)]
+    grid: GridArgs,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// One DOF's response.
+#[derive(Debug, Serialize)]
+struct DofResponse {
+    name: String,
+    /// `m/m` or `rad/m`.
+    unit: String,
+    magnitude: Vec<f64>,
+    phase_deg: Vec<f64>,
+}
+
+/// The result of `ride frf`.
+#[derive(Debug, Serialize)]
+struct FrfReport {
+    model: PathBuf,
+    input: String,
+    freq_hz: Vec<f64>,
+    dofs: Vec<DofResponse>,
+}
+
+impl FrfReport {
+    fn new(model: PathBuf, input: String, r: &Frf) -> Self {
+        let dofs = r
+            .dofs
+            .iter()
+            .enumerate()
+            .map(|(i, d)| DofResponse {
+                name: d.clone(),
+                unit: format!("{}/m", r.units[i]),
+                magnitude: r.values.iter().map(|row| row[i].norm()).collect(),
+                phase_deg: r.values.iter().map(|row| row[i].arg().to_degrees()).collect(),
+            })
+            .collect();
+        Self { model, input, freq_hz: r.freqs.clone(), dofs }
+    }
+
+    fn table(&self) -> Table {
+        let mut cols = vec!["freq_hz".to_string()];
+        for d in &self.dofs {
+            cols.push(format!("{}_mag", d.name));
+            cols.push(format!("{}_phase_deg", d.name));
+        }
+        let mut t = Table::new(&cols.iter().map(String::as_str).collect::<Vec<_>>());
+        for (k, f) in self.freq_hz.iter().enumerate() {
+            let mut line = vec![*f];
+            for d in &self.dofs {
+                line.extend([d.magnitude[k], d.phase_deg[k]]);
+            }
+            t.push(line);
+        }
+        t
+    }
+}
+
+impl Report for FrfReport {
+    fn rows(&self) -> Rows {
+        Rows::from(&self.table())
+    }
+    fn figure(&self) -> Option<Figure> {
+        let series = self
+            .dofs
+            .iter()
+            .map(|d| Series::line(&format!("{}_mag", d.name), &format!("{} ({})", d.name, d.unit)))
+            .collect();
+        Some(Figure {
+            id: "frf".into(),
+            title: format!("{}: response to {} input", self.model.display(), self.input),
+            table: self.table(),
+            plot: Plot::lines(
+                "freq_hz",
+                series,
+                "Frequency (Hz)",
+                "Magnitude per unit road displacement (m/m, rad/m)",
+                Scale::Linear,
+                Scale::Log,
+            ),
+        })
+    }
+}
+
+/// Runs `ride frf`.
+pub fn run(a: Args) -> Result<()> {
+    let v = a.model.doc()?.build()?;
+    let input = v.input(&a.input).map_err(|e| usage("--input", e))?;
+    let grid = a.grid.grid()?;
+    let r = ride::response::frf(&v, &input, &grid)?;
+    a.out.write(a.format, &FrfReport::new(a.model.model.clone(), a.input.clone(), &r))
+}

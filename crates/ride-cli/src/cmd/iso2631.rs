@@ -1,0 +1,89 @@
+//! `ride iso2631`: the ISO 2631-1 frequency weightings.
+
+use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::output::{Report, Rows};
+use anyhow::Result;
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use ride_psycho::iso2631::Weighting;
+use serde::Serialize;
+
+/// The `ride iso2631` subcommands.
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Magnitude and phase of a weighting at given frequencies.
+    Weighting(WeightingArgs),
+}
+
+/// The flags of `ride iso2631 weighting`.
+#[derive(Debug, clap::Args)]
+pub struct WeightingArgs {
+    /// Wk, Wd, Wf, Wc, We, Wj or Wb.
+    #[arg(long)]
+    curve: String,
+    /// Frequencies, Hz, comma separated.
+    #[arg(long, value_delimiter = ',', required = true)]
+    freqs: Vec<f64>,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// The result of `ride iso2631 weighting`.
+#[derive(Debug, Serialize)]
+struct WeightingReport {
+    curve: &'static str,
+    freq_hz: Vec<f64>,
+    magnitude: Vec<f64>,
+    phase_deg: Vec<f64>,
+}
+
+impl WeightingReport {
+    fn table(&self) -> Table {
+        let mut t = Table::new(&["freq_hz", "magnitude", "phase_deg"]);
+        for k in 0..self.freq_hz.len() {
+            t.push(vec![self.freq_hz[k], self.magnitude[k], self.phase_deg[k]]);
+        }
+        t
+    }
+}
+
+impl Report for WeightingReport {
+    fn rows(&self) -> Rows {
+        Rows::from(&self.table())
+    }
+    fn figure(&self) -> Option<Figure> {
+        Some(Figure {
+            id: "weighting".into(),
+            title: format!("ISO 2631-1 weighting {}", self.curve),
+            table: self.table(),
+            plot: Plot::lines(
+                "freq_hz",
+                vec![Series::line("magnitude", self.curve)],
+                "Frequency (Hz)",
+                "|W(f)|",
+                Scale::Log,
+                Scale::Log,
+            ),
+        })
+    }
+}
+
+/// Runs `ride iso2631`.
+pub fn run(c: Command) -> Result<()> {
+    let Command::Weighting(a) = c;
+    let w = Weighting::parse(&a.curve).ok_or_else(|| {
+        usage(&format!("--curve {}", a.curve), "expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
+    })?;
+    if let Some(f) = a.freqs.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+        return Err(usage("--freqs", format!("{f} is not a finite frequency > 0 Hz")));
+    }
+    let report = WeightingReport {
+        curve: w.name(),
+        freq_hz: a.freqs.clone(),
+        magnitude: a.freqs.iter().map(|f| w.magnitude(*f)).collect(),
+        phase_deg: a.freqs.iter().map(|f| w.phase_deg(*f)).collect(),
+    };
+    a.out.write(a.format, &report)
+}

@@ -1,0 +1,31 @@
+//! `ride make-fixtures`: the SYNTHETIC Stevens ratings (seeded) and their fitted parameters.
+
+use crate::output::write_atomic;
+use anyhow::Result;
+use std::path::PathBuf;
+
+/// The flags of `ride make-fixtures`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Folder to write synthetic-ratings.csv and synthetic-params.csv into.
+    #[arg(long, default_value = "fixtures/stevens")]
+    out: PathBuf,
+    /// Seed of the generator (the committed fixture uses the default).
+    #[arg(long, default_value_t = ride_psycho::synthetic::SEED)]
+    seed: u64,
+}
+
+/// Runs `ride make-fixtures`.
+pub fn run(a: Args) -> Result<()> {
+    use ride_psycho::stevens::{fit, params_to_csv, parse_ratings};
+    let ratings = ride_psycho::synthetic::ratings_csv(a.seed);
+    let params = params_to_csv(&fit(&parse_ratings(&ratings)?)?);
+    write_atomic(&a.out.join("synthetic-ratings.csv"), &ratings)?;
+    write_atomic(&a.out.join("synthetic-params.csv"), &params)?;
+    eprintln!(
+        "wrote SYNTHETIC ratings (seed {}) and their fitted parameters to {}",
+        a.seed,
+        a.out.display()
+    );
+    Ok(())
+}

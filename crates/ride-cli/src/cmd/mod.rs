@@ -1,0 +1,36 @@
+//! The subcommands of `ride`, one module each. Each parses its flags, calls the library, and
+//! returns a typed result through [`crate::output::Report`].
+
+pub mod calibrate;
+pub mod decompose;
+pub mod figures;
+pub mod fit_stevens;
+pub mod frf;
+pub mod iso2631;
+pub mod make_fixtures;
+pub mod modes;
+pub mod predict;
+pub mod random_road;
+pub mod study;
+pub mod sweep;
+
+use crate::cli::{Cli, Command};
+use anyhow::Result;
+
+/// Runs one command.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Frf(a) => frf::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Modes(a) => modes::run(a),
+        Command::Calibrate(a) => calibrate::run(a),
+        Command::Figures(a) => figures::run(a),
+        Command::FitStevens(a) => fit_stevens::run(a),
+        Command::Iso2631 { what } => iso2631::run(what),
+        Command::MakeFixtures(a) => make_fixtures::run(a),
+        Command::Decompose(a) => decompose::run(a),
+        Command::RandomRoad(a) => random_road::run(a),
+        Command::Predict(a) => predict::run(a),
+        Command::Study(a) => study::run(a),
+    }
+}

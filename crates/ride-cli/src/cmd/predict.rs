@@ -1,0 +1,195 @@
+//! `ride predict`: seat acceleration and predicted DCI per frequency for heave, pitch or roll
+//! input at constant velocity amplitude.
+
+use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, grid, usage};
+use crate::output::{Cell, Report, Rows};
+use anyhow::Result;
+use ride::pipeline::{Curve, Settings, Stimulus, predict_patterns};
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use ride_psycho::stevens::Motion;
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// The flags of `ride predict`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Fitted Stevens parameters (columns motion,freq_hz,p,chi,...), e.g. from `ride fit-stevens`.
+    #[arg(long)]
+    stevens: PathBuf,
+    /// heave, pitch, roll or all.
+    #[arg(long, default_value = "all")]
+    input: String,
+    /// Velocity amplitude at each wheel, m/s.
+    #[arg(long, default_value_t = ride::pipeline::DEFAULT_VELOCITY)]
+    velocity: f64,
+    /// The stimulus DOF whose acceleration is rated (default: seat_bounce, the occupant's vertical acceleration).
+    #[arg(long, default_value = "seat_bounce")]
+    stimulus: String,
+    /// Predict at frequencies outside the fitted range (flagged) instead of failing.
+    #[arg(long)]
+    extrapolate: bool,
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 1.0)]
+    f_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 15.0)]
+    f_max: f64,
+    /// Number of frequencies.
+    #[arg(long, default_value_t = 281)]
+    points: usize,
+    /// Explicit frequencies, Hz, comma separated.
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["f_min", "f_max", "points"])]
+    freqs: Option<Vec<f64>>,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Serialize)]
+struct PointOut {
+    freq_hz: f64,
+    accel: f64,
+    accel_wk: f64,
+    dci: f64,
+    dci_rounded: f64,
+    flags: String,
+    p: f64,
+    chi: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct CurveOut {
+    input: String,
+    peak_dci: f64,
+    mean_dci: f64,
+    points: Vec<PointOut>,
+}
+
+/// The result of `ride predict`.
+#[derive(Debug, Serialize)]
+struct PredictReport {
+    model: PathBuf,
+    stevens: PathBuf,
+    velocity_mps: f64,
+    stimulus: String,
+    curves: Vec<CurveOut>,
+}
+
+impl PredictReport {
+    fn curve(c: &Curve) -> CurveOut {
+        let points = c
+            .points
+            .iter()
+            .map(|p| PointOut {
+                freq_hz: p.freq_hz,
+                accel: p.accel,
+                accel_wk: p.accel_wk,
+                dci: p.dci.raw,
+                dci_rounded: p.dci.rounded,
+                flags: p.dci.flags.to_text(),
+                p: p.dci.p,
+                chi: p.dci.chi,
+            })
+            .collect();
+        CurveOut {
+            input: c.input.to_string(),
+            peak_dci: c.peak_dci(),
+            mean_dci: c.mean_dci(),
+            points,
+        }
+    }
+}
+
+impl Report for PredictReport {
+    fn rows(&self) -> Rows {
+        let mut r =
+            Rows::new(&["input", "freq_hz", "accel", "dci", "dci_rounded", "flags", "accel_wk"]);
+        for c in &self.curves {
+            for p in &c.points {
+                r.rows.push(vec![
+                    Cell::Text(c.input.clone()),
+                    Cell::Num(p.freq_hz),
+                    Cell::Num(p.accel),
+                    Cell::Num(p.dci),
+                    Cell::Num(p.dci_rounded),
+                    Cell::Text(p.flags.clone()),
+                    Cell::Num(p.accel_wk),
+                ]);
+            }
+        }
+        r
+    }
+    fn figure(&self) -> Option<Figure> {
+        // one column per requested input
+        let cols: Vec<&str> = std::iter::once("freq_hz")
+            .chain(self.curves.iter().map(|c| c.input.as_str()))
+            .collect();
+        let mut t = Table::new(&cols);
+        let n = self.curves.first().map_or(0, |c| c.points.len());
+        for k in 0..n {
+            let f = self.curves[0].points[k].freq_hz;
+            t.push(std::iter::once(f).chain(self.curves.iter().map(|c| c.points[k].dci)).collect());
+        }
+        let series = self
+            .curves
+            .iter()
+            .map(|c| Series::line(&c.input, &format!("{} input", c.input)))
+            .collect();
+        Some(Figure {
+            id: "predict".into(),
+            title: format!("Predicted DCI, {} m/s at every wheel", self.velocity_mps),
+            table: t,
+            plot: Plot::lines(
+                "freq_hz",
+                series,
+                "Frequency (Hz)",
+                "DCI (raw)",
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        })
+    }
+}
+
+/// Runs `ride predict`.
+pub fn run(a: Args) -> Result<()> {
+    let v = a.model.doc()?.build()?;
+    let model = ride::perception::read_model(&a.stevens)?;
+    let inputs: Vec<Motion> =
+        match a.input.as_str() {
+            "all" => Motion::ALL.to_vec(),
+            s => vec![Motion::parse(s).ok_or_else(|| {
+                usage(&format!("--input {s}"), "expected heave, pitch, roll or all")
+            })?],
+        };
+    if !(a.velocity.is_finite() && a.velocity > 0.0) {
+        return Err(usage(
+            "--velocity",
+            format!("{}: expected a finite velocity amplitude > 0 m/s", a.velocity),
+        ));
+    }
+    let grid = grid(a.f_min, a.f_max, a.points, "linear", a.freqs.as_deref())?;
+    let stimulus = if a.stimulus == "seat_bounce" {
+        Stimulus::SeatVertical
+    } else {
+        Stimulus::Dof(a.stimulus.clone())
+    };
+    let s = Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate };
+    let curves = predict_patterns(&v, &inputs, &model, &s).map_err(|e| {
+        let hint = e.to_string().contains("extrapolation must be asked for");
+        let e = anyhow::Error::from(e);
+        if hint { e.context("--extrapolate predicts there, flagged") } else { e }
+    })?;
+    let report = PredictReport {
+        model: a.model.model.clone(),
+        stevens: a.stevens.clone(),
+        velocity_mps: a.velocity,
+        stimulus: a.stimulus.clone(),
+        curves: curves.iter().map(PredictReport::curve).collect(),
+    };
+    a.out.write(a.format, &report)
+}

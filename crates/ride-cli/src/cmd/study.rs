@@ -1,0 +1,162 @@
+//! `ride study`: a study file of variants (named, swept or full-factorial), run in parallel and
+//! compared.
+
+use crate::cli::{ALL_FORMATS, Format, OutArgs, formats};
+use crate::output::{Cell, Report, Rows, json_text, write_atomic};
+use anyhow::Result;
+use ride::study::{Study, VariantResult};
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// The flags of `ride study`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The study file (TOML); its format is in `ride::study`'s documentation and
+    /// fixtures/studies/.
+    study: PathBuf,
+    /// Write the per-variant summary (JSON) here.
+    #[arg(long, value_name = "FILE.json")]
+    summary: Option<PathBuf>,
+    /// Output format of the per-frequency results.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Debug, Serialize)]
+struct VariantOut {
+    name: String,
+    overrides: Vec<String>,
+    peak_dci: f64,
+    mean_dci: f64,
+    better_than_baseline_hz: Vec<[f64; 2]>,
+}
+
+/// The per-variant summary of a study.
+#[derive(Debug, Serialize)]
+struct Summary {
+    study: PathBuf,
+    input: String,
+    stevens: PathBuf,
+    variants: Vec<VariantOut>,
+}
+
+/// The per-frequency results of every variant.
+#[derive(Debug, Serialize)]
+struct StudyReport {
+    #[serde(flatten)]
+    summary: Summary,
+    #[serde(skip)]
+    results: Vec<VariantResult>,
+    #[serde(skip)]
+    freqs: Vec<f64>,
+}
+
+impl Report for StudyReport {
+    fn rows(&self) -> Rows {
+        let mut r =
+            Rows::new(&["variant", "freq_hz", "accel", "accel_wk", "dci", "dci_rounded", "flags"]);
+        for v in &self.results {
+            for p in &v.curve.points {
+                r.rows.push(vec![
+                    Cell::Text(v.name.clone()),
+                    Cell::Num(p.freq_hz),
+                    Cell::Num(p.accel),
+                    Cell::Num(p.accel_wk),
+                    Cell::Num(p.dci.raw),
+                    Cell::Num(p.dci.rounded),
+                    Cell::Text(p.dci.flags.to_text()),
+                ]);
+            }
+        }
+        r
+    }
+    fn figure(&self) -> Option<Figure> {
+        let cols: Vec<&str> = std::iter::once("freq_hz")
+            .chain(self.results.iter().map(|r| r.name.as_str()))
+            .collect();
+        let mut t = Table::new(&cols);
+        for (k, f) in self.freqs.iter().enumerate() {
+            t.push(
+                std::iter::once(*f)
+                    .chain(self.results.iter().map(|r| r.curve.points[k].dci.raw))
+                    .collect(),
+            );
+        }
+        Some(Figure {
+            id: "study".into(),
+            title: format!(
+                "{}: predicted DCI per variant ({} input)",
+                self.summary.study.display(),
+                self.summary.input
+            ),
+            table: t,
+            plot: Plot::lines(
+                "freq_hz",
+                self.results.iter().map(|r| Series::line(&r.name, &r.name)).collect(),
+                "Frequency (Hz)",
+                "DCI (raw)",
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        })
+    }
+}
+
+/// A progress bar on a terminal, shown once the run has taken a second.
+fn progress(len: usize) -> indicatif::ProgressBar {
+    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::hidden());
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} variants ({elapsed})")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message("study");
+    bar
+}
+
+/// Runs `ride study`.
+pub fn run(a: Args) -> Result<()> {
+    use std::io::IsTerminal;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let st = Study::read(&a.study)?;
+    let bar = progress(st.variants.len());
+    let start = std::time::Instant::now();
+    let tty = std::io::stderr().is_terminal();
+    let shown = AtomicBool::new(false);
+    let tick = || {
+        if tty && start.elapsed().as_secs_f64() > 1.0 && !shown.swap(true, Ordering::Relaxed) {
+            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        }
+        bar.inc(1);
+    };
+    let results = st.run(&tick)?;
+    bar.finish_and_clear();
+    let summary = Summary {
+        study: a.study.clone(),
+        input: st.input.to_string(),
+        stevens: st.stevens_path.clone(),
+        variants: results
+            .iter()
+            .map(|r| VariantOut {
+                name: r.name.clone(),
+                overrides: r.overrides.clone(),
+                peak_dci: r.peak_dci,
+                mean_dci: r.mean_dci,
+                better_than_baseline_hz: r.better_than_baseline_hz.clone(),
+            })
+            .collect(),
+    };
+    let summary_text = json_text(&summary)?;
+    let report = StudyReport { summary, results, freqs: st.settings.grid.freqs().to_vec() };
+    // everything is rendered first: write the summary, then the table and the plot
+    crate::output::render(a.format, &report)?;
+    match &a.summary {
+        Some(p) => write_atomic(p, &summary_text)?,
+        None => eprint!("{summary_text}"),
+    }
+    a.out.write(a.format, &report)
+}

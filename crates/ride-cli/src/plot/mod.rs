@@ -1,0 +1,280 @@
+//! A small SVG renderer for the toolkit's two kinds of plot: lines (with optional error bars
+//! and markers, linear or log axes) and heat maps with a colour bar. It writes plain SVG 1.1
+//! text elements, so it needs no font files.
+//!
+//! The canvas grows to fit its legend: every series is listed, with its whole name, inside the
+//! canvas, however many there are.
+
+mod heatmap;
+mod lines;
+
+use ride::table::{Figure, Plot, Scale};
+use std::fmt::Write;
+
+/// Default canvas width and height, px.
+const W: f64 = 860.0;
+const H: f64 = 480.0;
+/// Margins: left, right (legend or colour bar), top, bottom, px.
+const L: f64 = 80.0;
+const R: f64 = 260.0;
+const T: f64 = 50.0;
+const B: f64 = 60.0;
+/// Approximate advance of one character at font size 12, px.
+const CHAR: f64 = 7.0;
+
+/// The size of the canvas, px: at least the default, more where the legend needs it.
+#[derive(Debug, Clone, Copy)]
+struct Canvas {
+    w: f64,
+    h: f64,
+}
+
+impl Canvas {
+    /// The plotting area's width and height.
+    fn plot_size(&self) -> (f64, f64) {
+        (W - L - R, self.h - T - B)
+    }
+}
+
+/// One axis: its range and scale.
+struct Axis {
+    lo: f64,
+    hi: f64,
+    scale: Scale,
+}
+
+impl Axis {
+    fn new(values: impl Iterator<Item = f64>, scale: Scale) -> Self {
+        let v: Vec<f64> =
+            values.filter(|v| v.is_finite() && (scale == Scale::Linear || *v > 0.0)).collect();
+        let (mut lo, mut hi) =
+            v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(*x), b.max(*x)));
+        if !lo.is_finite() {
+            (lo, hi) = if scale == Scale::Log { (1.0, 10.0) } else { (0.0, 1.0) };
+        }
+        match scale {
+            Scale::Log => {
+                lo = 10f64.powf(lo.log10().floor());
+                hi = 10f64.powf(hi.log10().ceil());
+                if hi <= lo {
+                    hi = lo * 10.0;
+                }
+                // keep at most 8 decades so that small values do not squash the plot
+                if hi / lo > 1e8 {
+                    lo = hi / 1e8;
+                }
+            }
+            Scale::Linear => {
+                if hi <= lo {
+                    hi = lo + 1.0;
+                }
+                let pad = 0.04 * (hi - lo);
+                lo -= pad;
+                hi += pad;
+            }
+        }
+        Self { lo, hi, scale }
+    }
+
+    fn frac(&self, v: f64) -> f64 {
+        match self.scale {
+            Scale::Linear => (v - self.lo) / (self.hi - self.lo),
+            Scale::Log => {
+                (v.max(self.lo * 1e-3).log10() - self.lo.log10())
+                    / (self.hi.log10() - self.lo.log10())
+            }
+        }
+    }
+
+    fn ticks(&self) -> Vec<f64> {
+        match self.scale {
+            Scale::Log => {
+                let (a, b) = (self.lo.log10().round() as i32, self.hi.log10().round() as i32);
+                (a..=b).map(|e| 10f64.powi(e)).collect()
+            }
+            Scale::Linear => {
+                let span = self.hi - self.lo;
+                let mag = 10f64.powf((span / 6.0).log10().floor());
+                let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+                    .iter()
+                    .map(|m| m * mag)
+                    .find(|s| span / s <= 8.0)
+                    .unwrap_or(mag * 10.0);
+                let start = (self.lo / step).ceil() as i64;
+                let end = (self.hi / step).floor() as i64;
+                (start..=end).map(|i| i as f64 * step).collect()
+            }
+        }
+    }
+}
+
+/// A tick label.
+fn label(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() >= 1e5 || v.abs() < 1e-3 {
+        format!("{v:.0e}")
+    } else {
+        let s = format!("{v:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+/// Text escaped for SVG.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// The SVG header, the title, the grid with tick labels, the frame and the axis labels.
+fn frame(
+    s: &mut String,
+    c: Canvas,
+    title: &str,
+    xa: &Axis,
+    ya: &Axis,
+    x_label: &str,
+    y_label: &str,
+) {
+    let (pw, ph) = c.plot_size();
+    let (w, h) = (c.w, c.h);
+    let _ = write!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = write!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = write!(
+        s,
+        r#"<text x="{}" y="24" text-anchor="middle" font-size="14">{}</text>"#,
+        L + pw / 2.0,
+        esc(title)
+    );
+    for t in xa.ticks() {
+        let x = L + xa.frac(t) * pw;
+        let _ = write!(
+            s,
+            r##"<line x1="{x:.1}" y1="{T}" x2="{x:.1}" y2="{}" stroke="#e0e0e0"/>"##,
+            T + ph
+        );
+        let _ = write!(
+            s,
+            r#"<text x="{x:.1}" y="{}" text-anchor="middle">{}</text>"#,
+            T + ph + 16.0,
+            label(t)
+        );
+    }
+    for t in ya.ticks() {
+        let y = T + ph - ya.frac(t) * ph;
+        let _ = write!(
+            s,
+            r##"<line x1="{L}" y1="{y:.1}" x2="{}" y2="{y:.1}" stroke="#e0e0e0"/>"##,
+            L + pw
+        );
+        let _ = write!(
+            s,
+            r#"<text x="{}" y="{:.1}" text-anchor="end">{}</text>"#,
+            L - 6.0,
+            y + 4.0,
+            label(t)
+        );
+    }
+    let _ = write!(
+        s,
+        r#"<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="none" stroke="black"/>"#
+    );
+    let _ = write!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+        L + pw / 2.0,
+        h - 18.0,
+        esc(x_label)
+    );
+    let mid = T + ph / 2.0;
+    let _ = write!(
+        s,
+        r#"<text x="20" y="{mid}" text-anchor="middle" transform="rotate(-90 20 {mid})">{}</text>"#,
+        esc(y_label)
+    );
+}
+
+/// Renders a figure as SVG text.
+pub fn render(fig: &Figure) -> String {
+    match &fig.plot {
+        Plot::Lines { x, series, x_label, y_label, x_scale, y_scale } => lines::render(
+            &fig.title,
+            &fig.table,
+            x,
+            series,
+            (x_label, y_label),
+            (*x_scale, *y_scale),
+        ),
+        Plot::Heatmap { x, y, z, x_label, y_label, z_label, z_scale } => heatmap::render(
+            &fig.title,
+            &fig.table,
+            [x, y, z],
+            [x_label, y_label, z_label],
+            *z_scale,
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ride::table::{Series, Table};
+
+    fn fig(table: Table, plot: Plot) -> Figure {
+        Figure { id: "t".into(), title: "t".into(), table, plot }
+    }
+
+    #[test]
+    fn empty_tables_render_without_panicking() {
+        // regression: an empty heat map indexed its first value and panicked
+        let t = Table::new(&["x", "y", "z"]);
+        let heat = Plot::Heatmap {
+            x: "x".into(),
+            y: "y".into(),
+            z: "z".into(),
+            x_label: "".into(),
+            y_label: "".into(),
+            z_label: "".into(),
+            z_scale: Scale::Log,
+        };
+        assert!(render(&fig(t.clone(), heat)).ends_with("</svg>\n"));
+        let lines = Plot::lines("x", vec![Series::line("y", "y")], "", "", Scale::Log, Scale::Log);
+        assert!(render(&fig(t, lines)).ends_with("</svg>\n"));
+    }
+
+    /// The `height` attribute of an SVG.
+    fn attr(svg: &str, name: &str) -> f64 {
+        let k = svg.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+        svg[k..].split('"').next().unwrap().parse().unwrap()
+    }
+
+    #[test]
+    fn the_legend_of_many_series_stays_inside_the_canvas() {
+        // regression: the legend ran off the canvas after about 20 series
+        let names: Vec<String> =
+            (0..60).map(|i| format!("a rather long series name number {i}")).collect();
+        let mut cols = vec!["x"];
+        cols.extend(names.iter().map(String::as_str));
+        let mut t = Table::new(&cols);
+        t.push(vec![1.0; 61]);
+        let series = names.iter().map(|n| Series::line(n, n)).collect();
+        let svg = render(&fig(t, Plot::lines("x", series, "", "", Scale::Linear, Scale::Linear)));
+        let (w, h) = (attr(&svg, "width"), attr(&svg, "height"));
+        for part in svg.split("<text ").skip(1) {
+            let x: f64 =
+                part.split("x=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+            let y: f64 =
+                part.split("y=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+            let text = part.split('>').nth(1).unwrap().split('<').next().unwrap();
+            let end = if part.contains("text-anchor") {
+                x
+            } else {
+                x + CHAR * text.chars().count() as f64
+            };
+            assert!(y <= h && end <= w, "`{text}` at ({x}, {y}) outside {w} × {h}");
+        }
+        assert!(svg.contains("number 59"), "every name is listed");
+    }
+}
