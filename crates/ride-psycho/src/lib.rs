@@ -26,7 +26,7 @@
 //! let ratings: Vec<Rating> = [0.1, 0.4, 1.6, 3.2]
 //!     .iter()
 //!     .enumerate()
-//!     .map(|(i, &a)| Rating { row: i + 2, motion: Motion::Heave, freq_hz: 4.0, accel: a, dci: 2.0 * a.sqrt() })
+//!     .map(|(i, &a)| Rating::new(i + 2, Motion::Heave, 4.0, a, 2.0 * a.sqrt()))
 //!     .collect();
 //! let fits = fit(&ratings)?;
 //! assert!((fits[0].p - 2.0).abs() < 1e-12 && (fits[0].chi - 0.5).abs() < 1e-12);

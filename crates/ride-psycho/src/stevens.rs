@@ -1,12 +1,28 @@
 //! Stevens power law `DCI = p·a^χ`: fitting, summary statistics, the smooth p(f), prediction,
 //! and the ratings and parameters CSV formats.
 //!
+//! ## Stimulus convention
+//! The acceleration `a` of eq. (1) is an r.m.s. value or an amplitude, as the ratings were
+//! collected: the files declare it ([`StimulusMeasure`], column `stimulus`, `rms` where absent,
+//! the way ISO 2631-1 expresses vibration). A prediction rates the stimulus in the declared
+//! measure; for a harmonic the amplitude is √2 times the r.m.s.
+//!
 //! ## Fitting (eqs. 2–4)
-//! For each (motion, frequency) group the log-linear model `ln DCI = ln p + χ ln a` is solved by
-//! Householder QR of A = [1, ln a] ([`ride_solver::least_squares`]). The standard errors come from
-//! σ̂²·(AᵀA)⁻¹ = σ̂²·R⁻¹R⁻ᵀ with σ̂² = RSS/(n − 2); the 95 % intervals use Student's t with n − 2
-//! degrees of freedom (the interval of p is exp of the interval of ln p). R² is that of the
-//! log-linear fit.
+//! For each (motion, frequency) group the log-linear model `ln DCI = ln p + χ ln a` is fitted
+//! ([`IntervalMethod`]):
+//!
+//! - **pooled (`ols`)**, without a `subject` column: Householder QR of A = [1, ln a]
+//!   ([`ride_solver::least_squares`]); standard errors from σ̂²·(AᵀA)⁻¹ with σ̂² = RSS/(n − 2);
+//!   Student's t with n − 2 degrees of freedom.
+//! - **random subject intercept (`subject_random_intercept`)**, when every rating names its
+//!   subject and there are at least two: `ln DCI = ln p + u_s + χ ln a + e`, with a subject's
+//!   scale factor u_s shared by all their ratings. χ is the within-subject estimator (each
+//!   subject's ratings centred on the subject's means), with t on N − G − 1 degrees of freedom
+//!   for N ratings of G subjects; ln p is the mean over subjects of ȳ_s − χ̂·x̄_s, with variance
+//!   s_d²/G + x̄²·var(χ̂) and t on G − 1 degrees of freedom. Pooling such ratings as independent
+//!   understates the uncertainty of p (a test shows the coverage of both intervals).
+//!
+//! The interval of p is exp of the interval of ln p. R² is that of the log-linear fit.
 //!
 //! ## Smooth p(f) (Figure 5)
 //! `ln p` is fitted, per motion, by a least-squares polynomial of degree 5 (fewer when there are
@@ -14,7 +30,9 @@
 //! human-body resonances without wiggling between the fitted points.
 //!
 //! ## Prediction
-//! χ(f) is interpolated linearly between fitted frequencies; p(f) is the smooth curve.
+//! χ(f) is interpolated linearly between fitted frequencies; p(f) is the smooth curve. Outside
+//! the fitted frequencies (only with extrapolation asked for) both are held at the nearest end's
+//! value: the quintic is never run beyond its data.
 //! `DCI = p(f)·a^χ(f)` is returned raw, rounded to the nearest integer of Table 5's scale, and with
 //! flags: below 1, above 5, acceleration outside the fitted range, frequency outside the fitted
 //! range. A frequency outside the fitted range is an error unless extrapolation is asked for.
@@ -63,6 +81,81 @@ impl fmt::Display for Motion {
     }
 }
 
+/// Whether the acceleration of the ratings is an r.m.s. value or an amplitude.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StimulusMeasure {
+    /// Root mean square, m/s² (the default, as ISO 2631-1 expresses vibration).
+    #[default]
+    Rms,
+    /// Amplitude (peak of a harmonic), m/s².
+    Amplitude,
+}
+
+impl StimulusMeasure {
+    /// `rms` or `amplitude`.
+    pub fn name(self) -> &'static str {
+        match self {
+            StimulusMeasure::Rms => "rms",
+            StimulusMeasure::Amplitude => "amplitude",
+        }
+    }
+    /// The measure called `s`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "rms" => Some(Self::Rms),
+            "amplitude" => Some(Self::Amplitude),
+            _ => None,
+        }
+    }
+    /// The stimulus in this measure of a harmonic of amplitude `amplitude`.
+    pub fn of_harmonic(self, amplitude: f64) -> f64 {
+        match self {
+            StimulusMeasure::Rms => amplitude / std::f64::consts::SQRT_2,
+            StimulusMeasure::Amplitude => amplitude,
+        }
+    }
+    /// The stimulus in this measure of a narrow-band signal of r.m.s. `rms` (its amplitude is
+    /// √2·rms).
+    pub fn of_rms(self, rms: f64) -> f64 {
+        match self {
+            StimulusMeasure::Rms => rms,
+            StimulusMeasure::Amplitude => rms * std::f64::consts::SQRT_2,
+        }
+    }
+}
+
+impl fmt::Display for StimulusMeasure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// How the 95 % intervals of a fit were computed (module docs, "Fitting").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IntervalMethod {
+    /// Pooled least squares: the ratings are treated as independent.
+    #[default]
+    Ols,
+    /// A random intercept per subject: within-subject χ, subject-level ln p.
+    SubjectRandomIntercept,
+}
+
+impl IntervalMethod {
+    /// `ols` or `subject_random_intercept`.
+    pub fn name(self) -> &'static str {
+        match self {
+            IntervalMethod::Ols => "ols",
+            IntervalMethod::SubjectRandomIntercept => "subject_random_intercept",
+        }
+    }
+    /// The method called `s`.
+    pub fn parse(s: &str) -> Option<Self> {
+        [Self::Ols, Self::SubjectRandomIntercept].into_iter().find(|m| m.name() == s)
+    }
+}
+
 /// One rating: a discomfort index given at one acceleration and frequency.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rating {
@@ -72,10 +165,21 @@ pub struct Rating {
     pub motion: Motion,
     /// Frequency, Hz.
     pub freq_hz: f64,
-    /// Acceleration stimulus, m/s² (r.m.s. or amplitude, as the data set defines it).
+    /// Acceleration stimulus, m/s², in the measure `stimulus`.
     pub accel: f64,
     /// Discomfort index (Table 5 scale).
     pub dci: f64,
+    /// Who rated it, if the data set says.
+    pub subject: Option<String>,
+    /// Whether `accel` is an r.m.s. value or an amplitude.
+    pub stimulus: StimulusMeasure,
+}
+
+impl Rating {
+    /// A rating of an anonymous subject, with an r.m.s. stimulus.
+    pub fn new(row: usize, motion: Motion, freq_hz: f64, accel: f64, dci: f64) -> Self {
+        Self { row, motion, freq_hz, accel, dci, subject: None, stimulus: StimulusMeasure::Rms }
+    }
 }
 
 /// A CSV reader over `text` (fields trimmed) and its header row.
@@ -113,8 +217,43 @@ fn cell_motion(rec: &csv::StringRecord, c: usize, row: usize) -> Result<Motion> 
     })
 }
 
-/// Parses a ratings CSV: header required, columns `motion,freq_hz,accel,dci` in any order, extra
-/// columns (for example `subject`) ignored.
+/// The optional `stimulus` column.
+fn stimulus_column(headers: &csv::StringRecord) -> Option<usize> {
+    headers.iter().position(|h| h == "stimulus")
+}
+
+/// The stimulus measure of a record (`rms` where the column is absent).
+fn cell_stimulus(rec: &csv::StringRecord, c: Option<usize>, row: usize) -> Result<StimulusMeasure> {
+    let Some(c) = c else { return Ok(StimulusMeasure::Rms) };
+    let v = rec.get(c).unwrap_or("");
+    StimulusMeasure::parse(v).ok_or_else(|| PsychoError::Row {
+        row,
+        message: format!("stimulus = `{v}`: expected rms or amplitude"),
+    })
+}
+
+/// One stimulus measure for a whole file: mixing r.m.s. and amplitudes is an error.
+fn one_stimulus(rows: impl Iterator<Item = (usize, StimulusMeasure)>) -> Result<StimulusMeasure> {
+    let mut first: Option<StimulusMeasure> = None;
+    for (row, m) in rows {
+        match first {
+            None => first = Some(m),
+            Some(f) if f != m => {
+                return Err(PsychoError::Row {
+                    row,
+                    message: format!("stimulus = {m}, but earlier rows say {f}: one file, one measure"),
+                });
+            }
+            _ => {}
+        }
+    }
+    Ok(first.unwrap_or_default())
+}
+
+/// Parses a ratings CSV: header required, columns `motion,freq_hz,accel,dci` in any order; an
+/// optional `subject` column (every rating's subject, for the random-intercept intervals) and an
+/// optional `stimulus` column (`rms` or `amplitude`, one value for the whole file; `rms` where
+/// absent); other columns are ignored.
 ///
 /// # Errors
 /// [`PsychoError::File`] for an empty file or a missing column, [`PsychoError::Row`] for
@@ -135,6 +274,7 @@ pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
         })
     };
     let (cm, cf, ca, cd) = (col("motion")?, col("freq_hz")?, col("accel")?, col("dci")?);
+    let (cs, cst) = (headers.iter().position(|h| h == "subject"), stimulus_column(&headers));
     let mut out = vec![];
     for (i, rec) in rdr.records().enumerate() {
         let row = i + 2;
@@ -150,17 +290,29 @@ pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
             Ok(v)
         };
         let motion = cell_motion(&rec, cm, row)?;
+        let subject = match cs.map(|c| rec.get(c).unwrap_or("")) {
+            Some("") => {
+                return Err(PsychoError::Row {
+                    row,
+                    message: "subject is empty: name the subject of every rating".into(),
+                });
+            }
+            other => other.map(str::to_string),
+        };
         out.push(Rating {
             row,
             motion,
             freq_hz: get(cf, "freq_hz")?,
             accel: get(ca, "accel")?,
             dci: get(cd, "dci")?,
+            subject,
+            stimulus: cell_stimulus(&rec, cst, row)?,
         });
     }
     if out.is_empty() {
         return Err(PsychoError::File("the file has a header but no ratings".into()));
     }
+    one_stimulus(out.iter().map(|r| (r.row, r.stimulus)))?;
     Ok(out)
 }
 
@@ -195,6 +347,10 @@ pub struct StevensFit {
     pub accel_min: f64,
     /// Largest acceleration in the group, m/s².
     pub accel_max: f64,
+    /// Whether the accelerations are r.m.s. values or amplitudes.
+    pub stimulus: StimulusMeasure,
+    /// How the intervals were computed.
+    pub ci_method: IntervalMethod,
 }
 
 /// Frequencies closer than this (relative) belong to one group.
@@ -306,17 +462,17 @@ fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
             first.accel
         )));
     }
-    let a = Matrix::from_fn(n, 2, |i, j| if j == 0 { 1.0 } else { la[i] });
-    let ls = least_squares(&a, &ly).map_err(|e| err(e.to_string()))?;
-    let (lnp, chi) = (ls.x[0], ls.x[1]);
+    let subjects = subject_groups(g);
+    let est = match subjects {
+        Some(s) if s.len() >= 2 => random_intercept(&la, &ly, &s).map_err(err)?,
+        _ => pooled(&la, &ly).map_err(err)?,
+    };
     let mean = ly.iter().sum::<f64>() / n as f64;
     let tss: f64 = ly.iter().map(|y| (y - mean).powi(2)).sum();
-    let r2 = if tss > 0.0 { 1.0 - ls.rss / tss } else { 1.0 };
-    let dof = (n - 2) as f64;
-    let s2 = if n > 2 { ls.rss / dof } else { 0.0 };
-    let cov = ls.unscaled_covariance();
-    let (se_ln_p, se_chi) = ((s2 * cov[(0, 0)]).sqrt(), (s2 * cov[(1, 1)]).sqrt());
-    let t = t_quantile(0.975, dof)?;
+    let rss: f64 = la.iter().zip(&ly).map(|(x, y)| (y - est.ln_p - est.chi * x).powi(2)).sum();
+    let r2 = if tss > 0.0 { 1.0 - rss / tss } else { 1.0 };
+    let (lnp, chi) = (est.ln_p, est.chi);
+    let (t_p, t_chi) = (t_quantile(0.975, est.df_ln_p)?, t_quantile(0.975, est.df_chi)?);
     Ok(StevensFit {
         motion: first.motion,
         freq_hz: first.freq_hz,
@@ -324,14 +480,104 @@ fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
         chi,
         r2,
         n,
-        se_ln_p,
-        se_chi,
-        chi_ci95_lo: chi - t * se_chi,
-        chi_ci95_hi: chi + t * se_chi,
-        p_ci95_lo: (lnp - t * se_ln_p).exp(),
-        p_ci95_hi: (lnp + t * se_ln_p).exp(),
+        se_ln_p: est.se_ln_p,
+        se_chi: est.se_chi,
+        chi_ci95_lo: chi - t_chi * est.se_chi,
+        chi_ci95_hi: chi + t_chi * est.se_chi,
+        p_ci95_lo: (lnp - t_p * est.se_ln_p).exp(),
+        p_ci95_hi: (lnp + t_p * est.se_ln_p).exp(),
         accel_min: g.iter().map(|r| r.accel).fold(f64::INFINITY, f64::min),
         accel_max: g.iter().map(|r| r.accel).fold(f64::NEG_INFINITY, f64::max),
+        stimulus: first.stimulus,
+        ci_method: est.method,
+    })
+}
+
+/// The estimates of one group, with the degrees of freedom of their t intervals.
+struct Estimate {
+    ln_p: f64,
+    chi: f64,
+    se_ln_p: f64,
+    se_chi: f64,
+    df_ln_p: f64,
+    df_chi: f64,
+    method: IntervalMethod,
+}
+
+/// The indices of each subject's ratings, if every rating names its subject.
+fn subject_groups(g: &[&Rating]) -> Option<Vec<Vec<usize>>> {
+    let mut by: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
+    for (i, r) in g.iter().enumerate() {
+        by.entry(r.subject.as_deref()?).or_default().push(i);
+    }
+    Some(by.into_values().collect())
+}
+
+/// Pooled least squares by QR of [1, ln a].
+fn pooled(la: &[f64], ly: &[f64]) -> std::result::Result<Estimate, String> {
+    let n = la.len();
+    let a = Matrix::from_fn(n, 2, |i, j| if j == 0 { 1.0 } else { la[i] });
+    let ls = least_squares(&a, ly).map_err(|e| e.to_string())?;
+    let dof = (n - 2) as f64;
+    let s2 = ls.rss / dof;
+    let cov = ls.unscaled_covariance();
+    Ok(Estimate {
+        ln_p: ls.x[0],
+        chi: ls.x[1],
+        se_ln_p: (s2 * cov[(0, 0)]).sqrt(),
+        se_chi: (s2 * cov[(1, 1)]).sqrt(),
+        df_ln_p: dof,
+        df_chi: dof,
+        method: IntervalMethod::Ols,
+    })
+}
+
+/// The random-intercept estimator (module docs, "Fitting"): within-subject χ, subject-level ln p.
+fn random_intercept(
+    la: &[f64],
+    ly: &[f64],
+    subjects: &[Vec<usize>],
+) -> std::result::Result<Estimate, String> {
+    let (n, g) = (la.len(), subjects.len());
+    if n < g + 2 {
+        return Err(format!(
+            "{n} ratings of {g} subjects: at least {} are needed for the within-subject fit",
+            g + 2
+        ));
+    }
+    let mean = |v: &[f64], idx: &[usize]| idx.iter().map(|&i| v[i]).sum::<f64>() / idx.len() as f64;
+    let means: Vec<(f64, f64)> = subjects.iter().map(|s| (mean(la, s), mean(ly, s))).collect();
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (s, (mx, my)) in subjects.iter().zip(&means) {
+        for &i in s {
+            sxy += (la[i] - mx) * (ly[i] - my);
+            sxx += (la[i] - mx).powi(2);
+        }
+    }
+    if sxx <= 1e-24 {
+        return Err("every subject rated a single acceleration: χ cannot be fitted within subjects".into());
+    }
+    let chi = sxy / sxx;
+    let mut rss = 0.0;
+    for (s, (mx, my)) in subjects.iter().zip(&means) {
+        for &i in s {
+            rss += (ly[i] - my - chi * (la[i] - mx)).powi(2);
+        }
+    }
+    let df_chi = (n - g - 1) as f64;
+    let var_chi = rss / df_chi / sxx;
+    let d: Vec<f64> = means.iter().map(|(mx, my)| my - chi * mx).collect();
+    let ln_p = d.iter().sum::<f64>() / g as f64;
+    let sd2 = d.iter().map(|x| (x - ln_p).powi(2)).sum::<f64>() / (g - 1) as f64;
+    let xbar = means.iter().map(|m| m.0).sum::<f64>() / g as f64;
+    Ok(Estimate {
+        ln_p,
+        chi,
+        se_ln_p: (sd2 / g as f64 + xbar * xbar * var_chi).sqrt(),
+        se_chi: var_chi.sqrt(),
+        df_ln_p: (g - 1) as f64,
+        df_chi,
+        method: IntervalMethod::SubjectRandomIntercept,
     })
 }
 
@@ -381,7 +627,7 @@ pub fn summarize(fits: &[StevensFit]) -> Vec<ChiSummary> {
 }
 
 /// Column names of the fitted-parameter file, in order.
-pub const PARAMS_COLUMNS: [&str; 14] = [
+pub const PARAMS_COLUMNS: [&str; 16] = [
     "motion",
     "freq_hz",
     "p",
@@ -396,6 +642,8 @@ pub const PARAMS_COLUMNS: [&str; 14] = [
     "p_ci95_hi",
     "accel_min",
     "accel_max",
+    "stimulus",
+    "ci_method",
 ];
 
 /// Writes fitted parameters as CSV (columns [`PARAMS_COLUMNS`]), numbers with 10 significant
@@ -407,13 +655,15 @@ pub fn params_to_csv(fits: &[StevensFit]) -> String {
     for f in fits {
         let mut rec = vec![f.motion.to_string()];
         rec.extend(f.values().iter().map(|x| fmt10(*x)));
+        rec.extend([f.stimulus.to_string(), f.ci_method.name().to_string()]);
         let _ = w.write_record(&rec);
     }
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }
 
 impl StevensFit {
-    /// The numeric columns of [`PARAMS_COLUMNS`] (all but `motion`), in that order.
+    /// The numeric columns of [`PARAMS_COLUMNS`] (all but `motion`, `stimulus` and
+    /// `ci_method`), in that order.
     pub fn values(&self) -> [f64; 13] {
         [
             self.freq_hz,
@@ -456,6 +706,7 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
         })
     };
     let (cm, cf, cp, cc) = (need("motion")?, need("freq_hz")?, need("p")?, need("chi")?);
+    let (cst, cmeth) = (stimulus_column(&headers), col("ci_method"));
     let mut out: Vec<StevensFit> = vec![];
     for (i, rec) in rdr.records().enumerate() {
         let row = i + 2;
@@ -487,11 +738,20 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
             p_ci95_hi: opt("p_ci95_hi", p)?,
             accel_min: opt("accel_min", 0.0)?,
             accel_max: opt("accel_max", f64::INFINITY)?,
+            stimulus: cell_stimulus(&rec, cst, row)?,
+            ci_method: match cmeth.map(|c| rec.get(c).unwrap_or("")) {
+                None => IntervalMethod::Ols,
+                Some(v) => IntervalMethod::parse(v).ok_or_else(|| PsychoError::Row {
+                    row,
+                    message: format!("ci_method = `{v}`: expected ols or subject_random_intercept"),
+                })?,
+            },
         });
     }
     if out.is_empty() {
         return Err(PsychoError::File("the parameters file has no rows".into()));
     }
+    one_stimulus(out.iter().enumerate().map(|(k, f)| (k + 2, f.stimulus)))?;
     // a repeated (motion, frequency), found by sorting: O(n log n); row k of `out` is line k + 2
     let mut order: Vec<usize> = (0..out.len()).collect();
     order.sort_by(|&a, &b| {
@@ -571,6 +831,7 @@ struct MotionModel {
 #[derive(Debug, Clone, PartialEq)]
 pub struct StevensModel {
     motions: BTreeMap<Motion, MotionModel>,
+    stimulus: StimulusMeasure,
 }
 
 /// Degree of the smooth ln p(ln f) polynomial.
@@ -585,6 +846,8 @@ impl StevensModel {
         if fits.is_empty() {
             return Err(PsychoError::File("no Stevens parameters".into()));
         }
+        let stimulus = one_stimulus(fits.iter().map(|f| (0, f.stimulus)))
+            .map_err(|_| PsychoError::File("the fits mix r.m.s. and amplitude stimuli".into()))?;
         let mut motions = BTreeMap::new();
         for m in Motion::ALL {
             let mut f: Vec<&StevensFit> = fits.iter().filter(|x| x.motion == m).collect();
@@ -608,7 +871,12 @@ impl StevensModel {
                 },
             );
         }
-        Ok(Self { motions })
+        Ok(Self { motions, stimulus })
+    }
+
+    /// Whether the model rates r.m.s. values or amplitudes.
+    pub fn stimulus(&self) -> StimulusMeasure {
+        self.stimulus
     }
 
     /// The smooth constant p(f).
@@ -624,7 +892,8 @@ impl StevensModel {
         Some(interp(&mm.freqs, &mm.chi, freq_hz))
     }
 
-    /// Predicts the discomfort index for motion `m` at `freq_hz` and acceleration `accel` (m/s²).
+    /// Predicts the discomfort index for motion `m` at `freq_hz` and acceleration `accel` (m/s²,
+    /// in the model's [`StevensModel::stimulus`] measure).
     ///
     /// # Errors
     /// [`PsychoError::OutOfRange`] when the model has no parameters for `m`, when `accel` is not
@@ -654,7 +923,8 @@ impl StevensModel {
                 "{freq_hz} Hz is outside the fitted {m} frequencies {lo}–{hi} Hz; extrapolation must be asked for explicitly"
             )));
         }
-        let p = self.p_smooth(m, freq_hz).unwrap_or(f64::NAN);
+        // beyond the fitted frequencies p is held at the end value, like χ
+        let p = self.p_smooth(m, freq_hz.clamp(lo, hi)).unwrap_or(f64::NAN);
         let chi = interp(&mm.freqs, &mm.chi, freq_hz);
         let raw = p * accel.powf(chi);
         if !raw.is_finite() {

@@ -8,13 +8,7 @@ fn ratings(p: f64, chi: f64, accels: &[f64]) -> Vec<Rating> {
     accels
         .iter()
         .enumerate()
-        .map(|(i, &a)| Rating {
-            row: i + 2,
-            motion: Motion::Pitch,
-            freq_hz: 6.5,
-            accel: a,
-            dci: p * a.powf(chi),
-        })
+        .map(|(i, &a)| Rating::new(i + 2, Motion::Pitch, 6.5, a, p * a.powf(chi)))
         .collect()
 }
 
@@ -60,13 +54,7 @@ fn confidence_interval_of_a_known_fit() {
         .iter()
         .zip(&y)
         .enumerate()
-        .map(|(i, (a, d))| Rating {
-            row: i + 2,
-            motion: Motion::Heave,
-            freq_hz: 2.0,
-            accel: a.exp(),
-            dci: d.exp(),
-        })
+        .map(|(i, (a, d))| Rating::new(i + 2, Motion::Heave, 2.0, a.exp(), d.exp()))
         .collect();
     let f = &fit(&r).unwrap()[0];
     let n = 5.0;
@@ -90,23 +78,38 @@ fn synthetic_fixture_reproduces_the_papers_exponent_means() {
         "/../../fixtures/stevens/synthetic-ratings.csv"
     ))
     .unwrap();
-    assert_eq!(
-        text,
-        synthetic::ratings_csv(synthetic::SEED),
-        "the committed fixture is the generator's output"
+    // the committed fixture is the generator's output (compared line by line, so that a
+    // failure prints one line, not the file)
+    let generated = synthetic::ratings_csv(synthetic::SEED);
+    let first_diff = text.lines().zip(generated.lines()).position(|(a, b)| a != b);
+    assert!(
+        first_diff.is_none() && text.lines().count() == generated.lines().count(),
+        "fixtures/stevens/synthetic-ratings.csv differs from the generator at line {:?}: run `cargo xtask make-fixtures`",
+        first_diff.map(|k| k + 1)
     );
     let fits = fit(&parse_ratings(&text).unwrap()).unwrap();
     assert_eq!(fits.len(), 3 * 29);
-    for (s, paper) in summarize(&fits).iter().zip([0.51, 0.47, 0.57]) {
-        assert!((s.chi_mean - paper).abs() < 0.02, "{}: {} vs {paper}", s.motion, s.chi_mean);
+    // section 3.1: means 0.51, 0.47, 0.57 and sds 0.05, 0.02, 0.03; the generator has them
+    // exactly over the grid, and the fit recovers them within 0.005
+    for s in summarize(&fits) {
+        let (mean, sd) = synthetic::paper_chi_stats(s.motion);
+        let truth: Vec<f64> =
+            synthetic::frequencies().iter().map(|f| synthetic::true_chi(s.motion, *f)).collect();
+        let n = truth.len() as f64;
+        let t_mean = truth.iter().sum::<f64>() / n;
+        let t_sd = (truth.iter().map(|x| (x - t_mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        assert!((t_mean - mean).abs() < 1e-12 && (t_sd - sd).abs() < 1e-12, "{}", s.motion);
+        assert!((s.chi_mean - mean).abs() < 0.005, "{}: mean {} vs {mean}", s.motion, s.chi_mean);
+        assert!((s.chi_sd - sd).abs() < 0.005, "{}: sd {} vs {sd}", s.motion, s.chi_sd);
     }
+    assert!(fits.iter().all(|f| f.ci_method == IntervalMethod::SubjectRandomIntercept));
     // the committed parameters are the fit of the committed ratings
     let committed = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../fixtures/stevens/synthetic-params.csv"
     ))
     .unwrap();
-    assert_eq!(committed, params_to_csv(&fits));
+    assert!(committed == params_to_csv(&fits), "synthetic-params.csv is not the fit: run `cargo xtask make-fixtures`");
 }
 
 #[test]
@@ -160,7 +163,7 @@ fn bad_ratings_files_name_the_row_or_group() {
     assert!(e.contains("group roll at 3 Hz") && e.contains("at least 3"), "{e}");
     assert!(err("motion,freq_hz,accel,dci\n").contains("no ratings"));
     // ratings built in code (not parsed) are checked by fit itself, naming group and row
-    let r = vec![Rating { row: 7, motion: Motion::Roll, freq_hz: 3.0, accel: f64::NAN, dci: 2.0 }];
+    let r = vec![Rating::new(7, Motion::Roll, 3.0, f64::NAN, 2.0)];
     let e = fit(&r).unwrap_err().to_string();
     assert!(e.contains("group roll at 3 Hz") && e.contains("row 7: accel = NaN"), "{e}");
 }
