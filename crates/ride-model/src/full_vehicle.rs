@@ -51,6 +51,10 @@ pub struct Axle {
     /// Top-mount stiffness k_d in series with the damper, N/m; absent: a Kelvin-Voigt corner.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub top_mount_stiffness: Option<f64>,
+    /// Tyre vertical damping c_t in parallel with the tyre stiffness, N·s/m. The paper has none:
+    /// the default is 0.
+    #[serde(default)]
+    pub tyre_damping: f64,
 }
 
 /// How the roll bar reacts.
@@ -78,6 +82,19 @@ pub enum AxleId {
     Rear,
 }
 
+/// Which length b the appendix's roll-bar spring k_roll/b² divides by (`docs/model.md`, reading
+/// R6): the paper does not say.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RollBarLever {
+    /// The track b₁ + b₂ (the default): k_roll/b² turns a roll stiffness into the spring between
+    /// two hubs one track apart.
+    #[default]
+    Track,
+    /// The wheelbase l₁ + l₂, the other reading of the appendix's b.
+    Wheelbase,
+}
+
 /// The roll bar (`[roll_bar]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -90,6 +107,9 @@ pub struct RollBar {
     /// `rear` (default, the paper's) or `front`.
     #[serde(default)]
     pub axle: AxleId,
+    /// `track` (default) or `wheelbase`: the b of k_roll/b².
+    #[serde(default)]
+    pub lever: RollBarLever,
 }
 
 /// The seat-occupant (`[seat]`): a rigid body with bounce z, pitch α and roll β on four mounts
@@ -155,6 +175,7 @@ impl FullVehicleParams {
             spring_stiffness: k_s,
             damping: c,
             top_mount_stiffness: Some(1e5),
+            tyre_damping: 0.0,
         };
         Self {
             body: SprungBody { mass: 940.0, pitch_inertia: 1000.0, roll_inertia: 500.0 },
@@ -166,7 +187,12 @@ impl FullVehicleParams {
             },
             front: axle(28000.0, 4000.0, 42.0),
             rear: axle(20000.0, 2000.0, 35.0),
-            roll_bar: RollBar { stiffness: 1e5, kind: RollBarKind::HubToHub, axle: AxleId::Rear },
+            roll_bar: RollBar {
+                stiffness: 1e5,
+                kind: RollBarKind::HubToHub,
+                axle: AxleId::Rear,
+                lever: RollBarLever::Track,
+            },
             seat: Seat {
                 mass: 80.0,
                 pitch_inertia: 8.0,
@@ -204,6 +230,7 @@ impl FullVehicleParams {
             positive(&format!("{name}.hub_mass"), a.hub_mass, "kg")?;
             positive(&format!("{name}.spring_stiffness"), a.spring_stiffness, "N/m")?;
             non_negative(&format!("{name}.damping"), a.damping, "N·s/m")?;
+            non_negative(&format!("{name}.tyre_damping"), a.tyre_damping, "N·s/m")?;
             if let Some(kd) = a.top_mount_stiffness {
                 positive(&format!("{name}.top_mount_stiffness"), kd, "N/m")?;
             }
@@ -275,9 +302,14 @@ impl FullVehicle {
         for (i, (name, x, y, axle)) in corners.into_iter().enumerate() {
             let road = b.road_input(&format!("road_{name}"));
             let (hub, top) = (hubs[i].0.clone(), body.point(x, y));
-            b.spring(&format!("tyre_{name}"), axle.tyre_stiffness, hub.clone(), road);
+            b.spring(&format!("tyre_{name}"), axle.tyre_stiffness, hub.clone(), road.clone());
+            if axle.tyre_damping > 0.0 {
+                b.damper(&format!("tyre_{name}"), axle.tyre_damping, hub.clone(), road);
+            }
             b.spring(&format!("spring_{name}"), axle.spring_stiffness, top.clone(), hub.clone());
             match axle.top_mount_stiffness {
+                // a Maxwell element without damping carries no force: leave it out
+                Some(_) if axle.damping == 0.0 => {}
                 Some(kd) => b.maxwell(name, axle.damping, kd, hub, top),
                 None => b.damper(&format!("damper_{name}"), axle.damping, top, hub),
             }
@@ -287,8 +319,11 @@ impl FullVehicle {
             crate::full_vehicle::AxleId::Front => (0, 3),
             crate::full_vehicle::AxleId::Rear => (1, 2),
         };
-        let track = g.cg_to_left_wheels + g.cg_to_right_wheels;
-        let k_bar = p.roll_bar.stiffness / (track * track);
+        let lever = match p.roll_bar.lever {
+            RollBarLever::Track => g.cg_to_left_wheels + g.cg_to_right_wheels,
+            RollBarLever::Wheelbase => g.cg_to_front_axle + g.cg_to_rear_axle,
+        };
+        let k_bar = p.roll_bar.stiffness / (lever * lever);
         let (hl, tl) = hubs[left].clone();
         let (hr, tr) = hubs[right].clone();
         match p.roll_bar.kind {

@@ -48,10 +48,11 @@ mod quarter_car;
 pub use assembly::{Dof, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
 pub use calibrate::{CalibrationReport, calibrate};
 pub use full_vehicle::{
-    Axle, AxleId, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, Seat, SprungBody,
+    Axle, AxleId, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, RollBarLever,
+    Seat, SprungBody,
 };
 pub use modal::{ModalAnalysis, Mode, RealRoot, modes};
-pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Stiffness, Suspension};
+pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Suspension, Tyre};
 pub use ride_solver::{C64, Matrix};
 
 /// What can go wrong when checking, assembling or solving a model.

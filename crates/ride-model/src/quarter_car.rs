@@ -4,12 +4,16 @@ use crate::assembly::{Lin, MaxwellForm, ModelBuilder, System, Unit};
 use crate::{Result, non_negative, positive};
 use serde::{Deserialize, Serialize};
 
-/// A stiffness table (`[tyre]`).
+/// The tyre (`[tyre]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Stiffness {
-    /// Stiffness, N/m.
+pub struct Tyre {
+    /// Vertical stiffness k_t, N/m.
     pub stiffness: f64,
+    /// Vertical damping c_t, N·s/m, in parallel with the stiffness. The paper has none: the
+    /// default is 0.
+    #[serde(default)]
+    pub damping: f64,
 }
 
 /// A mass table (`[wheel]`, `[body]`).
@@ -51,6 +55,7 @@ pub struct Seat3 {
 /// | Key | Symbol | Unit | Range |
 /// |---|---|---|---|
 /// | `tyre.stiffness` | k_t | N/m | > 0 |
+/// | `tyre.damping` | c_t | N·s/m | ≥ 0, default 0 (the paper's) |
 /// | `wheel.mass` | m_u | kg | > 0 |
 /// | `body.mass` | m_v | kg | > 0 |
 /// | `suspension.stiffness` | k₁ | N/m | > 0 |
@@ -63,7 +68,7 @@ pub struct Seat3 {
 #[serde(deny_unknown_fields)]
 pub struct QuarterCarParams {
     /// The tyre.
-    pub tyre: Stiffness,
+    pub tyre: Tyre,
     /// The wheel hub (unsprung mass).
     pub wheel: Mass,
     /// The vehicle body (sprung mass of the corner).
@@ -78,7 +83,7 @@ impl QuarterCarParams {
     /// Table 1 of the paper (Kelvin-Voigt corner, hub 32 kg) with damping `c`, N·s/m.
     pub fn table1(c: f64) -> Self {
         Self {
-            tyre: Stiffness { stiffness: 1.6e5 },
+            tyre: Tyre { stiffness: 1.6e5, damping: 0.0 },
             wheel: Mass { mass: 32.0 },
             body: Mass { mass: 225.0 },
             suspension: Suspension { stiffness: 4.8e4, damping: c, top_mount_stiffness: None },
@@ -100,6 +105,7 @@ impl QuarterCarParams {
     /// [`crate::ModelError::InvalidParameter`] naming the first key out of range.
     pub fn check(&self) -> Result<QuarterCar> {
         positive("tyre.stiffness", self.tyre.stiffness, "N/m")?;
+        non_negative("tyre.damping", self.tyre.damping, "N·s/m")?;
         positive("wheel.mass", self.wheel.mass, "kg")?;
         positive("body.mass", self.body.mass, "kg")?;
         positive("suspension.stiffness", self.suspension.stiffness, "N/m")?;
@@ -134,9 +140,14 @@ impl QuarterCar {
         let body = Lin::dof(b.dof("body", Unit::Metre, p.body.mass));
         let seat = Lin::dof(b.dof("seat", Unit::Metre, p.seat.mass));
         let road = b.road_input("road");
-        b.spring("tyre", p.tyre.stiffness, wheel.clone(), road);
+        b.spring("tyre", p.tyre.stiffness, wheel.clone(), road.clone());
+        if p.tyre.damping > 0.0 {
+            b.damper("tyre", p.tyre.damping, wheel.clone(), road);
+        }
         b.spring("suspension", p.suspension.stiffness, body.clone(), wheel.clone());
         match p.suspension.top_mount_stiffness {
+            // a Maxwell element without damping carries no force: leave it out
+            Some(_) if p.suspension.damping == 0.0 => {}
             Some(kd) => b.maxwell("damper", p.suspension.damping, kd, wheel, body.clone()),
             None => b.damper("damper", p.suspension.damping, body.clone(), wheel),
         }

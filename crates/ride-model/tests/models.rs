@@ -367,7 +367,7 @@ proptest! {
         kd in prop::option::of(3e4..1e6f64), mo in 10.0..120.0f64, ks in 1e4..1e5f64, cs in 0.0..1000.0f64,
     ) {
         let p = QuarterCarParams {
-            tyre: Stiffness { stiffness: kt },
+            tyre: Tyre { stiffness: kt, damping: 0.0 },
             wheel: Mass { mass: mu },
             body: Mass { mass: mv },
             suspension: Suspension { stiffness: k1, damping: c, top_mount_stiffness: kd },
@@ -389,4 +389,44 @@ proptest! {
             prop_assert!((heave - expected).norm() < 1e-5, "{}: {}", d.name, heave);
         }
     }
+}
+
+#[test]
+fn tyre_damping_is_a_damper_from_hub_to_road_and_defaults_to_none() {
+    // reading: the paper's tyres have stiffness only; a tyre damper c_t adds c_t to the wheel's
+    // diagonal of C (hub to ground) and −c_t to its road input
+    let mut p = QuarterCarParams::table1(2000.0);
+    let base = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
+    p.tyre.damping = 100.0;
+    let sys = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
+    assert!((sys.damping()[(0, 0)] - base.damping()[(0, 0)] - 100.0).abs() < 1e-9);
+    let mut fv = FullVehicleParams::table4(0.2, 0.17);
+    let base = fv.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
+    fv.front.tyre_damping = 100.0;
+    let sys = fv.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
+    let fl = sys.dof_index("wheel_fl").unwrap();
+    let rl = sys.dof_index("wheel_rl").unwrap();
+    assert!((sys.damping()[(fl, fl)] - base.damping()[(fl, fl)] - 100.0).abs() < 1e-9);
+    assert!((sys.damping()[(rl, rl)] - base.damping()[(rl, rl)]).abs() < 1e-12, "rear untouched");
+    fv.front.tyre_damping = -1.0;
+    assert!(fv.check().unwrap_err().to_string().contains("front.tyre_damping"));
+}
+
+#[test]
+fn the_roll_bar_lever_is_the_track_or_the_wheelbase() {
+    // k_roll/b² between the rear hubs: b = track (default) or wheelbase
+    let mut p = FullVehicleParams::table4(0.2, 0.17);
+    let (rl, rr) = {
+        let s = p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap();
+        (s.dof_index("wheel_rl").unwrap(), s.dof_index("wheel_rr").unwrap())
+    };
+    let coupling = |p: &FullVehicleParams| {
+        p.check().unwrap().assemble(MaxwellForm::Condensed).unwrap().stiffness()[(rl, rr)]
+    };
+    let g = p.geometry.clone();
+    let (track, wheelbase) =
+        (g.cg_to_left_wheels + g.cg_to_right_wheels, g.cg_to_front_axle + g.cg_to_rear_axle);
+    assert!((coupling(&p) + p.roll_bar.stiffness / (track * track)).abs() < 1e-6);
+    p.roll_bar.lever = RollBarLever::Wheelbase;
+    assert!((coupling(&p) + p.roll_bar.stiffness / (wheelbase * wheelbase)).abs() < 1e-6);
 }
