@@ -471,20 +471,43 @@ fn predict_gives_two_root_a_for_a_constant_power_law() {
         "29",
     ]);
     let mut lines = s.lines();
-    assert_eq!(lines.next().unwrap(), "input,freq_hz,accel,dci,dci_rounded,flags,accel_wk");
+    assert_eq!(
+        lines.next().unwrap(),
+        "input,freq_hz,accel,accel_rms,dci,dci_rounded,flags,accel_wk"
+    );
     let mut n = 0;
     for l in lines {
         let c: Vec<&str> = l.split(',').collect();
-        let (a, d, r): (f64, f64, f64) =
-            (c[2].parse().unwrap(), c[3].parse().unwrap(), c[4].parse().unwrap());
+        let v = |k: usize| -> f64 { c[k].parse().unwrap() };
+        let (a, a_rms, d, r) = (v(2), v(3), v(4), v(5));
+        // the file declares no stimulus measure, so the r.m.s. is rated: DCI = 2·√(a/√2);
         // printed to 10 significant digits
-        assert!((d - 2.0 * a.sqrt()).abs() <= 2e-9 * d, "{l}");
+        assert!((a_rms - a / 2f64.sqrt()).abs() <= 2e-9 * a, "{l}");
+        assert!((d - 2.0 * a_rms.sqrt()).abs() <= 2e-9 * d, "{l}");
         assert!((r - d.round()).abs() < 1e-12);
-        assert_eq!(c[5].contains("below_scale"), d < 1.0, "{l}");
-        assert_eq!(c[5].contains("above_scale"), d > 5.0, "{l}");
+        assert_eq!(c[6].contains("below_scale"), d < 1.0, "{l}");
+        assert_eq!(c[6].contains("above_scale"), d > 5.0, "{l}");
         n += 1;
     }
     assert_eq!(n, 3 * 29);
+    // parameters that declare amplitudes rate the amplitude: DCI = 2·√a
+    let amp = tmp_model(
+        "p2amp.csv",
+        "motion,freq_hz,p,chi,stimulus\nheave,1,2,0.5,amplitude\nheave,15,2,0.5,amplitude\n",
+    );
+    let s = ok(&[
+        "predict",
+        FV,
+        "--stevens",
+        amp.to_str().unwrap(),
+        "--input",
+        "heave",
+        "--freqs",
+        "5",
+    ]);
+    let c: Vec<f64> =
+        s.lines().nth(1).unwrap().split(',').skip(2).take(3).map(|x| x.parse().unwrap()).collect();
+    assert!((c[2] - 2.0 * c[0].sqrt()).abs() <= 2e-9 * c[2], "{s}");
     // one input with a plot: the plot holds only that input (regression: the other two columns
     // were NaN, and the run refused to write)
     let plot = std::env::temp_dir().join(format!("ride-cli-p2-{}.svg", std::process::id()));
@@ -550,7 +573,7 @@ fn predict_and_study_errors_leave_no_output() {
         "--summary",
         dir.join("s.json").to_str().unwrap(),
     ]);
-    assert!(s.starts_with("variant,freq_hz,accel,accel_wk,dci,dci_rounded,flags\n"));
+    assert!(s.starts_with("variant,freq_hz,accel,accel_rms,accel_wk,dci,dci_rounded,flags\n"));
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("s.json")).unwrap()).unwrap();
     assert_eq!(j["variants"].as_array().unwrap().len(), 3);

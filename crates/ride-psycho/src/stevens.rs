@@ -241,7 +241,9 @@ fn one_stimulus(rows: impl Iterator<Item = (usize, StimulusMeasure)>) -> Result<
             Some(f) if f != m => {
                 return Err(PsychoError::Row {
                     row,
-                    message: format!("stimulus = {m}, but earlier rows say {f}: one file, one measure"),
+                    message: format!(
+                        "stimulus = {m}, but earlier rows say {f}: one file, one measure"
+                    ),
                 });
             }
             _ => {}
@@ -555,7 +557,9 @@ fn random_intercept(
         }
     }
     if sxx <= 1e-24 {
-        return Err("every subject rated a single acceleration: χ cannot be fitted within subjects".into());
+        return Err(
+            "every subject rated a single acceleration: χ cannot be fitted within subjects".into(),
+        );
     }
     let chi = sxy / sxx;
     let mut rss = 0.0;

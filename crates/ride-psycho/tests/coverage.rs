@@ -41,8 +41,11 @@ fn coverage(with_subjects: bool) -> (f64, f64) {
     let n = 400;
     for _ in 0..n {
         let f = &fit(&group(&mut rng, with_subjects)).unwrap()[0];
-        let expected =
-            if with_subjects { IntervalMethod::SubjectRandomIntercept } else { IntervalMethod::Ols };
+        let expected = if with_subjects {
+            IntervalMethod::SubjectRandomIntercept
+        } else {
+            IntervalMethod::Ols
+        };
         assert_eq!(f.ci_method, expected);
         hit_p += usize::from(f.p_ci95_lo <= 2.0 && 2.0 <= f.p_ci95_hi);
         hit_chi += usize::from(f.chi_ci95_lo <= 0.5 && 0.5 <= f.chi_ci95_hi);

@@ -109,7 +109,10 @@ fn synthetic_fixture_reproduces_the_papers_exponent_means() {
         "/../../fixtures/stevens/synthetic-params.csv"
     ))
     .unwrap();
-    assert!(committed == params_to_csv(&fits), "synthetic-params.csv is not the fit: run `cargo xtask make-fixtures`");
+    assert!(
+        committed == params_to_csv(&fits),
+        "synthetic-params.csv is not the fit: run `cargo xtask make-fixtures`"
+    );
 }
 
 #[test]

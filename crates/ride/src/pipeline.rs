@@ -10,8 +10,8 @@
 //! An arbitrary four-wheel input spectrum is first decomposed by eq. (10)'s pseudo-inverse
 //! ([`ride_road::wheel_map`]) into heave, pitch and roll; each part drives the vehicle on its own
 //! and is rated with its own parameters, and the warp part that eq. (10) cannot represent is
-//! reported with the acceleration it causes. The ISO 2631-1 Wk-weighted acceleration
-//! |Wk(f)|·a of the same response is reported beside the DCI.
+//! reported with the acceleration it causes. The ISO 2631-1 Wk-weighted r.m.s. acceleration
+//! |Wk(f)|·a_rms of the same response is reported beside the DCI.
 
 use crate::grid::FrequencyGrid;
 use crate::response::{par_map_freqs, physical_dof};
@@ -80,7 +80,9 @@ pub struct Point {
     pub freq_hz: f64,
     /// Stimulus acceleration amplitude, m/s² (rad/s² for an angular stimulus).
     pub accel: f64,
-    /// |Wk(f)|·accel, the ISO 2631-1 weighted acceleration of the same response.
+    /// Its r.m.s. value, accel/√2 (a harmonic).
+    pub accel_rms: f64,
+    /// |Wk(f)|·accel_rms, the ISO 2631-1 weighted r.m.s. acceleration a_w of the same response.
     pub accel_wk: f64,
     /// The predicted DCI (raw, rounded, flags).
     pub dci: Prediction,
@@ -161,10 +163,18 @@ fn rate(
         .iter()
         .zip(accel)
         .map(|(&f, &a)| {
+            // the model rates the stimulus in the measure its ratings declare
             let dci = model
-                .predict(m, f, a, extrapolate)
+                .predict(m, f, model.stimulus().of_harmonic(a), extrapolate)
                 .map_err(|e| Error::Settings(format!("{m} input: {e}")))?;
-            Ok(Point { freq_hz: f, accel: a, accel_wk: Weighting::Wk.magnitude(f) * a, dci })
+            let accel_rms = a / std::f64::consts::SQRT_2;
+            Ok(Point {
+                freq_hz: f,
+                accel: a,
+                accel_rms,
+                accel_wk: Weighting::Wk.magnitude(f) * accel_rms,
+                dci,
+            })
         })
         .collect::<Result<Vec<_>>>()?;
     Ok(Curve { input: m, points })

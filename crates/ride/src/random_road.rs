@@ -146,8 +146,9 @@ pub struct BandRating {
 }
 
 /// Rates each one-third-octave band of `r` between `lo` and `hi` Hz ([`third_octave_rms`]) with
-/// the Stevens parameters of `motion`, never extrapolating: a band the model does not cover
-/// carries the reason instead of a number.
+/// the Stevens parameters of `motion`, in the stimulus measure they declare (a band's amplitude
+/// is √2 times its r.m.s.), never extrapolating: a band the model does not cover carries the
+/// reason instead of a number.
 pub fn third_octave_dci(
     r: &RandomRoad,
     model: &StevensModel,
@@ -157,9 +158,13 @@ pub fn third_octave_dci(
 ) -> Vec<BandRating> {
     third_octave_rms(r, lo, hi)
         .into_iter()
-        .map(|(centre_hz, accel_rms)| match model.predict(motion, centre_hz, accel_rms, false) {
-            Ok(p) => BandRating { centre_hz, accel_rms, dci: Some(p), error: None },
-            Err(e) => BandRating { centre_hz, accel_rms, dci: None, error: Some(e.to_string()) },
+        .map(|(centre_hz, accel_rms)| {
+            match model.predict(motion, centre_hz, model.stimulus().of_rms(accel_rms), false) {
+                Ok(p) => BandRating { centre_hz, accel_rms, dci: Some(p), error: None },
+                Err(e) => {
+                    BandRating { centre_hz, accel_rms, dci: None, error: Some(e.to_string()) }
+                }
+            }
         })
         .collect()
 }

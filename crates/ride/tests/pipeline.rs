@@ -36,8 +36,11 @@ fn constant_power_law_gives_two_root_a() {
     let curves = predict_patterns(&v, &Motion::ALL, &constant_model(), &s).unwrap();
     for c in &curves {
         for p in &c.points {
+            // the parameters declare no measure, so the r.m.s. a/√2 is rated (docs/model.md,
+            // "Stimulus convention")
+            assert!((p.accel_rms - p.accel / 2f64.sqrt()).abs() <= 1e-15 * p.accel);
             assert!(
-                (p.dci.raw - 2.0 * p.accel.sqrt()).abs() <= 1e-12 * p.dci.raw,
+                (p.dci.raw - 2.0 * p.accel_rms.sqrt()).abs() <= 1e-12 * p.dci.raw,
                 "{} at {} Hz",
                 c.input,
                 p.freq_hz
@@ -106,7 +109,7 @@ fn decomposed_input_equals_hand_composition() {
                 "{m} at {f} Hz: {} vs {accel}",
                 got.accel
             );
-            let dci = model.predict(*m, *f, accel, false).unwrap().raw;
+            let dci = model.predict(*m, *f, accel / 2f64.sqrt(), false).unwrap().raw;
             assert!((got.dci.raw - dci).abs() <= 1e-10 * dci);
         }
         assert!((out.warp_norm[k] - d.residual_norm).abs() < 1e-15);

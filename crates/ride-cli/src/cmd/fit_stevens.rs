@@ -6,7 +6,7 @@ use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use ride_psycho::stevens::{
-    ChiSummary, Motion, PARAMS_COLUMNS, StevensFit, by_frequency, summarize,
+    ChiSummary, IntervalMethod, Motion, PARAMS_COLUMNS, StevensFit, by_frequency, summarize,
 };
 use serde::Serialize;
 use std::path::PathBuf;
@@ -26,6 +26,8 @@ pub struct Args {
 /// The result of `ride fit-stevens`.
 #[derive(Debug, Serialize)]
 struct FitReport {
+    /// How the intervals were computed, and what that means.
+    interval_method: &'static str,
     parameters: Vec<StevensFit>,
     summary: Vec<ChiSummary>,
 }
@@ -37,6 +39,7 @@ impl Report for FitReport {
         for f in &self.parameters {
             let mut row = vec![Cell::Text(f.motion.to_string())];
             row.extend(f.values().into_iter().map(Cell::Num));
+            row.extend([Cell::Text(f.stimulus.to_string()), Cell::Text(f.ci_method.name().into())]);
             r.rows.push(row);
         }
         r
@@ -106,5 +109,15 @@ fn chi_figure(fits: &[StevensFit]) -> Figure {
 pub fn run(a: Args) -> Result<()> {
     let fits = ride::perception::fit_file(&a.ratings)?;
     let summary = summarize(&fits);
-    a.out.write(a.format, &FitReport { parameters: fits, summary })
+    let interval_method = if fits
+        .iter()
+        .all(|f| f.ci_method == IntervalMethod::SubjectRandomIntercept)
+    {
+        "subject_random_intercept: a random intercept per subject (within-subject χ, t on N − G − 1 df; subject-level ln p, t on G − 1 df)"
+    } else if fits.iter().all(|f| f.ci_method == IntervalMethod::Ols) {
+        "ols: pooled least squares, the ratings treated as independent (no subject column)"
+    } else {
+        "mixed: see each fit's ci_method"
+    };
+    a.out.write(a.format, &FitReport { interval_method, parameters: fits, summary })
 }

@@ -53,6 +53,7 @@ pub struct Args {
 struct PointOut {
     freq_hz: f64,
     accel: f64,
+    accel_rms: f64,
     accel_wk: f64,
     dci: f64,
     dci_rounded: f64,
@@ -76,6 +77,9 @@ struct PredictReport {
     stevens: PathBuf,
     velocity_mps: f64,
     stimulus: String,
+    /// What the Stevens parameters rate: `rms` or `amplitude`.
+    stimulus_measure: String,
+    units: std::collections::BTreeMap<&'static str, &'static str>,
     curves: Vec<CurveOut>,
 }
 
@@ -87,6 +91,7 @@ impl PredictReport {
             .map(|p| PointOut {
                 freq_hz: p.freq_hz,
                 accel: p.accel,
+                accel_rms: p.accel_rms,
                 accel_wk: p.accel_wk,
                 dci: p.dci.raw,
                 dci_rounded: p.dci.rounded,
@@ -106,14 +111,23 @@ impl PredictReport {
 
 impl Report for PredictReport {
     fn rows(&self) -> Rows {
-        let mut r =
-            Rows::new(&["input", "freq_hz", "accel", "dci", "dci_rounded", "flags", "accel_wk"]);
+        let mut r = Rows::new(&[
+            "input",
+            "freq_hz",
+            "accel",
+            "accel_rms",
+            "dci",
+            "dci_rounded",
+            "flags",
+            "accel_wk",
+        ]);
         for c in &self.curves {
             for p in &c.points {
                 r.rows.push(vec![
                     Cell::Text(c.input.clone()),
                     Cell::Num(p.freq_hz),
                     Cell::Num(p.accel),
+                    Cell::Num(p.accel_rms),
                     Cell::Num(p.dci),
                     Cell::Num(p.dci_rounded),
                     Cell::Text(p.flags.clone()),
@@ -189,6 +203,15 @@ pub fn run(a: Args) -> Result<()> {
         stevens: a.stevens.clone(),
         velocity_mps: a.velocity,
         stimulus: a.stimulus.clone(),
+        stimulus_measure: model.stimulus().to_string(),
+        units: [
+            ("freq_hz", "Hz"),
+            ("accel", "m/s² amplitude (rad/s² for an angular stimulus)"),
+            ("accel_rms", "m/s² r.m.s."),
+            ("accel_wk", "m/s² r.m.s., ISO 2631-1 Wk-weighted"),
+            ("dci", "Table 5 scale"),
+        ]
+        .into(),
         curves: curves.iter().map(PredictReport::curve).collect(),
     };
     a.out.write(a.format, &report)

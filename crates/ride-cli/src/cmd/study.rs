@@ -56,14 +56,23 @@ struct StudyReport {
 
 impl Report for StudyReport {
     fn rows(&self) -> Rows {
-        let mut r =
-            Rows::new(&["variant", "freq_hz", "accel", "accel_wk", "dci", "dci_rounded", "flags"]);
+        let mut r = Rows::new(&[
+            "variant",
+            "freq_hz",
+            "accel",
+            "accel_rms",
+            "accel_wk",
+            "dci",
+            "dci_rounded",
+            "flags",
+        ]);
         for v in &self.results {
             for p in &v.curve.points {
                 r.rows.push(vec![
                     Cell::Text(v.name.clone()),
                     Cell::Num(p.freq_hz),
                     Cell::Num(p.accel),
+                    Cell::Num(p.accel_rms),
                     Cell::Num(p.accel_wk),
                     Cell::Num(p.dci.raw),
                     Cell::Num(p.dci.rounded),
