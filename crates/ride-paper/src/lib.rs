@@ -11,6 +11,7 @@
 //! | [`full_vehicle`] | 8–10: body and seat-occupant transmissibilities; Table 3: modes |
 //! | [`prediction`] | 11–13: seat acceleration and predicted DCI; `iso2631`: Stevens beside ISO 2631-1 |
 //! | [`road`] | `roadC`: an ISO 8608 class C road (beyond the paper) |
+//! | [`readings`] | no figure: the readings of the paper a careful reader would give beside ours |
 //!
 //! Each figure is a [`ride::table::Figure`]: a table and a plot description, which `ride-cli`
 //! renders. This crate reads the fixtures (and, for [`check`], the committed figure files); it
@@ -29,6 +30,7 @@ pub mod check;
 pub mod full_vehicle;
 pub mod prediction;
 pub mod quarter_car;
+pub mod readings;
 pub mod report;
 pub mod road;
 pub mod stevens;
@@ -128,7 +130,7 @@ pub struct FigureSet {
 /// The figure groups, by the id users select them with.
 pub const FIGURE_IDS: &[&str] = &[
     "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "table3", "fig11", "fig12",
-    "fig13", "iso2631", "roadC",
+    "fig13", "iso2631", "roadC", "readings",
 ];
 
 /// Whether figure `id` is selected by `only` (a prefix either way: `fig0` selects fig04–fig09,
@@ -182,6 +184,9 @@ pub fn figures(fx: &Fixtures, only: Option<&str>) -> Result<FigureSet> {
         let (f, s) = prediction::figures(fx)?;
         figs.extend(f.into_iter().filter(|f| want(&f.id)));
         summary.prediction = Some(s);
+    }
+    if want("readings") {
+        summary.readings = Some(readings::readings(fx)?);
     }
     if want("roadC") {
         let (f, s) = road::road_c(fx)?;

@@ -141,6 +141,11 @@ fn seat_accel(v: &Vehicle, g: &FrequencyGrid) -> Result<Vec<f64>> {
         .collect())
 }
 
+/// Seat vertical acceleration for heave input at 0.05 m/s at one frequency, m/s².
+pub(crate) fn seat_accel_at(v: &Vehicle, f: f64) -> Result<f64> {
+    Ok(seat_accel(v, &FrequencyGrid::from_list(vec![f])?)?[0])
+}
+
 /// The Table 4 vehicle without top mounts: Kelvin-Voigt corners, same hub masses.
 pub fn without_top_mounts(doc: &VehicleDoc) -> VehicleDoc {
     let mut no_tm = doc.clone();
@@ -164,9 +169,7 @@ fn wheel_hop(doc: &VehicleDoc) -> Result<WheelHopSummary> {
             .ok_or_else(|| crate::Error::Fixture("no mode is dominated by `wheel_fl`".into()))
     };
     let (f_with, f_without) = (hop(&v)?, hop(&kv)?);
-    let at = |x: &Vehicle, f: f64| -> Result<f64> {
-        Ok(seat_accel(x, &FrequencyGrid::from_list(vec![f])?)?[0])
-    };
+    let at = seat_accel_at;
     let (aw, ak, ak_same) = (at(&v, f_with)?, at(&kv, f_without)?, at(&kv, f_with)?);
     Ok(WheelHopSummary {
         definition: "seat vertical acceleration, heave input at 0.05 m/s, at the front wheel-hop natural frequency of the vehicle with top mounts, divided by that of the vehicle without (Kelvin-Voigt corners, same hub masses) at the same frequency".into(),

@@ -7,7 +7,7 @@ use rayon::prelude::*;
 use ride::grid::FrequencyGrid;
 use ride::response::{frf, golden_max, peak};
 use ride::table::{Figure, Plot, Scale, Table};
-use ride::vehicle::{Override, VehicleDoc};
+use ride::vehicle::{Override, Vehicle, VehicleDoc};
 
 /// The two quarter cars: fixture stem, summary key, Figure 7's panel and label.
 const CARS: [(&str, &str, &str); 2] = [
@@ -56,12 +56,12 @@ fn dampings() -> Vec<f64> {
 }
 
 /// The band in which the wheel-hop peak is sought: 5–30 Hz.
-fn hop_band() -> Result<FrequencyGrid> {
+pub(crate) fn hop_band() -> Result<FrequencyGrid> {
     grid(5.0, 30.0, 0.05)
 }
 
 /// The quarter car of `doc` with suspension damping `c`.
-fn with_damping(doc: &VehicleDoc, c: f64) -> ride::Result<ride::vehicle::Vehicle> {
+fn with_damping(doc: &VehicleDoc, c: f64) -> ride::Result<Vehicle> {
     let mut d = doc.clone();
     d.set(&Override::number("suspension.damping", c))?;
     d.build()
@@ -78,17 +78,38 @@ fn wheel_hop_peak(doc: &VehicleDoc, c: f64, band: &FrequencyGrid) -> Result<(f64
 /// golden-section search to 0.1 N·s/m: (damping, peak).
 fn optimal_damping(doc: &VehicleDoc, scan: &[(f64, f64)]) -> Result<(f64, f64)> {
     let band = hop_band()?;
+    refine_optimum(doc, scan, &|v| Ok(peak(v, &v.input("heave")?, "wheel", &band)?.magnitude))
+}
+
+/// A criterion to minimise over the damping: a number per quarter car.
+pub(crate) type Criterion<'a> = dyn Fn(&Vehicle) -> ride::Result<f64> + Sync + 'a;
+
+/// Refines the smallest value of a damping scan by golden-section search between its
+/// neighbours, to 0.1 N·s/m: (damping, value). A minimum at an end of the scan is returned as
+/// it is.
+fn refine_optimum(
+    doc: &VehicleDoc,
+    scan: &[(f64, f64)],
+    criterion: &Criterion<'_>,
+) -> Result<(f64, f64)> {
     let k = (0..scan.len()).min_by(|&a, &b| scan[a].1.total_cmp(&scan[b].1)).unwrap_or(0);
     if k == 0 || k == scan.len() - 1 {
         return Ok(scan[k]);
     }
-    let mut neg = |c: f64| -> ride::Result<f64> {
-        let v = with_damping(doc, c)?;
-        Ok(-peak(&v, &v.input("heave")?, "wheel", &band)?.magnitude)
-    };
+    let mut neg = |c: f64| -> ride::Result<f64> { Ok(-criterion(&with_damping(doc, c)?)?) };
     let (lo, hi) = (scan[k - 1].0, scan[k + 1].0);
     let (c, m) = golden_max(&mut neg, lo, hi, 0.05 / (lo + hi))?;
     Ok((c, -m))
+}
+
+/// The damping of `doc` that minimises `criterion` over Figure 7's dampings (scanned in
+/// parallel), refined: (damping, value).
+pub(crate) fn optimum(doc: &VehicleDoc, criterion: &Criterion<'_>) -> Result<(f64, f64)> {
+    let scan: Vec<(f64, f64)> = dampings()
+        .par_iter()
+        .map(|&c| Ok((c, criterion(&with_damping(doc, c)?)?)))
+        .collect::<Result<_>>()?;
+    refine_optimum(doc, &scan, criterion)
 }
 
 /// One panel of Figure 7 (wheel magnitude over damping and frequency) and its damping summary.

@@ -227,9 +227,93 @@ fn prediction_rows() -> Vec<ReportRow> {
     ]
 }
 
+/// The readings a careful reader would give beside the headline rows (`docs/reproduction.md`).
+fn readings_rows() -> Vec<ReportRow> {
+    use crate::summary::ReadingsSummary;
+    fn r(
+        f: fn(&ReadingsSummary) -> Vec<f64>,
+    ) -> impl Fn(&Summary) -> Option<Vec<f64>> + Send + Sync + 'static {
+        move |s: &Summary| s.readings.as_ref().map(f)
+    }
+    vec![
+        ReportRow::new(
+            "Table 3 body heave / pitch / roll, model transmissibility peaks (Hz), what the rig measures",
+            "Table 3 (four-post rig)",
+            "1.75 / 2 / 2.5",
+            2,
+            r(|x| x.body_peak_hz.to_vec()),
+        ),
+        ReportRow::new(
+            "body heave / pitch / roll natural frequency with the suspension dampers removed (Hz)",
+            "Table 3: the series damper stiffens the corners",
+            "–",
+            2,
+            r(|x| x.body_modes_without_dampers_hz.to_vec()),
+        ),
+        ReportRow::new(
+            "Fig. 9b: seat / body pitch, largest ratio, at (Hz), below 1 above (Hz)",
+            "§3.3: transmissibility rises at ≈ 6 Hz, isolation later",
+            "≈ 6 Hz, then < 1",
+            2,
+            r(|x| {
+                let p = x.relative_pitch;
+                vec![p.max_ratio, p.max_ratio_hz, p.below_one_above_hz]
+            }),
+        ),
+        ReportRow::new(
+            "optimal damping, Maxwell quarter car with Table 1's 32 kg hub (N·s/m)",
+            "§3.2, Fig. 7b",
+            "≈ 1700",
+            0,
+            r(|x| vec![x.optimal_damping_hub_32kg_ns_per_m]),
+        ),
+        ReportRow::new(
+            "optimal damping, Maxwell quarter car, wheel-velocity peak (N·s/m)",
+            "§3.2, Fig. 7b",
+            "≈ 1700",
+            0,
+            r(|x| vec![x.optimal_damping_wheel_velocity_ns_per_m]),
+        ),
+        ReportRow::new(
+            "seat acceleration at the wheel hop, with / without top mount, each car at its own wheel hop",
+            "abstract, §3.4",
+            "≈ 3",
+            2,
+            |s| {
+                Some(vec![
+                    s.prediction.as_ref()?.wheel_hop_seat_accel.ratio_at_each_models_own_wheel_hop,
+                ])
+            },
+        ),
+        ReportRow::new(
+            "seat acceleration at the wheel hop, with / without top mount, 100 N·s/m tyre damping",
+            "abstract, §3.4 (tyre damping not given)",
+            "≈ 3",
+            2,
+            r(|x| vec![x.wheel_hop_ratio_with_tyre_damping]),
+        ),
+        ReportRow::new(
+            "change of the seat acceleration at the 13.26 Hz wheel hop with 100 N·s/m tyre damping (%)",
+            "not given; docs/model.md \"Tyre damping\"",
+            "–",
+            1,
+            r(|x| vec![100.0 * x.seat_accel_change_at_wheel_hop_with_tyre_damping]),
+        ),
+        ReportRow::new(
+            "wheel-hop body transmissibility, full vehicle: magnitude, at (Hz)",
+            "§3.2, Fig. 6a (measured car)",
+            "≈ 0.4",
+            2,
+            r(|x| {
+                vec![x.full_vehicle_wheel_hop_body_transmissibility, x.full_vehicle_wheel_hop_hz]
+            }),
+        ),
+    ]
+}
+
 /// Every row of the report, in order.
 pub fn rows() -> Vec<ReportRow> {
-    [stevens_rows(), quarter_car_rows(), table3_rows(), prediction_rows()]
+    [stevens_rows(), quarter_car_rows(), table3_rows(), prediction_rows(), readings_rows()]
         .into_iter()
         .flatten()
         .collect()

@@ -27,6 +27,9 @@ pub struct Summary {
     /// The class C road at 20 m/s (beyond the paper).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub random_road: Option<RoadSummary>,
+    /// Readings of the paper beside the headline comparison.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub readings: Option<ReadingsSummary>,
 }
 
 impl Summary {
@@ -44,6 +47,7 @@ impl Summary {
         take(&mut self.table3, newer.table3);
         take(&mut self.prediction, newer.prediction);
         take(&mut self.random_road, newer.random_road);
+        take(&mut self.readings, newer.readings);
     }
 }
 
@@ -290,4 +294,43 @@ pub struct RoadSummary {
     pub with_top_mount: Rms,
     /// Without top mounts.
     pub without_top_mount: Rms,
+}
+
+/// Figure 9b relative to the body: seat pitch over body pitch, pitch input.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RelativePitch {
+    /// The largest ratio.
+    pub max_ratio: f64,
+    /// Where it is, Hz.
+    pub max_ratio_hz: f64,
+    /// The first frequency above that where the seat pitches less than the body, Hz.
+    pub below_one_above_hz: f64,
+}
+
+/// The readings of `readings.rs`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReadingsSummary {
+    /// Body heave, pitch and roll transmissibility peaks (heave, pitch, roll input), Hz: what a
+    /// four-post rig measures.
+    pub body_peak_hz: [f64; 3],
+    /// Body heave, pitch and roll natural frequencies with the suspension dampers removed, Hz.
+    pub body_modes_without_dampers_hz: [f64; 3],
+    /// Figure 9b relative to the body.
+    pub relative_pitch: RelativePitch,
+    /// Optimal damping of the Maxwell quarter car with Table 1's 32 kg hub, N·s/m.
+    pub optimal_damping_hub_32kg_ns_per_m: f64,
+    /// Optimal damping of the Maxwell quarter car for the wheel-velocity peak, N·s/m.
+    pub optimal_damping_wheel_velocity_ns_per_m: f64,
+    /// The tyre damping of the next two readings, N·s/m per tyre.
+    pub tyre_damping_ns_per_m: f64,
+    /// Relative change of the seat acceleration at the front wheel hop with that tyre damping.
+    pub seat_accel_change_at_wheel_hop_with_tyre_damping: f64,
+    /// The wheel-hop ratio (with / without top mounts) with that tyre damping.
+    pub wheel_hop_ratio_with_tyre_damping: f64,
+    /// Body heave transmissibility of the full vehicle at its wheel-hop peak, m/m.
+    pub full_vehicle_wheel_hop_body_transmissibility: f64,
+    /// Where that peak is, Hz.
+    pub full_vehicle_wheel_hop_hz: f64,
 }
