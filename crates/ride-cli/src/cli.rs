@@ -48,6 +48,10 @@ pub enum Command {
     Predict(cmd::predict::Args),
     /// Run a study file of variants (named, swept or full-factorial) and compare them.
     Study(cmd::study::Args),
+    /// Constrained design optimisation on a random road: minimise a metric over free keys.
+    Optimize(cmd::optimize::Args),
+    /// The trade-off front between two metrics over free keys (comfort against road holding).
+    Pareto(cmd::optimize::ParetoArgs),
 }
 
 /// A flag whose value cannot be used: printed like any error, but exit code 2.

@@ -57,7 +57,7 @@ fn usage_errors_exit_2_and_input_errors_exit_1() {
     for args in [
         &["frf", "fixtures/vehicles/none.toml"][..],
         &["frf", MX, "--set", "seat.mass=-1"],
-        &["random-road", MX, "--speed", "20"],
+        &["predict", MX, "--stevens", "fixtures/stevens/synthetic-params.csv"],
     ] {
         assert_eq!(code(args), Some(1), "ride {args:?}");
     }
@@ -100,6 +100,137 @@ fn a_two_factor_study_writes_csv_that_readers_parse() {
         })
         .collect();
     assert!(names.iter().any(|v| v == "front.damping=3000,seat.mount_damping=300"), "{names:?}");
+}
+
+#[test]
+fn road_holding_channels_metrics_and_optimisation() {
+    // frf --channels adds <channel>_mag and _phase_deg per unit road input
+    let s = ok(&["frf", MX, "--freqs", "0.01,13", "--channels", "tyre_force,suspension_travel"]);
+    let (head, rows) = parse_csv(&s);
+    let k = head.iter().position(|h| h == "tyre_force_mag").unwrap();
+    // static limit: the whole corner moves with the road, the dynamic tyre force is m·ω² per m
+    let m = 45.0 + 225.0 + 20.0;
+    let expected = m * (2.0 * std::f64::consts::PI * 0.01f64).powi(2);
+    assert!((rows[0][k] / expected - 1.0).abs() < 1e-3, "{} vs {expected}", rows[0][k]);
+    assert!(head.contains(&"suspension_travel_phase_deg".to_string()));
+    fails(
+        &["frf", MX, "--channels", "tyre_force_fl"],
+        &["--channels", "tyre_force_fl", "tyre_force"],
+    );
+    // random-road on both models, with the road-holding keys
+    let q: serde_json::Value =
+        serde_json::from_str(&ok(&["random-road", MX, "--speed", "20"])).unwrap();
+    for key in [
+        "seat_accel_rms",
+        "seat_accel_rms_wk",
+        "body_accel_rms",
+        "suspension_travel_rms",
+        "tyre_force_rms",
+        "tyre_load_ratio",
+    ] {
+        assert!(q[key].as_f64().unwrap() > 0.0, "{key}");
+    }
+    let f: serde_json::Value =
+        serde_json::from_str(&ok(&["random-road", FV, "--speed", "20", "--points", "400"]))
+            .unwrap();
+    for corner in ["fl", "rl", "rr", "fr"] {
+        assert!(f["tyre_load_ratio"][corner].as_f64().unwrap() > 0.0, "{corner}");
+    }
+    // optimize and pareto
+    let o: serde_json::Value = serde_json::from_str(&ok(&[
+        "optimize",
+        MX,
+        "--free",
+        "suspension.damping=300:6000",
+        "--objective",
+        "seat_accel_rms",
+        "--constraint",
+        "suspension_travel_rms<=0.01",
+        "--speed",
+        "20",
+        "--points",
+        "200",
+    ]))
+    .unwrap();
+    assert_eq!(o["constraints"][0]["satisfied"], true);
+    assert!(o["values"]["suspension.damping"].as_f64().unwrap() > 300.0);
+    let p = ok(&[
+        "pareto",
+        MX,
+        "--free",
+        "suspension.damping=300:6000",
+        "--objectives",
+        "seat_accel_rms,tyre_load_ratio",
+        "--points", "5", "--speed", "20", "--road-points", "200",
+    ]);
+    assert!(p.starts_with("suspension.damping,seat_accel_rms,tyre_load_ratio\n"), "{p}");
+    fails(
+        &[
+            "optimize",
+            MX,
+            "--free",
+            "suspension.nope=1:2",
+            "--objective",
+            "seat_accel_rms",
+            "--speed",
+            "20",
+        ],
+        &["suspension.nope"],
+    );
+    fails(
+        &[
+            "optimize",
+            MX,
+            "--free",
+            "suspension.damping=2:1",
+            "--objective",
+            "seat_accel_rms",
+            "--speed",
+            "20",
+        ],
+        &["LO < HI"],
+    );
+    fails(
+        &[
+            "optimize",
+            MX,
+            "--free",
+            "suspension.damping=1:2",
+            "--objective",
+            "comfort",
+            "--speed",
+            "20",
+        ],
+        &["metric `comfort`"],
+    );
+    fails(
+        &[
+            "optimize",
+            MX,
+            "--free",
+            "suspension.damping=1:2",
+            "--objective",
+            "seat_accel_rms",
+            "--constraint",
+            "x<3",
+            "--speed",
+            "20",
+        ],
+        &["--constraint", "METRIC<=LIMIT"],
+    );
+    fails(
+        &[
+            "pareto",
+            MX,
+            "--free",
+            "suspension.damping=1:2",
+            "--objectives",
+            "seat_accel_rms",
+            "--speed",
+            "20",
+        ],
+        &["--objectives", "exactly two"],
+    );
 }
 
 const MX: &str = "fixtures/vehicles/quarter-car-maxwell.toml";
@@ -417,7 +548,7 @@ fn decompose_and_random_road() {
         "--format",
         "csv",
     ]);
-    assert!(csv.starts_with("freq_hz,road_psd,seat_accel_psd\n"));
+    assert!(csv.starts_with("freq_hz,road_psd,seat_accel_psd,body_accel_psd,"), "{}", &csv[..80]);
     fails(&["decompose", "--track", "0", "--wheelbase", "2.6", "0", "0", "0", "0"], &["track = 0"]);
     fails(&["random-road", FV, "--class", "Q", "--speed", "20"], &["road class `Q`"]);
     fails(&["random-road", FV, "--speed=-3"], &["--speed", "speed = -3"]);
@@ -426,7 +557,6 @@ fn decompose_and_random_road() {
         &["--f-min", "f_min = 60"],
     );
     fails(&["random-road", FV, "--speed", "nan"], &["--speed"]);
-    fails(&["random-road", MX, "--speed", "20"], &["full_vehicle"]);
     // correlated tracks lie between the two bounds
     let rms = |t: &str| -> f64 {
         let j: serde_json::Value = serde_json::from_str(&ok(&[

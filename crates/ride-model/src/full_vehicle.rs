@@ -334,6 +334,76 @@ impl FullVehicle {
         b
     }
 
+    /// The static tyre loads (N, compression positive) at FL, RL, RR, FR under gravity
+    /// ([`crate::GRAVITY`] on every mass), from the static equilibrium K·x = f of the whole
+    /// model: the roll bar and the seat's position share the weight out as they would on scales.
+    /// Maxwell corners carry no static load (a damper in series), their springs do.
+    ///
+    /// # Errors
+    /// [`crate::ModelError::Modal`] if the static stiffness is singular.
+    pub fn static_tyre_loads(&self) -> Result<[f64; 4]> {
+        let sys = self.assemble(MaxwellForm::Condensed)?;
+        let n = sys.dofs().len();
+        let f: Vec<f64> = sys
+            .dofs()
+            .iter()
+            .map(|d| if d.unit == Unit::Metre { -crate::GRAVITY * d.inertia } else { 0.0 })
+            .collect();
+        let kinv = ride_solver::inverse(sys.stiffness())
+            .map_err(|e| crate::ModelError::Modal(format!("static equilibrium: {e}")))?;
+        let x: Vec<f64> = (0..n).map(|i| (0..n).map(|j| kinv[(i, j)] * f[j]).sum()).collect();
+        let p = &self.0;
+        let kt = [
+            p.front.tyre_stiffness,
+            p.rear.tyre_stiffness,
+            p.rear.tyre_stiffness,
+            p.front.tyre_stiffness,
+        ];
+        // DOF order of `builder`: wheels 6..10 in FL, RL, RR, FR
+        Ok(std::array::from_fn(|w| -kt[w] * x[6 + w]))
+    }
+
+    /// The output channels (`crate::channels`): `seat_accel` (the occupant's vertical
+    /// acceleration), `body_accel` (body heave at the centre of gravity), and per corner
+    /// `suspension_travel_xx` (the body point above the hub minus the hub) and `tyre_force_xx`
+    /// (with its static load), for xx in fl, rl, rr, fr.
+    ///
+    /// # Errors
+    /// As [`FullVehicle::static_tyre_loads`].
+    pub fn channels(&self) -> Result<Vec<crate::Channel>> {
+        use crate::channels::{accel, travel, tyre_force};
+        let p = &self.0;
+        let g = &p.geometry;
+        let loads = self.static_tyre_loads()?;
+        // DOF order of `builder`: seat 0–2, body heave 3, pitch 4, roll 5, wheels 6–9
+        let corners = [
+            ("fl", g.cg_to_front_axle, g.cg_to_left_wheels, &p.front),
+            ("rl", -g.cg_to_rear_axle, g.cg_to_left_wheels, &p.rear),
+            ("rr", -g.cg_to_rear_axle, -g.cg_to_right_wheels, &p.rear),
+            ("fr", g.cg_to_front_axle, -g.cg_to_right_wheels, &p.front),
+        ];
+        let mut out = vec![accel("seat_accel", 0), accel("body_accel", 3)];
+        for (w, (name, x, y, _)) in corners.iter().enumerate() {
+            // ISO 8855: the body point at (x, y) moves by heave − x·pitch + y·roll
+            out.push(travel(
+                &format!("suspension_travel_{name}"),
+                &[(3, 1.0), (4, -x), (5, *y)],
+                6 + w,
+            ));
+        }
+        for (w, (name, _, _, axle)) in corners.iter().enumerate() {
+            out.push(tyre_force(
+                &format!("tyre_force_{name}"),
+                6 + w,
+                w,
+                axle.tyre_stiffness,
+                axle.tyre_damping,
+                loads[w],
+            ));
+        }
+        Ok(out)
+    }
+
     /// Assembles M, C, K (and the Maxwell terms) in the given form.
     ///
     /// # Errors

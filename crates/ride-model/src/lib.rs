@@ -41,12 +41,14 @@
 
 pub mod assembly;
 pub mod calibrate;
+pub mod channels;
 mod full_vehicle;
 pub mod modal;
 mod quarter_car;
 
 pub use assembly::{Dof, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
 pub use calibrate::{CalibrationReport, calibrate};
+pub use channels::{Channel, Term};
 pub use full_vehicle::{
     Axle, AxleId, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, RollBarLever,
     Seat, SprungBody,
@@ -88,6 +90,9 @@ pub enum ModelError {
     #[error("calibration failed: {0}")]
     Calibration(String),
 }
+
+/// Standard gravity, m/s² (static wheel loads).
+pub const GRAVITY: f64 = 9.81;
 
 /// Result type of this crate.
 pub type Result<T> = std::result::Result<T, ModelError>;

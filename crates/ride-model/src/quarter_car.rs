@@ -156,6 +156,22 @@ impl QuarterCar {
         b
     }
 
+    /// The output channels (`crate::channels`): `seat_accel`, `body_accel`,
+    /// `suspension_travel` (body minus wheel) and `tyre_force`, whose static value is the whole
+    /// corner's weight (m_w + m_b + m_s)·g.
+    pub fn channels(&self) -> Vec<crate::Channel> {
+        use crate::channels::{accel, travel, tyre_force};
+        let p = &self.0;
+        // DOF order of `builder`: wheel 0, body 1, seat 2; one road input
+        let load = (p.wheel.mass + p.body.mass + p.seat.mass) * crate::GRAVITY;
+        vec![
+            accel("seat_accel", 2),
+            accel("body_accel", 1),
+            travel("suspension_travel", &[(1, 1.0)], 0),
+            tyre_force("tyre_force", 0, 0, p.tyre.stiffness, p.tyre.damping, load),
+        ]
+    }
+
     /// Assembles M, C, K (and the Maxwell terms) in the given form.
     ///
     /// # Errors

@@ -15,7 +15,8 @@
 //! | [`sweep`] | one-factor parameter sweeps in parallel over values |
 //! | [`modes`] | modal analysis and calibration of vehicle files |
 //! | [`pipeline`] | seat accelerations and the predicted DCI per frequency (section 3.4) |
-//! | [`random_road`] | seat acceleration PSD and r.m.s. on ISO 8608 random roads |
+//! | [`random_road`] | PSD and r.m.s. of every output channel on ISO 8608 random roads, metrics |
+//! | [`optimize`] | constrained design optimisation and comfort–road-holding fronts |
 //! | [`table`] | tables and plot descriptions |
 //!
 //! # Example
@@ -50,6 +51,7 @@
 mod error;
 pub mod grid;
 pub mod modes;
+pub mod optimize;
 pub mod perception;
 pub mod pipeline;
 pub mod random_road;

@@ -1,34 +1,85 @@
-//! Seat response to an ISO 8608 random road: the one-sided PSD of seat vertical acceleration
-//! built from the four single-wheel responses, with the wheelbase delay.
+//! Response to an ISO 8608 random road: the one-sided PSD and r.m.s. of every output channel
+//! (seat and body acceleration, suspension travel, dynamic tyre force; `ride_model::channels`),
+//! built from the single-wheel responses, with the wheelbase delay.
 //!
-//! With H_w the seat bounce receptance to a unit displacement at wheel w, τ = wheelbase/V and
-//! G(f) the temporal road PSD of one track:
+//! With T_w a channel's receptance to a unit displacement at wheel w, τ = wheelbase/V and G(f)
+//! the temporal road PSD of one track:
 //!
-//! - independent tracks: S_a(f) = (2πf)⁴·G(f)·(|H_fl + H_rl·e^(−j2πfτ)|² + |H_fr + H_rr·e^(−j2πfτ)|²);
-//! - identical tracks: S_a(f) = (2πf)⁴·G(f)·|H_fl + H_fr + (H_rl + H_rr)·e^(−j2πfτ)|²;
-//! - tracks with correlation coefficient ρ: S_a = (2πf)⁴·G·(|H_L|² + |H_R|² + 2ρ·Re(H_L·H_R*)),
-//!   with H_L = H_fl + H_rl·e^(−j2πfτ) and H_R = H_fr + H_rr·e^(−j2πfτ), which gives the two
-//!   bounds above at ρ = 0 and 1.
+//! - independent tracks: S(f) = G(f)·(|T_fl + T_rl·e^(−j2πfτ)|² + |T_fr + T_rr·e^(−j2πfτ)|²);
+//! - identical tracks: S(f) = G(f)·|T_fl + T_fr + (T_rl + T_rr)·e^(−j2πfτ)|²;
+//! - tracks with correlation coefficient ρ: S = G·(|T_L|² + |T_R|² + 2ρ·Re(T_L·T_R*)), with
+//!   T_L = T_fl + T_rl·e^(−j2πfτ) and T_R = T_fr + T_rr·e^(−j2πfτ), which gives the two bounds
+//!   above at ρ = 0 and 1;
+//! - the quarter car: S(f) = G(f)·|T|², one track.
 //!
 //! The r.m.s. are integrated by the trapezoidal rule on a log-spaced grid over the intersection
 //! of the requested band with the road's temporal band [V·n_min, V·n_max]; the default of 4000
-//! points changes the r.m.s. by less than 0.1 % when doubled (a test checks it).
+//! points changes the r.m.s. by less than 0.1 % when doubled (a test checks it), and a test
+//! checks the quarter car against the exact (Lyapunov) r.m.s. on a white road velocity.
 
 use crate::grid::{FrequencyGrid, Spacing};
-use crate::response::{par_map_freqs, physical_dof};
+use crate::response::par_map_freqs;
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
-use ride_model::{C64, MaxwellForm};
+use ride_model::{C64, Channel, MaxwellForm};
 use ride_psycho::iso2631::{Weighting, weighted_rms_from_psd};
 use ride_psycho::stevens::{Motion, Prediction, StevensModel};
 use ride_road::spectrum::{Iso8608, Tracks, wheelbase_delay};
+use serde::Serialize;
+use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
 /// Default number of log-spaced frequencies.
 pub const DEFAULT_POINTS: usize = 4000;
 
+/// A random road and how to integrate over it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadSettings {
+    /// The road's spectrum.
+    pub road: Iso8608,
+    /// Speed, m/s.
+    pub speed: f64,
+    /// How the left and right tracks relate (the full vehicle).
+    pub tracks: Tracks,
+    /// Lowest frequency, Hz (the band is also limited to the road's band at this speed).
+    pub f_min: f64,
+    /// Highest frequency, Hz.
+    pub f_max: f64,
+    /// Number of log-spaced frequencies.
+    pub points: usize,
+}
+
+impl RoadSettings {
+    /// `road` at `speed` on independent tracks, 0.5–80 Hz, [`DEFAULT_POINTS`].
+    pub fn new(road: Iso8608, speed: f64) -> Self {
+        Self {
+            road,
+            speed,
+            tracks: Tracks::Independent,
+            f_min: 0.5,
+            f_max: 80.0,
+            points: DEFAULT_POINTS,
+        }
+    }
+}
+
+/// One channel's PSD and r.m.s. on the road.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChannelPsd {
+    /// The channel's name.
+    pub name: String,
+    /// Its unit (the PSD's is its square per Hz).
+    pub unit: &'static str,
+    /// One-sided PSD per frequency, unit²/Hz.
+    pub psd: Vec<f64>,
+    /// R.m.s. over the band, unit.
+    pub rms: f64,
+    /// The channel's static value (a tyre's static load, N), where it has one.
+    pub static_value: Option<f64>,
+}
+
 /// The result of a random-road run.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RandomRoad {
     /// Frequencies, Hz (log-spaced over the effective band).
     pub freq_hz: Vec<f64>,
@@ -42,62 +93,183 @@ pub struct RandomRoad {
     pub seat_accel_rms_wk: f64,
     /// The effective band, Hz.
     pub band_hz: (f64, f64),
+    /// Every output channel.
+    pub channels: Vec<ChannelPsd>,
 }
 
-/// Seat vertical acceleration PSD of a full vehicle at `speed` (m/s) on `road`.
-///
-/// # Errors
-/// [`Error::Settings`] for a quarter car, a non-positive speed, or a requested band that misses
-/// the road's temporal band; [`Error::Model`] for a singular system.
-pub fn seat_response(
-    vehicle: &Vehicle,
-    road: &Iso8608,
-    speed: f64,
-    tracks: Tracks,
-    f_min: f64,
-    f_max: f64,
-    points: usize,
-) -> Result<RandomRoad> {
-    let fv = vehicle.as_full_vehicle("random-road")?;
-    let tau = wheelbase_delay(
-        fv.params().geometry.cg_to_front_axle + fv.params().geometry.cg_to_rear_axle,
-        speed,
-    )?;
-    let (lo, hi) = road.temporal_band(speed);
-    let (a, b) = (f_min.max(lo), f_max.min(hi));
+/// A road-holding or comfort metric: one number, or one per corner of the full vehicle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Metric {
+    /// One value.
+    Value(f64),
+    /// One value per corner (`fl`, `rl`, `rr`, `fr`).
+    Corners(BTreeMap<String, f64>),
+}
+
+/// The metric names of [`RandomRoad::metrics`]; a full-vehicle corner metric is also read as
+/// `NAME.fl` … and `NAME.max`.
+pub const METRICS: [&str; 6] = [
+    "seat_accel_rms",
+    "seat_accel_rms_wk",
+    "body_accel_rms",
+    "suspension_travel_rms",
+    "tyre_force_rms",
+    "tyre_load_ratio",
+];
+
+impl RandomRoad {
+    /// The channel called `name`.
+    pub fn channel(&self, name: &str) -> Option<&ChannelPsd> {
+        self.channels.iter().find(|c| c.name == name)
+    }
+
+    /// Every metric of [`METRICS`]: r.m.s. of the seat (unweighted and Wk) and body
+    /// accelerations (m/s²), of the suspension travel (m) and the dynamic tyre force (N), and
+    /// the tyre load ratio (dynamic tyre force r.m.s. over the static load).
+    pub fn metrics(&self) -> BTreeMap<&'static str, Metric> {
+        let one = |n: &str| self.channel(n).map_or(f64::NAN, |c| c.rms);
+        let corner = |prefix: &str, f: &dyn Fn(&ChannelPsd) -> f64| -> Metric {
+            if let Some(c) = self.channel(prefix) {
+                return Metric::Value(f(c));
+            }
+            Metric::Corners(
+                ["fl", "rl", "rr", "fr"]
+                    .iter()
+                    .filter_map(|k| {
+                        self.channel(&format!("{prefix}_{k}")).map(|c| (k.to_string(), f(c)))
+                    })
+                    .collect(),
+            )
+        };
+        let ratio = |c: &ChannelPsd| c.static_value.map_or(f64::NAN, |s| c.rms / s);
+        BTreeMap::from([
+            ("seat_accel_rms", Metric::Value(self.seat_accel_rms)),
+            ("seat_accel_rms_wk", Metric::Value(self.seat_accel_rms_wk)),
+            ("body_accel_rms", Metric::Value(one("body_accel"))),
+            ("suspension_travel_rms", corner("suspension_travel", &|c| c.rms)),
+            ("tyre_force_rms", corner("tyre_force", &|c| c.rms)),
+            ("tyre_load_ratio", corner("tyre_force", &ratio)),
+        ])
+    }
+
+    /// One metric by name: a [`METRICS`] name, and for a corner metric of the full vehicle
+    /// `NAME.fl` (`.rl`, `.rr`, `.fr`) or `NAME.max`, the worst corner.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] for an unknown name, listing the valid ones.
+    pub fn metric(&self, name: &str) -> Result<f64> {
+        let (base, corner) = name.split_once('.').map_or((name, None), |(b, c)| (b, Some(c)));
+        let m = self.metrics();
+        let unknown = || {
+            Error::Settings(format!(
+                "metric `{name}`: expected one of {} (a corner metric of the full vehicle as NAME.fl, .rl, .rr, .fr or .max)",
+                METRICS.join(", ")
+            ))
+        };
+        match (m.get(base).ok_or_else(unknown)?, corner) {
+            (Metric::Value(v), None) => Ok(*v),
+            (Metric::Corners(c), Some("max")) => {
+                Ok(c.values().copied().fold(f64::NEG_INFINITY, f64::max))
+            }
+            (Metric::Corners(c), Some(k)) => c.get(k).copied().ok_or_else(unknown),
+            _ => Err(unknown()),
+        }
+    }
+}
+
+/// The checked band of a run: the requested band within the road's at this speed.
+fn band(s: &RoadSettings) -> Result<FrequencyGrid> {
+    let (f_min, f_max) = (s.f_min, s.f_max);
     if !(f_min.is_finite() && f_max.is_finite()) || f_min >= f_max {
         return Err(Error::Settings(format!(
             "f_min = {f_min} Hz must be below f_max = {f_max} Hz"
         )));
     }
+    let (lo, hi) = s.road.temporal_band(s.speed);
+    let (a, b) = (f_min.max(lo), f_max.min(hi));
     if a >= b {
         return Err(Error::Settings(format!(
-            "the band {f_min}–{f_max} Hz misses the road's band {lo:.4}–{hi:.4} Hz at {speed} m/s"
+            "the band {f_min}–{f_max} Hz misses the road's band {lo:.4}–{hi:.4} Hz at {} m/s",
+            s.speed
         )));
     }
-    let grid = FrequencyGrid::new(a, b, points, Spacing::Log)?;
+    FrequencyGrid::new(a, b, s.points, Spacing::Log)
+}
+
+/// The vehicle's output channels.
+///
+/// # Errors
+/// [`Error::Model`] if the full vehicle's static equilibrium cannot be solved.
+pub fn channels(v: &Vehicle) -> Result<Vec<Channel>> {
+    Ok(match v {
+        Vehicle::QuarterCar(q) => q.channels(),
+        Vehicle::FullVehicle(f) => f.channels()?,
+    })
+}
+
+/// Every channel's PSD and r.m.s. on the road of `s`, for either model.
+///
+/// # Errors
+/// [`Error::Road`] for a non-positive speed; [`Error::Settings`] for a requested band that
+/// misses the road's temporal band; [`Error::Model`] for a singular system.
+pub fn road_response(vehicle: &Vehicle, s: &RoadSettings) -> Result<RandomRoad> {
+    let tau = match vehicle {
+        Vehicle::FullVehicle(fv) => {
+            let g = &fv.params().geometry;
+            wheelbase_delay(g.cg_to_front_axle + g.cg_to_rear_axle, s.speed)?
+        }
+        Vehicle::QuarterCar(_) => wheelbase_delay(1.0, s.speed)?,
+    };
+    let grid = band(s)?;
+    let chans = channels(vehicle)?;
     let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let seat = physical_dof(&sys, "seat_bounce")?;
-    let psd = par_map_freqs(&sys, grid.freqs(), |h, f| {
+    let four = sys.road_inputs().len() == 4;
+    let rows = par_map_freqs(&sys, grid.freqs(), |h, f| {
         let w = 2.0 * PI * f;
         let x = h.receptance(w)?;
-        let hw: [C64; 4] = std::array::from_fn(|k| x[(seat, k)]);
+        let g = s.road.temporal_psd(f, s.speed);
         let d = C64::from_polar(1.0, -w * tau);
-        // wheel order FL, RL, RR, FR; each track drives its front wheel and, τ later, its rear one
-        let gain = tracks.gain(hw[0] + hw[1] * d, hw[3] + hw[2] * d);
-        Ok(w.powi(4) * road.temporal_psd(f, speed) * gain)
+        Ok(chans
+            .iter()
+            .map(|c| {
+                let t = |k: usize| c.per_input(w, x, k);
+                // wheel order FL, RL, RR, FR; each track drives its front wheel and, τ later,
+                // its rear one
+                let gain = if four {
+                    s.tracks.gain(t(0) + t(1) * d, t(3) + t(2) * d)
+                } else {
+                    t(0).norm_sqr()
+                };
+                g * gain
+            })
+            .collect::<Vec<f64>>())
     })?;
     let freqs = grid.freqs().to_vec();
-    let road_psd: Vec<f64> = freqs.iter().map(|f| road.temporal_psd(*f, speed)).collect();
-    let rms = weighted_rms_from_psd(None, &freqs, &psd)?;
-    let rms_wk = weighted_rms_from_psd(Some(Weighting::Wk), &freqs, &psd)?;
+    let mut out = Vec::with_capacity(chans.len());
+    for (k, c) in chans.iter().enumerate() {
+        let psd: Vec<f64> = rows.iter().map(|r| r[k]).collect();
+        let rms = weighted_rms_from_psd(None, &freqs, &psd)?;
+        out.push(ChannelPsd {
+            name: c.name.clone(),
+            unit: c.unit,
+            psd,
+            rms,
+            static_value: c.static_value,
+        });
+    }
+    let seat = out
+        .iter()
+        .find(|c| c.name == "seat_accel")
+        .ok_or_else(|| Error::Settings("the model has no seat_accel channel".into()))?;
     Ok(RandomRoad {
+        road_psd: freqs.iter().map(|f| s.road.temporal_psd(*f, s.speed)).collect(),
+        seat_accel_psd: seat.psd.clone(),
+        seat_accel_rms: seat.rms,
+        seat_accel_rms_wk: weighted_rms_from_psd(Some(Weighting::Wk), &freqs, &seat.psd)?,
+        band_hz: (grid.min(), grid.max()),
         freq_hz: freqs,
-        road_psd,
-        seat_accel_psd: psd,
-        seat_accel_rms: rms,
-        seat_accel_rms_wk: rms_wk,
-        band_hz: (a, b),
+        channels: out,
     })
 }
 

@@ -96,6 +96,57 @@ pub fn frf(vehicle: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> Res
     })
 }
 
+/// The complex response of one output channel to an input pattern, per frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelFrf {
+    /// The channel (`seat_accel`, `tyre_force_fl`, …; `ride_model::channels`).
+    pub name: String,
+    /// The channel's unit; the response is per metre of road input.
+    pub unit: &'static str,
+    /// One value per frequency of the grid.
+    pub values: Vec<C64>,
+}
+
+/// The responses of the named output channels to `input` over `grid`, per unit road
+/// displacement: m/s² per m for accelerations, m/m for travel, N/m for tyre forces.
+///
+/// # Errors
+/// [`Error::Settings`] for a channel the model does not have, listing its channels;
+/// [`Error::Model`] for a singular system.
+pub fn channel_frf(
+    vehicle: &Vehicle,
+    input: &InputPattern,
+    grid: &FrequencyGrid,
+    names: &[String],
+) -> Result<Vec<ChannelFrf>> {
+    let all = crate::random_road::channels(vehicle)?;
+    let chosen: Vec<&ride_model::Channel> = names
+        .iter()
+        .map(|n| {
+            all.iter().find(|c| &c.name == n).ok_or_else(|| {
+                let known: Vec<&str> = all.iter().map(|c| c.name.as_str()).collect();
+                Error::Settings(format!("channel `{n}`: expected one of {}", known.join(", ")))
+            })
+        })
+        .collect::<Result<_>>()?;
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let u: Vec<C64> = input.weights.iter().map(|w| C64::new(*w, 0.0)).collect();
+    let rows = par_map_freqs(&sys, grid.freqs(), |h, f| {
+        let w = 2.0 * PI * f;
+        let x = h.receptance(w)?;
+        Ok(chosen.iter().map(|c| c.response(w, x, &u)).collect::<Vec<C64>>())
+    })?;
+    Ok(chosen
+        .iter()
+        .enumerate()
+        .map(|(k, c)| ChannelFrf {
+            name: c.name.clone(),
+            unit: c.unit,
+            values: rows.iter().map(|r| r[k]).collect(),
+        })
+        .collect())
+}
+
 /// A resonance peak of one DOF's magnitude.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Peak {

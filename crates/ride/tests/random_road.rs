@@ -1,7 +1,7 @@
 //! Seat response to ISO 8608 random roads: grid convergence, the track bounds and an
 //! independent composition of the single-wheel responses.
 
-use ride::random_road::{DEFAULT_POINTS, seat_response, third_octave_rms};
+use ride::random_road::{DEFAULT_POINTS, RoadSettings, road_response, third_octave_rms};
 use ride::vehicle::{Vehicle, VehicleDoc};
 use ride_model::{C64, Harmonic, MaxwellForm};
 use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
@@ -21,9 +21,30 @@ fn table4() -> Vehicle {
 fn rms_converges_when_the_grid_is_doubled() {
     let v = table4();
     let road = Iso8608::class(RoadClass::C);
-    let a = seat_response(&v, &road, 20.0, Tracks::Independent, 0.5, 80.0, DEFAULT_POINTS).unwrap();
-    let b =
-        seat_response(&v, &road, 20.0, Tracks::Independent, 0.5, 80.0, 2 * DEFAULT_POINTS).unwrap();
+    let a = road_response(
+        &v,
+        &RoadSettings {
+            road,
+            speed: 20.0,
+            tracks: Tracks::Independent,
+            f_min: 0.5,
+            f_max: 80.0,
+            points: DEFAULT_POINTS,
+        },
+    )
+    .unwrap();
+    let b = road_response(
+        &v,
+        &RoadSettings {
+            road,
+            speed: 20.0,
+            tracks: Tracks::Independent,
+            f_min: 0.5,
+            f_max: 80.0,
+            points: 2 * DEFAULT_POINTS,
+        },
+    )
+    .unwrap();
     for (x, y) in [(a.seat_accel_rms, b.seat_accel_rms), (a.seat_accel_rms_wk, b.seat_accel_rms_wk)]
     {
         assert!((x / y - 1.0).abs() < 1e-3, "{x} vs {y}");
@@ -39,8 +60,30 @@ fn psd_is_the_composition_of_single_wheel_responses() {
     let road = Iso8608::class(RoadClass::B);
     let speed = 15.0;
     let tau = (0.89 + 1.57) / speed;
-    let r = seat_response(&v, &road, speed, Tracks::Identical, 1.0, 30.0, 50).unwrap();
-    let q = seat_response(&v, &road, speed, Tracks::Independent, 1.0, 30.0, 50).unwrap();
+    let r = road_response(
+        &v,
+        &RoadSettings {
+            road,
+            speed,
+            tracks: Tracks::Identical,
+            f_min: 1.0,
+            f_max: 30.0,
+            points: 50,
+        },
+    )
+    .unwrap();
+    let q = road_response(
+        &v,
+        &RoadSettings {
+            road,
+            speed,
+            tracks: Tracks::Independent,
+            f_min: 1.0,
+            f_max: 30.0,
+            points: 50,
+        },
+    )
+    .unwrap();
     let sys = v.system(MaxwellForm::Explicit).unwrap();
     let mut h = Harmonic::new(&sys);
     for k in [0, 17, 49] {
@@ -61,16 +104,12 @@ fn psd_is_the_composition_of_single_wheel_responses() {
 #[test]
 fn third_octave_bands_add_up_to_the_total() {
     let v = table4();
-    let r = seat_response(
-        &v,
-        &Iso8608::class(RoadClass::C),
-        20.0,
-        Tracks::Independent,
-        0.89,
-        56.0,
-        DEFAULT_POINTS,
-    )
-    .unwrap();
+    let s = RoadSettings {
+        f_min: 0.89,
+        f_max: 56.0,
+        ..RoadSettings::new(Iso8608::class(RoadClass::C), 20.0)
+    };
+    let r = road_response(&v, &s).unwrap();
     let bands = third_octave_rms(&r, 1.0, 50.0);
     let total: f64 = bands.iter().map(|b| b.1 * b.1).sum::<f64>().sqrt();
     // bands 1–50 Hz cover 0.891–56.2 Hz, nearly the whole band
@@ -81,11 +120,148 @@ fn third_octave_bands_add_up_to_the_total() {
 fn bad_random_road_input_is_an_error() {
     let v = table4();
     let road = Iso8608::class(RoadClass::C);
-    assert!(seat_response(&v, &road, 0.0, Tracks::Independent, 0.5, 80.0, 100).is_err());
-    assert!(seat_response(&v, &road, 20.0, Tracks::Independent, 80.0, 0.5, 100).is_err());
     assert!(
-        seat_response(&v, &road, 20.0, Tracks::Independent, 70.0, 80.0, 100).is_err(),
+        road_response(
+            &v,
+            &RoadSettings {
+                road,
+                speed: 0.0,
+                tracks: Tracks::Independent,
+                f_min: 0.5,
+                f_max: 80.0,
+                points: 100
+            }
+        )
+        .is_err()
+    );
+    assert!(
+        road_response(
+            &v,
+            &RoadSettings {
+                road,
+                speed: 20.0,
+                tracks: Tracks::Independent,
+                f_min: 80.0,
+                f_max: 0.5,
+                points: 100
+            }
+        )
+        .is_err()
+    );
+    assert!(
+        road_response(
+            &v,
+            &RoadSettings {
+                road,
+                speed: 20.0,
+                tracks: Tracks::Independent,
+                f_min: 70.0,
+                f_max: 80.0,
+                points: 100
+            }
+        )
+        .is_err(),
         "band misses 0.22–56.6 Hz"
     );
-    assert!(seat_response(&v, &road, f64::NAN, Tracks::Independent, 0.5, 80.0, 100).is_err());
+    assert!(
+        road_response(
+            &v,
+            &RoadSettings {
+                road,
+                speed: f64::NAN,
+                tracks: Tracks::Independent,
+                f_min: 0.5,
+                f_max: 80.0,
+                points: 100
+            }
+        )
+        .is_err()
+    );
+}
+
+/// The exact r.m.s. of the Maxwell quarter car (Table 2) on a road whose velocity is white
+/// (waviness 2), from the Lyapunov equation of an independent, hand-written state-space model:
+/// [seat_accel, body_accel, suspension_travel, tyre_force].
+fn lyapunov_rms(p: &ride_model::QuarterCarParams, gv: f64) -> [f64; 4] {
+    use ride_model::{C64, Matrix};
+    let (mw, mb, ms) = (p.wheel.mass, p.body.mass, p.seat.mass);
+    let (kt, k1, c) = (p.tyre.stiffness, p.suspension.stiffness, p.suspension.damping);
+    let kd = p.suspension.top_mount_stiffness.unwrap();
+    let (ks, cs) = (p.seat.stiffness, p.seat.damping);
+    // state [e_w, e_b, e_s, e_n, v_w, v_b, v_s]: displacements relative to the road (e_n the
+    // node between damper and top mount), absolute velocities; input w = road velocity
+    let n = 7;
+    let mut a = vec![vec![0.0; n]; n];
+    for (i, v) in [(0, 4), (1, 5), (2, 6), (3, 4)] {
+        a[i][v] = 1.0;
+    }
+    // node: c(ṙ − ż_w) = k_d(z_b − r)
+    a[3][1] += kd / c;
+    a[3][3] -= kd / c;
+    // wheel: −k_t e_w + k1(e_b − e_w) + k_d(e_b − e_n)
+    a[4][0] = (-kt - k1) / mw;
+    a[4][1] = (k1 + kd) / mw;
+    a[4][3] = -kd / mw;
+    // body: −k1(e_b − e_w) − k_d(e_b − e_n) + k_s(e_s − e_b) + c_s(v_s − v_b)
+    a[5][0] = k1 / mb;
+    a[5][1] = (-k1 - kd - ks) / mb;
+    a[5][2] = ks / mb;
+    a[5][3] = kd / mb;
+    a[5][5] = -cs / mb;
+    a[5][6] = cs / mb;
+    // seat: −k_s(e_s − e_b) − c_s(v_s − v_b)
+    a[6][1] = ks / ms;
+    a[6][2] = -ks / ms;
+    a[6][5] = cs / ms;
+    a[6][6] = -cs / ms;
+    let b = [-1.0, -1.0, -1.0, -1.0, 0.0, 0.0, 0.0];
+    // A P + P Aᵀ = −B q Bᵀ with q = G_v / 2 (one-sided white PSD G_v), as (I⊗A + A⊗I) vec P
+    let q = gv / 2.0;
+    let l = Matrix::from_fn(n * n, n * n, |r, col| {
+        let (i, j, k, m) = (r / n, r % n, col / n, col % n);
+        let mut v = 0.0;
+        if j == m {
+            v += a[i][k];
+        }
+        if i == k {
+            v += a[j][m];
+        }
+        C64::new(v, 0.0)
+    });
+    let rhs = Matrix::from_fn(n * n, 1, |r, _| C64::new(-q * b[r / n] * b[r % n], 0.0));
+    let pv = ride_solver::solve(&l, &rhs).unwrap();
+    let pm = |i: usize, j: usize| pv[(i * n + j, 0)].re;
+    let var = |c: &[f64]| -> f64 {
+        (0..n).map(|i| (0..n).map(|j| c[i] * pm(i, j) * c[j]).sum::<f64>()).sum()
+    };
+    [
+        var(&a[6]),
+        var(&a[5]),
+        var(&[-1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]),
+        var(&[-kt, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]),
+    ]
+    .map(f64::sqrt)
+}
+
+#[test]
+fn quarter_car_rms_agrees_with_the_lyapunov_solution_on_a_white_road_velocity() {
+    // waviness 2: G(f) = G_d(n0)·n0²·V/f², so the road velocity PSD (2πf)²·G is white
+    let p = ride_model::QuarterCarParams::table2(2000.0);
+    let v = ride::vehicle::Vehicle::QuarterCar(p.check().unwrap());
+    let (gd, n0, speed) = (256e-6, 0.1, 20.0);
+    let road = Iso8608::new(gd, 2.0, 1e-4, 100.0).unwrap();
+    let s = RoadSettings {
+        f_min: 2e-3,
+        f_max: 2000.0,
+        points: 20_000,
+        ..RoadSettings::new(road, speed)
+    };
+    let r = road_response(&v, &s).unwrap();
+    let exact = lyapunov_rms(&p, (2.0 * std::f64::consts::PI).powi(2) * gd * n0 * n0 * speed);
+    for (name, e) in
+        ["seat_accel", "body_accel", "suspension_travel", "tyre_force"].iter().zip(exact)
+    {
+        let got = r.channel(name).unwrap().rms;
+        assert!((got / e - 1.0).abs() < 0.005, "{name}: {got} against the exact {e}");
+    }
 }

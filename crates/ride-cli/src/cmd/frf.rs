@@ -18,6 +18,11 @@ pub struct Args {
     input: String,
     #[command(flatten)]
     grid: GridArgs,
+    /// Output channels to add, comma separated: seat_accel, body_accel, suspension_travel and
+    /// tyre_force (quarter car); seat_accel, body_accel, suspension_travel_fl/rl/rr/fr and
+    /// tyre_force_fl/rl/rr/fr (full vehicle). Units and signs are in docs/model.md.
+    #[arg(long, value_delimiter = ',')]
+    channels: Vec<String>,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
     format: Format,
@@ -110,5 +115,16 @@ pub fn run(a: Args) -> Result<()> {
     let input = v.input(&a.input).map_err(|e| usage("--input", e))?;
     let grid = a.grid.grid()?;
     let r = ride::response::frf(&v, &input, &grid)?;
-    a.out.write(a.format, &FrfReport::new(a.model.model.clone(), a.input.clone(), &r))
+    let mut report = FrfReport::new(a.model.model.clone(), a.input.clone(), &r);
+    if !a.channels.is_empty() {
+        let ch = ride::response::channel_frf(&v, &input, &grid, &a.channels)
+            .map_err(|e| usage("--channels", e))?;
+        report.dofs.extend(ch.iter().map(|c| DofResponse {
+            name: c.name.clone(),
+            unit: format!("{}/m", c.unit),
+            magnitude: c.values.iter().map(|z| z.norm()).collect(),
+            phase_deg: c.values.iter().map(|z| z.arg().to_degrees()).collect(),
+        }));
+    }
+    a.out.write(a.format, &report)
 }

@@ -9,8 +9,10 @@ pub mod frf;
 pub mod iso2631;
 pub mod make_fixtures;
 pub mod modes;
+pub mod optimize;
 pub mod predict;
 pub mod random_road;
+pub mod road_args;
 pub mod study;
 pub mod sweep;
 
@@ -32,5 +34,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::RandomRoad(a) => random_road::run(a),
         Command::Predict(a) => predict::run(a),
         Command::Study(a) => study::run(a),
+        Command::Optimize(a) => optimize::run(a),
+        Command::Pareto(a) => optimize::run_pareto(a),
     }
 }

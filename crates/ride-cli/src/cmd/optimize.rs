@@ -1,0 +1,226 @@
+//! `ride optimize` and `ride pareto`: constrained design optimisation and the trade-off front
+//! between two metrics, on a random road (`ride::optimize`).
+
+use super::road_args::RoadArgs;
+use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
+use crate::output::{Cell, Report, Rows};
+use anyhow::Result;
+use ride::grid::{FrequencyGrid, Spacing};
+use ride::optimize::{
+    Constraint, Evaluator, FreeKey, FrontPoint, Optimum, Problem, optimize, pareto,
+};
+use ride::pipeline::Settings;
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// The flags both commands share.
+#[derive(Debug, clap::Args)]
+pub struct Common {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// A free key and its bounds, KEY=LO:HI (repeatable), e.g. suspension.damping=500:5000.
+    #[arg(long, required = true, value_name = "KEY=LO:HI")]
+    free: Vec<String>,
+    /// A constraint METRIC<=VALUE (repeatable), e.g. suspension_travel_rms<=0.01.
+    #[arg(long, value_name = "METRIC<=VALUE")]
+    constraint: Vec<String>,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// Fitted Stevens parameters, for the metric dci_mean (heave input, 1–15 Hz, 0.25 Hz steps).
+    #[arg(long)]
+    stevens: Option<PathBuf>,
+}
+
+/// The flags of `ride optimize`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    common: Common,
+    /// The metric to minimise: a random-road metric (seat_accel_rms, seat_accel_rms_wk,
+    /// body_accel_rms, suspension_travel_rms, tyre_force_rms, tyre_load_ratio; NAME.fl … or
+    /// NAME.max for a full-vehicle corner) or dci_mean.
+    #[arg(long)]
+    objective: String,
+    /// Number of log-spaced frequencies of the road integration.
+    #[arg(long, default_value_t = 1000)]
+    points: usize,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "json")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// The flags of `ride pareto`.
+#[derive(Debug, clap::Args)]
+pub struct ParetoArgs {
+    #[command(flatten)]
+    common: Common,
+    /// The two metrics, A,B (each as for `optimize --objective`).
+    #[arg(long, value_delimiter = ',', required = true)]
+    objectives: Vec<String>,
+    /// Designs on the front.
+    #[arg(long, default_value_t = 15)]
+    points: usize,
+    /// Number of log-spaced frequencies of the road integration.
+    #[arg(long, default_value_t = 1000)]
+    road_points: usize,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// The problem of the flags (the objective is filled in by each command).
+fn problem(c: &Common, objective: &str, road_points: usize) -> Result<Problem> {
+    let free = c
+        .free
+        .iter()
+        .map(|f| FreeKey::parse(f).map_err(|e| usage("--free", e)))
+        .collect::<Result<_>>()?;
+    let constraints = c
+        .constraint
+        .iter()
+        .map(|s| Constraint::parse(s).map_err(|e| usage("--constraint", e)))
+        .collect::<Result<_>>()?;
+    let stevens = match &c.stevens {
+        Some(p) => {
+            let grid = FrequencyGrid::new(1.0, 15.0, 57, Spacing::Linear)?;
+            Some((ride::perception::read_model(p)?, Settings::new(grid)))
+        }
+        None => None,
+    };
+    let evaluator = Evaluator { road: c.road.settings(road_points)?, stevens };
+    Ok(Problem { doc: c.model.doc()?, free, objective: objective.into(), constraints, evaluator })
+}
+
+/// Metric and key errors found on the base design are usage errors.
+fn usage_of(e: ride::Error) -> anyhow::Error {
+    match e {
+        ride::Error::Override { .. } => usage("--free", e),
+        ride::Error::Settings(ref m) if m.starts_with("metric") || m.starts_with("no free key") => {
+            usage("--objective, --constraint", e)
+        }
+        other => other.into(),
+    }
+}
+
+/// The result of `ride optimize`.
+#[derive(Debug, Serialize)]
+struct OptimizeReport {
+    values: BTreeMap<String, f64>,
+    objective: ride::optimize::ObjectiveValue,
+    constraints: Vec<ride::optimize::ConstraintValue>,
+    evaluations: usize,
+    skipped: Vec<String>,
+}
+
+impl Report for OptimizeReport {
+    fn rows(&self) -> Rows {
+        let mut r = Rows::new(&["name", "value", "limit", "satisfied"]);
+        for (k, v) in &self.values {
+            r.rows.push(vec![
+                Cell::Text(k.clone()),
+                Cell::Num(*v),
+                Cell::Text(String::new()),
+                Cell::Text(String::new()),
+            ]);
+        }
+        r.rows.push(vec![
+            Cell::Text(self.objective.name.clone()),
+            Cell::Num(self.objective.value),
+            Cell::Text(String::new()),
+            Cell::Text(String::new()),
+        ]);
+        for c in &self.constraints {
+            r.rows.push(vec![
+                Cell::Text(c.name.clone()),
+                Cell::Num(c.value),
+                Cell::Num(c.limit),
+                Cell::Text(c.satisfied.to_string()),
+            ]);
+        }
+        r
+    }
+}
+
+/// Runs `ride optimize`.
+pub fn run(a: Args) -> Result<()> {
+    let p = problem(&a.common, &a.objective, a.points)?;
+    let o: Optimum = optimize(&p).map_err(usage_of)?;
+    for s in o.skipped.iter().take(5) {
+        eprintln!("warning: skipped the design {s}");
+    }
+    let report = OptimizeReport {
+        values: o.values.into_iter().collect(),
+        objective: o.objective,
+        constraints: o.constraints,
+        evaluations: o.evaluations,
+        skipped: o.skipped,
+    };
+    a.out.write(a.format, &report)
+}
+
+/// The result of `ride pareto`.
+#[derive(Debug, Serialize)]
+struct ParetoReport {
+    keys: Vec<String>,
+    objectives: [String; 2],
+    front: Vec<FrontPoint>,
+    evaluations: usize,
+}
+
+impl ParetoReport {
+    fn table(&self) -> Table {
+        let mut cols: Vec<&str> = self.keys.iter().map(String::as_str).collect();
+        cols.extend(self.objectives.iter().map(String::as_str));
+        let mut t = Table::new(&cols);
+        for p in &self.front {
+            let mut row: Vec<f64> = p.values.iter().map(|v| v.1).collect();
+            row.extend(p.metrics);
+            t.push(row);
+        }
+        t
+    }
+}
+
+impl Report for ParetoReport {
+    fn rows(&self) -> Rows {
+        Rows::from(&self.table())
+    }
+    fn figure(&self) -> Option<Figure> {
+        let [a, b] = &self.objectives;
+        Some(Figure {
+            id: "pareto".into(),
+            title: format!("Trade-off front: {a} against {b} over {}", self.keys.join(", ")),
+            table: self.table(),
+            plot: Plot::lines(
+                b.clone(),
+                vec![Series { markers: true, ..Series::line(a, "non-dominated designs") }],
+                b.clone(),
+                a.clone(),
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        })
+    }
+}
+
+/// Runs `ride pareto`.
+pub fn run_pareto(a: ParetoArgs) -> Result<()> {
+    let [oa, ob] = <[String; 2]>::try_from(a.objectives.clone()).map_err(|v| {
+        usage("--objectives", format!("{} metric(s) given: expected exactly two, A,B", v.len()))
+    })?;
+    let p = problem(&a.common, &oa, a.road_points)?;
+    let (front, evaluations) = pareto(&p, &oa, &ob, a.points).map_err(usage_of)?;
+    let report = ParetoReport {
+        keys: p.free.iter().map(|f| f.key.clone()).collect(),
+        objectives: [oa, ob],
+        front,
+        evaluations,
+    };
+    a.out.write(a.format, &report)
+}

@@ -1,0 +1,102 @@
+//! Output channels beyond the DOFs: the quantities a ride engineer trades against each other,
+//! comfort (accelerations), road holding (dynamic tyre force) and working space (suspension
+//! travel), each a linear combination of DOF and road-input responses.
+//!
+//! A channel's value at angular frequency ω is Σ c(jω)·X_i + Σ c(jω)·u_w with, for each term, a
+//! polynomial c(s) = c₀ + c₁·s + c₂·s² in s = jω: an acceleration is s²·X, a suspension travel
+//! the body point minus the hub, a tyre force k_t(u − z_w) + c_t·s·(u − z_w).
+//!
+//! | channel | unit | sign |
+//! |---|---|---|
+//! | `seat_accel` | m/s² | the occupant's vertical acceleration, up positive |
+//! | `body_accel` | m/s² | the body's vertical acceleration (at the centre of gravity), up positive |
+//! | `suspension_travel[_xx]` | m | body point above the hub minus the hub: extension positive |
+//! | `tyre_force[_xx]` | N | the dynamic tyre force k_t(z_r − z_w) (+ c_t ż), compression positive |
+//!
+//! `_xx` is the corner of the full vehicle: `fl`, `rl`, `rr`, `fr`.
+
+use crate::{C64, Matrix};
+
+/// What a term of a channel acts on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Term {
+    /// The DOF of this index.
+    Dof(usize),
+    /// The road input of this index.
+    Road(usize),
+}
+
+/// An output channel (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Channel {
+    /// Its name, for example `tyre_force_fl`.
+    pub name: String,
+    /// Its SI unit.
+    pub unit: &'static str,
+    /// The terms: what each acts on and its polynomial [c₀, c₁, c₂] in jω.
+    pub terms: Vec<(Term, [f64; 3])>,
+    /// The static value the dynamic one is compared with, where there is one: the static tyre
+    /// load (N) of a tyre force.
+    pub static_value: Option<f64>,
+}
+
+impl Channel {
+    /// The channel's response at `omega` (rad/s) to the road inputs `u`, given the receptance
+    /// `x` (DOFs × road inputs) of the system at that frequency.
+    pub fn response(&self, omega: f64, x: &Matrix<C64>, u: &[C64]) -> C64 {
+        let s = C64::new(0.0, omega);
+        self.terms
+            .iter()
+            .map(|(t, c)| {
+                let coeff = c[0] + s * c[1] + s * s * c[2];
+                coeff
+                    * match *t {
+                        Term::Dof(i) => (0..u.len()).map(|w| x[(i, w)] * u[w]).sum::<C64>(),
+                        Term::Road(w) => u[w],
+                    }
+            })
+            .sum()
+    }
+
+    /// The channel's receptance to road input `w` alone (unit displacement there).
+    pub fn per_input(&self, omega: f64, x: &Matrix<C64>, w: usize) -> C64 {
+        let mut u = vec![C64::new(0.0, 0.0); x.ncols()];
+        u[w] = C64::new(1.0, 0.0);
+        self.response(omega, x, &u)
+    }
+}
+
+/// An acceleration channel of one DOF.
+pub(crate) fn accel(name: &str, dof: usize) -> Channel {
+    Channel {
+        name: name.into(),
+        unit: "m/s²",
+        terms: vec![(Term::Dof(dof), [0.0, 0.0, 1.0])],
+        static_value: None,
+    }
+}
+
+/// A travel channel: `top` (point coefficients over DOFs) minus the hub DOF.
+pub(crate) fn travel(name: &str, top: &[(usize, f64)], hub: usize) -> Channel {
+    let mut terms: Vec<(Term, [f64; 3])> =
+        top.iter().map(|&(i, c)| (Term::Dof(i), [c, 0.0, 0.0])).collect();
+    terms.push((Term::Dof(hub), [-1.0, 0.0, 0.0]));
+    Channel { name: name.into(), unit: "m", terms, static_value: None }
+}
+
+/// A dynamic tyre force channel, k_t(u − z_w) + c_t·s·(u − z_w), compression positive.
+pub(crate) fn tyre_force(
+    name: &str,
+    hub: usize,
+    road: usize,
+    k: f64,
+    c: f64,
+    load: f64,
+) -> Channel {
+    Channel {
+        name: name.into(),
+        unit: "N",
+        terms: vec![(Term::Road(road), [k, c, 0.0]), (Term::Dof(hub), [-k, -c, 0.0])],
+        static_value: Some(load),
+    }
+}

@@ -1,0 +1,517 @@
+//! Constrained design optimisation and trade-off fronts on any numeric vehicle keys.
+//!
+//! A design is a value for each free key within its bounds. Its metrics come from a
+//! [`Evaluator`]: every random-road metric of [`crate::random_road::METRICS`] (full-vehicle
+//! corners as `NAME.fl` … or `NAME.max`), and `dci_mean`, the frequency-averaged predicted DCI
+//! of heave input (with Stevens parameters).
+//!
+//! ## Method
+//! The free keys are mapped to the unit box. A coarse sample of the box (64 designs; 64 per key
+//! for one key) picks the three best starts, and from each a bounded Nelder–Mead (argmin's, on
+//! the box coordinates clamped to it) minimises the objective plus an exterior penalty
+//! μ·Σ max(0, g/limit − 1)² for the constraints, with μ raised 1e2 → 1e4 → 1e6 so that the
+//! result sits on an active constraint to about 1e-6 relative. The best feasible design wins:
+//! multistart keeps a shallow local minimum from trapping it, and clamping lets it end on a
+//! bound. A design whose model cannot be built or solved is skipped and reported, never
+//! printed as NaN.
+//!
+//! [`pareto`] traces the front between two metrics by the ε-constraint method: it minimises the
+//! first subject to the second ≤ ε for ε spread evenly between the second's own optimum and its
+//! value at the first's optimum, each solve started from the previous one.
+
+use crate::pipeline::{Settings, predict_patterns};
+use crate::random_road::{RoadSettings, road_response};
+use crate::vehicle::{Override, Vehicle, VehicleDoc};
+use crate::{Error, Result};
+use argmin::core::{CostFunction, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+use rayon::prelude::*;
+use ride_psycho::stevens::{Motion, StevensModel};
+use serde::Serialize;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// A free key and its bounds, `KEY=LO:HI`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FreeKey {
+    /// Dotted key path, for example `front.damping`.
+    pub key: String,
+    /// Lower bound, in the key's unit.
+    pub lo: f64,
+    /// Upper bound.
+    pub hi: f64,
+}
+
+impl FreeKey {
+    /// Parses `KEY=LO:HI`.
+    ///
+    /// # Errors
+    /// [`Error::Override`] unless LO and HI are finite numbers with LO < HI.
+    pub fn parse(spec: &str) -> Result<Self> {
+        let bad = |m: &str| Error::Override { spec: spec.into(), message: m.into() };
+        let (key, range) = spec.split_once('=').ok_or_else(|| bad("expected KEY=LO:HI"))?;
+        let (lo, hi) = range.split_once(':').ok_or_else(|| bad("expected KEY=LO:HI"))?;
+        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+        let (lo, hi) =
+            num(lo).zip(num(hi)).ok_or_else(|| bad("LO and HI must be finite numbers"))?;
+        if lo >= hi {
+            return Err(bad("expected LO < HI"));
+        }
+        Ok(Self { key: key.trim().into(), lo, hi })
+    }
+}
+
+/// A constraint `METRIC<=LIMIT`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Constraint {
+    /// The metric.
+    pub metric: String,
+    /// Its upper limit, in the metric's unit.
+    pub limit: f64,
+}
+
+impl Constraint {
+    /// Parses `METRIC<=LIMIT`.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] unless the form is right and LIMIT is a finite number > 0.
+    pub fn parse(spec: &str) -> Result<Self> {
+        let bad = || {
+            Error::Settings(format!(
+                "constraint `{spec}`: expected METRIC<=LIMIT with a finite LIMIT > 0, for example suspension_travel_rms<=0.01"
+            ))
+        };
+        let (m, l) = spec.split_once("<=").ok_or_else(bad)?;
+        let limit: f64 = l.trim().parse().map_err(|_| bad())?;
+        if !(limit.is_finite() && limit > 0.0) || m.trim().is_empty() {
+            return Err(bad());
+        }
+        Ok(Self { metric: m.trim().into(), limit })
+    }
+}
+
+/// Computes metrics of a design's vehicle.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    /// The random road of the road metrics.
+    pub road: RoadSettings,
+    /// Stevens parameters and prediction settings for `dci_mean`, if given.
+    pub stevens: Option<(StevensModel, Settings)>,
+}
+
+impl Evaluator {
+    /// Checks that every name is a metric this evaluator can compute for `v`.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] naming the first unknown metric.
+    pub fn check(&self, v: &Vehicle, names: &[&str]) -> Result<()> {
+        self.evaluate(v, names).map(|_| ())
+    }
+
+    /// The metrics `names` of vehicle `v`.
+    ///
+    /// # Errors
+    /// [`Error::Settings`] for an unknown metric, or `dci_mean` without Stevens parameters;
+    /// any error of the road response or the prediction.
+    pub fn evaluate(&self, v: &Vehicle, names: &[&str]) -> Result<Vec<f64>> {
+        let road = if names.iter().any(|n| *n != "dci_mean") {
+            Some(road_response(v, &self.road)?)
+        } else {
+            None
+        };
+        names
+            .iter()
+            .map(|n| match (*n, &road) {
+                ("dci_mean", _) => {
+                    let (model, s) = self.stevens.as_ref().ok_or_else(|| {
+                        Error::Settings("metric `dci_mean` needs Stevens parameters".into())
+                    })?;
+                    Ok(predict_patterns(v, &[Motion::Heave], model, s)?.remove(0).mean_dci())
+                }
+                (n, Some(r)) => r.metric(n),
+                (n, None) => Err(Error::Settings(format!("metric `{n}` has no road"))),
+            })
+            .collect()
+    }
+}
+
+/// A design optimisation problem.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    /// The base vehicle file.
+    pub doc: VehicleDoc,
+    /// The free keys.
+    pub free: Vec<FreeKey>,
+    /// The metric to minimise.
+    pub objective: String,
+    /// The constraints.
+    pub constraints: Vec<Constraint>,
+    /// How metrics are computed.
+    pub evaluator: Evaluator,
+}
+
+/// One constraint at the optimum.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConstraintValue {
+    /// The metric.
+    pub name: String,
+    /// Its value at the optimum.
+    pub value: f64,
+    /// Its limit.
+    pub limit: f64,
+    /// Whether the value is within the limit (to 1e-6 relative).
+    pub satisfied: bool,
+}
+
+/// The named objective value.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ObjectiveValue {
+    /// The metric.
+    pub name: String,
+    /// Its value at the optimum.
+    pub value: f64,
+}
+
+/// The result of [`optimize`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Optimum {
+    /// The free keys' values, in the order given.
+    pub values: Vec<(String, f64)>,
+    /// The objective at the optimum.
+    pub objective: ObjectiveValue,
+    /// Each constraint at the optimum.
+    pub constraints: Vec<ConstraintValue>,
+    /// Designs evaluated.
+    pub evaluations: usize,
+    /// Designs skipped because their model could not be built or solved, with the reason.
+    pub skipped: Vec<String>,
+}
+
+/// Relative tolerance on a constraint's limit.
+const FEASIBLE_RTOL: f64 = 1e-6;
+
+/// Everything evaluated, shared by the sampling and the Nelder–Mead runs.
+struct Search<'a> {
+    p: &'a Problem,
+    names: Vec<&'a str>,
+    evaluations: AtomicUsize,
+    skipped: Mutex<Vec<String>>,
+    /// (box point, metrics) of every design that evaluated.
+    seen: Mutex<Vec<(Vec<f64>, Vec<f64>)>>,
+}
+
+impl<'a> Search<'a> {
+    fn new(p: &'a Problem) -> Self {
+        let mut names = vec![p.objective.as_str()];
+        names.extend(p.constraints.iter().map(|c| c.metric.as_str()));
+        Self {
+            p,
+            names,
+            evaluations: AtomicUsize::new(0),
+            skipped: Mutex::new(vec![]),
+            seen: Mutex::new(vec![]),
+        }
+    }
+
+    /// The design at box point `t` (clamped to the box).
+    fn values(&self, t: &[f64]) -> Vec<f64> {
+        self.p.free.iter().zip(t).map(|(f, t)| f.lo + t.clamp(0.0, 1.0) * (f.hi - f.lo)).collect()
+    }
+
+    /// The metrics at box point `t`, or `None` for a design that cannot be built or solved.
+    fn metrics(&self, t: &[f64]) -> Option<Vec<f64>> {
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
+        let x = self.values(t);
+        let run = || -> Result<Vec<f64>> {
+            let mut d = self.p.doc.clone();
+            for (f, v) in self.p.free.iter().zip(&x) {
+                d.set(&Override::number(&f.key, *v))?;
+            }
+            let m = self.p.evaluator.evaluate(&d.build()?, &self.names)?;
+            if m.iter().all(|v| v.is_finite()) {
+                Ok(m)
+            } else {
+                Err(Error::Settings("a metric is not finite".into()))
+            }
+        };
+        match run() {
+            Ok(m) => {
+                if let Ok(mut s) = self.seen.lock() {
+                    s.push((t.iter().map(|v| v.clamp(0.0, 1.0)).collect(), m.clone()));
+                }
+                Some(m)
+            }
+            Err(e) => {
+                if let Ok(mut s) = self.skipped.lock() {
+                    let at: Vec<String> =
+                        self.p.free.iter().zip(&x).map(|(f, v)| format!("{}={v}", f.key)).collect();
+                    s.push(format!("{}: {e}", at.join(", ")));
+                }
+                None
+            }
+        }
+    }
+
+    /// The sum of squared relative constraint violations.
+    fn violation(&self, m: &[f64]) -> f64 {
+        self.p
+            .constraints
+            .iter()
+            .zip(&m[1..])
+            .map(|(c, v)| (v / c.limit - 1.0).max(0.0).powi(2))
+            .sum()
+    }
+
+    fn feasible(&self, m: &[f64]) -> bool {
+        self.p.constraints.iter().zip(&m[1..]).all(|(c, v)| *v <= c.limit * (1.0 + FEASIBLE_RTOL))
+    }
+}
+
+/// The penalised cost of one Nelder–Mead stage.
+struct Stage<'a, 'b> {
+    search: &'b Search<'a>,
+    mu: f64,
+    scale: f64,
+}
+
+impl CostFunction for Stage<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, t: &Vec<f64>) -> std::result::Result<f64, argmin::core::Error> {
+        // outside the box: the clamped design plus a pull back inside
+        let outside: f64 = t.iter().map(|v| (v - v.clamp(0.0, 1.0)).powi(2)).sum();
+        Ok(match self.search.metrics(t) {
+            Some(m) => m[0] / self.scale + self.mu * self.search.violation(&m) + 1e3 * outside,
+            None => f64::MAX / 4.0,
+        })
+    }
+}
+
+/// A coarse sample of the unit box: 64 points for one key, 8 × 8 for two, 4³ for three, 2ⁿ above.
+fn sample(n: usize) -> Vec<Vec<f64>> {
+    let per = match n {
+        1 => 64,
+        2 => 8,
+        3 => 4,
+        _ => 2,
+    };
+    let mut pts: Vec<Vec<f64>> = vec![vec![]];
+    for _ in 0..n {
+        pts = pts
+            .into_iter()
+            .flat_map(|p| {
+                (0..per).map(move |i| {
+                    let mut q = p.clone();
+                    q.push(i as f64 / (per - 1) as f64);
+                    q
+                })
+            })
+            .collect();
+    }
+    pts
+}
+
+/// One bounded Nelder–Mead run from `start` at penalty `mu`: the best box point.
+fn nelder_mead(search: &Search<'_>, start: &[f64], mu: f64, scale: f64, size: f64) -> Vec<f64> {
+    let n = start.len();
+    let mut simplex = vec![start.to_vec()];
+    for k in 0..n {
+        let mut v = start.to_vec();
+        // step inwards from a bound
+        v[k] += if v[k] + size <= 1.0 { size } else { -size };
+        simplex.push(v);
+    }
+    let run = || -> std::result::Result<Vec<f64>, argmin::core::Error> {
+        let solver = NelderMead::new(simplex).with_sd_tolerance(1e-12)?;
+        let res = Executor::new(Stage { search, mu, scale }, solver)
+            .configure(|s| s.max_iters(150))
+            .run()?;
+        Ok(res.state().get_best_param().cloned().unwrap_or_else(|| start.to_vec()))
+    };
+    run().unwrap_or_else(|_| start.to_vec()).iter().map(|v| v.clamp(0.0, 1.0)).collect()
+}
+
+/// Minimises the objective subject to the constraints (module docs, "Method").
+///
+/// # Errors
+/// [`Error::Settings`] for an unknown metric or free key (checked on the base design), when no
+/// design could be evaluated, or when no design satisfies the constraints, naming the smallest
+/// value each violated constraint reached.
+pub fn optimize(p: &Problem) -> Result<Optimum> {
+    optimize_from(p, None)
+}
+
+/// As [`optimize`], started from `start` (box coordinates) instead of a sample of the box.
+fn optimize_from(p: &Problem, start: Option<Vec<f64>>) -> Result<Optimum> {
+    check(p)?;
+    let search = Search::new(p);
+    let starts: Vec<Vec<f64>> = match start {
+        Some(s) => vec![s],
+        None => {
+            let pts = sample(p.free.len());
+            let mut scored: Vec<(f64, Vec<f64>)> = pts
+                .par_iter()
+                .filter_map(|t| search.metrics(t).map(|m| (m[0].abs().max(1e-300), t.clone(), m)))
+                .map(|(s, t, m)| (m[0] / s + 1e3 * search.violation(&m), t))
+                .collect();
+            scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+            scored.into_iter().take(3).map(|x| x.1).collect()
+        }
+    };
+    let scale = {
+        let seen = search.seen.lock().map(|s| s.first().map(|x| x.1[0].abs())).unwrap_or(None);
+        seen.filter(|v| *v > 0.0).unwrap_or(1.0)
+    };
+    let size = if starts.len() == 1 { 0.02 } else { 0.1 };
+    starts.par_iter().for_each(|s| {
+        let mut t = s.clone();
+        for mu in [1e2, 1e4, 1e6] {
+            t = nelder_mead(&search, &t, mu, scale, size);
+        }
+    });
+    best(&search)
+}
+
+/// Checks the free keys and the metrics on the base design.
+fn check(p: &Problem) -> Result<()> {
+    if p.free.is_empty() {
+        return Err(Error::Settings("no free key: give at least one KEY=LO:HI".into()));
+    }
+    let mut d = p.doc.clone();
+    for f in &p.free {
+        if d.number(&f.key).is_none() {
+            return Err(Error::Override {
+                spec: format!("{}={}:{}", f.key, f.lo, f.hi),
+                message: format!("{} has no numeric key `{}`", p.doc.path().display(), f.key),
+            });
+        }
+        d.set(&Override::number(&f.key, 0.5 * (f.lo + f.hi)))?;
+    }
+    let mut names = vec![p.objective.as_str()];
+    names.extend(p.constraints.iter().map(|c| c.metric.as_str()));
+    p.evaluator.check(&d.build()?, &names)
+}
+
+/// The best feasible design seen, or the error that says how close the search came.
+fn best(search: &Search<'_>) -> Result<Optimum> {
+    let p = search.p;
+    let seen = search.seen.lock().map(|s| s.clone()).unwrap_or_default();
+    let skipped = search.skipped.lock().map(|s| s.clone()).unwrap_or_default();
+    if seen.is_empty() {
+        return Err(Error::Settings(format!(
+            "no design could be evaluated: {}",
+            skipped.first().map_or("", String::as_str)
+        )));
+    }
+    let Some((t, m)) =
+        seen.iter().filter(|(_, m)| search.feasible(m)).min_by(|a, b| a.1[0].total_cmp(&b.1[0]))
+    else {
+        let reached: Vec<String> = p
+            .constraints
+            .iter()
+            .enumerate()
+            .map(|(k, c)| {
+                let lo = seen.iter().map(|s| s.1[k + 1]).fold(f64::INFINITY, f64::min);
+                format!("{} reached {lo} at best (limit {})", c.metric, c.limit)
+            })
+            .collect();
+        return Err(Error::Settings(format!(
+            "the constraints cannot be met within the bounds: {}",
+            reached.join("; ")
+        )));
+    };
+    let x = search.values(t);
+    Ok(Optimum {
+        values: p.free.iter().map(|f| f.key.clone()).zip(x).collect(),
+        objective: ObjectiveValue { name: p.objective.clone(), value: m[0] },
+        constraints: p
+            .constraints
+            .iter()
+            .zip(&m[1..])
+            .map(|(c, v)| ConstraintValue {
+                name: c.metric.clone(),
+                value: *v,
+                limit: c.limit,
+                satisfied: *v <= c.limit * (1.0 + FEASIBLE_RTOL),
+            })
+            .collect(),
+        evaluations: search.evaluations.load(Ordering::Relaxed),
+        skipped,
+    })
+}
+
+/// One design of a trade-off front.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrontPoint {
+    /// The free keys' values.
+    pub values: Vec<(String, f64)>,
+    /// The two metrics.
+    pub metrics: [f64; 2],
+}
+
+/// The trade-off front between metrics `a` and `b` over the problem's free keys (its objective
+/// is ignored; its constraints hold throughout), with `points` designs, non-dominated, sorted by
+/// `b` (module docs).
+///
+/// # Errors
+/// As [`optimize`]; [`Error::Settings`] for fewer than 2 points.
+pub fn pareto(p: &Problem, a: &str, b: &str, points: usize) -> Result<(Vec<FrontPoint>, usize)> {
+    if points < 2 {
+        return Err(Error::Settings(format!("points = {points}: expected at least 2")));
+    }
+    let with = |objective: &str, extra: Option<f64>| {
+        let mut q = p.clone();
+        q.objective = objective.into();
+        if let Some(e) = extra {
+            q.constraints.push(Constraint { metric: b.into(), limit: e });
+        }
+        q
+    };
+    let opt_a = optimize(&with(a, None))?;
+    let opt_b = optimize(&with(b, None))?;
+    let eval = |o: &Optimum| -> Result<Vec<f64>> { metrics_at(p, &o.values, &[a, b]) };
+    let (ma, mb) = (eval(&opt_a)?, eval(&opt_b)?);
+    let (b_lo, b_hi) = (mb[1], ma[1]);
+    let mut evaluations = opt_a.evaluations + opt_b.evaluations;
+    let mut front = vec![FrontPoint { values: opt_b.values.clone(), metrics: [mb[0], mb[1]] }];
+    let mut start = to_box(p, &opt_b.values);
+    for k in 1..points - 1 {
+        let eps = b_lo + (b_hi - b_lo) * k as f64 / (points - 1) as f64;
+        let o = optimize_from(&with(a, Some(eps)), Some(start.clone()))
+            .or_else(|_| optimize(&with(a, Some(eps))))?;
+        evaluations += o.evaluations;
+        let m = eval(&o)?;
+        start = to_box(p, &o.values);
+        front.push(FrontPoint { values: o.values, metrics: [m[0], m[1]] });
+    }
+    front.push(FrontPoint { values: opt_a.values.clone(), metrics: [ma[0], ma[1]] });
+    Ok((non_dominated(front), evaluations))
+}
+
+/// The metrics `names` at the design `values`.
+fn metrics_at(p: &Problem, values: &[(String, f64)], names: &[&str]) -> Result<Vec<f64>> {
+    let mut d = p.doc.clone();
+    for (k, v) in values {
+        d.set(&Override::number(k, *v))?;
+    }
+    p.evaluator.evaluate(&d.build()?, names)
+}
+
+/// The box coordinates of a design.
+fn to_box(p: &Problem, values: &[(String, f64)]) -> Vec<f64> {
+    p.free.iter().zip(values).map(|(f, (_, v))| (v - f.lo) / (f.hi - f.lo)).collect()
+}
+
+/// The points no other point beats in both metrics, sorted by the second.
+pub fn non_dominated(mut pts: Vec<FrontPoint>) -> Vec<FrontPoint> {
+    pts.sort_by(|x, y| {
+        x.metrics[1].total_cmp(&y.metrics[1]).then(x.metrics[0].total_cmp(&y.metrics[0]))
+    });
+    let mut out: Vec<FrontPoint> = vec![];
+    for p in pts {
+        if out.last().is_none_or(|l| p.metrics[0] < l.metrics[0]) {
+            out.push(p);
+        }
+    }
+    out
+}

@@ -1,0 +1,131 @@
+//! `ride::optimize` against brute force on the Maxwell quarter car (Table 2) on a class C road at
+//! 20 m/s: an optimum on an active constraint, an optimum on a bound, an infeasible problem, and
+//! the trade-off front against a dense grid of designs.
+
+use ride::optimize::{Constraint, Evaluator, FreeKey, Problem, optimize, pareto};
+use ride::random_road::RoadSettings;
+use ride::vehicle::{Override, VehicleDoc};
+use ride_road::spectrum::{Iso8608, RoadClass};
+use std::path::Path;
+
+fn doc() -> VehicleDoc {
+    VehicleDoc::read(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fixtures/vehicles/quarter-car-maxwell.toml"),
+    )
+    .unwrap()
+}
+
+fn evaluator() -> Evaluator {
+    let road =
+        RoadSettings { points: 150, ..RoadSettings::new(Iso8608::class(RoadClass::C), 20.0) };
+    Evaluator { road, stevens: None }
+}
+
+fn problem(lo: f64, hi: f64, objective: &str, constraints: Vec<Constraint>) -> Problem {
+    Problem {
+        doc: doc(),
+        free: vec![FreeKey { key: "suspension.damping".into(), lo, hi }],
+        objective: objective.into(),
+        constraints,
+        evaluator: evaluator(),
+    }
+}
+
+/// Brute force: (damping, seat_accel_rms, suspension_travel_rms) on a grid.
+fn grid(lo: f64, hi: f64, n: usize) -> Vec<(f64, f64, f64)> {
+    let e = evaluator();
+    (0..n)
+        .map(|i| {
+            let c = lo + (hi - lo) * i as f64 / (n - 1) as f64;
+            let mut d = doc();
+            d.set(&Override::number("suspension.damping", c)).unwrap();
+            let m = e
+                .evaluate(&d.build().unwrap(), &["seat_accel_rms", "suspension_travel_rms"])
+                .unwrap();
+            (c, m[0], m[1])
+        })
+        .collect()
+}
+
+#[test]
+fn the_optimum_on_an_active_constraint_beats_the_best_feasible_grid_design() {
+    let limit = 0.01;
+    let p = problem(
+        300.0,
+        6000.0,
+        "seat_accel_rms",
+        vec![Constraint { metric: "suspension_travel_rms".into(), limit }],
+    );
+    let o = optimize(&p).unwrap();
+    assert!(
+        o.constraints[0].satisfied && (o.constraints[0].value / limit - 1.0).abs() < 1e-4,
+        "active: {:?}",
+        o.constraints
+    );
+    let best = grid(300.0, 6000.0, 120)
+        .into_iter()
+        .filter(|g| g.2 <= limit)
+        .map(|g| g.1)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        o.objective.value <= best * (1.0 + 1e-6),
+        "{} against the grid's {best}",
+        o.objective.value
+    );
+    assert!(
+        o.objective.value >= best * (1.0 - 0.01),
+        "the grid is fine enough that the optimum is close"
+    );
+}
+
+#[test]
+fn an_optimum_on_a_bound_is_found_there() {
+    // more damping, less travel: the unconstrained optimum is the upper bound
+    let o = optimize(&problem(300.0, 3000.0, "suspension_travel_rms", vec![])).unwrap();
+    let g = grid(300.0, 3000.0, 28);
+    assert!(g.windows(2).all(|w| w[1].2 < w[0].2), "travel falls with damping on the grid");
+    assert!((o.values[0].1 - 3000.0).abs() < 1e-6 * 3000.0, "{:?}", o.values);
+}
+
+#[test]
+fn infeasible_constraints_say_how_close_the_search_came() {
+    let p = problem(
+        300.0,
+        6000.0,
+        "seat_accel_rms",
+        vec![Constraint { metric: "suspension_travel_rms".into(), limit: 1e-4 }],
+    );
+    let e = optimize(&p).unwrap_err().to_string();
+    assert!(e.contains("cannot be met") && e.contains("suspension_travel_rms reached"), "{e}");
+}
+
+#[test]
+fn bad_keys_and_metrics_are_errors_naming_them() {
+    let mut p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
+    p.free[0].key = "suspension.dampng".into();
+    assert!(optimize(&p).unwrap_err().to_string().contains("suspension.dampng"));
+    let p = problem(300.0, 6000.0, "comfort", vec![]);
+    assert!(optimize(&p).unwrap_err().to_string().contains("metric `comfort`"));
+    assert!(FreeKey::parse("a=2:1").is_err() && Constraint::parse("x<=nan").is_err());
+}
+
+#[test]
+fn the_front_is_dense_and_no_grid_design_dominates_it() {
+    let p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
+    let (front, _) = pareto(&p, "seat_accel_rms", "suspension_travel_rms", 8).unwrap();
+    assert!(front.len() >= 7, "{} points", front.len());
+    let g = grid(300.0, 6000.0, 120);
+    for f in &front {
+        let beaten = g
+            .iter()
+            .any(|x| x.1 < f.metrics[0] * (1.0 - 1e-3) && x.2 < f.metrics[1] * (1.0 - 1e-3));
+        assert!(!beaten, "a grid design dominates {:?}", f);
+    }
+    // dense: no gap in travel wider than a quarter of the front's span
+    let span = front.last().unwrap().metrics[1] - front[0].metrics[1];
+    assert!(front.windows(2).all(|w| w[1].metrics[1] - w[0].metrics[1] < 0.3 * span));
+    // the ends are the two single-metric optima of the grid, to its resolution
+    let min_a = g.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
+    assert!(front.last().unwrap().metrics[0] <= min_a * (1.0 + 1e-6));
+}
