@@ -161,7 +161,12 @@ fn road_holding_channels_metrics_and_optimisation() {
         "suspension.damping=300:6000",
         "--objectives",
         "seat_accel_rms,tyre_load_ratio",
-        "--points", "5", "--speed", "20", "--road-points", "200",
+        "--points",
+        "5",
+        "--speed",
+        "20",
+        "--road-points",
+        "200",
     ]);
     assert!(p.starts_with("suspension.damping,seat_accel_rms,tyre_load_ratio\n"), "{p}");
     fails(

@@ -12,6 +12,11 @@
 //! f_min = 1.0                                   # Hz
 //! f_max = 15.0                                  # Hz
 //! points = 281
+//! metrics = ["suspension_travel_rms.max", "tyre_load_ratio.max"]   # optional, with [study.road]
+//!
+//! [study.road]                                  # random-road metrics per variant (optional)
+//! class = "C"                                   # ISO 8608 class
+//! speed = 20.0                                  # m/s
 //!
 //! [[variant]]                                   # the first variant is the baseline
 //! name = "baseline"
@@ -32,6 +37,7 @@
 
 use crate::grid::{FrequencyGrid, Spacing};
 use crate::pipeline::{Curve, Settings, predict_patterns};
+use crate::random_road::RoadSettings;
 use crate::vehicle::{Override, VehicleDoc};
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -54,6 +60,26 @@ struct StudyHeader {
     points: usize,
     #[serde(default)]
     extrapolate: bool,
+    /// Random-road metrics to report per variant (`ride::random_road::METRICS`).
+    #[serde(default)]
+    metrics: Vec<String>,
+    /// The road of those metrics.
+    #[serde(default)]
+    road: Option<RoadSpec>,
+}
+
+/// `[study.road]`: an ISO 8608 class at a speed.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RoadSpec {
+    class: String,
+    speed: f64,
+    #[serde(default = "default_tracks")]
+    tracks: String,
+}
+
+fn default_tracks() -> String {
+    "independent".into()
 }
 
 fn default_input() -> String {
@@ -105,6 +131,8 @@ pub struct Study {
     pub settings: Settings,
     /// (name, overrides), baseline first.
     pub variants: Vec<(String, Vec<Override>)>,
+    /// Random-road metrics reported per variant, and the road they are computed on.
+    pub metrics: Option<(Vec<String>, RoadSettings)>,
 }
 
 /// A variant's result.
@@ -122,6 +150,8 @@ pub struct VariantResult {
     pub mean_dci: f64,
     /// Frequency ranges [from, to] (Hz) where its raw DCI is below the baseline's.
     pub better_than_baseline_hz: Vec<[f64; 2]>,
+    /// The study's random-road metrics, by name.
+    pub metrics: BTreeMap<String, f64>,
 }
 
 fn study_err(path: &Path, m: impl Into<String>) -> Error {
@@ -161,11 +191,21 @@ impl Study {
             extrapolate: f.study.extrapolate,
             ..Settings::new(grid)
         };
+        let metrics = road_metrics(path, &f.study)?;
         let mut variants = named_variants(path, &f.variant, &vehicle)?;
         let base = variants[0].1.clone();
         variants.extend(factorial(path, &f.factor, &base)?);
         check_variants(path, &vehicle, &variants)?;
-        Ok(Self { vehicle, stevens_path, stevens, input, settings, variants })
+        let st = Self { vehicle, stevens_path, stevens, input, settings, variants, metrics };
+        if let Some((names, road)) = &st.metrics {
+            // every metric name is checked on the baseline before the run
+            let r = crate::random_road::road_response(&st.vehicle.build()?, road)
+                .map_err(|e| study_err(path, format!("study.road: {e}")))?;
+            for n in names {
+                r.metric(n).map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
+            }
+        }
+        Ok(st)
     }
 
     /// Runs every variant, in parallel over variants (and over frequencies inside each), calling
@@ -174,7 +214,8 @@ impl Study {
     /// # Errors
     /// Any error of a variant's prediction.
     pub fn run(&self, progress: &(dyn Fn() + Sync)) -> Result<Vec<VariantResult>> {
-        let curves: Vec<(String, Vec<String>, Curve)> = self
+        #[allow(clippy::type_complexity)]
+        let curves: Vec<(String, Vec<String>, Curve, BTreeMap<String, f64>)> = self
             .variants
             .par_iter()
             .map(|(name, o)| {
@@ -185,14 +226,26 @@ impl Study {
                 let v = d.build()?;
                 let c =
                     predict_patterns(&v, &[self.input], &self.stevens, &self.settings)?.remove(0);
+                let mut m = BTreeMap::new();
+                if let Some((names, road)) = &self.metrics {
+                    let r = crate::random_road::road_response(&v, road)?;
+                    for n in names {
+                        m.insert(n.clone(), r.metric(n)?);
+                    }
+                }
                 progress();
-                Ok((name.clone(), o.iter().map(|x| format!("{}={}", x.key, x.value)).collect(), c))
+                Ok((
+                    name.clone(),
+                    o.iter().map(|x| format!("{}={}", x.key, x.value)).collect(),
+                    c,
+                    m,
+                ))
             })
             .collect::<Result<_>>()?;
         let base = curves[0].2.clone();
         Ok(curves
             .into_iter()
-            .map(|(name, overrides, curve)| {
+            .map(|(name, overrides, curve, metrics)| {
                 let better = better_bands(&curve, &base);
                 VariantResult {
                     peak_dci: curve.peak_dci(),
@@ -201,6 +254,7 @@ impl Study {
                     name,
                     overrides,
                     curve,
+                    metrics,
                 }
             })
             .collect())
@@ -317,6 +371,31 @@ fn check_variants(
         d.build().map_err(|e| study_err(path, format!("variant `{name}`: {e}")))?;
     }
     Ok(())
+}
+
+/// The metrics of `[study]` and their road, checked.
+fn road_metrics(path: &Path, h: &StudyHeader) -> Result<Option<(Vec<String>, RoadSettings)>> {
+    match (&h.road, h.metrics.is_empty()) {
+        (None, true) => Ok(None),
+        (None, false) => {
+            Err(study_err(path, "study.metrics needs a [study.road] table (class, speed)"))
+        }
+        (Some(_), true) => {
+            Err(study_err(path, "[study.road] without study.metrics: name the metrics to report"))
+        }
+        (Some(r), false) => {
+            let class = ride_road::spectrum::RoadClass::parse(&r.class)
+                .map_err(|e| study_err(path, format!("study.road.class: {e}")))?;
+            let tracks = ride_road::spectrum::Tracks::parse(&r.tracks).ok_or_else(|| {
+                study_err(path, format!("study.road.tracks = \"{}\": expected independent, identical or correlated=RHO", r.tracks))
+            })?;
+            let road = ride_road::spectrum::Iso8608::class(class);
+            Ok(Some((
+                h.metrics.clone(),
+                RoadSettings { tracks, ..RoadSettings::new(road, r.speed) },
+            )))
+        }
+    }
 }
 
 /// The most variants a study may hold (named variants plus factor combinations).

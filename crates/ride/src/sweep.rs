@@ -97,6 +97,27 @@ pub fn sweep_peak(
         .collect()
 }
 
+/// For each value of `range`, the metric `metric` of the design ([`crate::optimize::Evaluator`]:
+/// a random-road metric, or `dci_mean`). Runs in parallel over the values.
+///
+/// # Errors
+/// Any error of building a variant or computing the metric (an unknown metric is reported on
+/// the first value).
+pub fn sweep_metric(
+    doc: &VehicleDoc,
+    range: &ParamRange,
+    evaluator: &crate::optimize::Evaluator,
+    metric: &str,
+) -> Result<Vec<(f64, f64)>> {
+    let design = |value: f64| -> Result<f64> {
+        let mut d = doc.clone();
+        d.set(&Override::number(&range.key, value))?;
+        Ok(evaluator.evaluate(&d.build()?, &[metric])?[0])
+    };
+    design(range.values[0])?;
+    range.values.par_iter().map(|&v| Ok((v, design(v)?))).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -32,6 +32,8 @@ struct VariantOut {
     peak_dci: f64,
     mean_dci: f64,
     better_than_baseline_hz: Vec<[f64; 2]>,
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    metrics: std::collections::BTreeMap<String, f64>,
 }
 
 /// The per-variant summary of a study.
@@ -156,6 +158,7 @@ pub fn run(a: Args) -> Result<()> {
                 peak_dci: r.peak_dci,
                 mean_dci: r.mean_dci,
                 better_than_baseline_hz: r.better_than_baseline_hz.clone(),
+                metrics: r.metrics.clone(),
             })
             .collect(),
     };

@@ -19,14 +19,22 @@ pub struct Args {
     #[arg(long, default_value = "heave")]
     input: String,
     /// The DOF whose response is reduced, for example wheel or seat_bounce.
-    #[arg(long = "output", value_name = "DOF")]
-    output_dof: String,
+    #[arg(long = "output", value_name = "DOF", required_if_eq("reduce", "peak"))]
+    output_dof: Option<String>,
     #[command(flatten)]
     grid: GridArgs,
-    /// Reduction over the band: peak (largest magnitude and its frequency, refined beyond the
-    /// grid).
-    #[arg(long, value_parser = ["peak"], default_value = "peak")]
+    /// Reduction: `peak` (the DOF's largest magnitude over the grid and its frequency, refined
+    /// beyond the grid), or a random-road metric (seat_accel_rms, suspension_travel_rms,
+    /// tyre_load_ratio.max, …) on the road of --class and --speed, integrated over the grid's
+    /// band on --points log-spaced frequencies.
+    #[arg(long, default_value = "peak")]
     reduce: String,
+    /// ISO 8608 class of the road, for a road metric.
+    #[arg(long, default_value = "C")]
+    class: String,
+    /// Speed, m/s, for a road metric.
+    #[arg(long)]
+    speed: Option<f64>,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
     format: Format,
@@ -82,21 +90,90 @@ impl Report for SweepReport {
     }
 }
 
+/// The result of `ride sweep --reduce METRIC`.
+#[derive(Debug, Serialize)]
+struct MetricSweep {
+    parameter: String,
+    metric: String,
+    points: Vec<[f64; 2]>,
+}
+
+impl MetricSweep {
+    fn table(&self) -> Table {
+        let mut t = Table::new(&[&self.parameter, &self.metric]);
+        for p in &self.points {
+            t.push(p.to_vec());
+        }
+        t
+    }
+}
+
+impl Report for MetricSweep {
+    fn rows(&self) -> Rows {
+        Rows::from(&self.table())
+    }
+    fn figure(&self) -> Option<Figure> {
+        Some(Figure {
+            id: "sweep".into(),
+            title: format!("{} against {}", self.metric, self.parameter),
+            table: self.table(),
+            plot: Plot::lines(
+                self.parameter.clone(),
+                vec![Series::line(&self.metric, &self.metric)],
+                self.parameter.clone(),
+                self.metric.clone(),
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        })
+    }
+}
+
+/// `ride sweep --reduce METRIC`.
+fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> Result<()> {
+    use ride::random_road::RoadSettings;
+    let speed = a.speed.ok_or_else(|| usage("--speed", "a road metric needs the speed, m/s"))?;
+    let class = ride_road::spectrum::RoadClass::parse(&a.class).map_err(|e| usage("--class", e))?;
+    let road = RoadSettings {
+        f_min: a.grid.f_min,
+        f_max: a.grid.f_max,
+        points: a.grid.points,
+        ..RoadSettings::new(ride_road::spectrum::Iso8608::class(class), speed)
+    };
+    let evaluator = ride::optimize::Evaluator { road, stevens: None };
+    let points =
+        ride::sweep::sweep_metric(doc, range, &evaluator, &a.reduce).map_err(|e| match e {
+            ride::Error::Settings(ref m) if m.starts_with("metric") => usage("--reduce", e),
+            ride::Error::Override { .. } => usage("--param", e),
+            other => other.into(),
+        })?;
+    let report = MetricSweep {
+        parameter: range.key.clone(),
+        metric: a.reduce.clone(),
+        points: points.into_iter().map(|(v, m)| [v, m]).collect(),
+    };
+    a.out.write(a.format, &report)
+}
+
 /// Runs `ride sweep`.
 pub fn run(a: Args) -> Result<()> {
     let doc = a.model.doc()?;
     let range = ParamRange::parse(&a.param).map_err(|e| usage("--param", e))?;
+    if a.reduce != "peak" {
+        return run_metric(&a, &doc, &range);
+    }
+    let output_dof = a.output_dof.clone().unwrap_or_default();
     let grid = a.grid.grid()?;
     let v = doc.build()?;
     v.input(&a.input).map_err(|e| usage("--input", e))?;
-    if !v.dof_names().contains(&a.output_dof) {
+    if !v.dof_names().contains(&output_dof) {
         return Err(usage(
             "--output",
-            format!("DOF `{}`: expected one of {}", a.output_dof, v.dof_names().join(", ")),
+            format!("DOF `{output_dof}`: expected one of {}", v.dof_names().join(", ")),
         ));
     }
     let pts: Vec<SweepPoint> =
-        sweep_peak(&doc, &range, &a.input, &a.output_dof, &grid).map_err(|e| match e {
+        sweep_peak(&doc, &range, &a.input, &output_dof, &grid).map_err(|e| match e {
             ride::Error::Override { .. } => usage("--param", e),
             other => other.into(),
         })?;
@@ -110,7 +187,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let report = SweepReport {
         parameter: range.key.clone(),
-        output: a.output_dof.clone(),
+        output: output_dof.clone(),
         input: a.input.clone(),
         points: pts
             .iter()
