@@ -345,23 +345,32 @@ pub fn optimize(p: &Problem) -> Result<Optimum> {
 fn optimize_from(p: &Problem, start: Option<Vec<f64>>) -> Result<Optimum> {
     check(p)?;
     let search = Search::new(p);
-    let starts: Vec<Vec<f64>> = match start {
-        Some(s) => vec![s],
+    // the sample is evaluated in parallel but read in its own order, and the objective's scale
+    // is that of the first design that evaluates: the same result whatever the thread count
+    let (starts, scale) = match start {
+        Some(s) => {
+            let scale = search.metrics(&s).map(|m| m[0].abs());
+            (vec![s], scale)
+        }
         None => {
-            let pts = sample(p.free.len());
-            let mut scored: Vec<(f64, Vec<f64>)> = pts
-                .par_iter()
-                .filter_map(|t| search.metrics(t).map(|m| (m[0].abs().max(1e-300), t.clone(), m)))
-                .map(|(s, t, m)| (m[0] / s + 1e3 * search.violation(&m), t))
+            let evaluated: Vec<(Vec<f64>, Option<Vec<f64>>)> = sample(p.free.len())
+                .into_par_iter()
+                .map(|t| {
+                    let m = search.metrics(&t);
+                    (t, m)
+                })
+                .collect();
+            let scale = evaluated.iter().find_map(|(_, m)| m.as_ref().map(|m| m[0].abs()));
+            let s = scale.filter(|v| *v > 0.0).unwrap_or(1.0);
+            let mut scored: Vec<(f64, Vec<f64>)> = evaluated
+                .into_iter()
+                .filter_map(|(t, m)| m.map(|m| (m[0] / s + 1e3 * search.violation(&m), t)))
                 .collect();
             scored.sort_by(|a, b| a.0.total_cmp(&b.0));
-            scored.into_iter().take(3).map(|x| x.1).collect()
+            (scored.into_iter().take(3).map(|x| x.1).collect(), scale)
         }
     };
-    let scale = {
-        let seen = search.seen.lock().map(|s| s.first().map(|x| x.1[0].abs())).unwrap_or(None);
-        seen.filter(|v| *v > 0.0).unwrap_or(1.0)
-    };
+    let scale = scale.filter(|v| *v > 0.0).unwrap_or(1.0);
     let size = if starts.len() == 1 { 0.02 } else { 0.1 };
     starts.par_iter().for_each(|s| {
         let mut t = s.clone();

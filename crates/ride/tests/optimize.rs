@@ -129,3 +129,20 @@ fn the_front_is_dense_and_no_grid_design_dominates_it() {
     let min_a = g.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
     assert!(front.last().unwrap().metrics[0] <= min_a * (1.0 + 1e-6));
 }
+
+#[test]
+fn the_optimum_is_the_same_whatever_the_thread_count() {
+    let p = problem(
+        300.0,
+        6000.0,
+        "seat_accel_rms",
+        vec![Constraint { metric: "suspension_travel_rms".into(), limit: 0.01 }],
+    );
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| optimize(&p).unwrap())
+    };
+    let (a, b) = (run(1), run(3));
+    assert_eq!(a.values[0].1.to_bits(), b.values[0].1.to_bits());
+    assert_eq!(a.objective.value.to_bits(), b.objective.value.to_bits());
+}

@@ -187,6 +187,18 @@ impl ParetoReport {
     }
 }
 
+/// A metric's axis label with its unit.
+fn labelled(metric: &str) -> String {
+    let unit = match metric.split('.').next().unwrap_or("") {
+        "seat_accel_rms" | "seat_accel_rms_wk" | "body_accel_rms" => "m/s²",
+        "suspension_travel_rms" => "m",
+        "tyre_force_rms" => "N",
+        "dci_mean" => "Table 5 scale",
+        _ => "1",
+    };
+    format!("{metric} ({unit})")
+}
+
 impl Report for ParetoReport {
     fn rows(&self) -> Rows {
         Rows::from(&self.table())
@@ -200,8 +212,8 @@ impl Report for ParetoReport {
             plot: Plot::lines(
                 b.clone(),
                 vec![Series { markers: true, ..Series::line(a, "non-dominated designs") }],
-                b.clone(),
-                a.clone(),
+                labelled(b),
+                labelled(a),
                 Scale::Linear,
                 Scale::Linear,
             ),

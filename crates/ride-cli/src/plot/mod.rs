@@ -142,10 +142,16 @@ fn frame(
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
     );
     let _ = write!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    // a long title is set smaller and centred on the canvas, so that it stays inside it
+    let chars = title.chars().count() as f64;
+    let (tx, size) = if 0.55 * 14.0 * chars <= pw + 2.0 * L {
+        (L + pw / 2.0, 14.0)
+    } else {
+        (w / 2.0, (((w - 20.0) / (0.55 * chars)).min(14.0) * 10.0).floor() / 10.0)
+    };
     let _ = write!(
         s,
-        r#"<text x="{}" y="24" text-anchor="middle" font-size="14">{}</text>"#,
-        L + pw / 2.0,
+        r#"<text x="{tx}" y="24" text-anchor="middle" font-size="{size}">{}</text>"#,
         esc(title)
     );
     for t in xa.ticks() {
