@@ -34,6 +34,10 @@ pub struct Mode {
     /// Kinetic-energy share of each massed DOF (sums to 1), in the order of
     /// [`ModalAnalysis::massed_dofs`].
     pub energy_shares: Vec<f64>,
+    /// The mode shape over the massed DOFs (m or rad), scaled so that its largest component
+    /// is exactly 1 (phases are relative to it).
+    #[serde(skip)]
+    pub shape: Vec<C64>,
 }
 
 /// A real (non-oscillatory) root of the first-order form.
@@ -175,12 +179,18 @@ fn classify(sys: &System, q: &[usize], r: &[usize], evd: &ride_solver::Eigen) ->
             let total: f64 = e.iter().sum();
             let shares: Vec<f64> = e.iter().map(|x| x / total).collect();
             let dom = (0..nq).max_by(|&a, &b| shares[a].total_cmp(&shares[b])).unwrap_or(0);
+            let big = (0..nq)
+                .map(v)
+                .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+                .unwrap_or(C64::new(1.0, 0.0));
+            let shape = (0..nq).map(|i| if big.norm() > 0.0 { v(i) / big } else { v(i) }).collect();
             modes.push(Mode {
                 natural_freq_hz: lam.norm() / (2.0 * PI),
                 damped_freq_hz: lam.im / (2.0 * PI),
                 damping_ratio: -lam.re / lam.norm(),
                 dominant_dof: dofs[q[dom]].name.clone(),
                 energy_shares: shares,
+                shape,
             });
         } else {
             let coords: Vec<usize> = (0..nq).chain(2 * nq..ns).collect();

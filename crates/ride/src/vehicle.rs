@@ -178,6 +178,25 @@ impl VehicleDoc {
         }
     }
 
+    /// Every numeric value of the file, by dotted key path, in key order (`kind` and `meta`
+    /// left out).
+    pub fn numbers(&self) -> Vec<(String, f64)> {
+        fn walk(prefix: &str, t: &toml::Table, out: &mut Vec<(String, f64)>) {
+            for (k, v) in t {
+                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                match v {
+                    toml::Value::Float(f) => out.push((key, *f)),
+                    toml::Value::Integer(i) => out.push((key, *i as f64)),
+                    toml::Value::Table(sub) if key != "meta" => walk(&key, sub, out),
+                    _ => {}
+                }
+            }
+        }
+        let mut out = vec![];
+        walk("", &self.table, &mut out);
+        out
+    }
+
     /// Applies one override. Every table on the path must exist; the last key may be new (an
     /// optional key the file leaves out), and [`VehicleDoc::build`] rejects it if the model does
     /// not know it.

@@ -1,0 +1,428 @@
+//! Python bindings of `ride`, built by maturin as `ride._ride` and re-exported by the `ride`
+//! package (`python/ride`). Every function converts its arguments, releases the GIL for the
+//! computation, and raises `ride.RideError` (a `ValueError`) with the library's message on bad
+//! input; a Rust panic is caught and raised as `RideError` too, never as a `PanicException`.
+
+use numpy::{Complex64, PyArray1, PyArrayMethods};
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use ride::vehicle::{Override, Vehicle as Model, VehicleDoc};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+
+create_exception!(
+    ride,
+    RideError,
+    PyValueError,
+    "An input `ride` cannot use, or a computation that failed; the message names the file, key or value."
+);
+
+/// Runs `f`, turning an error or a panic into `RideError`.
+fn guard<T>(f: impl FnOnce() -> Result<T, String>) -> PyResult<T> {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(r) => r.map_err(RideError::new_err),
+        Err(_) => Err(RideError::new_err(
+            "internal error in ride (a bug: please report it with the call that caused it)",
+        )),
+    }
+}
+
+/// A 1-D float array from a numpy array (1-D, floating point), a list or a pandas column.
+fn floats(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let py = obj.py();
+    let np = py.import("numpy")?;
+    let bad = |what: String| {
+        RideError::new_err(format!("{name}: expected a 1-D float array, got {what}"))
+    };
+    let arr = if obj.hasattr("dtype")? && obj.hasattr("ndim")? && !obj.hasattr("to_numpy")? {
+        // an ndarray: its dtype must already be floating point
+        let kind: String = obj.getattr("dtype")?.getattr("kind")?.extract()?;
+        if kind != "f" {
+            return Err(bad(format!("an array of dtype {}", obj.getattr("dtype")?)));
+        }
+        np.call_method1("ascontiguousarray", (obj, "float64"))?
+    } else {
+        np.call_method1("asarray", (obj, "float64")).map_err(|e| bad(e.to_string()))?
+    };
+    let a = arr.downcast::<PyArray1<f64>>().map_err(|_| {
+        let ndim: usize = arr.getattr("ndim").and_then(|n| n.extract()).unwrap_or(0);
+        bad(format!("an array of {ndim} dimensions"))
+    })?;
+    Ok(a.readonly().as_array().iter().copied().collect())
+}
+
+/// A list of strings from a list, a tuple or a pandas column.
+fn strings(name: &str, obj: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
+    let list = obj.py().import("builtins")?.call_method1("list", (obj,))?;
+    list.extract()
+        .map_err(|_| RideError::new_err(format!("{name}: expected a sequence of strings")))
+}
+
+/// A vehicle: a vehicle file with its overrides, checked and built.
+#[pyclass(module = "ride", frozen)]
+struct Vehicle {
+    doc: VehicleDoc,
+    model: Model,
+}
+
+#[pymethods]
+impl Vehicle {
+    /// Loads and checks a TOML vehicle file.
+    #[staticmethod]
+    fn load(path: PathBuf) -> PyResult<Self> {
+        guard(|| {
+            let doc = VehicleDoc::read(&path).map_err(|e| e.to_string())?;
+            let model = doc.build().map_err(|e| e.to_string())?;
+            Ok(Self { doc, model })
+        })
+    }
+
+    /// `"quarter_car"` or `"full_vehicle"`.
+    #[getter]
+    fn kind(&self) -> &'static str {
+        match self.model {
+            Model::QuarterCar(_) => "quarter_car",
+            Model::FullVehicle(_) => "full_vehicle",
+        }
+    }
+
+    /// The DOF names, in model order.
+    #[getter]
+    fn dofs(&self) -> Vec<String> {
+        self.model.dof_names()
+    }
+
+    /// Every numeric parameter by dotted key (SI units, docs/model.md).
+    #[getter]
+    fn params(&self) -> std::collections::BTreeMap<String, f64> {
+        self.doc.numbers().into_iter().collect()
+    }
+
+    /// A new vehicle with these dotted keys set; this one is unchanged.
+    fn with_params(&self, params: std::collections::BTreeMap<String, f64>) -> PyResult<Self> {
+        guard(|| {
+            let mut doc = self.doc.clone();
+            for (k, v) in &params {
+                doc.set(&Override::number(k, *v)).map_err(|e| e.to_string())?;
+            }
+            let model = doc.build().map_err(|e| e.to_string())?;
+            Ok(Self { doc, model })
+        })
+    }
+
+    /// Complex responses per unit road displacement at `freqs` (Hz): a dict of DOF (and
+    /// channel) name to a complex128 array of the same shape. One call runs on one core, with
+    /// the GIL released: call from several threads to use more.
+    #[pyo3(signature = (freqs, input = "heave", channels = None))]
+    fn frf<'py>(
+        &self,
+        py: Python<'py>,
+        freqs: &Bound<'py, PyAny>,
+        input: &str,
+        channels: Option<Vec<String>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let f = floats("freqs", freqs)?;
+        let channels = channels.unwrap_or_default();
+        let out = py.allow_threads(|| guard(|| frf_columns(&self.model, &f, input, &channels)))?;
+        let d = PyDict::new(py);
+        for (name, v) in out {
+            d.set_item(name, PyArray1::<Complex64>::from_vec(py, v))?;
+        }
+        Ok(d)
+    }
+
+    /// The modes: a list of dicts with `natural_freq_hz`, `damped_freq_hz`, `damping_ratio`,
+    /// `dominant_dof` and `shape` (complex array over the massed DOFs, largest component 1).
+    fn modes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let m = py.allow_threads(|| {
+            guard(|| ride::modes::vehicle_modes(&self.model).map_err(|e| e.to_string()))
+        })?;
+        let list = PyList::empty(py);
+        for md in &m.modes {
+            let d = PyDict::new(py);
+            d.set_item("natural_freq_hz", md.natural_freq_hz)?;
+            d.set_item("damped_freq_hz", md.damped_freq_hz)?;
+            d.set_item("damping_ratio", md.damping_ratio)?;
+            d.set_item("dominant_dof", &md.dominant_dof)?;
+            d.set_item("dofs", &m.massed_dofs)?;
+            d.set_item("shape", PyArray1::<Complex64>::from_vec(py, md.shape.clone()))?;
+            list.append(d)?;
+        }
+        Ok(list)
+    }
+
+    /// Seat acceleration and predicted DCI per frequency for heave, pitch, roll or all inputs
+    /// at velocity amplitude `velocity` (m/s), with the Stevens parameters file `stevens`: the
+    /// columns of `ride predict`.
+    #[pyo3(signature = (stevens, input = "heave", freqs = None, velocity = 0.05))]
+    fn predict<'py>(
+        &self,
+        py: Python<'py>,
+        stevens: PathBuf,
+        input: &str,
+        freqs: Option<&Bound<'py, PyAny>>,
+        velocity: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let f = match freqs {
+            Some(f) => Some(floats("freqs", f)?),
+            None => None,
+        };
+        let rows =
+            py.allow_threads(|| guard(|| predict_rows(&self.model, &stevens, input, f, velocity)))?;
+        let d = PyDict::new(py);
+        d.set_item("input", rows.input)?;
+        d.set_item("flags", rows.flags)?;
+        for (k, v) in rows.numbers {
+            d.set_item(k, PyArray1::from_vec(py, v))?;
+        }
+        Ok(d)
+    }
+
+    /// Comfort, travel and road holding on an ISO 8608 road: the keys of `ride random-road`'s
+    /// JSON (corner metrics of the full vehicle as dicts), plus `freq_hz` and `psd` (a dict of
+    /// channel to PSD array).
+    #[pyo3(signature = (road_class = "C", speed = 20.0, tracks = "independent", f_min = 0.5, f_max = 80.0, points = 4000))]
+    fn random_road<'py>(
+        &self,
+        py: Python<'py>,
+        road_class: &str,
+        speed: f64,
+        tracks: &str,
+        f_min: f64,
+        f_max: f64,
+        points: usize,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let r = py.allow_threads(|| {
+            guard(|| {
+                use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+                let class = RoadClass::parse(road_class).map_err(|e| e.to_string())?;
+                let tracks = Tracks::parse(tracks).ok_or_else(|| {
+                    format!("tracks `{tracks}`: expected independent, identical or correlated=RHO")
+                })?;
+                let s = ride::random_road::RoadSettings {
+                    tracks,
+                    f_min,
+                    f_max,
+                    points,
+                    ..ride::random_road::RoadSettings::new(Iso8608::class(class), speed)
+                };
+                ride::random_road::road_response(&self.model, &s).map_err(|e| e.to_string())
+            })
+        })?;
+        let d = PyDict::new(py);
+        for (k, m) in r.metrics() {
+            match m {
+                ride::random_road::Metric::Value(v) => d.set_item(k, v)?,
+                ride::random_road::Metric::Corners(c) => d.set_item(k, c)?,
+            }
+        }
+        d.set_item("band_hz", (r.band_hz.0, r.band_hz.1))?;
+        d.set_item("points", r.freq_hz.len())?;
+        let psd = PyDict::new(py);
+        for c in &r.channels {
+            psd.set_item(&c.name, PyArray1::from_vec(py, c.psd.clone()))?;
+        }
+        d.set_item("freq_hz", PyArray1::from_vec(py, r.freq_hz.clone()))?;
+        d.set_item("psd", psd)?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Vehicle.load({:?})  # {}", self.doc.path(), self.kind())
+    }
+}
+
+/// The DOF and channel responses of `frf`, on one core.
+fn frf_columns(
+    model: &Model,
+    f: &[f64],
+    input: &str,
+    channels: &[String],
+) -> Result<Vec<(String, Vec<Complex64>)>, String> {
+    let grid =
+        ride::grid::FrequencyGrid::from_list(f.to_vec()).map_err(|e| format!("freqs: {e}"))?;
+    let pattern = model.input(input).map_err(|e| e.to_string())?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().map_err(|e| e.to_string())?;
+    pool.install(|| {
+        let r = ride::response::frf(model, &pattern, &grid).map_err(|e| e.to_string())?;
+        let mut out: Vec<(String, Vec<Complex64>)> = r
+            .dofs
+            .iter()
+            .enumerate()
+            .map(|(i, d)| (d.clone(), r.values.iter().map(|row| row[i]).collect()))
+            .collect();
+        if !channels.is_empty() {
+            let ch = ride::response::channel_frf(model, &pattern, &grid, channels)
+                .map_err(|e| e.to_string())?;
+            out.extend(ch.into_iter().map(|c| (c.name, c.values)));
+        }
+        Ok(out)
+    })
+}
+
+/// The columns of `predict`.
+struct PredictRows {
+    input: Vec<String>,
+    flags: Vec<String>,
+    numbers: Vec<(&'static str, Vec<f64>)>,
+}
+
+fn predict_rows(
+    model: &Model,
+    stevens: &std::path::Path,
+    input: &str,
+    freqs: Option<Vec<f64>>,
+    velocity: f64,
+) -> Result<PredictRows, String> {
+    use ride::pipeline::{Settings, predict_patterns};
+    use ride_psycho::stevens::Motion;
+    let m = ride::perception::read_model(stevens).map_err(|e| e.to_string())?;
+    let inputs = match input {
+        "all" => Motion::ALL.to_vec(),
+        s => vec![
+            Motion::parse(s)
+                .ok_or_else(|| format!("input `{s}`: expected heave, pitch, roll or all"))?,
+        ],
+    };
+    let grid = match freqs {
+        Some(f) => ride::grid::FrequencyGrid::from_list(f),
+        None => ride::grid::FrequencyGrid::new(1.0, 15.0, 281, ride::grid::Spacing::Linear),
+    }
+    .map_err(|e| format!("freqs: {e}"))?;
+    let s = Settings { velocity, ..Settings::new(grid) };
+    let curves = predict_patterns(model, &inputs, &m, &s).map_err(|e| e.to_string())?;
+    let mut rows = PredictRows { input: vec![], flags: vec![], numbers: vec![] };
+    type Column = (&'static str, fn(&ride::pipeline::Point) -> f64);
+    let cols: [Column; 6] = [
+        ("freq_hz", |p| p.freq_hz),
+        ("accel", |p| p.accel),
+        ("accel_rms", |p| p.accel_rms),
+        ("dci", |p| p.dci.raw),
+        ("dci_rounded", |p| p.dci.rounded),
+        ("accel_wk", |p| p.accel_wk),
+    ];
+    for (name, f) in cols {
+        rows.numbers.push((name, curves.iter().flat_map(|c| c.points.iter().map(f)).collect()));
+    }
+    for c in &curves {
+        for p in &c.points {
+            rows.input.push(c.input.to_string());
+            rows.flags.push(p.dci.flags.to_text());
+        }
+    }
+    Ok(rows)
+}
+
+/// Stevens power-law fits per motion and frequency: the columns of `ride fit-stevens`.
+#[pyfunction]
+#[pyo3(signature = (motion, freq_hz, accel, dci, subject = None))]
+fn fit_stevens<'py>(
+    py: Python<'py>,
+    motion: &Bound<'py, PyAny>,
+    freq_hz: &Bound<'py, PyAny>,
+    accel: &Bound<'py, PyAny>,
+    dci: &Bound<'py, PyAny>,
+    subject: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use ride_psycho::stevens::{Motion, Rating, fit};
+    let (m, f, a, d) = (
+        strings("motion", motion)?,
+        floats("freq_hz", freq_hz)?,
+        floats("accel", accel)?,
+        floats("dci", dci)?,
+    );
+    let s = match subject {
+        Some(s) => Some(strings("subject", s)?),
+        None => None,
+    };
+    let fits = py.allow_threads(|| {
+        guard(|| {
+            let n = m.len();
+            if f.len() != n || a.len() != n || d.len() != n || s.as_ref().is_some_and(|s| s.len() != n) {
+                return Err(format!("motion, freq_hz, accel, dci (and subject) must have one length, got {n}, {}, {}, {}", f.len(), a.len(), d.len()));
+            }
+            let ratings = (0..n)
+                .map(|i| {
+                    let motion = Motion::parse(&m[i]).ok_or_else(|| format!("row {i}: motion = `{}`: expected heave, pitch or roll", m[i]))?;
+                    let mut r = Rating::new(i, motion, f[i], a[i], d[i]);
+                    r.subject = s.as_ref().map(|s| s[i].clone());
+                    Ok(r)
+                })
+                .collect::<Result<Vec<_>, String>>()?;
+            fit(&ratings).map_err(|e| e.to_string())
+        })
+    })?;
+    let out = PyDict::new(py);
+    out.set_item("motion", fits.iter().map(|x| x.motion.to_string()).collect::<Vec<_>>())?;
+    let names = &ride_psycho::stevens::PARAMS_COLUMNS[1..14];
+    for (k, name) in names.iter().enumerate() {
+        out.set_item(*name, PyArray1::from_vec(py, fits.iter().map(|x| x.values()[k]).collect()))?;
+    }
+    out.set_item("stimulus", fits.iter().map(|x| x.stimulus.to_string()).collect::<Vec<_>>())?;
+    out.set_item("ci_method", fits.iter().map(|x| x.ci_method.name()).collect::<Vec<_>>())?;
+    Ok(out)
+}
+
+/// The complex ISO 2631-1 weighting `curve` (Wk, Wd, Wf, Wc, We, Wj, Wb) at `freqs` (Hz).
+#[pyfunction]
+fn iso2631_weighting<'py>(
+    py: Python<'py>,
+    curve: &str,
+    freqs: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
+    let f = floats("freqs", freqs)?;
+    let w = guard(|| {
+        let w = ride_psycho::iso2631::Weighting::parse(curve).ok_or_else(|| {
+            format!("curve `{curve}`: expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
+        })?;
+        if let Some(x) = f.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+            return Err(format!("freqs: {x} is not a finite frequency > 0 Hz"));
+        }
+        Ok(f.iter().map(|x| w.response(*x)).collect::<Vec<_>>())
+    })?;
+    Ok(PyArray1::from_vec(py, w))
+}
+
+/// Heave, pitch and roll of four wheel inputs (FL, RL, RR, FR, m) and the warp residual
+/// (eq. 10), for track and wheelbase in m.
+#[pyfunction]
+fn decompose<'py>(
+    py: Python<'py>,
+    track: f64,
+    wheelbase: f64,
+    wheels: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let w = floats("wheels", wheels)?;
+    let d = guard(|| {
+        let x: [f64; 4] = w
+            .as_slice()
+            .try_into()
+            .map_err(|_| format!("wheels: expected 4 values (FL, RL, RR, FR), got {}", w.len()))?;
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(format!("wheels: {v} is not a finite displacement"));
+        }
+        let map =
+            ride_road::wheel_map::WheelMap::new(track, wheelbase).map_err(|e| e.to_string())?;
+        Ok(map.decompose(x))
+    })?;
+    let out = PyDict::new(py);
+    out.set_item("heave", d.heave)?;
+    out.set_item("pitch", d.pitch)?;
+    out.set_item("roll", d.roll)?;
+    out.set_item("residual", PyArray1::from_vec(py, d.residual.to_vec()))?;
+    out.set_item("residual_norm", d.residual_norm)?;
+    Ok(out)
+}
+
+/// The native module.
+#[pymodule]
+fn _ride(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Vehicle>()?;
+    m.add_function(wrap_pyfunction!(fit_stevens, m)?)?;
+    m.add_function(wrap_pyfunction!(iso2631_weighting, m)?)?;
+    m.add_function(wrap_pyfunction!(decompose, m)?)?;
+    m.add("RideError", m.py().get_type::<RideError>())?;
+    Ok(())
+}

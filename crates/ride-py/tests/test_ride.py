@@ -1,0 +1,173 @@
+"""The Python bindings against the Rust library (through the `ride` CLI), their dtype and shape
+contracts, their errors and the GIL release."""
+
+import csv
+import json
+import os
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import ride
+
+ROOT = Path(__file__).resolve().parents[3]
+FV = str(ROOT / "fixtures/vehicles/full-vehicle.toml")
+QC = str(ROOT / "fixtures/vehicles/quarter-car-maxwell.toml")
+PARAMS = str(ROOT / "fixtures/stevens/synthetic-params.csv")
+
+
+def cli():
+    """The `ride` binary the CI built (release, else debug)."""
+    for kind in ("release", "debug"):
+        p = ROOT / "target" / kind / "ride"
+        if p.exists():
+            return str(p)
+    raise AssertionError("build the CLI first: cargo build --release -p ride-cli")
+
+
+def run(*args):
+    return subprocess.run([cli(), *args], cwd=ROOT, check=True, capture_output=True, text=True).stdout
+
+
+def test_frf_agrees_with_the_cli_to_1e_12():
+    freqs = np.array([0.7, 2.0, 8.4, 13.26])
+    h = ride.Vehicle.load(FV).frf(freqs, input="pitch")
+    j = json.loads(run("frf", FV, "--input", "pitch", "--freqs", ",".join(repr(float(x)) for x in freqs), "--format", "json"))
+    assert [d["name"] for d in j["dofs"]] == list(h)
+    for d in j["dofs"]:
+        z = h[d["name"]]
+        assert np.allclose(np.abs(z), d["magnitude"], rtol=1e-12, atol=0)
+        assert np.allclose(np.degrees(np.angle(z)), d["phase_deg"], rtol=1e-12, atol=1e-12)
+
+
+def test_frf_dtype_shape_and_channels():
+    car = ride.Vehicle.load(QC)
+    assert car.kind == "quarter_car" and car.dofs == ["wheel", "body", "seat"]
+    f = np.linspace(0.5, 20.0, 37)
+    h = car.frf(f, channels=["tyre_force", "suspension_travel"])
+    assert list(h) == ["wheel", "body", "seat", "tyre_force", "suspension_travel"]
+    for v in h.values():
+        assert v.dtype == np.complex128 and v.shape == f.shape
+    # a list and a pandas-like column work too
+    assert np.allclose(car.frf([1.0, 2.0])["body"], car.frf(np.array([1.0, 2.0]))["body"], rtol=0, atol=0)
+
+
+def test_with_params_returns_a_new_vehicle():
+    car = ride.Vehicle.load(QC)
+    soft = car.with_params({"suspension.damping": 1000.0})
+    assert car.params["suspension.damping"] == 2000.0 and soft.params["suspension.damping"] == 1000.0
+    assert not np.allclose(car.frf([13.0])["wheel"], soft.frf([13.0])["wheel"])
+
+
+def test_modes_have_shapes():
+    m = ride.Vehicle.load(FV).modes()
+    assert len(m) == 10
+    for mode in m:
+        assert mode["shape"].dtype == np.complex128 and len(mode["shape"]) == 10
+        assert abs(np.abs(mode["shape"]).max() - 1.0) < 1e-12
+    assert sorted(mode["natural_freq_hz"] for mode in m) == [mode["natural_freq_hz"] for mode in m]
+
+
+def test_predict_agrees_with_the_cli():
+    car = ride.Vehicle.load(FV)
+    p = car.predict(PARAMS, input="all", freqs=np.array([2.0, 5.0, 13.0]))
+    rows = list(csv.DictReader(run("predict", FV, "--stevens", PARAMS, "--freqs", "2,5,13").splitlines()))
+    assert p["input"] == [r["input"] for r in rows]
+    for col in ("freq_hz", "accel", "accel_rms", "dci", "dci_rounded", "accel_wk"):
+        # the CSV holds 10 significant digits
+        assert np.allclose(p[col], [float(r[col]) for r in rows], rtol=1e-9, atol=0), col
+    assert p["flags"] == [r["flags"] for r in rows]
+
+
+def test_random_road_has_the_cli_keys():
+    r = ride.Vehicle.load(FV).random_road(road_class="C", speed=20.0, points=400)
+    j = json.loads(run("random-road", FV, "--class", "C", "--speed", "20", "--points", "400"))
+    for key in ("seat_accel_rms", "seat_accel_rms_wk", "body_accel_rms"):
+        assert r[key] == pytest.approx(j[key], rel=1e-12)
+    for key in ("suspension_travel_rms", "tyre_force_rms", "tyre_load_ratio"):
+        assert set(r[key]) == {"fl", "rl", "rr", "fr"}
+        assert r[key]["fl"] == pytest.approx(j[key]["fl"], rel=1e-12)
+    assert r["psd"]["seat_accel"].shape == r["freq_hz"].shape
+
+
+def test_fit_stevens_reproduces_the_fixture():
+    with open(ROOT / "fixtures/stevens/synthetic-ratings.csv") as f:
+        rows = list(csv.DictReader(f))
+    fits = ride.fit_stevens(
+        [r["motion"] for r in rows],
+        np.array([float(r["freq_hz"]) for r in rows]),
+        np.array([float(r["accel"]) for r in rows]),
+        np.array([float(r["dci"]) for r in rows]),
+        subject=[r["subject"] for r in rows],
+    )
+    with open(PARAMS) as f:
+        committed = list(csv.DictReader(f))
+    assert len(fits["p"]) == len(committed) == 87
+    assert np.allclose(fits["p"], [float(r["p"]) for r in committed], rtol=1e-9, atol=0)
+    assert set(fits["ci_method"]) == {"subject_random_intercept"}
+
+
+def test_pandas_round_trip():
+    pd = pytest.importorskip("pandas")
+    df = pd.read_csv(ROOT / "fixtures/stevens/synthetic-ratings.csv")
+    fits = pd.DataFrame(ride.fit_stevens(df.motion, df.freq_hz, df.accel, df.dci, subject=df.subject))
+    assert len(fits) == 87 and (fits.p > 0).all()
+
+
+def test_weighting_and_decompose():
+    w = ride.iso2631.weighting("Wk", np.array([1.0, 8.0]))
+    # ISO 8041-1 Annex B: |Wk(1 Hz)| = 0.4825
+    assert w.dtype == np.complex128 and abs(abs(w[0]) - 0.4825) < 1e-3 * 0.4825
+    d = ride.decompose(1.5, 2.6, np.array([0.02, 0.02, 0.02, 0.02]))
+    assert d["heave"] == pytest.approx(0.02, abs=1e-15) and d["residual_norm"] < 1e-15
+
+
+@pytest.mark.parametrize(
+    "call, needle",
+    [
+        (lambda: ride.Vehicle.load("nowhere.toml"), "nowhere.toml"),
+        (lambda: ride.Vehicle.load(QC).frf(np.array([[1.0, 2.0]])), "1-D"),
+        (lambda: ride.Vehicle.load(QC).frf(np.array([1, 2])), "dtype int64"),
+        (lambda: ride.Vehicle.load(QC).frf(np.array([1.0, np.nan])), "NaN"),
+        (lambda: ride.Vehicle.load(QC).frf(np.array([-1.0])), "-1"),
+        (lambda: ride.Vehicle.load(QC).frf(np.array([1.0]), input="pitch"), "input `pitch`"),
+        (lambda: ride.Vehicle.load(QC).frf(np.array([1.0]), channels=["grip"]), "channel `grip`"),
+        (lambda: ride.Vehicle.load(QC).with_params({"suspension.dampng": 1.0}), "dampng"),
+        (lambda: ride.Vehicle.load(QC).with_params({"seat.mass": -1.0}), "seat.mass = -1"),
+        (lambda: ride.Vehicle.load(FV).random_road(road_class="Q"), "road class `Q`"),
+        (lambda: ride.Vehicle.load(FV).predict("nowhere.csv"), "nowhere.csv"),
+        (lambda: ride.iso2631.weighting("Wz", np.array([1.0])), "curve `Wz`"),
+        (lambda: ride.decompose(0.0, 2.6, np.zeros(4)), "track = 0"),
+        (lambda: ride.decompose(1.5, 2.6, np.zeros(3)), "4 values"),
+        (lambda: ride.fit_stevens(["heave"], [1.0, 2.0], [1.0], [1.0]), "one length"),
+    ],
+)
+def test_bad_input_raises_ride_error(call, needle):
+    with pytest.raises(ride.RideError, match=None) as e:
+        call()
+    assert needle in str(e.value)
+    assert isinstance(e.value, ValueError)
+
+
+def test_two_threads_run_in_parallel():
+    # each call runs on one core with the GIL released: two threads take well under twice one
+    if (os.cpu_count() or 1) < 2:
+        pytest.skip("needs two cores")
+    car = ride.Vehicle.load(FV)
+    f = np.linspace(0.5, 30.0, 200_000)
+    car.frf(f[:1000])
+    t0 = time.perf_counter()
+    car.frf(f)
+    one = time.perf_counter() - t0
+    threads = [threading.Thread(target=car.frf, args=(f,)) for _ in range(2)]
+    t0 = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    two = time.perf_counter() - t0
+    assert two < 1.6 * one, f"two threads {two:.2f} s against one {one:.2f} s"
