@@ -765,3 +765,35 @@ fn calibrate_writes_a_commented_vehicle_file_that_hits_the_targets() {
     );
     assert!(!bad.exists());
 }
+
+#[test]
+fn a_study_reports_road_metrics_per_variant() {
+    let dir = std::env::temp_dir().join(format!("ride-cli-study-road-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let study = dir.join("road.toml");
+    let root = root();
+    std::fs::write(
+        &study,
+        format!(
+            "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\nf_min = 2.0\nf_max = 4.0\npoints = 3\nmetrics = [\"suspension_travel_rms.max\", \"tyre_load_ratio.fl\"]\n[study.road]\nclass = \"C\"\nspeed = 20.0\n[[factor]]\nkey = \"front.damping\"\nvalues = [2000.0, 6000.0]\n",
+            root.join(FV).display(),
+            root.join("fixtures/stevens/synthetic-params.csv").display()
+        ),
+    )
+    .unwrap();
+    let summary = dir.join("s.json");
+    ok(&["study", study.to_str().unwrap(), "--summary", summary.to_str().unwrap()]);
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    let v = j["variants"].as_array().unwrap();
+    assert_eq!(v.len(), 3);
+    let travel = |k: usize| v[k]["metrics"]["suspension_travel_rms.max"].as_f64().unwrap();
+    // more front damping, less front travel: the worst corner does not grow
+    assert!(travel(2) <= travel(1) * 1.0001, "{} {}", travel(1), travel(2));
+    std::fs::write(
+        &study,
+        std::fs::read_to_string(&study).unwrap().replace("tyre_load_ratio.fl", "grip"),
+    )
+    .unwrap();
+    fails(&["study", study.to_str().unwrap()], &["study.metrics", "metric `grip`"]);
+}

@@ -381,24 +381,23 @@ fn optimize_from(p: &Problem, start: Option<Vec<f64>>) -> Result<Optimum> {
     best(&search)
 }
 
-/// Checks the free keys and the metrics on the base design.
+/// Checks the free keys, and the metrics on the file's own design (a design inside the bounds
+/// may be one the model refuses: those are skipped during the search, not errors).
 fn check(p: &Problem) -> Result<()> {
     if p.free.is_empty() {
         return Err(Error::Settings("no free key: give at least one KEY=LO:HI".into()));
     }
-    let mut d = p.doc.clone();
     for f in &p.free {
-        if d.number(&f.key).is_none() {
+        if p.doc.number(&f.key).is_none() {
             return Err(Error::Override {
                 spec: format!("{}={}:{}", f.key, f.lo, f.hi),
                 message: format!("{} has no numeric key `{}`", p.doc.path().display(), f.key),
             });
         }
-        d.set(&Override::number(&f.key, 0.5 * (f.lo + f.hi)))?;
     }
     let mut names = vec![p.objective.as_str()];
     names.extend(p.constraints.iter().map(|c| c.metric.as_str()));
-    p.evaluator.check(&d.build()?, &names)
+    p.evaluator.check(&p.doc.build()?, &names)
 }
 
 /// The best feasible design seen, or the error that says how close the search came.

@@ -146,3 +146,14 @@ fn the_optimum_is_the_same_whatever_the_thread_count() {
     assert_eq!(a.values[0].1.to_bits(), b.values[0].1.to_bits());
     assert_eq!(a.objective.value.to_bits(), b.objective.value.to_bits());
 }
+
+#[test]
+fn designs_that_cannot_be_built_are_skipped_and_reported() {
+    // half the range of the seat mass is negative: those designs fail their check, are skipped,
+    // and the optimum is found among the others (never a NaN)
+    let mut p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
+    p.free = vec![FreeKey { key: "seat.mass".into(), lo: -60.0, hi: 60.0 }];
+    let o = optimize(&p).unwrap();
+    assert!(!o.skipped.is_empty() && o.skipped[0].contains("seat.mass"), "{:?}", o.skipped.first());
+    assert!(o.values[0].1 > 0.0 && o.objective.value.is_finite());
+}
