@@ -797,3 +797,51 @@ fn a_study_reports_road_metrics_per_variant() {
     .unwrap();
     fails(&["study", study.to_str().unwrap()], &["study.metrics", "metric `grip`"]);
 }
+
+#[test]
+fn iso2631_evaluate_measured_accelerations() {
+    // a steady 4 Hz sine of amplitude 1.5 m/s² sampled at 1 kHz: a_w = |Wk(4 Hz)|·1.5/√2, and
+    // the vibration total value of x, y, z
+    let mut text = String::from("time_s,az,ax\n");
+    for i in 0..20_000 {
+        let t = i as f64 / 1000.0;
+        let az = 1.5 * (2.0 * std::f64::consts::PI * 4.0 * t).sin();
+        text.push_str(&format!("{t},{az},{}\n", 0.3 * az));
+    }
+    let p = tmp_model("acc.csv", &text);
+    let j: serde_json::Value =
+        serde_json::from_str(&ok(&["iso2631", "evaluate", p.to_str().unwrap(), "--column", "az"]))
+            .unwrap();
+    // ISO 8041-1 Annex B, band 6 (3.981 Hz): |Wk| = 0.9648; at 4 Hz within 1 %
+    assert!((j["a_w"].as_f64().unwrap() / (0.9648 * 1.5 / 2f64.sqrt()) - 1.0).abs() < 0.01, "{j}");
+    for k in ["peak", "crest_factor", "mtvv", "vdv", "duration_s", "fs_hz", "flags"] {
+        assert!(!j[k].is_null(), "{k}");
+    }
+    let v: serde_json::Value = serde_json::from_str(&ok(&[
+        "iso2631",
+        "evaluate",
+        p.to_str().unwrap(),
+        "--column",
+        "x=ax,z=az",
+    ]))
+    .unwrap();
+    let (x, z) = (v["axes"][0]["a_w"].as_f64().unwrap(), v["axes"][1]["a_w"].as_f64().unwrap());
+    assert!((v["a_v"].as_f64().unwrap() - (x * x + z * z).sqrt()).abs() < 1e-12);
+    // bad input: a missing column, non-uniform time, too coarse a rate, shorter than τ
+    fails(
+        &["iso2631", "evaluate", p.to_str().unwrap(), "--column", "ay"],
+        &["acc.csv", "no column `ay`"],
+    );
+    let gap = tmp_model("gap.csv", "time_s,az\n0,1\n0.001,1\n0.003,1\n0.004,1\n");
+    fails(
+        &["iso2631", "evaluate", gap.to_str().unwrap(), "--column", "az"],
+        &["gap.csv", "uniform"],
+    );
+    let slow = tmp_model("slow.csv", "time_s,az\n0,1\n0.01,1\n0.02,1\n");
+    fails(
+        &["iso2631", "evaluate", slow.to_str().unwrap(), "--column", "az"],
+        &["100 Hz", "200 Hz"],
+    );
+    let short = tmp_model("short.csv", &text.lines().take(300).collect::<Vec<_>>().join("\n"));
+    fails(&["iso2631", "evaluate", short.to_str().unwrap(), "--column", "az"], &["shorter than"]);
+}

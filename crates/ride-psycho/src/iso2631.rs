@@ -287,8 +287,10 @@ pub fn crest_factor(samples: &[f64]) -> Result<f64> {
 }
 
 /// Applies a weighting to a time series sampled at `fs` Hz, by the bilinear transform of each
-/// analog stage into a cascade of biquads (as digital instruments do). Accurate to within 1 %
-/// for frequencies below fs/10; use fs ≥ 1 kHz for the full Wk band up to 80 Hz.
+/// analog stage into a cascade of biquads (as digital instruments do), with every corner below
+/// 0.4·fs pre-warped. Within 0.5 dB of the analog magnitude (ISO 8041-1's tolerance) from 0.5 Hz
+/// to 80 Hz or fs/6, whichever is lower (a test checks every curve's 1/3-octave bands at 400 Hz
+/// and 1 kHz sampling).
 ///
 /// # Errors
 /// As [`vdv`], and fs ≤ 0.
@@ -298,7 +300,11 @@ pub fn weight_time_series(w: Weighting, samples: &[f64], fs: f64) -> Result<Vec<
         return Err(PsychoError::Invalid(format!("fs = {fs} Hz: expected > 0")));
     }
     let p = w.parameters();
-    let tw = |f: f64| 2.0 * PI * f;
+    // pre-warped corners: the bilinear map then puts each corner (below 0.4·fs) exactly where the
+    // analog one is; a corner closer to Nyquist is mapped as it is
+    let tw = |f: f64| {
+        if f < 0.4 * fs { 2.0 * fs * (PI * f / fs).tan() } else { 2.0 * PI * f }
+    };
     // analog sections as (b2, b1, b0, a2, a1, a0) in s² s¹ s⁰
     let mut secs: Vec<[f64; 6]> = vec![];
     let w1 = tw(p.f1);
@@ -331,4 +337,136 @@ pub fn weight_time_series(w: Weighting, samples: &[f64], fs: f64) -> Result<Vec<
         }
     }
     Ok(x)
+}
+
+/// Flags of ISO 2631-1 6.3.3: when the basic method (a_w) may underestimate the effect of shocks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+pub struct ShockFlags {
+    /// The crest factor is above 9 (6.2.1: the basic method may not suffice).
+    pub crest_factor_above_9: bool,
+    /// MTVV / a_w > 1.5 (eq. 6 ratio).
+    pub mtvv_ratio_above_1_5: bool,
+    /// VDV / (a_w·T^¼) > 1.75 (eq. 7 ratio).
+    pub vdv_ratio_above_1_75: bool,
+}
+
+/// The ISO 2631-1 time-domain evaluation of one weighted acceleration signal.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Evaluation {
+    /// Weighted r.m.s. acceleration a_w over the whole signal, m/s² (eq. 1).
+    pub a_w: f64,
+    /// Largest |weighted acceleration|, m/s².
+    pub peak: f64,
+    /// peak / a_w.
+    pub crest_factor: f64,
+    /// Maximum transient vibration value: the largest running r.m.s. with τ = `tau_s`, m/s².
+    pub mtvv: f64,
+    /// Vibration dose value (∫ a_w⁴ dt)^¼, m/s^1.75 (eq. 8).
+    pub vdv: f64,
+    /// Motion sickness dose value (∫ a_w² dt)^½, m/s^1.5 (Annex D; meaningful with Wf).
+    pub msdv: f64,
+    /// The integration time of the running r.m.s., s.
+    pub tau_s: f64,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Sampling rate, Hz.
+    pub fs_hz: f64,
+    /// The 6.3.3 ratios.
+    pub flags: ShockFlags,
+}
+
+/// How the running r.m.s. of MTVV integrates (ISO 2631-1 6.3.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Integration {
+    /// Linear integration over the last τ (eq. 4), the default.
+    #[default]
+    Linear,
+    /// Exponential averaging with time constant τ (eq. 5).
+    Exponential,
+}
+
+/// The running r.m.s. of `x` sampled at `fs` with integration time `tau` (s): one value per
+/// sample from the first full window on (linear), or from the first sample (exponential).
+///
+/// # Errors
+/// [`PsychoError::Invalid`] for an empty series, non-finite samples, fs or τ not > 0, or (linear)
+/// a signal shorter than τ.
+pub fn running_rms(x: &[f64], fs: f64, tau: f64, how: Integration) -> Result<Vec<f64>> {
+    check_series(x)?;
+    if !(fs.is_finite() && fs > 0.0 && tau.is_finite() && tau > 0.0) {
+        return Err(PsychoError::Invalid(format!(
+            "fs = {fs} Hz, tau = {tau} s: expected both > 0"
+        )));
+    }
+    match how {
+        Integration::Linear => {
+            let n = (tau * fs).round() as usize;
+            if n == 0 || n > x.len() {
+                return Err(PsychoError::Invalid(format!(
+                    "the signal lasts {} s, shorter than the running r.m.s. window τ = {tau} s",
+                    x.len() as f64 / fs
+                )));
+            }
+            let mut sum: f64 = x[..n].iter().map(|v| v * v).sum();
+            let mut out = vec![(sum / n as f64).max(0.0).sqrt()];
+            for k in n..x.len() {
+                sum += x[k] * x[k] - x[k - n] * x[k - n];
+                out.push((sum / n as f64).max(0.0).sqrt());
+            }
+            Ok(out)
+        }
+        Integration::Exponential => {
+            let a = (-1.0 / (tau * fs)).exp();
+            let mut m = 0.0;
+            Ok(x.iter()
+                .map(|v| {
+                    m = a * m + (1.0 - a) * v * v;
+                    m.sqrt()
+                })
+                .collect())
+        }
+    }
+}
+
+/// Weights `samples` (m/s², sampled at `fs` Hz) with `w` and evaluates them by ISO 2631-1's
+/// time-domain methods: a_w, peak, crest factor, MTVV (running r.m.s., τ = `tau` s), VDV, MSDV
+/// and the 6.3.3 flags.
+///
+/// # Errors
+/// As [`weight_time_series`] and [`running_rms`]; an all-zero signal.
+pub fn evaluate(
+    w: Weighting,
+    samples: &[f64],
+    fs: f64,
+    tau: f64,
+    how: Integration,
+) -> Result<Evaluation> {
+    let y = weight_time_series(w, samples, fs)?;
+    let dt = 1.0 / fs;
+    let duration = samples.len() as f64 * dt;
+    let a_w = (y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64).sqrt();
+    if a_w == 0.0 {
+        return Err(PsychoError::Invalid("the weighted signal is all zero".into()));
+    }
+    let peak = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let mtvv = running_rms(&y, fs, tau, how)?.into_iter().fold(0.0_f64, f64::max);
+    let vdv = vdv(&y, dt)?;
+    let msdv = (y.iter().map(|v| v * v).sum::<f64>() * dt).sqrt();
+    let crest = peak / a_w;
+    Ok(Evaluation {
+        a_w,
+        peak,
+        crest_factor: crest,
+        mtvv,
+        vdv,
+        msdv,
+        tau_s: tau,
+        duration_s: duration,
+        fs_hz: fs,
+        flags: ShockFlags {
+            crest_factor_above_9: crest > 9.0,
+            mtvv_ratio_above_1_5: mtvv / a_w > 1.5,
+            vdv_ratio_above_1_75: vdv / (a_w * duration.powf(0.25)) > 1.75,
+        },
+    })
 }

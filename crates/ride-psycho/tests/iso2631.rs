@@ -121,3 +121,66 @@ fn time_domain_weighting_matches_the_magnitude() {
         );
     }
 }
+
+#[test]
+fn digital_weightings_are_within_iso_8041_tolerance_of_the_analog_ones() {
+    // ISO 8041-1 allows ±0.5 dB (a factor 10^(±0.5/20)) on a frequency weighting; checked at
+    // the 1/3-octave centres of the nominal band from 0.5 Hz to 80 Hz (or fs/6), for every
+    // curve, at 400 Hz and 1 kHz
+    let tol_db = 0.5;
+    for fs in [400.0_f64, 1000.0] {
+        for w in [
+            Weighting::Wk,
+            Weighting::Wd,
+            Weighting::Wf,
+            Weighting::Wc,
+            Weighting::We,
+            Weighting::Wj,
+            Weighting::Wb,
+        ] {
+            for k in -3..=30 {
+                let f = 10f64.powf(k as f64 / 10.0);
+                if f > (fs / 6.0).min(80.0) || (w == Weighting::Wf && f > 0.63) {
+                    continue; // Wf's nominal band is 0.1–0.5 Hz; above it only the tail is left
+                }
+                let periods = 12.0_f64.max(4.0 * f);
+                let n = (fs * periods / f) as usize;
+                let x: Vec<f64> = (0..n).map(|i| (2.0 * PI * f * i as f64 / fs).sin()).collect();
+                let y = weight_time_series(w, &x, fs).unwrap();
+                // the r.m.s. of the last half, after the transient
+                let tail = &y[n / 2..];
+                let gain = (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt()
+                    * 2f64.sqrt();
+                let db = 20.0 * (gain / w.magnitude(f)).log10();
+                assert!(db.abs() < tol_db, "{} at {f:.3} Hz, fs = {fs}: {db:.3} dB", w.name());
+            }
+        }
+    }
+}
+
+#[test]
+fn time_domain_evaluation_of_a_steady_sine_and_of_a_shock() {
+    // a steady 4 Hz sine of amplitude A: a_w = |Wk(4)|·A/√2, MTVV = a_w (steady), crest √2,
+    // VDV = |Wk|·A·(3T/8)^¼ (closed form), no flag
+    let (amp, fs, t, f) = (1.5, 1000.0, 20.0, 4.0);
+    let n = (fs * t) as usize;
+    let x: Vec<f64> = (0..n).map(|i| amp * (2.0 * PI * f * i as f64 / fs).sin()).collect();
+    let e = evaluate(Weighting::Wk, &x, fs, 1.0, Integration::Linear).unwrap();
+    let g = Weighting::Wk.magnitude(f);
+    assert!((e.a_w / (g * amp / 2f64.sqrt()) - 1.0).abs() < 0.01, "{}", e.a_w);
+    assert!((e.mtvv / e.a_w - 1.0).abs() < 0.02 && (e.crest_factor - 2f64.sqrt()).abs() < 0.05);
+    assert!((e.vdv / (g * amp * (3.0 * t / 8.0).powf(0.25)) - 1.0).abs() < 0.01, "{}", e.vdv);
+    assert_eq!(e.flags, ShockFlags::default());
+    // the same sine with one short burst 20 times larger: the shock flags rise
+    let mut s = x.clone();
+    for v in &mut s[10_000..10_100] {
+        *v *= 20.0;
+    }
+    let e = evaluate(Weighting::Wk, &s, fs, 1.0, Integration::Linear).unwrap();
+    assert!(e.flags.mtvv_ratio_above_1_5 && e.flags.vdv_ratio_above_1_75, "{:?}", e.flags);
+    // shorter than τ: an error for MTVV
+    assert!(evaluate(Weighting::Wk, &x[..500], fs, 1.0, Integration::Linear).is_err());
+    // the exponential running r.m.s. of a steady sine settles at its r.m.s.
+    let r = running_rms(&x, fs, 1.0, Integration::Exponential).unwrap();
+    assert!((r[n - 1] / (amp / 2f64.sqrt()) - 1.0).abs() < 0.02);
+}

@@ -385,6 +385,73 @@ fn iso2631_weighting<'py>(
     Ok(PyArray1::from_vec(py, w))
 }
 
+/// The ISO 2631-1 time-domain evaluation of acceleration `a` (m/s²) sampled at the uniform
+/// times `t` (s) with weighting `curve`: a_w, peak, crest factor, MTVV (running r.m.s., τ s),
+/// VDV, MSDV, duration, sampling rate and the 6.3.3 flags.
+#[pyfunction]
+#[pyo3(signature = (t, a, curve = "Wk", tau = 1.0))]
+fn iso2631_evaluate<'py>(
+    py: Python<'py>,
+    t: &Bound<'py, PyAny>,
+    a: &Bound<'py, PyAny>,
+    curve: &str,
+    tau: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    use ride_psycho::iso2631::{Integration, Weighting, evaluate};
+    let (t, a) = (floats("t", t)?, floats("a", a)?);
+    let e = py.allow_threads(|| {
+        guard(|| {
+            let w = Weighting::parse(curve).ok_or_else(|| {
+                format!("curve `{curve}`: expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
+            })?;
+            if t.len() != a.len() || t.len() < 2 {
+                return Err(format!(
+                    "t and a: expected one length of at least 2, got {} and {}",
+                    t.len(),
+                    a.len()
+                ));
+            }
+            let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
+            let tol = ride::timeseries::UNIFORM_RTOL * dt;
+            if dt.is_nan() || dt <= 0.0 || t.windows(2).any(|w| ((w[1] - w[0]) - dt).abs() > tol) {
+                return Err("t: expected uniformly sampled, increasing times".into());
+            }
+            if 1.0 / dt < 200.0 {
+                return Err(format!(
+                    "t: sampled at {} Hz: at least 200 Hz is needed for the weightings",
+                    1.0 / dt
+                ));
+            }
+            evaluate(w, &a, 1.0 / dt, tau, Integration::Linear).map_err(|e| e.to_string())
+        })
+    })?;
+    let d = PyDict::new(py);
+    for (k, v) in [
+        ("a_w", e.a_w),
+        ("peak", e.peak),
+        ("crest_factor", e.crest_factor),
+        ("mtvv", e.mtvv),
+        ("vdv", e.vdv),
+        ("msdv", e.msdv),
+        ("duration_s", e.duration_s),
+        ("fs_hz", e.fs_hz),
+    ] {
+        d.set_item(k, v)?;
+    }
+    let mut flags = vec![];
+    if e.flags.crest_factor_above_9 {
+        flags.push("crest_factor_above_9");
+    }
+    if e.flags.mtvv_ratio_above_1_5 {
+        flags.push("mtvv_ratio_above_1_5");
+    }
+    if e.flags.vdv_ratio_above_1_75 {
+        flags.push("vdv_ratio_above_1_75");
+    }
+    d.set_item("flags", flags)?;
+    Ok(d)
+}
+
 /// Heave, pitch and roll of four wheel inputs (FL, RL, RR, FR, m) and the warp residual
 /// (eq. 10), for track and wheelbase in m.
 #[pyfunction]
@@ -422,6 +489,7 @@ fn _ride(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Vehicle>()?;
     m.add_function(wrap_pyfunction!(fit_stevens, m)?)?;
     m.add_function(wrap_pyfunction!(iso2631_weighting, m)?)?;
+    m.add_function(wrap_pyfunction!(iso2631_evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(decompose, m)?)?;
     m.add("RideError", m.py().get_type::<RideError>())?;
     Ok(())

@@ -126,6 +126,20 @@ def test_weighting_and_decompose():
     assert d["heave"] == pytest.approx(0.02, abs=1e-15) and d["residual_norm"] < 1e-15
 
 
+def test_evaluate_agrees_with_the_cli(tmp_path):
+    t = np.arange(20000) / 1000.0
+    a = 1.5 * np.sin(2 * np.pi * 4 * t)
+    e = ride.iso2631.evaluate(t, a, curve="Wk")
+    path = tmp_path / "acc.csv"
+    path.write_text("time_s,az\n" + "".join(f"{float(x)!r},{float(y)!r}\n" for x, y in zip(t, a)))
+    j = json.loads(run("iso2631", "evaluate", str(path), "--column", "az"))
+    for k in ("a_w", "peak", "crest_factor", "mtvv", "vdv"):
+        assert e[k] == pytest.approx(j[k], rel=1e-12), k
+    assert e["flags"] == []
+    with pytest.raises(ride.RideError, match="uniformly"):
+        ride.iso2631.evaluate(np.array([0.0, 0.001, 0.003]), np.zeros(3))
+
+
 @pytest.mark.parametrize(
     "call, needle",
     [

@@ -18,6 +18,7 @@
 //! | [`random_road`] | PSD and r.m.s. of every output channel on ISO 8608 random roads, metrics |
 //! | [`optimize`] | constrained design optimisation and comfort–road-holding fronts |
 //! | [`table`] | tables and plot descriptions |
+//! | [`timeseries`] | measured time histories (CSV with `time_s`) |
 //!
 //! # Example
 //! ```
@@ -59,6 +60,7 @@ pub mod response;
 pub mod study;
 pub mod sweep;
 pub mod table;
+pub mod timeseries;
 pub mod vehicle;
 
 pub use error::{Error, Result};

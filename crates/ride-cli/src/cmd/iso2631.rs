@@ -12,6 +12,9 @@ use serde::Serialize;
 pub enum Command {
     /// Magnitude and phase of a weighting at given frequencies.
     Weighting(WeightingArgs),
+    /// ISO 2631-1 time-domain evaluation of measured accelerations: a_w, MTVV, VDV, crest
+    /// factor, MSDV, the 6.3.3 flags, and the vibration total value of x, y, z columns.
+    Evaluate(super::iso2631_evaluate::Args),
 }
 
 /// The flags of `ride iso2631 weighting`.
@@ -72,7 +75,10 @@ impl Report for WeightingReport {
 
 /// Runs `ride iso2631`.
 pub fn run(c: Command) -> Result<()> {
-    let Command::Weighting(a) = c;
+    let a = match c {
+        Command::Weighting(a) => a,
+        Command::Evaluate(a) => return super::iso2631_evaluate::run(a),
+    };
     let w = Weighting::parse(&a.curve).ok_or_else(|| {
         usage(&format!("--curve {}", a.curve), "expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
     })?;

@@ -7,6 +7,7 @@ pub mod figures;
 pub mod fit_stevens;
 pub mod frf;
 pub mod iso2631;
+pub mod iso2631_evaluate;
 pub mod make_fixtures;
 pub mod modes;
 pub mod optimize;

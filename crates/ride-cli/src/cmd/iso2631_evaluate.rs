@@ -1,0 +1,169 @@
+//! `ride iso2631 evaluate`: the ISO 2631-1 time-domain evaluation of measured accelerations.
+
+use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::output::{Cell, Report, Rows};
+use anyhow::Result;
+use ride_psycho::iso2631::{Evaluation, Integration, Weighting, evaluate, vibration_total_value};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// The flags of `ride iso2631 evaluate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// A CSV file with a `time_s` column (uniformly sampled, s) and acceleration columns (m/s²).
+    file: PathBuf,
+    /// The column to evaluate, or the axes `x=COL,y=COL,z=COL` for the vibration total value
+    /// (x and y weighted Wd, z weighted Wk, k = 1: ISO 2631-1 comfort at the seat surface).
+    #[arg(long)]
+    column: String,
+    /// The weighting of a single column: Wk, Wd, Wf, Wc, We, Wj or Wb.
+    #[arg(long, default_value = "Wk")]
+    curve: String,
+    /// Integration time τ of the running r.m.s. (MTVV), s.
+    #[arg(long, default_value_t = 1.0)]
+    tau: f64,
+    /// Running r.m.s.: linear (ISO 2631-1 eq. 4) or exponential (eq. 5).
+    #[arg(long, value_parser = ["linear", "exponential"], default_value = "linear")]
+    integration: String,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "json")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// One evaluated axis.
+#[derive(Debug, Serialize)]
+struct Axis {
+    axis: String,
+    column: String,
+    curve: &'static str,
+    k: f64,
+    #[serde(flatten)]
+    evaluation: Evaluation,
+}
+
+/// The result: one column's evaluation at the top level, or every axis and the total value.
+#[derive(Debug, Serialize)]
+struct EvaluateReport {
+    file: PathBuf,
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    single: Option<Axis>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    axes: Vec<Axis>,
+    /// √(Σ k²·a_w²) over the axes, m/s², when x, y and z are given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    a_v: Option<f64>,
+    units: std::collections::BTreeMap<&'static str, &'static str>,
+}
+
+impl Report for EvaluateReport {
+    fn rows(&self) -> Rows {
+        let all: Vec<&Axis> = self.single.iter().chain(&self.axes).collect();
+        let mut r = Rows::new(&[
+            "axis",
+            "column",
+            "curve",
+            "a_w",
+            "peak",
+            "crest_factor",
+            "mtvv",
+            "vdv",
+            "msdv",
+            "duration_s",
+            "fs_hz",
+        ]);
+        for a in all {
+            let e = &a.evaluation;
+            r.rows.push(vec![
+                Cell::Text(a.axis.clone()),
+                Cell::Text(a.column.clone()),
+                Cell::Text(a.curve.into()),
+                Cell::Num(e.a_w),
+                Cell::Num(e.peak),
+                Cell::Num(e.crest_factor),
+                Cell::Num(e.mtvv),
+                Cell::Num(e.vdv),
+                Cell::Num(e.msdv),
+                Cell::Num(e.duration_s),
+                Cell::Num(e.fs_hz),
+            ]);
+        }
+        r
+    }
+    fn notes(&self) -> Vec<String> {
+        self.a_v.map(|v| vec![format!("vibration total value a_v = {v} m/s²")]).unwrap_or_default()
+    }
+}
+
+/// (axis, column, weighting, k) for each axis of `--column`.
+fn axes(a: &Args) -> Result<Vec<(String, String, Weighting, f64)>> {
+    if !a.column.contains('=') {
+        let w = Weighting::parse(&a.curve).ok_or_else(|| {
+            usage(&format!("--curve {}", a.curve), "expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
+        })?;
+        return Ok(vec![("-".into(), a.column.clone(), w, 1.0)]);
+    }
+    let mut out = vec![];
+    for part in a.column.split(',') {
+        let (axis, col) = part
+            .split_once('=')
+            .ok_or_else(|| usage("--column", format!("`{part}`: expected x=COL,y=COL,z=COL")))?;
+        let w = match axis.trim() {
+            "x" | "y" => Weighting::Wd,
+            "z" => Weighting::Wk,
+            other => return Err(usage("--column", format!("axis `{other}`: expected x, y or z"))),
+        };
+        out.push((axis.trim().to_string(), col.trim().to_string(), w, 1.0));
+    }
+    Ok(out)
+}
+
+/// Runs `ride iso2631 evaluate`.
+pub fn run(a: Args) -> Result<()> {
+    let axes = axes(&a)?;
+    if !(a.tau.is_finite() && a.tau > 0.0) {
+        return Err(usage("--tau", format!("{}: expected a finite value > 0 s", a.tau)));
+    }
+    let names: Vec<String> = axes.iter().map(|x| x.1.clone()).collect();
+    let ts = ride::timeseries::read(&a.file, &names)?;
+    if ts.fs_hz < 200.0 {
+        anyhow::bail!(
+            "{}: sampled at {} Hz: at least 200 Hz is needed for the ISO 2631-1 weightings",
+            a.file.display(),
+            ts.fs_hz
+        );
+    }
+    let how =
+        if a.integration == "exponential" { Integration::Exponential } else { Integration::Linear };
+    let mut out = vec![];
+    for ((axis, column, w, k), (_, x)) in axes.iter().zip(&ts.columns) {
+        let e = evaluate(*w, x, ts.fs_hz, a.tau, how)
+            .map_err(|e| anyhow::anyhow!("{}: column `{column}`: {e}", a.file.display()))?;
+        out.push(Axis {
+            axis: axis.clone(),
+            column: column.clone(),
+            curve: w.name(),
+            k: *k,
+            evaluation: e,
+        });
+    }
+    let a_v = if out.len() > 1 {
+        Some(vibration_total_value(
+            &out.iter().map(|x| (x.k, x.evaluation.a_w)).collect::<Vec<_>>(),
+        )?)
+    } else {
+        None
+    };
+    let units = [
+        ("a_w", "m/s²"),
+        ("peak", "m/s²"),
+        ("mtvv", "m/s²"),
+        ("vdv", "m/s^1.75"),
+        ("msdv", "m/s^1.5"),
+        ("a_v", "m/s²"),
+    ]
+    .into();
+    let (single, axes) = if out.len() == 1 { (out.pop(), vec![]) } else { (None, out) };
+    a.out.write(a.format, &EvaluateReport { file: a.file.clone(), single, axes, a_v, units })
+}

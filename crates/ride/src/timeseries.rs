@@ -1,0 +1,71 @@
+//! Measured time histories: CSV files with a `time_s` column (uniformly sampled, s) and signal
+//! columns (for example seat accelerations in m/s²), for the ISO 2631-1 time-domain evaluation.
+
+use crate::{Error, Result};
+use std::path::Path;
+
+/// A uniformly sampled signal set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeSeries {
+    /// Sampling rate, Hz.
+    pub fs_hz: f64,
+    /// The requested columns, by name, in the order asked for.
+    pub columns: Vec<(String, Vec<f64>)>,
+}
+
+/// Relative tolerance on the sampling interval of a "uniformly sampled" file: 0.1 % of the mean
+/// step, which times printed to a few decimals meet and a dropped sample does not.
+pub const UNIFORM_RTOL: f64 = 1e-3;
+
+/// Reads the columns `names` and `time_s` of the CSV file at `path`.
+///
+/// # Errors
+/// [`Error::Io`] if it cannot be read; [`Error::File`] naming the file and the line or column
+/// for a missing column, a cell that is not a finite number, fewer than two rows, or a
+/// `time_s` that is not increasing and uniform to [`UNIFORM_RTOL`].
+pub fn read(path: &Path, names: &[String]) -> Result<TimeSeries> {
+    let err = |m: String| Error::File { path: path.into(), message: m };
+    let text = crate::read_text(path)?;
+    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
+    let header = rdr.headers().map_err(|e| err(e.to_string()))?.clone();
+    let col = |n: &str| {
+        header.iter().position(|h| h == n).ok_or_else(|| {
+            err(format!(
+                "no column `{n}` (the header has: {})",
+                header.iter().collect::<Vec<_>>().join(", ")
+            ))
+        })
+    };
+    let ct = col("time_s")?;
+    let idx: Vec<usize> = names.iter().map(|n| col(n)).collect::<Result<_>>()?;
+    let (mut t, mut cols) = (vec![], vec![vec![]; names.len()]);
+    for (i, rec) in rdr.records().enumerate() {
+        let line = i + 2;
+        let rec = rec.map_err(|e| err(format!("line {line}: {e}")))?;
+        let num = |c: usize, name: &str| -> Result<f64> {
+            let s = rec.get(c).unwrap_or("");
+            s.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
+                err(format!("line {line}: {name} = `{s}`: expected a finite number"))
+            })
+        };
+        t.push(num(ct, "time_s")?);
+        for (k, &c) in idx.iter().enumerate() {
+            cols[k].push(num(c, &names[k])?);
+        }
+    }
+    if t.len() < 2 {
+        return Err(err(format!("{} row(s): expected at least two samples", t.len())));
+    }
+    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
+    if dt.is_nan() || dt <= 0.0 {
+        return Err(err("time_s does not increase".into()));
+    }
+    if let Some(k) = (1..t.len()).find(|&k| ((t[k] - t[k - 1]) - dt).abs() > UNIFORM_RTOL * dt) {
+        return Err(err(format!(
+            "line {}: time_s steps by {} s where the mean step is {dt} s: expected uniform sampling",
+            k + 2,
+            t[k] - t[k - 1]
+        )));
+    }
+    Ok(TimeSeries { fs_hz: 1.0 / dt, columns: names.iter().cloned().zip(cols).collect() })
+}
