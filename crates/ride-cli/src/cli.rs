@@ -52,6 +52,10 @@ pub enum Command {
     Optimize(cmd::optimize::Args),
     /// The trade-off front between two metrics over free keys (comfort against road holding).
     Pareto(cmd::optimize::ParetoArgs),
+    /// Road profiles (CSV distance_m,left_m,right_m): ISO 8608 random roads, bumps, potholes, steps.
+    Profile(cmd::profile::Args),
+    /// Drive a vehicle over a road profile in the time domain, with ISO 2631-1 evaluation.
+    Simulate(cmd::simulate::Args),
 }
 
 /// A flag whose value cannot be used: printed like any error, but exit code 2.

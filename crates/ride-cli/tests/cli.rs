@@ -845,3 +845,84 @@ fn iso2631_evaluate_measured_accelerations() {
     let short = tmp_model("short.csv", &text.lines().take(300).collect::<Vec<_>>().join("\n"));
     fails(&["iso2631", "evaluate", short.to_str().unwrap(), "--column", "az"], &["shorter than"]);
 }
+
+#[test]
+fn profiles_and_simulation_over_a_bump() {
+    let dir = std::env::temp_dir().join(format!("ride-cli-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bump = dir.join("bump.csv");
+    ok(&[
+        "profile",
+        "--kind",
+        "bump",
+        "--height",
+        "0.05",
+        "--width",
+        "1",
+        "--at",
+        "5",
+        "--length",
+        "20",
+        "--dx",
+        "0.01",
+        "--out",
+        bump.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&bump).unwrap();
+    assert!(text.starts_with("distance_m,left_m,right_m\n") && text.lines().count() == 2002);
+    let j: serde_json::Value = serde_json::from_str(&ok(&[
+        "simulate",
+        MX,
+        "--profile",
+        bump.to_str().unwrap(),
+        "--speed",
+        "10",
+    ]))
+    .unwrap();
+    // the run lasts until the axle leaves the 20 m profile at 10 m/s
+    assert!((j["duration_s"].as_f64().unwrap() - 2.0).abs() < 2e-3, "{j}");
+    for k in ["a_w", "vdv", "mtvv", "crest_factor", "peak", "rms"] {
+        assert!(j["seat_accel"][k].as_f64().unwrap() > 0.0, "{k}");
+    }
+    let csv = ok(&[
+        "simulate",
+        MX,
+        "--profile",
+        bump.to_str().unwrap(),
+        "--speed",
+        "10",
+        "--format",
+        "csv",
+    ]);
+    assert!(
+        csv.starts_with(
+            "time_s,wheel,body,seat,seat_accel,body_accel,suspension_travel,tyre_force\n"
+        ),
+        "{}",
+        &csv[..80]
+    );
+    // an ISO 8608 road with its columns, and bad input
+    let road = ok(&[
+        "profile", "--kind", "iso8608", "--class", "C", "--length", "50", "--dx", "0.1", "--seed",
+        "7",
+    ]);
+    assert_eq!(road.lines().count(), 502);
+    let bad = tmp_model("bad-profile.csv", "distance_m,elevation_m\n0,0\n1,0\n0.5,0\n");
+    fails(
+        &["simulate", MX, "--profile", bad.to_str().unwrap(), "--speed", "10"],
+        &["bad-profile.csv", "line 4", "does not increase"],
+    );
+    let cols = tmp_model("cols.csv", "x,z\n0,0\n1,0\n");
+    fails(
+        &["simulate", MX, "--profile", cols.to_str().unwrap(), "--speed", "10"],
+        &["cols.csv", "distance_m"],
+    );
+    fails(
+        &["simulate", MX, "--profile", bump.to_str().unwrap(), "--speed", "10", "--dt", "0.01"],
+        &["--dt", "200 Hz"],
+    );
+    fails(
+        &["simulate", MX, "--profile", bump.to_str().unwrap(), "--speed=-1"],
+        &["--speed", "speed = -1"],
+    );
+}

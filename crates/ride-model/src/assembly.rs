@@ -430,6 +430,14 @@ impl System {
     pub fn stiffness(&self) -> &Matrix<f64> {
         &self.k
     }
+    /// Road-input stiffness matrix K_r (DOFs × road inputs): the force K_r·u of road displacements.
+    pub fn road_stiffness(&self) -> &Matrix<f64> {
+        &self.kr
+    }
+    /// Road-input damping matrix C_r: the force C_r·u̇ of road velocities.
+    pub fn road_damping(&self) -> &Matrix<f64> {
+        &self.cr
+    }
     /// Condensed Maxwell elements (empty in the explicit form).
     pub fn maxwell_terms(&self) -> &[MaxwellTerm] {
         &self.maxwell

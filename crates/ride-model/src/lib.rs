@@ -53,7 +53,7 @@ pub use full_vehicle::{
     Axle, AxleId, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, RollBarLever,
     Seat, SprungBody,
 };
-pub use modal::{ModalAnalysis, Mode, RealRoot, modes};
+pub use modal::{FirstOrder, ModalAnalysis, Mode, RealRoot, first_order, modes};
 pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Suspension, Tyre};
 pub use ride_solver::{C64, Matrix};
 

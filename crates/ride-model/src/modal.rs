@@ -77,6 +77,32 @@ impl ModalAnalysis {
 /// [`ModelError::Modal`] if the system still holds condensed Maxwell terms, if a massless node
 /// has no damper, or if the eigen-decomposition fails.
 pub fn modes(sys: &System) -> Result<ModalAnalysis> {
+    let fo = first_order(sys)?;
+    let evd = eigen(&fo.a).map_err(|e| ModelError::Modal(e.to_string()))?;
+    Ok(classify(sys, &fo.q, &fo.r, &evd))
+}
+
+/// The first-order form ṡ = A·s + B_u·u + B_v·u̇ of an explicit-form system, with the state
+/// s = [q, q̇, r] (massed DOFs, their velocities, massless nodes) and the road displacements u.
+#[derive(Debug, Clone)]
+pub struct FirstOrder {
+    /// A (states × states).
+    pub a: Matrix<f64>,
+    /// B_u (states × road inputs).
+    pub b_u: Matrix<f64>,
+    /// B_v (states × road inputs).
+    pub b_v: Matrix<f64>,
+    /// The system's DOF index of each massed DOF, in state order.
+    pub q: Vec<usize>,
+    /// The system's DOF index of each massless node, in state order.
+    pub r: Vec<usize>,
+}
+
+/// The first-order form of `sys` (module docs).
+///
+/// # Errors
+/// As [`modes`].
+pub fn first_order(sys: &System) -> Result<FirstOrder> {
     if !sys.maxwell_terms().is_empty() {
         return Err(ModelError::Modal(
             "condensed Maxwell terms are frequency dependent: assemble with MaxwellForm::Explicit"
@@ -87,8 +113,37 @@ pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     let q: Vec<usize> = (0..dofs.len()).filter(|&i| !dofs[i].is_massless()).collect();
     let r: Vec<usize> = (0..dofs.len()).filter(|&i| dofs[i].is_massless()).collect();
     let a = state_matrix(sys, &q, &r)?;
-    let evd = eigen(&a).map_err(|e| ModelError::Modal(e.to_string()))?;
-    Ok(classify(sys, &q, &r, &evd))
+    let nr_in = sys.road_inputs().len();
+    let all: Vec<usize> = (0..nr_in).collect();
+    let (minv, crr_inv) = (
+        inverse(&sub(sys.mass(), &q, &q))
+            .map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?,
+        if r.is_empty() {
+            Matrix::zeros(0, 0)
+        } else {
+            inverse(&sub(sys.damping(), &r, &r)).map_err(|e| ModelError::Modal(e.to_string()))?
+        },
+    );
+    let cqr = sub(sys.damping(), &q, &r);
+    // node rows: ṙ = … + C_rr⁻¹·(R_r·u); velocity rows: v̇ = … + M⁻¹·(R_q − C_qr·C_rr⁻¹·R_r)
+    let input = |road: &Matrix<f64>| -> Matrix<f64> {
+        let (rq, rr) = (sub(road, &q, &all), sub(road, &r, &all));
+        let node = if r.is_empty() { Matrix::zeros(0, nr_in) } else { crr_inv.matmul(&rr) };
+        let coupled = if r.is_empty() { Matrix::zeros(q.len(), nr_in) } else { cqr.matmul(&node) };
+        let vel =
+            minv.matmul(&Matrix::from_fn(q.len(), nr_in, |i, j| rq[(i, j)] - coupled[(i, j)]));
+        let nq = q.len();
+        Matrix::from_fn(2 * nq + r.len(), nr_in, |i, j| {
+            if i < nq {
+                0.0
+            } else if i < 2 * nq {
+                vel[(i - nq, j)]
+            } else {
+                node[(i - 2 * nq, j)]
+            }
+        })
+    };
+    Ok(FirstOrder { b_u: input(sys.road_stiffness()), b_v: input(sys.road_damping()), a, q, r })
 }
 
 /// The rows of a matrix restricted to `rows` and `cols`.

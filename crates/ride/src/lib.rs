@@ -16,6 +16,7 @@
 //! | [`modes`] | modal analysis and calibration of vehicle files |
 //! | [`pipeline`] | seat accelerations and the predicted DCI per frequency (section 3.4) |
 //! | [`random_road`] | PSD and r.m.s. of every output channel on ISO 8608 random roads, metrics |
+//! | [`simulate`] | the time domain: a vehicle over a road profile, exactly discretised |
 //! | [`optimize`] | constrained design optimisation and comfort–road-holding fronts |
 //! | [`table`] | tables and plot descriptions |
 //! | [`timeseries`] | measured time histories (CSV with `time_s`) |
@@ -57,6 +58,7 @@ pub mod perception;
 pub mod pipeline;
 pub mod random_road;
 pub mod response;
+pub mod simulate;
 pub mod study;
 pub mod sweep;
 pub mod table;

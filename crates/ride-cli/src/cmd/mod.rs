@@ -12,8 +12,10 @@ pub mod make_fixtures;
 pub mod modes;
 pub mod optimize;
 pub mod predict;
+pub mod profile;
 pub mod random_road;
 pub mod road_args;
+pub mod simulate;
 pub mod study;
 pub mod sweep;
 
@@ -37,5 +39,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Study(a) => study::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Pareto(a) => optimize::run_pareto(a),
+        Command::Profile(a) => profile::run(a),
+        Command::Simulate(a) => simulate::run(a),
     }
 }

@@ -1,0 +1,87 @@
+//! The time domain against the frequency domain (steady state of a sinusoidal profile), and
+//! against itself (halving the step).
+
+use ride::grid::FrequencyGrid;
+use ride::simulate::{Profile, SimSettings, simulate};
+use ride::vehicle::{Vehicle, VehicleDoc};
+use std::f64::consts::PI;
+use std::path::Path;
+
+fn vehicle(name: &str) -> Vehicle {
+    let p =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../fixtures/vehicles/{name}.toml"));
+    VehicleDoc::read(&p).unwrap().build().unwrap()
+}
+
+fn profile(length: f64, dx: f64, z: impl Fn(f64) -> f64) -> Profile {
+    let n = (length / dx).round() as usize + 1;
+    let distance: Vec<f64> = (0..n).map(|i| i as f64 * dx).collect();
+    let left: Vec<f64> = distance.iter().map(|x| z(*x)).collect();
+    Profile { right: left.clone(), left, distance }
+}
+
+#[test]
+fn a_sinusoidal_profile_reaches_the_frf_amplitude_and_phase() {
+    // 2 Hz at 20 m/s: a 10 m wavelength, sampled every V·dt = 2 cm
+    let (amp, wavelength, speed, dt) = (0.01, 10.0, 20.0, 1e-3);
+    let f = speed / wavelength;
+    let v = vehicle("quarter-car-maxwell");
+    let p = profile(600.0, speed * dt, |x| amp * (2.0 * PI * x / wavelength).sin());
+    let sim = simulate(&v, &p, &SimSettings { speed, dt, duration: Some(25.0) }).unwrap();
+    let h = ride::response::frf(
+        &v,
+        &v.input("heave").unwrap(),
+        &FrequencyGrid::from_list(vec![f]).unwrap(),
+    )
+    .unwrap();
+    for (k, (name, x)) in sim.dofs.iter().enumerate() {
+        // project the last 5 s (10 periods) on sin and cos of the input
+        let start = sim.time.len() - 5000;
+        let (mut s, mut c) = (0.0, 0.0);
+        for (t, xi) in sim.time[start..].iter().zip(&x[start..]) {
+            let w = 2.0 * PI * f * t;
+            s += xi * w.sin();
+            c += xi * w.cos();
+        }
+        let n = (sim.time.len() - start) as f64;
+        let z = ride_model::C64::new(2.0 * s / n, 2.0 * c / n) / amp; // response / input phasor
+        let expected = h.values[0][k];
+        assert!(
+            (z - expected).norm() < 1e-4 * expected.norm(),
+            "{name}: {z} against the FRF's {expected}"
+        );
+    }
+}
+
+#[test]
+fn halving_the_step_changes_nothing() {
+    // a 50 mm half-sine bump, 1 m long, at 10 m/s, profile breakpoints every 2 ms
+    let bump = |x: f64| if (5.0..6.0).contains(&x) { 0.05 * (PI * (x - 5.0)).sin() } else { 0.0 };
+    let p = profile(20.0, 0.02, bump);
+    for name in ["quarter-car-maxwell", "full-vehicle"] {
+        let v = vehicle(name);
+        let a = simulate(&v, &p, &SimSettings { speed: 10.0, dt: 1e-3, duration: None }).unwrap();
+        let b = simulate(&v, &p, &SimSettings { speed: 10.0, dt: 5e-4, duration: None }).unwrap();
+        for ((name, x), (_, y)) in
+            a.channels.iter().map(|c| (&c.0, &c.2)).zip(b.channels.iter().map(|c| (&c.0, &c.2)))
+        {
+            let scale = x.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+            let worst = x.iter().enumerate().map(|(i, v)| (v - y[2 * i]).abs()).fold(0.0, f64::max);
+            assert!(worst <= 1e-6 * scale, "{name}: {worst} of {scale}");
+        }
+    }
+}
+
+#[test]
+fn bad_settings_are_errors() {
+    let v = vehicle("quarter-car-maxwell");
+    let p = profile(10.0, 0.05, |_| 0.0);
+    for s in [
+        SimSettings { speed: 0.0, dt: 1e-3, duration: None },
+        SimSettings { speed: 10.0, dt: 0.01, duration: None },
+        SimSettings { speed: 10.0, dt: -1e-3, duration: None },
+        SimSettings { speed: 10.0, dt: 1e-3, duration: Some(f64::NAN) },
+    ] {
+        assert!(simulate(&v, &p, &s).is_err(), "{s:?}");
+    }
+}
