@@ -229,6 +229,38 @@ impl Vehicle {
         Ok(d)
     }
 
+    /// The time domain (`ride::simulate`): the vehicle driven at `speed` (m/s) over `profile`
+    /// (a CSV path with distance_m and left_m,right_m or elevation_m, m), every `dt` s for
+    /// `duration` s (default: until the rear axle leaves the profile). A dict of arrays:
+    /// `time_s`, every DOF, and every channel (seat_accel, body_accel, suspension_travel…,
+    /// tyre_force…).
+    #[pyo3(signature = (profile, speed, dt = 0.001, duration = None))]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        profile: PathBuf,
+        speed: f64,
+        dt: f64,
+        duration: Option<f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let sim = py.allow_threads(|| {
+            guard(|| {
+                let p = ride::simulate::Profile::read(&profile).map_err(|e| e.to_string())?;
+                let s = ride::simulate::SimSettings { speed, dt, duration };
+                ride::simulate::simulate(&self.model, &p, &s).map_err(|e| e.to_string())
+            })
+        })?;
+        let d = PyDict::new(py);
+        d.set_item("time_s", PyArray1::from_vec(py, sim.time))?;
+        for (name, v) in sim.dofs {
+            d.set_item(name, PyArray1::from_vec(py, v))?;
+        }
+        for (name, _, v, _) in sim.channels {
+            d.set_item(name, PyArray1::from_vec(py, v))?;
+        }
+        Ok(d)
+    }
+
     fn __repr__(&self) -> String {
         format!("Vehicle.load({:?})  # {}", self.doc.path(), self.kind())
     }

@@ -126,6 +126,18 @@ def test_weighting_and_decompose():
     assert d["heave"] == pytest.approx(0.02, abs=1e-15) and d["residual_norm"] < 1e-15
 
 
+def test_simulate_agrees_with_the_cli(tmp_path):
+    bump = tmp_path / "bump.csv"
+    run("profile", "--kind", "bump", "--height", "0.05", "--width", "1", "--at", "5", "--length", "20", "--dx", "0.01", "--out", str(bump))
+    sim = ride.Vehicle.load(QC).simulate(bump, speed=10.0)
+    rows = list(csv.DictReader(run("simulate", QC, "--profile", str(bump), "--speed", "10", "--format", "csv").splitlines()))
+    assert len(rows) == len(sim["time_s"])
+    for col in ("body", "seat_accel", "tyre_force"):
+        assert np.allclose(sim[col], [float(r[col]) for r in rows], rtol=1e-9, atol=1e-9 * np.abs(sim[col]).max()), col
+    with pytest.raises(ride.RideError, match="dt"):
+        ride.Vehicle.load(QC).simulate(bump, speed=10.0, dt=0.01)
+
+
 def test_evaluate_agrees_with_the_cli(tmp_path):
     t = np.arange(20000) / 1000.0
     a = 1.5 * np.sin(2 * np.pi * 4 * t)

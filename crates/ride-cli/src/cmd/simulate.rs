@@ -28,6 +28,10 @@ pub struct Args {
     /// Duration, s (default: until the rear axle leaves the profile).
     #[arg(long)]
     duration: Option<f64>,
+    /// Fitted Stevens parameters: adds the heave DCI of each one-third-octave band (1–15 Hz) of
+    /// the seat acceleration (Welch PSD), with the same stimulus convention as random-road.
+    #[arg(long)]
+    stevens: Option<PathBuf>,
     /// Output format: csv (the time histories) or json (the summary).
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "json")]
     format: Format,
@@ -64,6 +68,8 @@ struct SimReport {
     suspension_travel_max_abs: BTreeMap<String, f64>,
     tyre_force_max_abs: BTreeMap<String, f64>,
     wheel_lift: Option<Lift>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dci_third_octave_heave: Option<Vec<ride::random_road::BandRating>>,
     units: BTreeMap<&'static str, &'static str>,
     #[serde(skip)]
     sim: Simulation,
@@ -159,6 +165,26 @@ fn wheel_lift(sim: &Simulation) -> Option<Lift> {
     first
 }
 
+/// The one-third-octave DCI of the seat acceleration (Welch PSD, segments of up to 16 s).
+fn band_dci(
+    sim: &Simulation,
+    stevens: &std::path::Path,
+) -> Result<Vec<ride::random_road::BandRating>> {
+    let model = ride::perception::read_model(stevens)?;
+    let seat =
+        sim.channels.iter().find(|c| c.0 == "seat_accel").map(|c| c.2.as_slice()).unwrap_or(&[]);
+    let fs = 1.0 / sim.dt;
+    let mut segment = 8usize;
+    while segment * 2 <= seat.len() && (segment * 2) as f64 <= 16.0 * fs {
+        segment *= 2;
+    }
+    let (f, psd) = ride_road::profile::welch(seat, sim.dt, segment)
+        .map_err(|e| anyhow::anyhow!("seat acceleration PSD: {e}"))?;
+    let band = (f.get(1).copied().unwrap_or(f64::INFINITY), f.last().copied().unwrap_or(0.0));
+    let bands = ride::random_road::third_octave_bands(&f, &psd, band, 1.0, 15.0);
+    Ok(ride::random_road::rate_bands(bands, &model, ride_psycho::stevens::Motion::Heave))
+}
+
 /// Runs `ride simulate`.
 pub fn run(a: Args) -> Result<()> {
     let v = a.model.doc()?.build()?;
@@ -180,6 +206,10 @@ pub fn run(a: Args) -> Result<()> {
         suspension_travel_max_abs: max_abs(&sim, "suspension_travel"),
         tyre_force_max_abs: max_abs(&sim, "tyre_force"),
         wheel_lift: wheel_lift(&sim),
+        dci_third_octave_heave: match &a.stevens {
+            Some(p) => Some(band_dci(&sim, p)?),
+            None => None,
+        },
         units: [
             ("accel", "m/s²"),
             ("vdv", "m/s^1.75"),

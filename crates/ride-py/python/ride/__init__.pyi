@@ -41,6 +41,13 @@ class Vehicle:
         f_max: float = 80.0,
         points: int = 4000,
     ) -> dict[str, object]: ...
+    def simulate(
+        self,
+        profile: Union[str, PathLike[str]],
+        speed: float,
+        dt: float = 0.001,
+        duration: Union[float, None] = None,
+    ) -> dict[str, npt.NDArray[np.float64]]: ...
 
 def fit_stevens(
     motion: Sequence[str],
