@@ -5,6 +5,7 @@
 //! be used), 1 for an input or numerical error (a file that cannot be read or is invalid, a
 //! parameter out of range, a singular system).
 
+mod atomic;
 mod cli;
 mod cmd;
 mod output;

@@ -296,47 +296,83 @@ pub fn crest_factor(samples: &[f64]) -> Result<f64> {
 /// As [`vdv`], and fs ≤ 0.
 pub fn weight_time_series(w: Weighting, samples: &[f64], fs: f64) -> Result<Vec<f64>> {
     check_series(samples)?;
-    if !(fs.is_finite() && fs > 0.0) {
-        return Err(PsychoError::Invalid(format!("fs = {fs} Hz: expected > 0")));
-    }
-    let p = w.parameters();
-    // pre-warped corners: the bilinear map then puts each corner (below 0.4·fs) exactly where the
-    // analog one is; a corner closer to Nyquist is mapped as it is
-    let tw = |f: f64| {
-        if f < 0.4 * fs { 2.0 * fs * (PI * f / fs).tan() } else { 2.0 * PI * f }
-    };
-    // analog sections as (b2, b1, b0, a2, a1, a0) in s² s¹ s⁰
-    let mut secs: Vec<[f64; 6]> = vec![];
-    let w1 = tw(p.f1);
-    secs.push([1.0, 0.0, 0.0, 1.0, w1 / FRAC_1_SQRT_2, w1 * w1]);
-    if p.f2.is_finite() {
-        let w2 = tw(p.f2);
-        secs.push([0.0, 0.0, w2 * w2, 1.0, w2 / FRAC_1_SQRT_2, w2 * w2]);
-    }
-    if p.f4.is_finite() {
-        let w4 = tw(p.f4);
-        let (b1, b0) = if p.f3.is_finite() { (1.0 / tw(p.f3), 1.0) } else { (0.0, 1.0) };
-        secs.push([0.0, b1, b0, 1.0 / (w4 * w4), 1.0 / (p.q4 * w4), 1.0]);
-    }
-    if p.f5.is_finite() {
-        let (w5, w6) = (tw(p.f5), tw(p.f6));
-        secs.push([1.0, w5 / p.q5, w5 * w5, 1.0, w6 / p.q6, w6 * w6]);
-    }
-    let c = 2.0 * fs;
-    let mut x: Vec<f64> = samples.iter().map(|v| v * p.k).collect();
-    for [b2, b1, b0, a2, a1, a0] in secs {
-        // s = c (1 − z⁻¹)/(1 + z⁻¹)
-        let nb = [b2 * c * c + b1 * c + b0, 2.0 * b0 - 2.0 * b2 * c * c, b2 * c * c - b1 * c + b0];
-        let na = [a2 * c * c + a1 * c + a0, 2.0 * a0 - 2.0 * a2 * c * c, a2 * c * c - a1 * c + a0];
-        let (mut x1, mut x2, mut y1, mut y2) = (0.0, 0.0, 0.0, 0.0);
-        for v in x.iter_mut() {
-            let x0 = *v;
-            let y0 = (nb[0] * x0 + nb[1] * x1 + nb[2] * x2 - na[1] * y1 - na[2] * y2) / na[0];
-            (x2, x1, y2, y1) = (x1, x0, y1, y0);
-            *v = y0;
+    let mut f = WeightingFilter::new(w, fs)?;
+    Ok(samples.iter().map(|v| f.push(*v)).collect())
+}
+
+/// The digital weighting of [`weight_time_series`] as a stream: one sample in, one out.
+#[derive(Debug, Clone)]
+pub struct WeightingFilter {
+    gain: f64,
+    /// Normalised biquads [b0, b1, b2, a1, a2] and their states [x1, x2, y1, y2].
+    stages: Vec<([f64; 5], [f64; 4])>,
+}
+
+impl WeightingFilter {
+    /// The filter of `w` at sampling rate `fs` Hz.
+    ///
+    /// # Errors
+    /// [`PsychoError::Invalid`] unless fs is finite and > 0.
+    pub fn new(w: Weighting, fs: f64) -> Result<Self> {
+        if !(fs.is_finite() && fs > 0.0) {
+            return Err(PsychoError::Invalid(format!("fs = {fs} Hz: expected > 0")));
         }
+        let p = w.parameters();
+        // pre-warped corners: the bilinear map then puts each corner (below 0.4·fs) exactly where the
+        // analog one is; a corner closer to Nyquist is mapped as it is
+        let tw = |f: f64| if f < 0.4 * fs { 2.0 * fs * (PI * f / fs).tan() } else { 2.0 * PI * f };
+        // analog sections as (b2, b1, b0, a2, a1, a0) in s² s¹ s⁰
+        let mut secs: Vec<[f64; 6]> = vec![];
+        let w1 = tw(p.f1);
+        secs.push([1.0, 0.0, 0.0, 1.0, w1 / FRAC_1_SQRT_2, w1 * w1]);
+        if p.f2.is_finite() {
+            let w2 = tw(p.f2);
+            secs.push([0.0, 0.0, w2 * w2, 1.0, w2 / FRAC_1_SQRT_2, w2 * w2]);
+        }
+        if p.f4.is_finite() {
+            let w4 = tw(p.f4);
+            let (b1, b0) = if p.f3.is_finite() { (1.0 / tw(p.f3), 1.0) } else { (0.0, 1.0) };
+            secs.push([0.0, b1, b0, 1.0 / (w4 * w4), 1.0 / (p.q4 * w4), 1.0]);
+        }
+        if p.f5.is_finite() {
+            let (w5, w6) = (tw(p.f5), tw(p.f6));
+            secs.push([1.0, w5 / p.q5, w5 * w5, 1.0, w6 / p.q6, w6 * w6]);
+        }
+        let c = 2.0 * fs;
+        let stages = secs
+            .into_iter()
+            .map(|[b2, b1, b0, a2, a1, a0]| {
+                // s = c (1 − z⁻¹)/(1 + z⁻¹)
+                let nb = [
+                    b2 * c * c + b1 * c + b0,
+                    2.0 * b0 - 2.0 * b2 * c * c,
+                    b2 * c * c - b1 * c + b0,
+                ];
+                let na = [
+                    a2 * c * c + a1 * c + a0,
+                    2.0 * a0 - 2.0 * a2 * c * c,
+                    a2 * c * c - a1 * c + a0,
+                ];
+                (
+                    [nb[0] / na[0], nb[1] / na[0], nb[2] / na[0], na[1] / na[0], na[2] / na[0]],
+                    [0.0; 4],
+                )
+            })
+            .collect();
+        Ok(Self { gain: p.k, stages })
     }
-    Ok(x)
+
+    /// Filters one sample.
+    pub fn push(&mut self, x: f64) -> f64 {
+        let mut v = x * self.gain;
+        for ([b0, b1, b2, a1, a2], st) in self.stages.iter_mut() {
+            let [x1, x2, y1, y2] = *st;
+            let y = *b0 * v + *b1 * x1 + *b2 * x2 - *a1 * y1 - *a2 * y2;
+            *st = [v, x1, y, y1];
+            v = y;
+        }
+        v
+    }
 }
 
 /// Flags of ISO 2631-1 6.3.3: when the basic method (a_w) may underestimate the effect of shocks.
@@ -441,32 +477,137 @@ pub fn evaluate(
     tau: f64,
     how: Integration,
 ) -> Result<Evaluation> {
-    let y = weight_time_series(w, samples, fs)?;
-    let dt = 1.0 / fs;
-    let duration = samples.len() as f64 * dt;
-    let a_w = (y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64).sqrt();
-    if a_w == 0.0 {
-        return Err(PsychoError::Invalid("the weighted signal is all zero".into()));
+    check_series(samples)?;
+    let mut e = StreamingEvaluation::new(w, fs, tau, how)?;
+    for v in samples {
+        e.push(*v);
     }
-    let peak = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let mtvv = running_rms(&y, fs, tau, how)?.into_iter().fold(0.0_f64, f64::max);
-    let vdv = vdv(&y, dt)?;
-    let msdv = (y.iter().map(|v| v * v).sum::<f64>() * dt).sqrt();
-    let crest = peak / a_w;
-    Ok(Evaluation {
-        a_w,
-        peak,
-        crest_factor: crest,
-        mtvv,
-        vdv,
-        msdv,
-        tau_s: tau,
-        duration_s: duration,
-        fs_hz: fs,
-        flags: ShockFlags {
-            crest_factor_above_9: crest > 9.0,
-            mtvv_ratio_above_1_5: mtvv / a_w > 1.5,
-            vdv_ratio_above_1_75: vdv / (a_w * duration.powf(0.25)) > 1.75,
-        },
-    })
+    e.finish()
+}
+
+/// [`evaluate`] one sample at a time, in constant memory (the running r.m.s. keeps τ·fs
+/// squares): for records too long to hold.
+#[derive(Debug, Clone)]
+pub struct StreamingEvaluation {
+    filter: WeightingFilter,
+    fs: f64,
+    tau: f64,
+    how: Integration,
+    window: std::collections::VecDeque<f64>,
+    n_window: usize,
+    window_sum: f64,
+    exp_a: f64,
+    exp_m: f64,
+    count: usize,
+    sum_sq: f64,
+    sum_4: f64,
+    peak: f64,
+    mtvv: f64,
+    non_finite: bool,
+}
+
+impl StreamingEvaluation {
+    /// An empty evaluation of weighting `w` at `fs` Hz with running r.m.s. time `tau` s.
+    ///
+    /// # Errors
+    /// [`PsychoError::Invalid`] unless fs and τ are finite and > 0.
+    pub fn new(w: Weighting, fs: f64, tau: f64, how: Integration) -> Result<Self> {
+        if !(tau.is_finite() && tau > 0.0) {
+            return Err(PsychoError::Invalid(format!("tau = {tau} s: expected > 0")));
+        }
+        let filter = WeightingFilter::new(w, fs)?;
+        let n_window = ((tau * fs).round() as usize).max(1);
+        Ok(Self {
+            filter,
+            fs,
+            tau,
+            how,
+            window: std::collections::VecDeque::with_capacity(n_window + 1),
+            n_window,
+            window_sum: 0.0,
+            exp_a: (-1.0 / (tau * fs)).exp(),
+            exp_m: 0.0,
+            count: 0,
+            sum_sq: 0.0,
+            sum_4: 0.0,
+            peak: 0.0,
+            mtvv: 0.0,
+            non_finite: false,
+        })
+    }
+
+    /// Adds one unweighted sample, m/s².
+    pub fn push(&mut self, a: f64) {
+        if !a.is_finite() {
+            self.non_finite = true;
+            return;
+        }
+        let y = self.filter.push(a);
+        let y2 = y * y;
+        self.count += 1;
+        self.sum_sq += y2;
+        self.sum_4 += y2 * y2;
+        self.peak = self.peak.max(y.abs());
+        match self.how {
+            Integration::Linear => {
+                self.window.push_back(y2);
+                self.window_sum += y2;
+                if self.window.len() > self.n_window {
+                    self.window_sum -= self.window.pop_front().unwrap_or(0.0);
+                }
+                if self.window.len() == self.n_window {
+                    self.mtvv =
+                        self.mtvv.max((self.window_sum / self.n_window as f64).max(0.0).sqrt());
+                }
+            }
+            Integration::Exponential => {
+                self.exp_m = self.exp_a * self.exp_m + (1.0 - self.exp_a) * y2;
+                self.mtvv = self.mtvv.max(self.exp_m.sqrt());
+            }
+        }
+    }
+
+    /// The evaluation of everything pushed.
+    ///
+    /// # Errors
+    /// [`PsychoError::Invalid`] for no samples, a non-finite sample, an all-zero weighted
+    /// signal, or (linear integration) a signal shorter than τ.
+    pub fn finish(self) -> Result<Evaluation> {
+        if self.non_finite {
+            return Err(PsychoError::Invalid("the time series holds a non-finite value".into()));
+        }
+        if self.count == 0 {
+            return Err(PsychoError::Invalid("empty time series".into()));
+        }
+        let dt = 1.0 / self.fs;
+        let duration = self.count as f64 * dt;
+        if self.how == Integration::Linear && self.count < self.n_window {
+            return Err(PsychoError::Invalid(format!(
+                "the signal lasts {duration} s, shorter than the running r.m.s. window τ = {} s",
+                self.tau
+            )));
+        }
+        let a_w = (self.sum_sq / self.count as f64).sqrt();
+        if a_w == 0.0 {
+            return Err(PsychoError::Invalid("the weighted signal is all zero".into()));
+        }
+        let vdv = (self.sum_4 * dt).powf(0.25);
+        let crest = self.peak / a_w;
+        Ok(Evaluation {
+            a_w,
+            peak: self.peak,
+            crest_factor: crest,
+            mtvv: self.mtvv,
+            vdv,
+            msdv: (self.sum_sq * dt).sqrt(),
+            tau_s: self.tau,
+            duration_s: duration,
+            fs_hz: self.fs,
+            flags: ShockFlags {
+                crest_factor_above_9: crest > 9.0,
+                mtvv_ratio_above_1_5: self.mtvv / a_w > 1.5,
+                vdv_ratio_above_1_75: vdv / (a_w * duration.powf(0.25)) > 1.75,
+            },
+        })
+    }
 }

@@ -170,13 +170,47 @@ fn discretise(a: &Matrix<f64>, b_u: &Matrix<f64>, b_v: &Matrix<f64>, h: f64) -> 
     Ok(Discrete { phi, p: g0bu, q })
 }
 
-/// Simulates `vehicle` over `profile` (module docs).
+/// A prepared run: the discretised model, its channels and the road inputs.
+pub struct Run<'a> {
+    sys: ride_model::System,
+    fo: ride_model::FirstOrder,
+    d: Discrete,
+    chans: Vec<Channel>,
+    steps: usize,
+    dt: f64,
+    road: Box<dyn Fn(f64) -> Vec<f64> + 'a>,
+}
+
+impl std::fmt::Debug for Run<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Run")
+            .field("steps", &self.steps)
+            .field("dt", &self.dt)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Run<'_> {
+    /// Number of samples the run produces.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+    /// Names of the physical DOFs, in the order of a sample's `dofs`.
+    pub fn dof_names(&self) -> Vec<String> {
+        self.sys.dofs()[..self.sys.physical_dofs()].iter().map(|d| d.name.clone()).collect()
+    }
+    /// The channels, in the order of a sample's `channels`.
+    pub fn channels(&self) -> &[Channel] {
+        &self.chans
+    }
+}
+
+/// Prepares `vehicle` over `profile` (module docs), for [`stream`] or [`simulate`].
 ///
 /// # Errors
-/// [`Error::Settings`] for a speed or step not > 0, a step giving less than 200 Hz, a run of
-/// more than [`MAX_SAMPLES`] samples, or a failed discretisation; [`Error::Model`] if the model
-/// cannot be assembled.
-pub fn simulate(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result<Simulation> {
+/// [`Error::Settings`] for a speed or step not > 0, a step giving less than 200 Hz, or a failed
+/// discretisation; [`Error::Model`] if the model cannot be assembled.
+pub fn prepare<'a>(vehicle: &Vehicle, profile: &'a Profile, s: &SimSettings) -> Result<Run<'a>> {
     if !(s.speed.is_finite() && s.speed > 0.0) {
         return Err(Error::Settings(format!(
             "speed = {}: expected a finite value > 0 m/s",
@@ -205,20 +239,21 @@ pub fn simulate(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result
         None => (length + wheelbase) / s.speed,
     };
     let steps = (duration / s.dt).floor() + 1.0;
-    if steps > MAX_SAMPLES as f64 {
+    if steps > 1e9 {
         return Err(Error::Settings(format!(
-            "{steps:.0} samples (duration {duration} s at dt = {} s): at most {MAX_SAMPLES}; a longer dt or a shorter profile",
-            s.dt
+            "{steps:.0} samples: at most 1e9; a longer dt or a shorter run"
         )));
     }
     let sys = vehicle.system(MaxwellForm::Explicit)?;
     let fo = ride_model::first_order(&sys)?;
     let d = discretise(&fo.a, &fo.b_u, &fo.b_v, s.dt)?;
     let chans = crate::random_road::channels(vehicle)?;
+    let four = sys.road_inputs().len() == 4;
+    let speed = s.speed;
     // road inputs FL, RL, RR, FR (or the quarter car's one) at time t
-    let road = |t: f64| -> Vec<f64> {
-        let (xf, xr) = (x0 + s.speed * t, x0 + s.speed * t - wheelbase);
-        if sys.road_inputs().len() == 4 {
+    let road = Box::new(move |t: f64| -> Vec<f64> {
+        let (xf, xr) = (x0 + speed * t, x0 + speed * t - wheelbase);
+        if four {
             vec![
                 profile.at(false, xf),
                 profile.at(false, xr),
@@ -228,48 +263,83 @@ pub fn simulate(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result
         } else {
             vec![profile.at(false, xf)]
         }
-    };
-    run(&sys, &fo, &d, &chans, steps as usize, s.dt, &road)
+    });
+    Ok(Run { sys, fo, d, chans, steps: steps as usize, dt: s.dt, road })
 }
 
-/// The time stepping and the outputs.
-fn run(
-    sys: &ride_model::System,
-    fo: &ride_model::FirstOrder,
-    d: &Discrete,
-    chans: &[Channel],
-    steps: usize,
-    dt: f64,
-    road: &dyn Fn(f64) -> Vec<f64>,
-) -> Result<Simulation> {
+/// Simulates `vehicle` over `profile` and keeps every sample (at most [`MAX_SAMPLES`]).
+///
+/// # Errors
+/// As [`prepare`], and [`Error::Settings`] for more than [`MAX_SAMPLES`] samples (use
+/// [`stream`] for longer runs).
+pub fn simulate(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result<Simulation> {
+    let run = prepare(vehicle, profile, s)?;
+    if run.steps > MAX_SAMPLES {
+        return Err(Error::Settings(format!(
+            "{} samples: at most {MAX_SAMPLES} kept in memory; stream longer runs",
+            run.steps
+        )));
+    }
+    let np = run.sys.physical_dofs();
+    let mut time = Vec::with_capacity(run.steps);
+    let mut dofs: Vec<Vec<f64>> = vec![Vec::with_capacity(run.steps); np];
+    let mut ch: Vec<Vec<f64>> = vec![Vec::with_capacity(run.steps); run.chans.len()];
+    stream(&run, &mut |t, q, c| {
+        time.push(t);
+        for (col, v) in dofs.iter_mut().zip(q) {
+            col.push(*v);
+        }
+        for (col, v) in ch.iter_mut().zip(c) {
+            col.push(*v);
+        }
+        Ok(())
+    })?;
+    Ok(Simulation {
+        dt: run.dt,
+        time,
+        dofs: run.dof_names().into_iter().zip(dofs).collect(),
+        channels: run
+            .chans
+            .iter()
+            .zip(ch)
+            .map(|(c, v)| (c.name.clone(), c.unit, v, c.static_value))
+            .collect(),
+    })
+}
+
+/// Receives each sample of [`stream`]: time (s), the physical DOFs, the channels.
+pub type SampleSink<'s> = dyn FnMut(f64, &[f64], &[f64]) -> Result<()> + 's;
+
+/// Runs a prepared simulation, handing each sample (time s, physical DOFs, channels) to
+/// `sink` as it is computed: constant memory, whatever the length.
+///
+/// # Errors
+/// The first error of `sink`; [`Error::Settings`] if the integration produces a non-finite value.
+pub fn stream(run: &Run<'_>, sink: &mut SampleSink<'_>) -> Result<()> {
+    let (fo, d, dt) = (&run.fo, &run.d, run.dt);
     let (ns, nq) = (fo.a.nrows(), fo.q.len());
-    let np = sys.physical_dofs();
+    let np = run.sys.physical_dofs();
     let mut x = vec![0.0; ns];
     let mut next = vec![0.0; ns];
-    let mut u = road(0.0);
-    let mut dofs: Vec<Vec<f64>> = vec![Vec::with_capacity(steps); np];
-    let mut ch: Vec<Vec<f64>> = vec![Vec::with_capacity(steps); chans.len()];
-    let mut time = Vec::with_capacity(steps);
-    for k in 0..steps {
+    let mut xdot = vec![0.0; ns];
+    let mut values = vec![0.0; run.chans.len()];
+    let mut u = (run.road)(0.0);
+    for k in 0..run.steps {
         let t = k as f64 * dt;
-        let un = road(t + dt);
+        let un = (run.road)(t + dt);
         let du: Vec<f64> = un.iter().zip(&u).map(|(a, b)| (a - b) / dt).collect();
         // the state derivative at this sample, for accelerations
-        let xdot: Vec<f64> = (0..ns)
-            .map(|i| {
-                (0..ns).map(|j| fo.a[(i, j)] * x[j]).sum::<f64>()
-                    + (0..u.len())
-                        .map(|w| fo.b_u[(i, w)] * u[w] + fo.b_v[(i, w)] * du[w])
-                        .sum::<f64>()
-            })
-            .collect();
-        time.push(t);
-        for (i, col) in dofs.iter_mut().enumerate() {
-            col.push(x[i]);
+        for (i, xd) in xdot.iter_mut().enumerate() {
+            *xd = (0..ns).map(|j| fo.a[(i, j)] * x[j]).sum::<f64>()
+                + (0..u.len()).map(|w| fo.b_u[(i, w)] * u[w] + fo.b_v[(i, w)] * du[w]).sum::<f64>();
         }
-        for (c, col) in chans.iter().zip(ch.iter_mut()) {
-            col.push(channel_value(c, &x, &xdot, &u, &du, nq));
+        for (c, v) in run.chans.iter().zip(values.iter_mut()) {
+            *v = channel_value(c, &x, &xdot, &u, &du, nq);
         }
+        if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+            return Err(Error::Settings(format!("time integration produced {v} at {t} s")));
+        }
+        sink(t, &x[..np], &values)?;
         for (i, n) in next.iter_mut().enumerate() {
             *n = (0..ns).map(|j| d.phi[(i, j)] * x[j]).sum::<f64>()
                 + (0..u.len())
@@ -279,19 +349,7 @@ fn run(
         std::mem::swap(&mut x, &mut next);
         u = un;
     }
-    if let Some(v) = ch.iter().flatten().find(|v| !v.is_finite()) {
-        return Err(Error::Settings(format!("time integration produced {v}")));
-    }
-    Ok(Simulation {
-        dt,
-        time,
-        dofs: sys.dofs()[..np].iter().map(|d| d.name.clone()).zip(dofs).collect(),
-        channels: chans
-            .iter()
-            .zip(ch)
-            .map(|(c, v)| (c.name.clone(), c.unit, v, c.static_value))
-            .collect(),
-    })
+    Ok(())
 }
 
 /// A channel's value from the state (DOF i of the physical DOFs is state i, its velocity

@@ -16,6 +16,7 @@ pub mod profile;
 pub mod random_road;
 pub mod road_args;
 pub mod simulate;
+mod simulate_summary;
 pub mod study;
 pub mod sweep;
 
