@@ -17,6 +17,15 @@ fn main() {
     // clap prints usage errors and exits 2 (help and version exit 0)
     let cli = cli::Cli::parse();
     if let Err(e) = cmd::run(cli) {
+        // a closed pipe (`ride frf … | head -1`) is the reader's choice, not an error
+        let broken_pipe = e.chain().any(|c| {
+            c.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+                || c.to_string().contains("Broken pipe")
+        });
+        if broken_pipe {
+            std::process::exit(0);
+        }
         // the whole chain: "<context>: <cause>: …"
         eprintln!("error: {e:#}");
         let usage = e.chain().any(|c| c.downcast_ref::<cli::Usage>().is_some());

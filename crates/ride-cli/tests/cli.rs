@@ -324,7 +324,7 @@ fn modes_csv_sorted_with_dominant_dof() {
     let mut lines = s.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "mode,natural_freq_hz,damped_freq_hz,damping_ratio,dominant_dof"
+        "mode,natural_freq_hz,damped_freq_hz,damping_ratio,dominant_dof,label"
     );
     let f: Vec<f64> = lines.map(|l| l.split(',').nth(1).unwrap().parse().unwrap()).collect();
     assert_eq!(f.len(), 10);
@@ -332,6 +332,10 @@ fn modes_csv_sorted_with_dominant_dof() {
     let j: serde_json::Value =
         serde_json::from_str(&ok(&["modes", FV, "--format", "json"])).unwrap();
     assert_eq!(j["real_roots"].as_array().unwrap().len(), 4);
+    // --shapes: every mode's normalised shape per DOF
+    let s = ok(&["modes", FV, "--shapes", "--format", "csv"]);
+    assert!(s.starts_with("mode,label,dof,magnitude,phase_deg\n"));
+    assert_eq!(s.lines().count(), 1 + 10 * 10);
 }
 
 #[test]
@@ -925,4 +929,23 @@ fn profiles_and_simulation_over_a_bump() {
         &["simulate", MX, "--profile", bump.to_str().unwrap(), "--speed=-1"],
         &["--speed", "speed = -1"],
     );
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    // `ride frf … | head -1`: the reader closes the pipe; ride exits 0 with nothing on stderr
+    use std::io::Read;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ride"))
+        .current_dir(root())
+        .args(["frf", FV, "--points", "100000"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // dropping stdout closes the pipe
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
 }

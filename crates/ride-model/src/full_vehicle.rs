@@ -48,7 +48,8 @@ pub struct Axle {
     pub spring_stiffness: f64,
     /// Damper coefficient c, N·s/m.
     pub damping: f64,
-    /// Top-mount stiffness k_d in series with the damper, N/m; absent: a Kelvin-Voigt corner.
+    /// Top-mount stiffness k_d in series with the damper, N/m; absent or `inf`: a Kelvin-Voigt
+    /// corner (so that the paper's comparison can be a study variant).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub top_mount_stiffness: Option<f64>,
     /// Tyre vertical damping c_t in parallel with the tyre stiffness, N·s/m. The paper has none:
@@ -231,8 +232,13 @@ impl FullVehicleParams {
             positive(&format!("{name}.spring_stiffness"), a.spring_stiffness, "N/m")?;
             non_negative(&format!("{name}.damping"), a.damping, "N·s/m")?;
             non_negative(&format!("{name}.tyre_damping"), a.tyre_damping, "N·s/m")?;
-            if let Some(kd) = a.top_mount_stiffness {
-                positive(&format!("{name}.top_mount_stiffness"), kd, "N/m")?;
+            if let Some(kd) = a.top_mount_stiffness.filter(|k| *k != f64::INFINITY) {
+                // +inf is a rigid top mount: the Kelvin-Voigt corner
+                positive(
+                    &format!("{name}.top_mount_stiffness"),
+                    kd,
+                    "N/m (or inf for a rigid top mount)",
+                )?;
             }
         }
         non_negative("roll_bar.stiffness", self.roll_bar.stiffness, "N·m/rad")?;
@@ -310,8 +316,9 @@ impl FullVehicle {
             match axle.top_mount_stiffness {
                 // a Maxwell element without damping carries no force: leave it out
                 Some(_) if axle.damping == 0.0 => {}
-                Some(kd) => b.maxwell(name, axle.damping, kd, hub, top),
-                None => b.damper(&format!("damper_{name}"), axle.damping, top, hub),
+                Some(kd) if kd.is_finite() => b.maxwell(name, axle.damping, kd, hub, top),
+                // absent or infinite: the damper acts straight on the body (Kelvin-Voigt)
+                _ => b.damper(&format!("damper_{name}"), axle.damping, top, hub),
             }
         }
         // roll bar on the chosen axle: left corner index, right corner index

@@ -60,7 +60,7 @@ pub struct Seat3 {
 /// | `body.mass` | m_v | kg | > 0 |
 /// | `suspension.stiffness` | k₁ | N/m | > 0 |
 /// | `suspension.damping` | c | N·s/m | ≥ 0 |
-/// | `suspension.top_mount_stiffness` | k_d | N/m | > 0, or absent for Kelvin-Voigt |
+/// | `suspension.top_mount_stiffness` | k_d | N/m | > 0; absent or `inf` for Kelvin-Voigt |
 /// | `seat.mass` | m_o | kg | > 0 |
 /// | `seat.stiffness` | k_s | N/m | > 0 |
 /// | `seat.damping` | c_s | N·s/m | ≥ 0 |
@@ -110,8 +110,9 @@ impl QuarterCarParams {
         positive("body.mass", self.body.mass, "kg")?;
         positive("suspension.stiffness", self.suspension.stiffness, "N/m")?;
         non_negative("suspension.damping", self.suspension.damping, "N·s/m")?;
-        if let Some(kd) = self.suspension.top_mount_stiffness {
-            positive("suspension.top_mount_stiffness", kd, "N/m")?;
+        if let Some(kd) = self.suspension.top_mount_stiffness.filter(|k| *k != f64::INFINITY) {
+            // +inf is a rigid top mount: the Kelvin-Voigt corner
+            positive("suspension.top_mount_stiffness", kd, "N/m (or inf for a rigid top mount)")?;
             // a Maxwell element with c = 0 carries no force at all: legal, nothing to check
         }
         positive("seat.mass", self.seat.mass, "kg")?;
@@ -148,8 +149,11 @@ impl QuarterCar {
         match p.suspension.top_mount_stiffness {
             // a Maxwell element without damping carries no force: leave it out
             Some(_) if p.suspension.damping == 0.0 => {}
-            Some(kd) => b.maxwell("damper", p.suspension.damping, kd, wheel, body.clone()),
-            None => b.damper("damper", p.suspension.damping, body.clone(), wheel),
+            Some(kd) if kd.is_finite() => {
+                b.maxwell("damper", p.suspension.damping, kd, wheel, body.clone())
+            }
+            // absent or infinite: the damper acts straight on the body (Kelvin-Voigt)
+            _ => b.damper("damper", p.suspension.damping, body.clone(), wheel),
         }
         b.spring("seat", p.seat.stiffness, seat.clone(), body.clone());
         b.damper("seat", p.seat.damping, seat, body);

@@ -430,3 +430,23 @@ fn the_roll_bar_lever_is_the_track_or_the_wheelbase() {
     p.roll_bar.lever = RollBarLever::Wheelbase;
     assert!((coupling(&p) + p.roll_bar.stiffness / (wheelbase * wheelbase)).abs() < 1e-6);
 }
+
+#[test]
+fn an_infinite_top_mount_is_the_kelvin_voigt_corner() {
+    // a study variant can switch the top mount off: k_d = inf is the same model as no k_d
+    let mut rigid = QuarterCarParams::table2(2000.0);
+    rigid.suspension.top_mount_stiffness = Some(f64::INFINITY);
+    let mut kv = QuarterCarParams::table2(2000.0);
+    kv.suspension.top_mount_stiffness = None;
+    let freqs = [1.0, 5.0, 13.0];
+    let (a, b) = (
+        responses(&rigid.check().unwrap().assemble(MaxwellForm::Condensed).unwrap(), &freqs),
+        responses(&kv.check().unwrap().assemble(MaxwellForm::Condensed).unwrap(), &freqs),
+    );
+    assert_eq!(a, b);
+    let mut fv = FullVehicleParams::table4(0.2, 0.17);
+    fv.front.top_mount_stiffness = Some(f64::INFINITY);
+    assert!(fv.check().is_ok());
+    fv.front.top_mount_stiffness = Some(f64::NEG_INFINITY);
+    assert!(fv.check().is_err());
+}

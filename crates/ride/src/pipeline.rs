@@ -59,6 +59,9 @@ pub struct Settings {
     pub stimulus: Stimulus,
     /// Predict outside the fitted frequency range (flagged) instead of failing.
     pub extrapolate: bool,
+    /// Rear-wheel lag, s: wheelbase/V as on a road at speed V (`InputPattern::at_speed`); 0 (the
+    /// default, the paper's) drives every wheel in phase.
+    pub rear_delay_s: f64,
 }
 
 impl Settings {
@@ -69,6 +72,7 @@ impl Settings {
             grid,
             stimulus: Stimulus::SeatVertical,
             extrapolate: false,
+            rear_delay_s: 0.0,
         }
     }
 }
@@ -133,6 +137,7 @@ fn stimulus_per_metre(
     stimulus: &Stimulus,
     freqs: &[f64],
     weights: &[[f64; 4]],
+    rear_delay_s: f64,
 ) -> Result<Vec<Vec<f64>>> {
     let sys = vehicle.system(MaxwellForm::Condensed)?;
     let i = physical_dof(&sys, stimulus.dof())
@@ -145,9 +150,12 @@ fn stimulus_per_metre(
     par_map_freqs(&sys, freqs, |h, f| {
         let w = 2.0 * PI * f;
         let x = h.receptance(w)?;
+        // rear wheels (RL, RR) lag the front ones on a road
+        let lag = C64::from_polar(1.0, -w * rear_delay_s);
+        let d = [C64::new(1.0, 0.0), lag, lag, C64::new(1.0, 0.0)];
         Ok(weights
             .iter()
-            .map(|p| w * w * (0..4).map(|k| x[(i, k)] * p[k]).sum::<C64>().norm())
+            .map(|p| w * w * (0..4).map(|k| x[(i, k)] * d[k] * p[k]).sum::<C64>().norm())
             .collect())
     })
 }
@@ -203,7 +211,7 @@ pub fn predict_patterns(
     check_velocity(s.velocity)?;
     let freqs = s.grid.freqs();
     let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m).wheels()).collect();
-    let per_m = stimulus_per_metre(vehicle, &s.stimulus, freqs, &weights)?;
+    let per_m = stimulus_per_metre(vehicle, &s.stimulus, freqs, &weights, s.rear_delay_s)?;
     inputs
         .iter()
         .enumerate()

@@ -34,13 +34,16 @@ impl Frf {
 pub(crate) fn pattern_response(
     h: &mut Harmonic<'_>,
     omega: f64,
-    p: &[f64],
+    p: &InputPattern,
     out: &mut [C64],
 ) -> Result<()> {
     let np = h.system().physical_dofs();
+    let mut u = [C64::new(0.0, 0.0); 4];
+    let n = p.weights.len().min(4);
+    p.at(omega, &mut u[..n]);
     let x = h.receptance(omega)?;
     for (i, o) in out.iter_mut().enumerate().take(np) {
-        *o = (0..p.len()).map(|w| x[(i, w)] * p[w]).sum();
+        *o = (0..n).map(|w| x[(i, w)] * u[w]).sum();
     }
     Ok(())
 }
@@ -85,7 +88,7 @@ pub fn frf(vehicle: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> Res
     let np = sys.physical_dofs();
     let values = par_map_freqs(&sys, grid.freqs(), |h, f| {
         let mut out = vec![C64::new(0.0, 0.0); np];
-        pattern_response(h, 2.0 * PI * f, &input.weights, &mut out)?;
+        pattern_response(h, 2.0 * PI * f, input, &mut out)?;
         Ok(out)
     })?;
     Ok(Frf {
@@ -130,9 +133,10 @@ pub fn channel_frf(
         })
         .collect::<Result<_>>()?;
     let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let u: Vec<C64> = input.weights.iter().map(|w| C64::new(*w, 0.0)).collect();
     let rows = par_map_freqs(&sys, grid.freqs(), |h, f| {
         let w = 2.0 * PI * f;
+        let mut u = vec![C64::new(0.0, 0.0); input.weights.len()];
+        input.at(w, &mut u);
         let x = h.receptance(w)?;
         Ok(chosen.iter().map(|c| c.response(w, x, &u)).collect::<Vec<C64>>())
     })?;
@@ -174,7 +178,7 @@ pub fn peak(
     let mut h = Harmonic::new(&sys);
     let mut out = vec![C64::new(0.0, 0.0); sys.physical_dofs()];
     let mut mag = |f: f64| -> Result<f64> {
-        pattern_response(&mut h, 2.0 * PI * f, &input.weights, &mut out)?;
+        pattern_response(&mut h, 2.0 * PI * f, input, &mut out)?;
         Ok(out[i].norm())
     };
     let freqs = grid.freqs();

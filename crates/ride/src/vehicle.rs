@@ -63,6 +63,42 @@ pub struct InputPattern {
     pub pattern: Pattern,
     /// Displacement per road input, m (unit amplitude at every wheel involved).
     pub weights: Vec<f64>,
+    /// How long the rear wheels lag the front ones, s: wheelbase/V on a road at speed V, 0 for
+    /// the paper's in-phase inputs.
+    pub rear_delay_s: f64,
+}
+
+impl InputPattern {
+    /// The complex input per road input at `omega` (rad/s): the weights, the rear wheels (RL,
+    /// RR: inputs 1 and 2 of four) delayed by `rear_delay_s`. Writes into `u` (one per input).
+    pub fn at(&self, omega: f64, u: &mut [ride_model::C64]) {
+        let lag = ride_model::C64::from_polar(1.0, -omega * self.rear_delay_s);
+        for (w, (o, p)) in u.iter_mut().zip(&self.weights).enumerate() {
+            let rear = self.weights.len() == 4 && (w == 1 || w == 2);
+            *o = if rear { lag * *p } else { ride_model::C64::new(*p, 0.0) };
+        }
+    }
+
+    /// The pattern as on a road at `speed` (m/s): the rear wheels lag the front ones by
+    /// wheelbase/V (full vehicle; the quarter car has one input and no lag).
+    ///
+    /// # Errors
+    /// [`Error::Settings`] for a speed that is not finite and > 0.
+    pub fn at_speed(mut self, vehicle: &Vehicle, speed: f64) -> Result<Self> {
+        let wheelbase = match vehicle {
+            Vehicle::FullVehicle(f) => {
+                f.params().geometry.cg_to_front_axle + f.params().geometry.cg_to_rear_axle
+            }
+            Vehicle::QuarterCar(_) => 0.0,
+        };
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(Error::Settings(format!(
+                "speed = {speed}: expected a finite value > 0 m/s"
+            )));
+        }
+        self.rear_delay_s = wheelbase / speed;
+        Ok(self)
+    }
 }
 
 impl Vehicle {
@@ -111,7 +147,7 @@ impl Vehicle {
             Vehicle::QuarterCar(_) => vec![1.0],
             Vehicle::FullVehicle(_) => pattern.wheels().to_vec(),
         };
-        Ok(InputPattern { pattern, weights })
+        Ok(InputPattern { pattern, weights, rear_delay_s: 0.0 })
     }
 
     /// The full-vehicle model, or an error naming the command that needs it.

@@ -183,3 +183,27 @@ fn study_runs_variants_and_rejects_unknown_keys() {
     let st = Study::read(&p).unwrap();
     assert_eq!(st.variants.len(), 1 + 6);
 }
+
+#[test]
+fn the_rear_wheels_lag_by_wheelbase_over_speed() {
+    // on a road at speed V the rear wheels see the front wheels' input b/V later: at f = V/b the
+    // lag is a whole period and the response equals the in-phase one; at f = V/(2b) it is half a
+    // period, and heave input acts like pitch input
+    let v = table4();
+    let ride::vehicle::Vehicle::FullVehicle(fv) = &v else { panic!("a full vehicle") };
+    let g = &fv.params().geometry;
+    let (b, speed) = (g.cg_to_front_axle + g.cg_to_rear_axle, 20.0);
+    let grid = FrequencyGrid::from_list(vec![speed / (2.0 * b), speed / b]).unwrap();
+    let heave = v.input("heave").unwrap();
+    let lagged = heave.clone().at_speed(&v, speed).unwrap();
+    assert!((lagged.rear_delay_s - b / speed).abs() < 1e-15);
+    let a = ride::response::frf(&v, &heave, &grid).unwrap();
+    let l = ride::response::frf(&v, &lagged, &grid).unwrap();
+    let p = ride::response::frf(&v, &v.input("pitch").unwrap(), &grid).unwrap();
+    for i in 0..a.dofs.len() {
+        assert!((l.values[1][i] - a.values[1][i]).norm() <= 1e-9 * a.values[1][i].norm().max(1e-12), "{}", a.dofs[i]);
+        // half a period: rear = −front, which is −(pitch pattern)
+        assert!((l.values[0][i] + p.values[0][i]).norm() <= 1e-9 * p.values[0][i].norm().max(1e-12), "{}", a.dofs[i]);
+    }
+    assert!(heave.at_speed(&v, 0.0).is_err());
+}

@@ -18,6 +18,10 @@ pub struct Args {
     input: String,
     #[command(flatten)]
     grid: GridArgs,
+    /// Speed, m/s: the rear wheels lag the front ones by wheelbase/V, as on a road (default: all
+    /// wheels in phase, as in the paper).
+    #[arg(long, allow_negative_numbers = true)]
+    speed: Option<f64>,
     /// Output channels to add, comma separated: seat_accel, body_accel, suspension_travel and
     /// tyre_force (quarter car); seat_accel, body_accel, suspension_travel_fl/rl/rr/fr and
     /// tyre_force_fl/rl/rr/fr (full vehicle). Units and signs are in docs/model.md.
@@ -112,7 +116,10 @@ impl Report for FrfReport {
 /// Runs `ride frf`.
 pub fn run(a: Args) -> Result<()> {
     let v = a.model.doc()?.build()?;
-    let input = v.input(&a.input).map_err(|e| usage("--input", e))?;
+    let mut input = v.input(&a.input).map_err(|e| usage("--input", e))?;
+    if let Some(speed) = a.speed {
+        input = input.at_speed(&v, speed).map_err(|e| usage("--speed", e))?;
+    }
     let grid = a.grid.grid()?;
     let r = ride::response::frf(&v, &input, &grid)?;
     let mut report = FrfReport::new(a.model.model.clone(), a.input.clone(), &r);

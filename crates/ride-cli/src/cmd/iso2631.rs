@@ -23,9 +23,9 @@ pub struct WeightingArgs {
     /// Wk, Wd, Wf, Wc, We, Wj or Wb.
     #[arg(long)]
     curve: String,
-    /// Frequencies, Hz, comma separated.
-    #[arg(long, value_delimiter = ',', required = true)]
-    freqs: Vec<f64>,
+    /// The frequencies: --freqs F1,F2,… or --f-min, --f-max, --points [--spacing log].
+    #[command(flatten)]
+    grid: crate::cli::GridArgs,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
     format: Format,
@@ -82,14 +82,12 @@ pub fn run(c: Command) -> Result<()> {
     let w = Weighting::parse(&a.curve).ok_or_else(|| {
         usage(&format!("--curve {}", a.curve), "expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
     })?;
-    if let Some(f) = a.freqs.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-        return Err(usage("--freqs", format!("{f} is not a finite frequency > 0 Hz")));
-    }
+    let freqs = a.grid.grid()?.freqs().to_vec();
     let report = WeightingReport {
         curve: w.name(),
-        freq_hz: a.freqs.clone(),
-        magnitude: a.freqs.iter().map(|f| w.magnitude(*f)).collect(),
-        phase_deg: a.freqs.iter().map(|f| w.phase_deg(*f)).collect(),
+        magnitude: freqs.iter().map(|f| w.magnitude(*f)).collect(),
+        phase_deg: freqs.iter().map(|f| w.phase_deg(*f)).collect(),
+        freq_hz: freqs,
     };
     a.out.write(a.format, &report)
 }

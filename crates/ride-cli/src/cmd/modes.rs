@@ -14,6 +14,10 @@ use std::path::PathBuf;
 pub struct Args {
     #[command(flatten)]
     model: ModelArgs,
+    /// Write each mode's shape (normalised: its largest component is 1) per DOF instead of the
+    /// mode table: CSV `mode,label,dof,magnitude,phase_deg`, or in the JSON.
+    #[arg(long)]
+    shapes: bool,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "table")]
     format: Format,
@@ -24,11 +28,23 @@ pub struct Args {
 #[derive(Debug, Serialize)]
 struct ModeOut {
     mode: usize,
+    /// The dominant DOF, numbered when several modes share it: `wheel_rr (1)`, `wheel_rr (2)`.
+    label: String,
     natural_freq_hz: f64,
     damped_freq_hz: f64,
     damping_ratio: f64,
     dominant_dof: String,
     energy_shares: BTreeMap<String, f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    shape: Vec<ShapeOut>,
+}
+
+/// One DOF's component of a mode shape.
+#[derive(Debug, Serialize)]
+struct ShapeOut {
+    dof: String,
+    magnitude: f64,
+    phase_deg: f64,
 }
 
 /// The result of `ride modes`.
@@ -38,16 +54,40 @@ struct ModesReport {
     model: PathBuf,
     modes: Vec<ModeOut>,
     real_roots: Vec<RealRoot>,
+    #[serde(skip)]
+    shapes: bool,
 }
 
 impl ModesReport {
-    fn new(model: PathBuf, m: &ModalAnalysis) -> Self {
+    fn new(model: PathBuf, m: &ModalAnalysis, shapes: bool) -> Self {
+        let count = |d: &str| m.modes.iter().filter(|x| x.dominant_dof == d).count();
+        let mut seen: BTreeMap<String, usize> = BTreeMap::new();
         let modes = m
             .modes
             .iter()
             .enumerate()
             .map(|(i, md)| ModeOut {
                 mode: i + 1,
+                label: if count(&md.dominant_dof) > 1 {
+                    let k = seen.entry(md.dominant_dof.clone()).or_insert(0);
+                    *k += 1;
+                    format!("{} ({k})", md.dominant_dof)
+                } else {
+                    md.dominant_dof.clone()
+                },
+                shape: if shapes {
+                    m.massed_dofs
+                        .iter()
+                        .zip(&md.shape)
+                        .map(|(d, z)| ShapeOut {
+                            dof: d.clone(),
+                            magnitude: z.norm(),
+                            phase_deg: z.arg().to_degrees(),
+                        })
+                        .collect()
+                } else {
+                    vec![]
+                },
                 natural_freq_hz: md.natural_freq_hz,
                 damped_freq_hz: md.damped_freq_hz,
                 damping_ratio: md.damping_ratio,
@@ -61,18 +101,34 @@ impl ModesReport {
             })
             .collect();
         let real_roots = m.real_roots.clone();
-        Self { model, modes, real_roots }
+        Self { model, modes, real_roots, shapes }
     }
 }
 
 impl Report for ModesReport {
     fn rows(&self) -> Rows {
+        if self.shapes {
+            let mut r = Rows::new(&["mode", "label", "dof", "magnitude", "phase_deg"]);
+            for m in &self.modes {
+                for c in &m.shape {
+                    r.rows.push(vec![
+                        Cell::Num(m.mode as f64),
+                        Cell::Text(m.label.clone()),
+                        Cell::Text(c.dof.clone()),
+                        Cell::Num(c.magnitude),
+                        Cell::Num(c.phase_deg),
+                    ]);
+                }
+            }
+            return r;
+        }
         let mut r = Rows::new(&[
             "mode",
             "natural_freq_hz",
             "damped_freq_hz",
             "damping_ratio",
             "dominant_dof",
+            "label",
         ]);
         for m in &self.modes {
             r.rows.push(vec![
@@ -81,6 +137,7 @@ impl Report for ModesReport {
                 Cell::Num(m.damped_freq_hz),
                 Cell::Num(m.damping_ratio),
                 Cell::Text(m.dominant_dof.clone()),
+                Cell::Text(m.label.clone()),
             ]);
         }
         r
@@ -126,5 +183,31 @@ impl Report for ModesReport {
 pub fn run(a: Args) -> Result<()> {
     let v = a.model.doc()?.build()?;
     let m = ride::modes::vehicle_modes(&v)?;
-    a.out.write(a.format, &ModesReport::new(a.model.model.clone(), &m))
+    a.out.write(a.format, &ModesReport::new(a.model.model.clone(), &m, a.shapes))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ride_model::Mode;
+
+    #[test]
+    fn modes_sharing_a_dominant_dof_get_numbered_labels() {
+        let mode = |f: f64, d: &str| Mode {
+            natural_freq_hz: f,
+            damped_freq_hz: f,
+            damping_ratio: 0.1,
+            dominant_dof: d.into(),
+            energy_shares: vec![1.0],
+            shape: vec![ride_model::C64::new(1.0, 0.0)],
+        };
+        let m = ModalAnalysis {
+            massed_dofs: vec!["wheel_rr".into()],
+            modes: vec![mode(14.0, "wheel_rr"), mode(15.0, "wheel_rr"), mode(2.0, "body")],
+            real_roots: vec![],
+        };
+        let r = ModesReport::new("x.toml".into(), &m, false);
+        let labels: Vec<&str> = r.modes.iter().map(|m| m.label.as_str()).collect();
+        assert_eq!(labels, ["wheel_rr (1)", "wheel_rr (2)", "body"]);
+    }
 }

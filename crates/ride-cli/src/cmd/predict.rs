@@ -22,7 +22,7 @@ pub struct Args {
     #[arg(long, default_value = "all")]
     input: String,
     /// Velocity amplitude at each wheel, m/s.
-    #[arg(long, default_value_t = ride::pipeline::DEFAULT_VELOCITY)]
+    #[arg(long, default_value_t = ride::pipeline::DEFAULT_VELOCITY, allow_negative_numbers = true)]
     velocity: f64,
     /// The stimulus DOF whose acceleration is rated (default: seat_bounce, the occupant's vertical acceleration).
     #[arg(long, default_value = "seat_bounce")]
@@ -30,6 +30,10 @@ pub struct Args {
     /// Predict at frequencies outside the fitted range (flagged) instead of failing.
     #[arg(long)]
     extrapolate: bool,
+    /// Speed, m/s: the rear wheels lag the front ones by wheelbase/V, as on a road (default: all
+    /// wheels in phase, as in the paper).
+    #[arg(long, allow_negative_numbers = true)]
+    speed: Option<f64>,
     /// Lowest frequency, Hz.
     #[arg(long, default_value_t = 1.0)]
     f_min: f64,
@@ -171,7 +175,8 @@ impl Report for PredictReport {
 
 /// Runs `ride predict`.
 pub fn run(a: Args) -> Result<()> {
-    let v = a.model.doc()?.build()?;
+    let vm = a.model.doc()?.build()?;
+    let v = &vm;
     let model = ride::perception::read_model(&a.stevens)?;
     let inputs: Vec<Motion> =
         match a.input.as_str() {
@@ -192,8 +197,19 @@ pub fn run(a: Args) -> Result<()> {
     } else {
         Stimulus::Dof(a.stimulus.clone())
     };
-    let s = Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate };
-    let curves = predict_patterns(&v, &inputs, &model, &s).map_err(|e| {
+    let rear_delay_s = match a.speed {
+        Some(v) => {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(usage("--speed", format!("{v}: expected a finite value > 0 m/s")));
+            }
+            let fv = ride::vehicle::Vehicle::as_full_vehicle(&vm, "--speed")?;
+            (fv.params().geometry.cg_to_front_axle + fv.params().geometry.cg_to_rear_axle) / v
+        }
+        None => 0.0,
+    };
+    let s =
+        Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate, rear_delay_s };
+    let curves = predict_patterns(v, &inputs, &model, &s).map_err(|e| {
         let hint = e.to_string().contains("extrapolation must be asked for");
         let e = anyhow::Error::from(e);
         if hint { e.context("--extrapolate predicts there, flagged") } else { e }

@@ -24,7 +24,7 @@ pub struct RoadArgs {
     #[arg(long, default_value_t = 2.83)]
     n_max: f64,
     /// Speed, m/s.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub speed: f64,
     /// Left and right tracks: independent (same PSD, uncorrelated), identical, or correlated=RHO
     /// (cross-spectrum RHO·G, 0 ≤ RHO ≤ 1).

@@ -21,7 +21,7 @@ pub struct Args {
     #[arg(long)]
     profile: PathBuf,
     /// Speed, m/s.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     speed: f64,
     /// Time step, s (at most 0.005: 200 Hz for the ISO 2631-1 weightings).
     #[arg(long, default_value_t = 0.001)]
