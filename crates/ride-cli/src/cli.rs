@@ -192,6 +192,12 @@ pub struct OutArgs {
     /// Also draw the result as an SVG plot.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
+    /// A logarithmic x axis on the plot.
+    #[arg(long)]
+    pub log_x: bool,
+    /// A logarithmic y axis on the plot.
+    #[arg(long)]
+    pub log_y: bool,
 }
 
 impl OutArgs {
@@ -200,7 +206,15 @@ impl OutArgs {
     pub fn write(&self, format: Format, report: &impl Report) -> Result<()> {
         let text = render(format, report)?;
         let svg = match (&self.plot, report.figure()) {
-            (Some(_), Some(f)) => {
+            (Some(_), Some(mut f)) => {
+                if let ride::table::Plot::Lines { x_scale, y_scale, .. } = &mut f.plot {
+                    if self.log_x {
+                        *x_scale = ride::table::Scale::Log;
+                    }
+                    if self.log_y {
+                        *y_scale = ride::table::Scale::Log;
+                    }
+                }
                 if let Some((row, col)) = f.table.first_non_finite() {
                     bail!(
                         "the plot has a non-finite value (row {}, column `{col}`): refusing to write it",

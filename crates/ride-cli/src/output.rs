@@ -14,7 +14,7 @@ use std::path::Path;
 /// One cell of a tabular result.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Cell {
-    /// A number, printed in shortest form with 10 significant digits.
+    /// A number, printed at full precision (shortest round-trip form).
     Num(f64),
     /// Text (a name, a flag list).
     Text(String),

@@ -620,7 +620,7 @@ fn predict_gives_two_root_a_for_a_constant_power_law() {
         let v = |k: usize| -> f64 { c[k].parse().unwrap() };
         let (a, a_rms, d, r) = (v(2), v(3), v(4), v(5));
         // the file declares no stimulus measure, so the r.m.s. is rated: DCI = 2·√(a/√2);
-        // printed to 10 significant digits
+        // printed at full precision (shortest round trip)
         assert!((a_rms - a / 2f64.sqrt()).abs() <= 2e-9 * a, "{l}");
         assert!((d - 2.0 * a_rms.sqrt()).abs() <= 2e-9 * d, "{l}");
         assert!((r - d.round()).abs() < 1e-12);

@@ -650,8 +650,7 @@ pub const PARAMS_COLUMNS: [&str; 16] = [
     "ci_method",
 ];
 
-/// Writes fitted parameters as CSV (columns [`PARAMS_COLUMNS`]), numbers with 10 significant
-/// digits.
+/// Writes fitted parameters as CSV (columns [`PARAMS_COLUMNS`]), numbers at full precision.
 pub fn params_to_csv(fits: &[StevensFit]) -> String {
     let mut w = csv::Writer::from_writer(vec![]);
     // writing to memory cannot fail; a failure would only drop the rows after it
@@ -687,9 +686,9 @@ impl StevensFit {
     }
 }
 
+/// The shortest decimal that reads back to the same f64 (full precision).
 fn fmt10(v: f64) -> String {
-    let r: f64 = format!("{v:.9e}").parse().unwrap_or(v);
-    format!("{r}")
+    format!("{v}")
 }
 
 /// Parses a fitted-parameter file. Required columns: `motion,freq_hz,p,chi`; `r2`, `n` and the

@@ -56,12 +56,11 @@ impl Table {
     }
 }
 
-/// Formats a number for CSV with 10 significant digits, in plain notation between 1e-5 and
-/// 1e15 and in scientific notation outside.
+/// Formats a number for CSV and JSON-like text at full precision: the shortest decimal that
+/// reads back to the same f64, in plain notation between 1e-5 and 1e15 and in scientific
+/// notation outside.
 pub fn format_number(v: f64) -> String {
-    // rounding through the scientific form keeps 10 significant digits exactly
-    let r: f64 = format!("{v:.9e}").parse().unwrap_or(v);
-    if r == 0.0 || (1e-5..1e15).contains(&r.abs()) { format!("{r}") } else { format!("{r:e}") }
+    if v == 0.0 || (1e-5..1e15).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
 }
 
 /// Axis scale.
@@ -179,11 +178,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn numbers_keep_ten_significant_digits() {
+    fn numbers_are_written_at_full_precision_and_read_back_exactly() {
         assert_eq!(format_number(0.1), "0.1");
         assert_eq!(format_number(2.0), "2");
-        assert_eq!(format_number(1.0 / 3.0), "0.3333333333");
-        assert_eq!(format_number(1.234567890123e-7), "1.23456789e-7");
+        assert_eq!(format_number(1.0 / 3.0), "0.3333333333333333");
+        assert_eq!(format_number(1.234567890123e-7), "1.234567890123e-7");
         assert_eq!(format_number(-2.5e20), "-2.5e20");
+        for v in [1.0 / 3.0, 2800.000000001, 1e-300, -7.25e-6, 123456.789] {
+            assert_eq!(format_number(v).parse::<f64>().unwrap().to_bits(), v.to_bits(), "{v}");
+        }
     }
 }

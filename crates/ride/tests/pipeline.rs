@@ -201,9 +201,17 @@ fn the_rear_wheels_lag_by_wheelbase_over_speed() {
     let l = ride::response::frf(&v, &lagged, &grid).unwrap();
     let p = ride::response::frf(&v, &v.input("pitch").unwrap(), &grid).unwrap();
     for i in 0..a.dofs.len() {
-        assert!((l.values[1][i] - a.values[1][i]).norm() <= 1e-9 * a.values[1][i].norm().max(1e-12), "{}", a.dofs[i]);
+        assert!(
+            (l.values[1][i] - a.values[1][i]).norm() <= 1e-9 * a.values[1][i].norm().max(1e-12),
+            "{}",
+            a.dofs[i]
+        );
         // half a period: rear = −front, which is −(pitch pattern)
-        assert!((l.values[0][i] + p.values[0][i]).norm() <= 1e-9 * p.values[0][i].norm().max(1e-12), "{}", a.dofs[i]);
+        assert!(
+            (l.values[0][i] + p.values[0][i]).norm() <= 1e-9 * p.values[0][i].norm().max(1e-12),
+            "{}",
+            a.dofs[i]
+        );
     }
     assert!(heave.at_speed(&v, 0.0).is_err());
 }

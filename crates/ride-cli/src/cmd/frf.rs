@@ -47,6 +47,8 @@ struct DofResponse {
 /// The result of `ride frf`.
 #[derive(Debug, Serialize)]
 struct FrfReport {
+    #[serde(skip)]
+    log_x: bool,
     model: PathBuf,
     input: String,
     freq_hz: Vec<f64>,
@@ -66,7 +68,7 @@ impl FrfReport {
                 phase_deg: r.values.iter().map(|row| row[i].arg().to_degrees()).collect(),
             })
             .collect();
-        Self { model, input, freq_hz: r.freqs.clone(), dofs }
+        Self { log_x: false, model, input, freq_hz: r.freqs.clone(), dofs }
     }
 
     fn table(&self) -> Table {
@@ -106,7 +108,7 @@ impl Report for FrfReport {
                 series,
                 "Frequency (Hz)",
                 "Magnitude per unit road displacement (m/m, rad/m)",
-                Scale::Linear,
+                if self.log_x { Scale::Log } else { Scale::Linear },
                 Scale::Log,
             ),
         })
@@ -123,6 +125,8 @@ pub fn run(a: Args) -> Result<()> {
     let grid = a.grid.grid()?;
     let r = ride::response::frf(&v, &input, &grid)?;
     let mut report = FrfReport::new(a.model.model.clone(), a.input.clone(), &r);
+    // a log-spaced grid gets a log frequency axis
+    report.log_x = a.grid.freqs.is_none() && a.grid.spacing == "log";
     if !a.channels.is_empty() {
         let ch = ride::response::channel_frf(&v, &input, &grid, &a.channels)
             .map_err(|e| usage("--channels", e))?;

@@ -10,6 +10,12 @@ const DASHES: [&str; 4] = ["", "8,4", "2,3", "10,3,2,3"];
 /// Height of one legend entry, px.
 const ENTRY: f64 = 20.0;
 
+/// The dash of series `k`: the dash cycles at a different rate from the colour, so that no two
+/// of the first 32 series share both.
+fn dash(k: usize) -> &'static str {
+    DASHES[(k + k / COLOURS.len()) % DASHES.len()]
+}
+
 fn col(t: &Table, name: &str) -> Vec<f64> {
     t.column(name).unwrap_or_default()
 }
@@ -58,14 +64,27 @@ pub(super) fn render(
                 );
             }
         } else {
-            let pts: Vec<String> =
-                xv.iter().zip(&yv).map(|(a, b)| format!("{:.1},{:.1}", px(*a), py(*b))).collect();
-            let _ = write!(
-                s,
-                r#"<polyline fill="none" stroke="{colour}" stroke-width="1.5" stroke-dasharray="{}" points="{}"/>"#,
-                DASHES[k % DASHES.len()],
-                pts.join(" ")
-            );
+            // a value a log axis cannot show (≤ 0, or below its floor) breaks the line instead of
+            // being drawn flat along the axis
+            let shown = |v: f64| v.is_finite() && (ys == Scale::Linear || (v > 0.0 && v >= ya.lo));
+            let mut runs: Vec<Vec<String>> = vec![vec![]];
+            for (a, b) in xv.iter().zip(&yv) {
+                if shown(*b) {
+                    if let Some(r) = runs.last_mut() {
+                        r.push(format!("{:.1},{:.1}", px(*a), py(*b)));
+                    }
+                } else if runs.last().is_some_and(|r| !r.is_empty()) {
+                    runs.push(vec![]);
+                }
+            }
+            for pts in runs.iter().filter(|r| !r.is_empty()) {
+                let _ = write!(
+                    s,
+                    r#"<polyline fill="none" stroke="{colour}" stroke-width="1.5" stroke-dasharray="{}" points="{}"/>"#,
+                    dash(k),
+                    pts.join(" ")
+                );
+            }
         }
         if let Some(e) = &se.error {
             for ((a, b), d) in xv.iter().zip(&yv).zip(col(t, e)) {
@@ -95,8 +114,24 @@ fn legend_entry(s: &mut String, k: usize, se: &Series, colour: &str) {
             s,
             r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{colour}" stroke-width="2" stroke-dasharray="{}"/>"#,
             lx + 28.0,
-            DASHES[k % DASHES.len()]
+            dash(k)
         );
     }
     let _ = write!(s, r#"<text x="{}" y="{}">{}</text>"#, lx + 34.0, ly + 4.0, esc(&se.label));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_two_of_the_first_32_series_look_alike() {
+        // regression: colour k % 8 and dash k % 4 made series k and k + 8 identical
+        let style = |k: usize| (k % COLOURS.len(), dash(k));
+        for a in 0..32 {
+            for b in a + 1..32 {
+                assert_ne!(style(a), style(b), "series {a} and {b}");
+            }
+        }
+    }
 }

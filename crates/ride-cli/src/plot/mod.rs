@@ -108,6 +108,16 @@ impl Axis {
     }
 }
 
+/// A tick label of `axis`: a log axis spanning more than 0.01–1000 labels every decade in one
+/// scientific form (1e-4, 1e0, 1e2), not a mix of plain and scientific.
+fn tick_label(axis: &Axis, v: f64) -> String {
+    if axis.scale == Scale::Log && (axis.lo < 1e-2 || axis.hi > 1e3) {
+        format!("{v:.0e}")
+    } else {
+        label(v)
+    }
+}
+
 /// A tick label.
 fn label(v: f64) -> String {
     if v == 0.0 {
@@ -165,7 +175,7 @@ fn frame(
             s,
             r#"<text x="{x:.1}" y="{}" text-anchor="middle">{}</text>"#,
             T + ph + 16.0,
-            label(t)
+            tick_label(xa, t)
         );
     }
     for t in ya.ticks() {
@@ -180,7 +190,7 @@ fn frame(
             r#"<text x="{}" y="{:.1}" text-anchor="end">{}</text>"#,
             L - 6.0,
             y + 4.0,
-            label(t)
+            tick_label(ya, t)
         );
     }
     let _ = write!(
