@@ -1,11 +1,11 @@
 //! Project automation for `ride`.
 //!
-//! `cargo xtask reproduce-figures [--out DIR] [--check] [--only ID]` is a thin driver of
+//! `cargo xtask reproduce-figures [--out-dir DIR] [--check] [--only ID]` is a thin driver of
 //! `ride figures`: it builds the CLI in release mode and runs it with the repository's fixtures.
 //! It does no numerics itself (an xtask builds unoptimised).
 //!
 //! - default: writes every figure (CSV, SVG) and `summary.json` to `target/figures`;
-//! - `--out DIR`: writes them to DIR instead (`docs/figures` is the committed copy);
+//! - `--out-dir DIR`: writes them to DIR instead (`docs/figures` is the committed copy);
 //! - `--check`: recomputes the data and fails if it drifts from the CSVs committed in
 //!   `docs/figures` beyond the tolerance;
 //! - `--only ID`: one figure group (fig06, fig07, …).
@@ -39,7 +39,7 @@ fn ride(args: &[String]) -> Result<(), String> {
     }
 }
 
-const USAGE: &str = "usage: cargo xtask reproduce-figures [--out DIR] [--check] [--only ID]
+const USAGE: &str = "usage: cargo xtask reproduce-figures [--out-dir DIR] [--check] [--only ID]
        cargo xtask make-fixtures";
 
 fn main() -> ExitCode {
@@ -66,7 +66,8 @@ fn reproduce(args: &[String]) -> Result<(), String> {
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
-            "--out" => out = PathBuf::from(it.next().ok_or("--out needs a folder")?),
+            "--out-dir" => out = PathBuf::from(it.next().ok_or("--out-dir needs a folder")?),
+            "--out" => return Err("--out: this command writes a folder: use --out-dir DIR".into()),
             "--check" => check = true,
             "--only" => only = Some(it.next().ok_or("--only needs a figure id")?.clone()),
             other => return Err(format!("unknown argument `{other}`\n{USAGE}")),
@@ -85,7 +86,7 @@ fn reproduce(args: &[String]) -> Result<(), String> {
         } else {
             std::env::current_dir().map_err(|e| e.to_string())?.join(out)
         };
-        cmd.extend(["--out".into(), out.display().to_string()]);
+        cmd.extend(["--out-dir".into(), out.display().to_string()]);
     }
     if let Some(o) = only {
         cmd.extend(["--only".into(), o]);
@@ -99,7 +100,7 @@ fn make_fixtures(args: &[String]) -> Result<(), String> {
     }
     ride(&[
         "make-fixtures".into(),
-        "--out".into(),
+        "--out-dir".into(),
         root().join("fixtures/stevens").display().to_string(),
     ])
 }

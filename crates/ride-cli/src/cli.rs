@@ -205,6 +205,12 @@ impl OutArgs {
     /// plot and the result.
     pub fn write(&self, format: Format, report: &impl Report) -> Result<()> {
         let text = render(format, report)?;
+        self.write_plot(report)?;
+        emit(self.output.as_deref(), &text)
+    }
+
+    /// Renders and writes only the plot, if `--plot` asks for one.
+    pub fn write_plot(&self, report: &impl Report) -> Result<()> {
         let svg = match (&self.plot, report.figure()) {
             (Some(_), Some(mut f)) => {
                 if let ride::table::Plot::Lines { x_scale, y_scale, .. } = &mut f.plot {
@@ -229,6 +235,6 @@ impl OutArgs {
         if let (Some(p), Some(svg)) = (&self.plot, &svg) {
             write_atomic(p, svg)?;
         }
-        emit(self.output.as_deref(), &text)
+        Ok(())
     }
 }

@@ -53,6 +53,9 @@ fn usage_errors_exit_2_and_input_errors_exit_1() {
     ] {
         assert_eq!(code(args), Some(2), "ride {args:?}");
     }
+    // `--out` is a file everywhere; the folder writers point to `--out-dir`
+    fails(&["figures", "--out", "x"], &["--out-dir"]);
+    fails(&["make-fixtures", "--out", "x"], &["--out-dir"]);
     // a file or a value in it that cannot be used, or a numerical failure, is exit 1
     for args in [
         &["frf", "fixtures/vehicles/none.toml"][..],
@@ -88,7 +91,14 @@ fn a_two_factor_study_writes_csv_that_readers_parse() {
         ),
     )
     .unwrap();
-    let out = ok(&["study", study.to_str().unwrap()]);
+    // bare, stdout carries the summary; with --summary FILE, the per-frequency results
+    let summary: serde_json::Value =
+        serde_json::from_str(&ok(&["study", study.to_str().unwrap()])).unwrap();
+    // the file as it is (the baseline), then the 2 × 1 combinations
+    assert_eq!(summary["variants"].as_array().unwrap().len(), 3);
+    let json = dir.join("two.json");
+    let out = ok(&["study", study.to_str().unwrap(), "--summary", json.to_str().unwrap()]);
+    assert!(json.exists());
     let mut rdr = csv::Reader::from_reader(out.as_bytes());
     let n = rdr.headers().unwrap().len();
     let names: Vec<String> = rdr

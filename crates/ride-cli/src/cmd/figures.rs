@@ -13,8 +13,11 @@ pub struct Args {
     #[arg(long, default_value = "fixtures")]
     fixtures: PathBuf,
     /// Output folder.
-    #[arg(long, default_value = "target/figures")]
+    #[arg(long = "out-dir", value_name = "DIR", default_value = "target/figures")]
     out: PathBuf,
+    /// Retired: `--out` names a file in every command; this one writes a folder.
+    #[arg(long = "out", hide = true, value_name = "DIR")]
+    old_out: Option<PathBuf>,
     /// Only the figures whose id starts with this (fig06, fig07, …, table3).
     #[arg(long)]
     only: Option<String>,
@@ -28,6 +31,12 @@ pub struct Args {
 
 /// Runs `ride figures`.
 pub fn run(a: Args) -> Result<()> {
+    if a.old_out.is_some() {
+        return Err(crate::cli::usage(
+            "--out",
+            "`ride figures` writes a folder: use --out-dir DIR",
+        ));
+    }
     let set = figures(&Fixtures::new(&a.fixtures), a.only.as_deref()).map_err(|e| match e {
         ride_paper::Error::UnknownFigure { .. } => crate::cli::usage("--only", e),
         other => other.into(),

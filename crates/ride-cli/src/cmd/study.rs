@@ -12,10 +12,11 @@ use std::path::PathBuf;
 /// The flags of `ride study`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The study file (TOML); its format is in `ride::study`'s documentation and
+    /// The study file (TOML); its format is in docs/model.md ("Study files"), with examples in
     /// fixtures/studies/.
     study: PathBuf,
-    /// Write the per-variant summary (JSON) here.
+    /// Write the per-variant summary (JSON) to this file instead of stdout; stdout then carries
+    /// the per-frequency results unless `--out` names their file.
     #[arg(long, value_name = "FILE.json")]
     summary: Option<PathBuf>,
     /// Output format of the per-frequency results.
@@ -166,9 +167,18 @@ pub fn run(a: Args) -> Result<()> {
     let report = StudyReport { summary, results, freqs: st.settings.grid.freqs().to_vec() };
     // everything is rendered first: write the summary, then the table and the plot
     crate::output::render(a.format, &report)?;
+    // two outputs, one stdout: the summary takes it unless --summary names a file; the
+    // per-frequency results take --out, or stdout when the summary went to its file
     match &a.summary {
         Some(p) => write_atomic(p, &summary_text)?,
-        None => eprint!("{summary_text}"),
+        None => crate::output::emit(None, &summary_text)?,
+    }
+    if a.out.output.is_none() && a.summary.is_none() {
+        if a.out.plot.is_some() {
+            a.out.write_plot(&report)?;
+        }
+        eprintln!("per-frequency results not written: give --out FILE (or --summary FILE)");
+        return Ok(());
     }
     a.out.write(a.format, &report)
 }
