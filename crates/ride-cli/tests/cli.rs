@@ -695,6 +695,15 @@ fn predict_and_study_errors_leave_no_output() {
         &["--velocity", "0: expected a finite velocity amplitude > 0"],
     );
     fails(&["predict", FV, "--stevens", sp, "--input", "yaw", "--out", o], &["--input yaw"]);
+    // a rotation cannot be rated with a law fitted on m/s²; a wrong name lists the choices
+    fails(
+        &["predict", FV, "--stevens", sp, "--stimulus", "seat_pitch", "--out", o],
+        &["seat_pitch", "rotation", "rad/s²", "seat_bounce"],
+    );
+    fails(
+        &["predict", FV, "--stevens", sp, "--stimulus", "seat", "--out", o],
+        &["`seat`", "expected one of", "seat_bounce", "body_heave"],
+    );
     assert!(!out.exists(), "a failed run leaves no output file");
     ok(&[
         "predict",

@@ -34,7 +34,8 @@ pub enum Stimulus {
     /// The occupant's vertical acceleration ω²|X_seat_bounce| (m/s²): the paper's choice.
     #[default]
     SeatVertical,
-    /// The acceleration ω²|X| of any DOF by name (m/s² or rad/s²), for example `seat_pitch`.
+    /// The acceleration ω²|X| (m/s²) of any translational DOF by name, for example `body_heave`.
+    /// A rotational DOF is refused: the parameters are fitted on m/s².
     Dof(String),
 }
 
@@ -82,7 +83,7 @@ impl Settings {
 pub struct Point {
     /// Frequency, Hz.
     pub freq_hz: f64,
-    /// Stimulus acceleration amplitude, m/s² (rad/s² for an angular stimulus).
+    /// Stimulus acceleration amplitude, m/s².
     pub accel: f64,
     /// Its r.m.s. value, accel/√2 (a harmonic).
     pub accel_rms: f64,
@@ -142,6 +143,22 @@ fn stimulus_per_metre(
     let sys = vehicle.system(MaxwellForm::Condensed)?;
     let i = physical_dof(&sys, stimulus.dof())
         .map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
+    if sys.dofs()[i].unit == ride_model::Unit::Radian {
+        // a rotation would be rated in rad/s² with a law fitted on m/s² and weighted with Wk
+        let translational: Vec<&str> = sys.dofs()[..sys.physical_dofs()]
+            .iter()
+            .filter(|d| d.unit == ride_model::Unit::Metre)
+            .map(|d| d.name.as_str())
+            .collect();
+        return Err(Error::Settings(format!(
+            "stimulus `{}` is a rotation (rad/s²), but Stevens parameters are fitted on \
+             translational acceleration (m/s², weighted with Wk); a rotational stimulus needs \
+             ratings of rotational motion and the We weighting, which the parameter format does \
+             not declare: rate one of {}",
+            stimulus.dof(),
+            translational.join(", ")
+        )));
+    }
     if sys.road_inputs().len() != 4 {
         return Err(Error::Settings(
             "the prediction pipeline needs a full_vehicle model (four wheels)".into(),

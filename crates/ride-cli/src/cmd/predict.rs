@@ -222,7 +222,7 @@ pub fn run(a: Args) -> Result<()> {
         stimulus_measure: model.stimulus().to_string(),
         units: [
             ("freq_hz", "Hz"),
-            ("accel", "m/s² amplitude (rad/s² for an angular stimulus)"),
+            ("accel", "m/s² amplitude"),
             ("accel_rms", "m/s² r.m.s."),
             ("accel_wk", "m/s² r.m.s., ISO 2631-1 Wk-weighted"),
             ("dci", "Table 5 scale"),
