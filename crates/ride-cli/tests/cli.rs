@@ -968,3 +968,33 @@ fn a_closed_pipe_ends_quietly() {
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+#[test]
+fn every_json_result_declares_its_units() {
+    let sp = "fixtures/stevens/synthetic-params.csv";
+    let runs: [&[&str]; 6] = [
+        &["frf", FV, "--points", "5", "--format", "json"],
+        &["modes", FV, "--format", "json"],
+        &[
+            "sweep",
+            MX,
+            "--param",
+            "suspension.damping=1000:2000:500",
+            "--output",
+            "seat",
+            "--points",
+            "20",
+            "--format",
+            "json",
+        ],
+        &["predict", FV, "--stevens", sp, "--points", "5", "--format", "json"],
+        &["decompose", "0.01", "0", "0", "0.01", "--track", "1.5", "--wheelbase", "2.7"],
+        &["study", "fixtures/studies/seat-variants.toml"],
+    ];
+    for args in runs {
+        let j: serde_json::Value = serde_json::from_str(&ok(args)).unwrap();
+        let units = j["units"].as_object().unwrap_or_else(|| panic!("ride {args:?}: no units"));
+        assert!(!units.is_empty(), "ride {args:?}");
+        assert!(units.values().all(|u| !u.as_str().unwrap().is_empty()), "ride {args:?}");
+    }
+}

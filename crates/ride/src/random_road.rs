@@ -118,6 +118,19 @@ pub const METRICS: [&str; 6] = [
     "tyre_load_ratio",
 ];
 
+/// The unit of a metric of [`METRICS`], also read as `NAME.fl` … `NAME.max`: `m/s²`, `m`, `N`, or
+/// `1` for the tyre load ratio (dynamic tyre force r.m.s. over the static wheel load).
+pub fn metric_unit(name: &str) -> Option<&'static str> {
+    let base = name.split_once('.').map_or(name, |(b, _)| b);
+    Some(match base {
+        "seat_accel_rms" | "seat_accel_rms_wk" | "body_accel_rms" => "m/s²",
+        "suspension_travel_rms" => "m",
+        "tyre_force_rms" => "N",
+        "tyre_load_ratio" => "1",
+        _ => return None,
+    })
+}
+
 impl RandomRoad {
     /// The channel called `name`.
     pub fn channel(&self, name: &str) -> Option<&ChannelPsd> {
@@ -361,4 +374,19 @@ pub fn rate_bands(bands: Vec<(f64, f64)>, model: &StevensModel, motion: Motion) 
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_metric_has_a_unit() {
+        for m in METRICS {
+            assert!(metric_unit(m).is_some(), "{m}");
+        }
+        assert_eq!(metric_unit("suspension_travel_rms.max"), Some("m"));
+        assert_eq!(metric_unit("tyre_force_rms.fl"), Some("N"));
+        assert_eq!(metric_unit("nope"), None);
+    }
 }

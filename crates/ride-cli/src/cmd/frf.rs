@@ -53,6 +53,7 @@ struct FrfReport {
     input: String,
     freq_hz: Vec<f64>,
     dofs: Vec<DofResponse>,
+    units: crate::output::Units,
 }
 
 impl FrfReport {
@@ -68,7 +69,12 @@ impl FrfReport {
                 phase_deg: r.values.iter().map(|row| row[i].arg().to_degrees()).collect(),
             })
             .collect();
-        Self { log_x: false, model, input, freq_hz: r.freqs.clone(), dofs }
+        let units = crate::output::units(&[
+            ("freq_hz", "Hz"),
+            ("magnitude", "each DOF's `unit` per metre of road displacement"),
+            ("phase_deg", "deg, relative to the road displacement"),
+        ]);
+        Self { log_x: false, model, input, freq_hz: r.freqs.clone(), dofs, units }
     }
 
     fn table(&self) -> Table {

@@ -54,6 +54,7 @@ struct ModesReport {
     model: PathBuf,
     modes: Vec<ModeOut>,
     real_roots: Vec<RealRoot>,
+    units: crate::output::Units,
     #[serde(skip)]
     shapes: bool,
 }
@@ -101,7 +102,17 @@ impl ModesReport {
             })
             .collect();
         let real_roots = m.real_roots.clone();
-        Self { model, modes, real_roots, shapes }
+        let units = crate::output::units(&[
+            ("natural_freq_hz", "Hz"),
+            ("damped_freq_hz", "Hz"),
+            ("damping_ratio", "1"),
+            ("energy_shares", "1 (kinetic-energy fraction per DOF, summing to 1)"),
+            ("shape.magnitude", "1 (largest component = 1; m and rad mixed as the DOFs are)"),
+            ("shape.phase_deg", "deg, relative to the largest component"),
+            ("real_roots.eigenvalue", "1/s"),
+            ("real_roots.time_constant_s", "s"),
+        ]);
+        Self { model, modes, real_roots, units, shapes }
     }
 }
 

@@ -116,6 +116,7 @@ struct OptimizeReport {
     constraints: Vec<ride::optimize::ConstraintValue>,
     evaluations: usize,
     skipped: Vec<String>,
+    units: crate::output::Units,
 }
 
 impl Report for OptimizeReport {
@@ -154,7 +155,15 @@ pub fn run(a: Args) -> Result<()> {
     for s in o.skipped.iter().take(5) {
         eprintln!("warning: skipped the design {s}");
     }
+    let mut units: crate::output::Units =
+        o.values.iter().map(|(k, _)| (k.clone(), crate::output::KEY_UNIT.into())).collect();
+    units.insert(a.objective.clone(), crate::output::metric_unit(&a.objective));
+    for c in &a.common.constraint {
+        let name = c.split(['<', '>', '=']).next().unwrap_or(c).trim();
+        units.insert(name.to_string(), crate::output::metric_unit(name));
+    }
     let report = OptimizeReport {
+        units,
         values: o.values.into_iter().collect(),
         objective: o.objective,
         constraints: o.constraints,
@@ -171,6 +180,7 @@ struct ParetoReport {
     objectives: [String; 2],
     front: Vec<FrontPoint>,
     evaluations: usize,
+    units: crate::output::Units,
 }
 
 impl ParetoReport {
@@ -228,7 +238,13 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
     })?;
     let p = problem(&a.common, &oa, a.road_points)?;
     let (front, evaluations) = pareto(&p, &oa, &ob, a.points).map_err(usage_of)?;
+    let mut units: crate::output::Units =
+        p.free.iter().map(|f| (f.key.clone(), crate::output::KEY_UNIT.into())).collect();
+    for o in [&oa, &ob] {
+        units.insert(o.clone(), crate::output::metric_unit(o));
+    }
     let report = ParetoReport {
+        units,
         keys: p.free.iter().map(|f| f.key.clone()).collect(),
         objectives: [oa, ob],
         front,

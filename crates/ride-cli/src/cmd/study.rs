@@ -44,6 +44,7 @@ struct Summary {
     input: String,
     stevens: PathBuf,
     variants: Vec<VariantOut>,
+    units: crate::output::Units,
 }
 
 /// The per-frequency results of every variant.
@@ -147,7 +148,17 @@ pub fn run(a: Args) -> Result<()> {
     };
     let results = st.run(&tick)?;
     bar.finish_and_clear();
+    let mut units = crate::output::units(&[
+        ("peak_dci", crate::output::DCI_SCALE),
+        ("mean_dci", crate::output::DCI_SCALE),
+        ("better_than_baseline_hz", "Hz"),
+        ("overrides", crate::output::KEY_UNIT),
+    ]);
+    for m in results.iter().flat_map(|r| r.metrics.keys()) {
+        units.insert(format!("metrics.{m}"), crate::output::metric_unit(m));
+    }
     let summary = Summary {
+        units,
         study: a.study.clone(),
         input: st.input.to_string(),
         stevens: st.stevens_path.clone(),

@@ -49,6 +49,7 @@ struct SweepReport {
     output: String,
     input: String,
     points: Vec<PointOut>,
+    units: crate::output::Units,
 }
 
 #[derive(Debug, Serialize)]
@@ -96,6 +97,7 @@ struct MetricSweep {
     parameter: String,
     metric: String,
     points: Vec<[f64; 2]>,
+    units: crate::output::Units,
 }
 
 impl MetricSweep {
@@ -148,6 +150,10 @@ fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
             other => other.into(),
         })?;
     let report = MetricSweep {
+        units: crate::output::units(&[
+            ("points[0]", crate::output::KEY_UNIT),
+            ("points[1]", &crate::output::metric_unit(&a.reduce)),
+        ]),
         parameter: range.key.clone(),
         metric: a.reduce.clone(),
         points: points.into_iter().map(|(v, m)| [v, m]).collect(),
@@ -186,6 +192,11 @@ pub fn run(a: Args) -> Result<()> {
         );
     }
     let report = SweepReport {
+        units: crate::output::units(&[
+            ("value", crate::output::KEY_UNIT),
+            ("peak_mag", "the output DOF's unit (m or rad) per metre of road displacement"),
+            ("peak_freq_hz", "Hz"),
+        ]),
         parameter: range.key.clone(),
         output: output_dof.clone(),
         input: a.input.clone(),
