@@ -87,6 +87,11 @@ pub struct Series {
     /// Colour index to share with another series (for example a fit drawn over its data);
     /// `None` takes the series' own position.
     pub colour: Option<usize>,
+    /// Drawn against the right y axis (a second unit, see [`Plot::with_right_axis`]).
+    pub right_axis: bool,
+    /// Column that is non-zero where a point is flagged (for example a prediction outside the
+    /// fitted range): such points get a hollow marker.
+    pub flag: Option<String>,
 }
 
 impl Series {
@@ -98,6 +103,8 @@ impl Series {
             error: None,
             markers: false,
             colour: None,
+            right_axis: false,
+            flag: None,
         }
     }
 }
@@ -119,6 +126,8 @@ pub enum Plot {
         x_scale: Scale,
         /// y scale.
         y_scale: Scale,
+        /// Label with unit of the right y axis, for the series with `right_axis`.
+        y2_label: Option<String>,
     },
     /// A heat map of z over a regular (x, y) grid given in long form.
     Heatmap {
@@ -156,7 +165,17 @@ impl Plot {
             y_label: y_label.into(),
             x_scale,
             y_scale,
+            y2_label: None,
         }
+    }
+
+    /// The same plot with a right y axis labelled `label`, for the series drawn with
+    /// `right_axis` (a second unit, such as rad/m beside m/m).
+    pub fn with_right_axis(mut self, label: impl Into<String>) -> Self {
+        if let Plot::Lines { y2_label, .. } = &mut self {
+            *y2_label = Some(label.into());
+        }
+        self
     }
 }
 

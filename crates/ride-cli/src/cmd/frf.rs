@@ -100,10 +100,14 @@ impl Report for FrfReport {
         Rows::from(&self.table())
     }
     fn figure(&self) -> Option<Figure> {
+        // rotations (rad/m) get the right axis, translations (m/m) the left
         let series = self
             .dofs
             .iter()
-            .map(|d| Series::line(&format!("{}_mag", d.name), &format!("{} ({})", d.name, d.unit)))
+            .map(|d| Series {
+                right_axis: d.unit.starts_with("rad"),
+                ..Series::line(&format!("{}_mag", d.name), &format!("{} ({})", d.name, d.unit))
+            })
             .collect();
         Some(Figure {
             id: "frf".into(),
@@ -113,10 +117,11 @@ impl Report for FrfReport {
                 "freq_hz",
                 series,
                 "Frequency (Hz)",
-                "Magnitude per unit road displacement (m/m, rad/m)",
+                "Translation per unit road displacement (m/m)",
                 if self.log_x { Scale::Log } else { Scale::Linear },
                 Scale::Log,
-            ),
+            )
+            .with_right_axis("Rotation per unit road displacement (rad/m)"),
         })
     }
 }

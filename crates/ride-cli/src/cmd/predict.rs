@@ -142,20 +142,33 @@ impl Report for PredictReport {
         r
     }
     fn figure(&self) -> Option<Figure> {
-        // one column per requested input
+        // one DCI column per requested input, and one that is 1 where a point is flagged
+        let flag_cols: Vec<String> =
+            self.curves.iter().map(|c| format!("{}_flagged", c.input)).collect();
         let cols: Vec<&str> = std::iter::once("freq_hz")
             .chain(self.curves.iter().map(|c| c.input.as_str()))
+            .chain(flag_cols.iter().map(String::as_str))
             .collect();
         let mut t = Table::new(&cols);
         let n = self.curves.first().map_or(0, |c| c.points.len());
         for k in 0..n {
             let f = self.curves[0].points[k].freq_hz;
-            t.push(std::iter::once(f).chain(self.curves.iter().map(|c| c.points[k].dci)).collect());
+            let flagged = |c: &CurveOut| f64::from(u8::from(!c.points[k].flags.is_empty()));
+            t.push(
+                std::iter::once(f)
+                    .chain(self.curves.iter().map(|c| c.points[k].dci))
+                    .chain(self.curves.iter().map(flagged))
+                    .collect(),
+            );
         }
         let series = self
             .curves
             .iter()
-            .map(|c| Series::line(&c.input, &format!("{} input", c.input)))
+            .zip(&flag_cols)
+            .map(|(c, fc)| Series {
+                flag: Some(fc.clone()),
+                ..Series::line(&c.input, &format!("{} input", c.input))
+            })
             .collect();
         Some(Figure {
             id: "predict".into(),

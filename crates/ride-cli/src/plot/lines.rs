@@ -9,6 +9,10 @@ const COLOURS: [&str; 8] =
 const DASHES: [&str; 4] = ["", "8,4", "2,3", "10,3,2,3"];
 /// Height of one legend entry, px.
 const ENTRY: f64 = 20.0;
+/// The legend's key of hollow markers.
+const FLAG_KEY: &str = "flagged (see the flags column)";
+/// Room for a right axis's tick labels and label, px.
+const RIGHT: f64 = 70.0;
 
 /// The dash of series `k`: the dash cycles at a different rate from the colour, so that no two
 /// of the first 32 series share both.
@@ -20,12 +24,20 @@ fn col(t: &Table, name: &str) -> Vec<f64> {
     t.column(name).unwrap_or_default()
 }
 
-/// The canvas that holds the plot and a legend of these labels, each on its own line.
-fn canvas(labels: &[&str]) -> Canvas {
+/// The canvas that holds the plot, a right axis of `shift` px and a legend of these labels, each
+/// on its own line.
+fn canvas(labels: &[&str], shift: f64) -> Canvas {
     let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as f64;
-    let w = W.max(W - R + 12.0 + 34.0 + CHAR * longest + 10.0);
+    let w = (W + shift).max(W - R + shift + 12.0 + 34.0 + CHAR * longest + 10.0);
     let h = H.max(T + 16.0 + ENTRY * labels.len() as f64 + B);
     Canvas { w, h }
+}
+
+/// The y values of a series, widened by its error bars.
+fn span(t: &Table, s: &Series) -> Vec<f64> {
+    let y = col(t, &s.column);
+    let e = s.error.as_ref().map(|e| col(t, e)).unwrap_or_else(|| vec![0.0; y.len()]);
+    y.iter().zip(&e).flat_map(|(a, b)| [a - b, a + b]).collect()
 }
 
 /// Renders a line plot.
@@ -34,36 +46,67 @@ pub(super) fn render(
     t: &Table,
     x: &str,
     series: &[Series],
-    (x_label, y_label): (&str, &str),
+    (x_label, y_label, y2_label): (&str, &str, Option<&str>),
     (xs, ys): (Scale, Scale),
 ) -> String {
     let xv = col(t, x);
-    let all_y = series.iter().flat_map(|s| {
-        let y = col(t, &s.column);
-        let e = s.error.as_ref().map(|e| col(t, e)).unwrap_or_else(|| vec![0.0; y.len()]);
-        y.iter().zip(&e).flat_map(|(a, b)| [a - b, a + b]).collect::<Vec<_>>()
-    });
+    // a right axis only when asked for and used; otherwise every series is on the left
+    let two = y2_label.is_some() && series.iter().any(|s| s.right_axis);
+    let on_right = |s: &Series| two && s.right_axis;
+    let left_y = series.iter().filter(|s| !on_right(s)).flat_map(|s| span(t, s));
+    let right_y = series.iter().filter(|s| on_right(s)).flat_map(|s| span(t, s));
     let xa = Axis::new(xv.iter().copied(), xs);
-    let ya = Axis::new(all_y, ys);
-    let c = canvas(&series.iter().map(|s| s.label.as_str()).collect::<Vec<_>>());
+    let ya = Axis::new(left_y, ys);
+    let ya2 = Axis::new(right_y, ys);
+    let shift = if two { RIGHT } else { 0.0 };
+    let flagged_any = series.iter().any(|s| s.flag.is_some());
+    let mut labels: Vec<String> = series
+        .iter()
+        .map(|s| if on_right(s) { format!("{} (right axis)", s.label) } else { s.label.clone() })
+        .collect();
+    if flagged_any {
+        labels.push(FLAG_KEY.into());
+    }
+    let c = canvas(&labels.iter().map(String::as_str).collect::<Vec<_>>(), shift);
     let (pw, ph) = c.plot_size();
     let mut s = String::new();
     frame(&mut s, c, title, &xa, &ya, x_label, y_label);
+    if let (true, Some(label)) = (two, y2_label) {
+        right_axis(&mut s, &ya2, (pw, ph), label);
+    }
     let px = |v: f64| super::L + xa.frac(v).clamp(-0.01, 1.01) * pw;
-    let py = |v: f64| T + ph - ya.frac(v).clamp(-0.01, 1.01) * ph;
+    let mut flagged_drawn = false;
     for (k, se) in series.iter().enumerate() {
         let colour = COLOURS[se.colour.unwrap_or(k) % COLOURS.len()];
+        let axis = if on_right(se) { &ya2 } else { &ya };
+        let py = |v: f64| T + ph - axis.frac(v).clamp(-0.01, 1.01) * ph;
         let yv = col(t, &se.column);
+        let flags = se.flag.as_ref().map(|f| col(t, f)).unwrap_or_default();
+        let flagged = |i: usize| flags.get(i).is_some_and(|f| *f != 0.0);
         if se.markers {
-            for (a, b) in xv.iter().zip(&yv) {
+            for (i, (a, b)) in xv.iter().zip(&yv).enumerate() {
+                let fill = if flagged(i) { "white" } else { colour };
+                flagged_drawn |= flagged(i);
                 let _ = write!(
                     s,
-                    r#"<circle cx="{:.1}" cy="{:.1}" r="3" fill="{colour}"/>"#,
+                    r#"<circle cx="{:.1}" cy="{:.1}" r="3" fill="{fill}" stroke="{colour}"/>"#,
                     px(*a),
                     py(*b)
                 );
             }
         } else {
+            // a flagged point on a line gets a hollow marker (drawn under the line's end)
+            for (i, (a, b)) in xv.iter().zip(&yv).enumerate() {
+                if flagged(i) && b.is_finite() {
+                    flagged_drawn = true;
+                    let _ = write!(
+                        s,
+                        r#"<circle cx="{:.1}" cy="{:.1}" r="3.5" fill="white" stroke="{colour}"/>"#,
+                        px(*a),
+                        py(*b)
+                    );
+                }
+            }
             // a value a log axis cannot show (≤ 0, or below its floor) breaks the line instead of
             // being drawn flat along the axis
             let shown = |v: f64| v.is_finite() && (ys == Scale::Linear || (v > 0.0 && v >= ya.lo));
@@ -97,16 +140,51 @@ pub(super) fn render(
                 );
             }
         }
-        legend_entry(&mut s, k, se, colour);
+        legend_entry(&mut s, k, se, &labels[k], colour, shift);
+    }
+    if flagged_drawn {
+        // the key of the hollow markers, below the last legend entry
+        let ly = T + 16.0 + ENTRY * series.len() as f64;
+        let lx = W - R + shift + 12.0;
+        let _ = write!(
+            s,
+            r#"<circle cx="{}" cy="{ly}" r="3.5" fill="white" stroke="black"/><text x="{}" y="{}">{}</text>"#,
+            lx + 14.0,
+            lx + 34.0,
+            ly + 4.0,
+            FLAG_KEY
+        );
     }
     s.push_str("</svg>\n");
     s
 }
 
+/// The right y axis: its ticks, tick labels and rotated label, beside the plot.
+fn right_axis(s: &mut String, ya: &Axis, (pw, ph): (f64, f64), label: &str) {
+    let x = super::L + pw;
+    for t in ya.ticks() {
+        let y = T + ph - ya.frac(t) * ph;
+        let _ = write!(
+            s,
+            r#"<line x1="{x}" y1="{y:.1}" x2="{}" y2="{y:.1}" stroke="black"/><text x="{}" y="{:.1}" text-anchor="start">{}</text>"#,
+            x + 4.0,
+            x + 6.0,
+            y + 4.0,
+            super::tick_label(ya, t)
+        );
+    }
+    let (lx, mid) = (x + RIGHT - 8.0, T + ph / 2.0);
+    let _ = write!(
+        s,
+        r#"<text x="{lx}" y="{mid}" text-anchor="middle" transform="rotate(90 {lx} {mid})">{}</text>"#,
+        esc(label)
+    );
+}
+
 /// The legend entry of series `k`: its line or marker and its whole label.
-fn legend_entry(s: &mut String, k: usize, se: &Series, colour: &str) {
+fn legend_entry(s: &mut String, k: usize, se: &Series, label: &str, colour: &str, shift: f64) {
     let ly = T + 16.0 + ENTRY * k as f64;
-    let lx = W - R + 12.0;
+    let lx = W - R + shift + 12.0;
     if se.markers {
         let _ = write!(s, r#"<circle cx="{}" cy="{ly}" r="3" fill="{colour}"/>"#, lx + 14.0);
     } else {
@@ -117,7 +195,7 @@ fn legend_entry(s: &mut String, k: usize, se: &Series, colour: &str) {
             dash(k)
         );
     }
-    let _ = write!(s, r#"<text x="{}" y="{}">{}</text>"#, lx + 34.0, ly + 4.0, esc(&se.label));
+    let _ = write!(s, r#"<text x="{}" y="{}">{}</text>"#, lx + 34.0, ly + 4.0, esc(label));
 }
 
 #[cfg(test)]

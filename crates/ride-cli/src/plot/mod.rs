@@ -215,12 +215,12 @@ fn frame(
 /// Renders a figure as SVG text.
 pub fn render(fig: &Figure) -> String {
     match &fig.plot {
-        Plot::Lines { x, series, x_label, y_label, x_scale, y_scale } => lines::render(
+        Plot::Lines { x, series, x_label, y_label, x_scale, y_scale, y2_label } => lines::render(
             &fig.title,
             &fig.table,
             x,
             series,
-            (x_label, y_label),
+            (x_label, y_label, y2_label.as_deref()),
             (*x_scale, *y_scale),
         ),
         Plot::Heatmap { x, y, z, x_label, y_label, z_label, z_scale } => heatmap::render(
@@ -277,7 +277,14 @@ mod tests {
         t.push(vec![1.0; 61]);
         let series = names.iter().map(|n| Series::line(n, n)).collect();
         let svg = render(&fig(t, Plot::lines("x", series, "", "", Scale::Linear, Scale::Linear)));
-        let (w, h) = (attr(&svg, "width"), attr(&svg, "height"));
+        assert_text_inside(&svg);
+        assert!(svg.contains("number 59"), "every name is listed");
+    }
+
+    /// Asserts that every text element starts and (estimated at [`CHAR`] px per character) ends
+    /// inside the canvas.
+    fn assert_text_inside(svg: &str) {
+        let (w, h) = (attr(svg, "width"), attr(svg, "height"));
         for part in svg.split("<text ").skip(1) {
             let x: f64 =
                 part.split("x=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
@@ -291,6 +298,26 @@ mod tests {
             };
             assert!(y <= h && end <= w, "`{text}` at ({x}, {y}) outside {w} × {h}");
         }
-        assert!(svg.contains("number 59"), "every name is listed");
+    }
+
+    #[test]
+    fn a_right_axis_and_flagged_points_stay_inside_the_canvas() {
+        let mut t = Table::new(&["x", "m", "rad", "bad"]);
+        for i in 1..20 {
+            let x = f64::from(i);
+            t.push(vec![x, x * 1e-3, x * 1e-5, f64::from(i % 3 == 0)]);
+        }
+        let series = vec![
+            Series { flag: Some("bad".into()), ..Series::line("m", "translation") },
+            Series { right_axis: true, ..Series::line("rad", "a rotation with a long name") },
+        ];
+        let plot =
+            Plot::lines("x", series, "x", "m/m", Scale::Log, Scale::Log).with_right_axis("rad/m");
+        let svg = render(&fig(t, plot));
+        assert_text_inside(&svg);
+        assert!(svg.contains("(right axis)") && svg.contains(">rad/m<"), "right axis drawn");
+        // 6 of the 19 points are flagged: 6 hollow markers and one key
+        assert_eq!(svg.matches(r#"fill="white" stroke="#).count(), 6 + 1);
+        assert!(svg.contains("flagged (see the flags column)"));
     }
 }
