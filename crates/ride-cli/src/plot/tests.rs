@@ -1,0 +1,82 @@
+//! Rendering checks: every text element inside the canvas, legends complete, markers counted.
+
+use super::*;
+use ride::table::{Series, Table};
+
+fn fig(table: Table, plot: Plot) -> Figure {
+    Figure { id: "t".into(), title: "t".into(), table, plot }
+}
+
+#[test]
+fn empty_tables_render_without_panicking() {
+    // regression: an empty heat map indexed its first value and panicked
+    let t = Table::new(&["x", "y", "z"]);
+    let heat = Plot::Heatmap {
+        x: "x".into(),
+        y: "y".into(),
+        z: "z".into(),
+        x_label: "".into(),
+        y_label: "".into(),
+        z_label: "".into(),
+        z_scale: Scale::Log,
+    };
+    assert!(render(&fig(t.clone(), heat)).ends_with("</svg>\n"));
+    let lines = Plot::lines("x", vec![Series::line("y", "y")], "", "", Scale::Log, Scale::Log);
+    assert!(render(&fig(t, lines)).ends_with("</svg>\n"));
+}
+
+/// The `height` attribute of an SVG.
+fn attr(svg: &str, name: &str) -> f64 {
+    let k = svg.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+    svg[k..].split('"').next().unwrap().parse().unwrap()
+}
+
+#[test]
+fn the_legend_of_many_series_stays_inside_the_canvas() {
+    // regression: the legend ran off the canvas after about 20 series
+    let names: Vec<String> =
+        (0..60).map(|i| format!("a rather long series name number {i}")).collect();
+    let mut cols = vec!["x"];
+    cols.extend(names.iter().map(String::as_str));
+    let mut t = Table::new(&cols);
+    t.push(vec![1.0; 61]);
+    let series = names.iter().map(|n| Series::line(n, n)).collect();
+    let svg = render(&fig(t, Plot::lines("x", series, "", "", Scale::Linear, Scale::Linear)));
+    assert_text_inside(&svg);
+    assert!(svg.contains("number 59"), "every name is listed");
+}
+
+/// Asserts that every text element starts and (estimated at [`CHAR`] px per character) ends
+/// inside the canvas.
+fn assert_text_inside(svg: &str) {
+    let (w, h) = (attr(svg, "width"), attr(svg, "height"));
+    for part in svg.split("<text ").skip(1) {
+        let x: f64 = part.split("x=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+        let y: f64 = part.split("y=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+        let text = part.split('>').nth(1).unwrap().split('<').next().unwrap();
+        let end =
+            if part.contains("text-anchor") { x } else { x + CHAR * text.chars().count() as f64 };
+        assert!(y <= h && end <= w, "`{text}` at ({x}, {y}) outside {w} × {h}");
+    }
+}
+
+#[test]
+fn a_right_axis_and_flagged_points_stay_inside_the_canvas() {
+    let mut t = Table::new(&["x", "m", "rad", "bad"]);
+    for i in 1..20 {
+        let x = f64::from(i);
+        t.push(vec![x, x * 1e-3, x * 1e-5, f64::from(i % 3 == 0)]);
+    }
+    let series = vec![
+        Series { flag: Some("bad".into()), ..Series::line("m", "translation") },
+        Series { right_axis: true, ..Series::line("rad", "a rotation with a long name") },
+    ];
+    let plot =
+        Plot::lines("x", series, "x", "m/m", Scale::Log, Scale::Log).with_right_axis("rad/m");
+    let svg = render(&fig(t, plot));
+    assert_text_inside(&svg);
+    assert!(svg.contains("(right axis)") && svg.contains(">rad/m<"), "right axis drawn");
+    // 6 of the 19 points are flagged: 6 hollow markers and one key
+    assert_eq!(svg.matches(r#"fill="white" stroke="#).count(), 6 + 1);
+    assert!(svg.contains("flagged (see the flags column)"));
+}
