@@ -21,9 +21,10 @@ PARAMS = str(ROOT / "fixtures/stevens/synthetic-params.csv")
 
 
 def cli():
-    """The `ride` binary the CI built (release, else debug)."""
+    """The `ride` binary the CI built (release, else debug), under CARGO_TARGET_DIR if set."""
+    target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
     for kind in ("release", "debug"):
-        p = ROOT / "target" / kind / "ride"
+        p = target / kind / "ride"
         if p.exists():
             return str(p)
     raise AssertionError("build the CLI first: cargo build --release -p ride-cli")
