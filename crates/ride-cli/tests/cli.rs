@@ -998,3 +998,29 @@ fn every_json_result_declares_its_units() {
         assert!(units.values().all(|u| !u.as_str().unwrap().is_empty()), "ride {args:?}");
     }
 }
+
+#[test]
+fn a_study_of_many_variants_plots_its_summary() {
+    // 5 × 3 combinations: peak and mean DCI against front.damping, one pair per seat damping
+    let dir = std::env::temp_dir().join(format!("ride-cli-study-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = root();
+    let study = dir.join("grid.toml");
+    std::fs::write(
+        &study,
+        format!(
+            "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\nf_min = 2.0\nf_max = 12.0\npoints = 6\n[[factor]]\nkey = \"front.damping\"\nvalues = [2000.0, 3000.0, 4000.0, 5000.0, 6000.0]\n[[factor]]\nkey = \"seat.mount_damping\"\nvalues = [200.0, 300.0, 500.0]\n",
+            root.join(FV).display(),
+            root.join("fixtures/stevens/synthetic-params.csv").display()
+        ),
+    )
+    .unwrap();
+    let svg = dir.join("s.svg");
+    ok(&["study", study.to_str().unwrap(), "--plot", svg.to_str().unwrap()]);
+    let svg = std::fs::read_to_string(svg).unwrap();
+    assert!(svg.contains("peak and mean DCI against front.damping"), "summary plot");
+    for v in ["200", "300", "500"] {
+        assert!(svg.contains(&format!("peak DCI, seat.mount_damping={v}<")), "{v}");
+    }
+    assert_eq!(svg.matches("<polyline").count(), 3, "one peak line per seat damping");
+}

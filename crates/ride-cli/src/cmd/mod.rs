@@ -18,6 +18,7 @@ pub mod road_args;
 pub mod simulate;
 mod simulate_summary;
 pub mod study;
+mod study_plot;
 pub mod sweep;
 
 use crate::cli::{Cli, Command};

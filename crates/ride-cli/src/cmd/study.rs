@@ -87,6 +87,10 @@ impl Report for StudyReport {
         r
     }
     fn figure(&self) -> Option<Figure> {
+        if self.results.len() > super::study_plot::MANY {
+            let title = format!("{} ({} input)", self.summary.study.display(), self.summary.input);
+            return Some(super::study_plot::summary_figure(title, &self.results));
+        }
         let cols: Vec<&str> = std::iter::once("freq_hz")
             .chain(self.results.iter().map(|r| r.name.as_str()))
             .collect();

@@ -19,8 +19,9 @@ const L: f64 = 80.0;
 const R: f64 = 260.0;
 const T: f64 = 50.0;
 const B: f64 = 60.0;
-/// Approximate advance of one character at font size 12, px.
-const CHAR: f64 = 7.0;
+/// Approximate advance of one character at font size 12, px: a generous average for sans-serif
+/// digits and lower case (DejaVu Sans, the widest common default, measured about 7.3).
+const CHAR: f64 = 7.6;
 
 /// The size of the canvas, px: at least the default, more where the legend needs it.
 #[derive(Debug, Clone, Copy)]
