@@ -128,6 +128,8 @@ pub enum Plot {
         y_scale: Scale,
         /// Label with unit of the right y axis, for the series with `right_axis`.
         y2_label: Option<String>,
+        /// Named x ticks (value, name) instead of numbers, for a categorical x such as the wheel.
+        x_ticks: Option<Vec<(f64, String)>>,
     },
     /// A heat map of z over a regular (x, y) grid given in long form.
     Heatmap {
@@ -166,7 +168,16 @@ impl Plot {
             x_scale,
             y_scale,
             y2_label: None,
+            x_ticks: None,
         }
+    }
+
+    /// The same plot with named x ticks (value, name), for a categorical x axis.
+    pub fn with_x_ticks(mut self, ticks: Vec<(f64, String)>) -> Self {
+        if let Plot::Lines { x_ticks, .. } = &mut self {
+            *x_ticks = Some(ticks);
+        }
+        self
     }
 
     /// The same plot with a right y axis labelled `label`, for the series drawn with

@@ -72,14 +72,25 @@ impl Report for DecomposeReport {
             table: t,
             plot: Plot::lines(
                 "wheel",
-                ["input", "heave_pitch_roll", "residual"]
-                    .iter()
-                    .map(|c| Series { markers: true, ..Series::line(c, c) })
-                    .collect(),
+                [
+                    ("input", "input (the wheel displacements given)"),
+                    ("heave_pitch_roll", "heave + pitch + roll (A·A⁺·input)"),
+                    ("residual", "warp residual (input − heave − pitch − roll)"),
+                ]
+                .iter()
+                .map(|(c, l)| Series { markers: true, ..Series::line(c, l) })
+                .collect(),
                 "Wheel",
                 "Displacement (m)",
                 Scale::Linear,
                 Scale::Linear,
+            )
+            .with_x_ticks(
+                ["FL", "RL", "RR", "FR"]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, w)| ((i + 1) as f64, format!("{} {w}", i + 1)))
+                    .collect(),
             ),
         })
     }

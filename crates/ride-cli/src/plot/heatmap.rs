@@ -84,7 +84,7 @@ pub(super) fn render(
     let c = Canvas { w: W, h: H };
     let (pw, ph) = c.plot_size();
     let mut s = String::new();
-    frame(&mut s, c, title, &xa, &ya, x_label, y_label);
+    frame(&mut s, c, title, &xa, &ya, x_label, y_label, None);
     // one path per colour level out of 64, so that a 35 000-point map stays a few hundred kB
     let mut levels: Vec<String> = vec![String::new(); 64];
     for ((a, b), v) in xv.iter().zip(&yv).zip(&zv) {

@@ -48,6 +48,7 @@ pub(super) fn render(
     series: &[Series],
     (x_label, y_label, y2_label): (&str, &str, Option<&str>),
     (xs, ys): (Scale, Scale),
+    x_ticks: Option<&[(f64, String)]>,
 ) -> String {
     let xv = col(t, x);
     // a right axis only when asked for and used; otherwise every series is on the left
@@ -70,12 +71,32 @@ pub(super) fn render(
     let c = canvas(&labels.iter().map(String::as_str).collect::<Vec<_>>(), shift);
     let (pw, ph) = c.plot_size();
     let mut s = String::new();
-    frame(&mut s, c, title, &xa, &ya, x_label, y_label);
+    frame(&mut s, c, title, &xa, &ya, x_label, y_label, x_ticks);
     if let (true, Some(label)) = (two, y2_label) {
         right_axis(&mut s, &ya2, (pw, ph), label);
     }
     let px = |v: f64| super::L + xa.frac(v).clamp(-0.01, 1.01) * pw;
     let mut flagged_drawn = false;
+    // marker series differ in shape too; a point that later series cover (an input and its
+    // reconstruction) is drawn larger, by 2 px per covering series, so both stay visible
+    let y_px = |se: &Series| -> Vec<f64> {
+        let axis = if on_right(se) { &ya2 } else { &ya };
+        col(t, &se.column).iter().map(|v| axis.frac(*v) * ph).collect()
+    };
+    let marked: Vec<usize> = (0..series.len()).filter(|k| series[*k].markers).collect();
+    let pixels: Vec<Vec<f64>> = marked.iter().map(|k| y_px(&series[*k])).collect();
+    let mut shapes = vec![(0, vec![]); series.len()];
+    for (j, k) in marked.iter().enumerate() {
+        let radii = (0..pixels[j].len())
+            .map(|i| {
+                let covered = (j + 1..marked.len())
+                    .filter(|m| pixels[*m].get(i).is_some_and(|b| (pixels[j][i] - b).abs() < 3.0))
+                    .count();
+                3.0 + covered.min(3) as f64 * 2.0
+            })
+            .collect();
+        shapes[*k] = (j, radii);
+    }
     for (k, se) in series.iter().enumerate() {
         let colour = COLOURS[se.colour.unwrap_or(k) % COLOURS.len()];
         let axis = if on_right(se) { &ya2 } else { &ya };
@@ -87,12 +108,8 @@ pub(super) fn render(
             for (i, (a, b)) in xv.iter().zip(&yv).enumerate() {
                 let fill = if flagged(i) { "white" } else { colour };
                 flagged_drawn |= flagged(i);
-                let _ = write!(
-                    s,
-                    r#"<circle cx="{:.1}" cy="{:.1}" r="3" fill="{fill}" stroke="{colour}"/>"#,
-                    px(*a),
-                    py(*b)
-                );
+                let r = shapes[k].1.get(i).copied().unwrap_or(3.0);
+                marker(&mut s, (shapes[k].0, r), (px(*a), py(*b)), fill, colour);
             }
         } else {
             // a flagged point on a line gets a hollow marker (drawn under the line's end)
@@ -140,7 +157,7 @@ pub(super) fn render(
                 );
             }
         }
-        legend_entry(&mut s, k, se, &labels[k], colour, shift);
+        legend_entry(&mut s, (k, (shapes[k].0, 3.0)), se, &labels[k], colour, shift);
     }
     if flagged_drawn {
         // the key of the hollow markers, below the last legend entry
@@ -157,6 +174,41 @@ pub(super) fn render(
     }
     s.push_str("</svg>\n");
     s
+}
+
+/// A marker of shape `j % 4` (circle, square, diamond, triangle) and radius `r` at (x, y).
+fn marker(s: &mut String, (j, r): (usize, f64), (x, y): (f64, f64), fill: &str, stroke: &str) {
+    let _ = match j % 4 {
+        0 => write!(
+            s,
+            r#"<circle cx="{x:.1}" cy="{y:.1}" r="{r}" fill="{fill}" stroke="{stroke}"/>"#
+        ),
+        1 => write!(
+            s,
+            r#"<rect x="{:.1}" y="{:.1}" width="{}" height="{}" fill="{fill}" stroke="{stroke}"/>"#,
+            x - r,
+            y - r,
+            2.0 * r,
+            2.0 * r
+        ),
+        2 => write!(
+            s,
+            r#"<polygon points="{x:.1},{:.1} {:.1},{y:.1} {x:.1},{:.1} {:.1},{y:.1}" fill="{fill}" stroke="{stroke}"/>"#,
+            y - 1.3 * r,
+            x + 1.3 * r,
+            y + 1.3 * r,
+            x - 1.3 * r
+        ),
+        _ => write!(
+            s,
+            r#"<polygon points="{x:.1},{:.1} {:.1},{:.1} {:.1},{:.1}" fill="{fill}" stroke="{stroke}"/>"#,
+            y - 1.3 * r,
+            x + 1.2 * r,
+            y + 0.8 * r,
+            x - 1.2 * r,
+            y + 0.8 * r
+        ),
+    };
 }
 
 /// The right y axis: its ticks, tick labels and rotated label, beside the plot.
@@ -182,11 +234,18 @@ fn right_axis(s: &mut String, ya: &Axis, (pw, ph): (f64, f64), label: &str) {
 }
 
 /// The legend entry of series `k`: its line or marker and its whole label.
-fn legend_entry(s: &mut String, k: usize, se: &Series, label: &str, colour: &str, shift: f64) {
+fn legend_entry(
+    s: &mut String,
+    (k, shape): (usize, (usize, f64)),
+    se: &Series,
+    label: &str,
+    colour: &str,
+    shift: f64,
+) {
     let ly = T + 16.0 + ENTRY * k as f64;
     let lx = W - R + shift + 12.0;
     if se.markers {
-        let _ = write!(s, r#"<circle cx="{}" cy="{ly}" r="3" fill="{colour}"/>"#, lx + 14.0);
+        marker(s, shape, (lx + 14.0, ly), colour, colour);
     } else {
         let _ = write!(
             s,

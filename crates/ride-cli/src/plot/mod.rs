@@ -145,6 +145,7 @@ fn frame(
     ya: &Axis,
     x_label: &str,
     y_label: &str,
+    x_ticks: Option<&[(f64, String)]>,
 ) {
     let (pw, ph) = c.plot_size();
     let (w, h) = (c.w, c.h);
@@ -165,7 +166,11 @@ fn frame(
         r#"<text x="{tx}" y="24" text-anchor="middle" font-size="{size}">{}</text>"#,
         esc(title)
     );
-    for t in xa.ticks() {
+    let x_ticks: Vec<(f64, String)> = match x_ticks {
+        Some(named) => named.to_vec(),
+        None => xa.ticks().into_iter().map(|t| (t, tick_label(xa, t))).collect(),
+    };
+    for (t, name) in x_ticks {
         let x = L + xa.frac(t) * pw;
         let _ = write!(
             s,
@@ -176,7 +181,7 @@ fn frame(
             s,
             r#"<text x="{x:.1}" y="{}" text-anchor="middle">{}</text>"#,
             T + ph + 16.0,
-            tick_label(xa, t)
+            esc(&name)
         );
     }
     for t in ya.ticks() {
@@ -216,14 +221,17 @@ fn frame(
 /// Renders a figure as SVG text.
 pub fn render(fig: &Figure) -> String {
     match &fig.plot {
-        Plot::Lines { x, series, x_label, y_label, x_scale, y_scale, y2_label } => lines::render(
-            &fig.title,
-            &fig.table,
-            x,
-            series,
-            (x_label, y_label, y2_label.as_deref()),
-            (*x_scale, *y_scale),
-        ),
+        Plot::Lines { x, series, x_label, y_label, x_scale, y_scale, y2_label, x_ticks } => {
+            lines::render(
+                &fig.title,
+                &fig.table,
+                x,
+                series,
+                (x_label, y_label, y2_label.as_deref()),
+                (*x_scale, *y_scale),
+                x_ticks.as_deref(),
+            )
+        }
         Plot::Heatmap { x, y, z, x_label, y_label, z_label, z_scale } => heatmap::render(
             &fig.title,
             &fig.table,

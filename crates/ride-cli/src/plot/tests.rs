@@ -80,3 +80,27 @@ fn a_right_axis_and_flagged_points_stay_inside_the_canvas() {
     assert_eq!(svg.matches(r#"fill="white" stroke="#).count(), 6 + 1);
     assert!(svg.contains("flagged (see the flags column)"));
 }
+
+#[test]
+fn coinciding_markers_stay_visible_and_named_ticks_replace_numbers() {
+    // regression: decompose drew its input under the reconstruction, and ticked wheel 1.5, 2.5
+    let mut t = Table::new(&["wheel", "input", "fit"]);
+    for w in 1..=4 {
+        t.push(vec![f64::from(w), 0.01 * f64::from(w % 2), 0.01 * f64::from(w % 2)]);
+    }
+    let series = vec![
+        Series { markers: true, ..Series::line("input", "input") },
+        Series { markers: true, ..Series::line("fit", "fit") },
+    ];
+    let ticks =
+        ["FL", "RL", "RR", "FR"].iter().zip(1..).map(|(n, i)| (f64::from(i), n.to_string()));
+    let plot = Plot::lines("wheel", series, "", "", Scale::Linear, Scale::Linear)
+        .with_x_ticks(ticks.collect());
+    let svg = render(&fig(t, plot));
+    assert_text_inside(&svg);
+    // four larger circles under the fit's points, one legend circle at the base size
+    assert_eq!(svg.matches(r#"r="5""#).count(), 4);
+    let squares = svg.matches("<rect x=").count();
+    assert_eq!(squares, 4 + 1 + 1, "the fit's squares, its legend entry and the frame");
+    assert!(svg.contains(">RR<") && !svg.contains(">1.5<"));
+}
