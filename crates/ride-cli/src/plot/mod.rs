@@ -67,7 +67,9 @@ impl Axis {
             }
             Scale::Linear => {
                 if hi <= lo {
-                    hi = lo + 1.0;
+                    // one value (a single calibration target, a constant): centre it
+                    let half = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
+                    (lo, hi) = (lo - half, hi + half);
                 }
                 let pad = 0.04 * (hi - lo);
                 lo -= pad;

@@ -104,3 +104,12 @@ fn coinciding_markers_stay_visible_and_named_ticks_replace_numbers() {
     assert_eq!(squares, 4 + 1 + 1, "the fit's squares, its legend entry and the frame");
     assert!(svg.contains(">RR<") && !svg.contains(">1.5<"));
 }
+
+#[test]
+fn a_single_point_sits_in_the_middle_of_the_plot() {
+    // regression: calibrate with one target drew its point in the corner of a 2.1–3.1 Hz frame
+    let a = Axis::new([2.1].into_iter(), Scale::Linear);
+    assert!((a.frac(2.1) - 0.5).abs() < 1e-12, "{}", a.frac(2.1));
+    let z = Axis::new([0.0].into_iter(), Scale::Linear);
+    assert!((z.frac(0.0) - 0.5).abs() < 1e-12);
+}
