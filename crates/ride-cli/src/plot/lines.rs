@@ -75,16 +75,60 @@ pub(super) fn render(
     if let (true, Some(label)) = (two, y2_label) {
         right_axis(&mut s, &ya2, (pw, ph), label);
     }
-    let px = |v: f64| super::L + xa.frac(v).clamp(-0.01, 1.01) * pw;
+    let p = Px { xa: &xa, pw, ph };
+    let axis_of = |se: &Series| if on_right(se) { &ya2 } else { &ya };
+    let shapes = marker_shapes(t, series, &axis_of, ph);
     let mut flagged_drawn = false;
-    // marker series differ in shape too; a point that later series cover (an input and its
-    // reconstruction) is drawn larger, by 2 px per covering series, so both stay visible
-    let y_px = |se: &Series| -> Vec<f64> {
-        let axis = if on_right(se) { &ya2 } else { &ya };
-        col(t, &se.column).iter().map(|v| axis.frac(*v) * ph).collect()
-    };
+    for (k, se) in series.iter().enumerate() {
+        let colour = COLOURS[se.colour.unwrap_or(k) % COLOURS.len()];
+        flagged_drawn |=
+            draw_series(&mut s, &p, axis_of(se), (t, &xv), se, (k, colour, &shapes[k]));
+        legend_entry(&mut s, (k, (shapes[k].0, 3.0)), se, &labels[k], colour, shift);
+    }
+    if flagged_drawn {
+        // the key of the hollow markers, below the last legend entry
+        let ly = T + 16.0 + ENTRY * series.len() as f64;
+        let lx = W - R + shift + 12.0;
+        marker(&mut s, (0, 3.5), (lx + 14.0, ly), "white", "black");
+        let _ = write!(s, r#"<text x="{}" y="{}">{FLAG_KEY}</text>"#, lx + 34.0, ly + 4.0);
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Pixel positions of data on the plot area.
+struct Px<'a> {
+    xa: &'a Axis,
+    pw: f64,
+    ph: f64,
+}
+
+impl Px<'_> {
+    fn x(&self, v: f64) -> f64 {
+        super::L + self.xa.frac(v).clamp(-0.01, 1.01) * self.pw
+    }
+
+    fn y(&self, axis: &Axis, v: f64) -> f64 {
+        T + self.ph - axis.frac(v).clamp(-0.01, 1.01) * self.ph
+    }
+}
+
+/// Each series' marker shape and per-point radius. Marker series differ in shape; a point that
+/// later series cover (an input and its reconstruction) is drawn larger, by 2 px per covering
+/// series, so both stay visible.
+fn marker_shapes<'a>(
+    t: &Table,
+    series: &'a [Series],
+    axis_of: &dyn Fn(&'a Series) -> &'a Axis,
+    ph: f64,
+) -> Vec<(usize, Vec<f64>)> {
     let marked: Vec<usize> = (0..series.len()).filter(|k| series[*k].markers).collect();
-    let pixels: Vec<Vec<f64>> = marked.iter().map(|k| y_px(&series[*k])).collect();
+    let pixels: Vec<Vec<f64>> = marked
+        .iter()
+        .map(|k| {
+            col(t, &series[*k].column).iter().map(|v| axis_of(&series[*k]).frac(*v) * ph).collect()
+        })
+        .collect();
     let mut shapes = vec![(0, vec![]); series.len()];
     for (j, k) in marked.iter().enumerate() {
         let radii = (0..pixels[j].len())
@@ -97,83 +141,71 @@ pub(super) fn render(
             .collect();
         shapes[*k] = (j, radii);
     }
-    for (k, se) in series.iter().enumerate() {
-        let colour = COLOURS[se.colour.unwrap_or(k) % COLOURS.len()];
-        let axis = if on_right(se) { &ya2 } else { &ya };
-        let py = |v: f64| T + ph - axis.frac(v).clamp(-0.01, 1.01) * ph;
-        let yv = col(t, &se.column);
-        let flags = se.flag.as_ref().map(|f| col(t, f)).unwrap_or_default();
-        let flagged = |i: usize| flags.get(i).is_some_and(|f| *f != 0.0);
+    shapes
+}
+
+/// Draws series `k` against `axis`: its markers or line, hollow markers on its flagged points
+/// and its error bars. Returns whether a flagged point was drawn.
+fn draw_series(
+    s: &mut String,
+    p: &Px,
+    axis: &Axis,
+    (t, xv): (&Table, &[f64]),
+    se: &Series,
+    (k, colour, (shape, radii)): (usize, &str, &(usize, Vec<f64>)),
+) -> bool {
+    let yv = col(t, &se.column);
+    let flags = se.flag.as_ref().map(|f| col(t, f)).unwrap_or_default();
+    let flagged = |i: usize| flags.get(i).is_some_and(|f| *f != 0.0);
+    let mut flagged_drawn = false;
+    for (i, (a, b)) in xv.iter().zip(&yv).enumerate() {
+        let at = (p.x(*a), p.y(axis, *b));
         if se.markers {
-            for (i, (a, b)) in xv.iter().zip(&yv).enumerate() {
-                let fill = if flagged(i) { "white" } else { colour };
-                flagged_drawn |= flagged(i);
-                let r = shapes[k].1.get(i).copied().unwrap_or(3.0);
-                marker(&mut s, (shapes[k].0, r), (px(*a), py(*b)), fill, colour);
-            }
-        } else {
-            // a flagged point on a line gets a hollow marker (drawn under the line's end)
-            for (i, (a, b)) in xv.iter().zip(&yv).enumerate() {
-                if flagged(i) && b.is_finite() {
-                    flagged_drawn = true;
-                    let _ = write!(
-                        s,
-                        r#"<circle cx="{:.1}" cy="{:.1}" r="3.5" fill="white" stroke="{colour}"/>"#,
-                        px(*a),
-                        py(*b)
-                    );
+            let fill = if flagged(i) { "white" } else { colour };
+            flagged_drawn |= flagged(i);
+            marker(s, (*shape, radii.get(i).copied().unwrap_or(3.0)), at, fill, colour);
+        } else if flagged(i) && b.is_finite() {
+            // a flagged point on a line gets a hollow marker
+            flagged_drawn = true;
+            marker(s, (0, 3.5), at, "white", colour);
+        }
+    }
+    if !se.markers {
+        // a value a log axis cannot show (≤ 0, or below its floor) breaks the line instead of
+        // being drawn flat along the axis
+        let shown =
+            |v: f64| v.is_finite() && (axis.scale == Scale::Linear || (v > 0.0 && v >= axis.lo));
+        let mut runs: Vec<Vec<String>> = vec![vec![]];
+        for (a, b) in xv.iter().zip(&yv) {
+            if shown(*b) {
+                if let Some(r) = runs.last_mut() {
+                    r.push(format!("{:.1},{:.1}", p.x(*a), p.y(axis, *b)));
                 }
-            }
-            // a value a log axis cannot show (≤ 0, or below its floor) breaks the line instead of
-            // being drawn flat along the axis
-            let shown = |v: f64| v.is_finite() && (ys == Scale::Linear || (v > 0.0 && v >= ya.lo));
-            let mut runs: Vec<Vec<String>> = vec![vec![]];
-            for (a, b) in xv.iter().zip(&yv) {
-                if shown(*b) {
-                    if let Some(r) = runs.last_mut() {
-                        r.push(format!("{:.1},{:.1}", px(*a), py(*b)));
-                    }
-                } else if runs.last().is_some_and(|r| !r.is_empty()) {
-                    runs.push(vec![]);
-                }
-            }
-            for pts in runs.iter().filter(|r| !r.is_empty()) {
-                let _ = write!(
-                    s,
-                    r#"<polyline fill="none" stroke="{colour}" stroke-width="1.5" stroke-dasharray="{}" points="{}"/>"#,
-                    dash(k),
-                    pts.join(" ")
-                );
+            } else if runs.last().is_some_and(|r| !r.is_empty()) {
+                runs.push(vec![]);
             }
         }
-        if let Some(e) = &se.error {
-            for ((a, b), d) in xv.iter().zip(&yv).zip(col(t, e)) {
-                let _ = write!(
-                    s,
-                    r#"<line x1="{0:.1}" y1="{1:.1}" x2="{0:.1}" y2="{2:.1}" stroke="{colour}"/>"#,
-                    px(*a),
-                    py(b - d),
-                    py(b + d)
-                );
-            }
+        for pts in runs.iter().filter(|r| !r.is_empty()) {
+            let _ = write!(
+                s,
+                r#"<polyline fill="none" stroke="{colour}" stroke-width="1.5" stroke-dasharray="{}" points="{}"/>"#,
+                dash(k),
+                pts.join(" ")
+            );
         }
-        legend_entry(&mut s, (k, (shapes[k].0, 3.0)), se, &labels[k], colour, shift);
     }
-    if flagged_drawn {
-        // the key of the hollow markers, below the last legend entry
-        let ly = T + 16.0 + ENTRY * series.len() as f64;
-        let lx = W - R + shift + 12.0;
-        let _ = write!(
-            s,
-            r#"<circle cx="{}" cy="{ly}" r="3.5" fill="white" stroke="black"/><text x="{}" y="{}">{}</text>"#,
-            lx + 14.0,
-            lx + 34.0,
-            ly + 4.0,
-            FLAG_KEY
-        );
+    if let Some(e) = &se.error {
+        for ((a, b), d) in xv.iter().zip(&yv).zip(col(t, e)) {
+            let _ = write!(
+                s,
+                r#"<line x1="{0:.1}" y1="{1:.1}" x2="{0:.1}" y2="{2:.1}" stroke="{colour}"/>"#,
+                p.x(*a),
+                p.y(axis, b - d),
+                p.y(axis, b + d)
+            );
+        }
     }
-    s.push_str("</svg>\n");
-    s
+    flagged_drawn
 }
 
 /// A marker of shape `j % 4` (circle, square, diamond, triangle) and radius `r` at (x, y).
