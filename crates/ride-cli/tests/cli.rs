@@ -75,22 +75,38 @@ fn a_sweep_range_whose_count_overflows_is_a_clear_error() {
     );
 }
 
+/// A study file of the Table 4 car with the synthetic Stevens parameters, a grid (`f_min`,
+/// `f_max`, `points` lines) and full-factorial factors (key, comma-separated values), written in
+/// a fresh temporary folder: (folder, file).
+fn factor_study(
+    name: &str,
+    grid: &str,
+    factors: &[(&str, &str)],
+) -> (std::path::PathBuf, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("ride-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = root();
+    let mut text = format!(
+        "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\n{grid}\n",
+        root.join(FV).display(),
+        root.join("fixtures/stevens/synthetic-params.csv").display()
+    );
+    for (key, values) in factors {
+        text.push_str(&format!("[[factor]]\nkey = \"{key}\"\nvalues = [{values}]\n"));
+    }
+    let study = dir.join(format!("{name}.toml"));
+    std::fs::write(&study, text).unwrap();
+    (dir, study)
+}
+
 #[test]
 fn a_two_factor_study_writes_csv_that_readers_parse() {
     // regression: variant names `a=1,b=2` were written unquoted, breaking every CSV reader
-    let dir = std::env::temp_dir().join(format!("ride-cli-study2-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let root = root();
-    let study = dir.join("two.toml");
-    std::fs::write(
-        &study,
-        format!(
-            "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\nf_min = 2.0\nf_max = 4.0\npoints = 3\n[[factor]]\nkey = \"front.damping\"\nvalues = [3000.0, 4000.0]\n[[factor]]\nkey = \"seat.mount_damping\"\nvalues = [300.0]\n",
-            root.join(FV).display(),
-            root.join("fixtures/stevens/synthetic-params.csv").display()
-        ),
-    )
-    .unwrap();
+    let (dir, study) = factor_study(
+        "study2",
+        "f_min = 2.0\nf_max = 4.0\npoints = 3",
+        &[("front.damping", "3000.0, 4000.0"), ("seat.mount_damping", "300.0")],
+    );
     // bare, stdout carries the summary; with --summary FILE, the per-frequency results
     let summary: serde_json::Value =
         serde_json::from_str(&ok(&["study", study.to_str().unwrap()])).unwrap();
@@ -1002,19 +1018,14 @@ fn every_json_result_declares_its_units() {
 #[test]
 fn a_study_of_many_variants_plots_its_summary() {
     // 5 × 3 combinations: peak and mean DCI against front.damping, one pair per seat damping
-    let dir = std::env::temp_dir().join(format!("ride-cli-study-plot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let root = root();
-    let study = dir.join("grid.toml");
-    std::fs::write(
-        &study,
-        format!(
-            "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\nf_min = 2.0\nf_max = 12.0\npoints = 6\n[[factor]]\nkey = \"front.damping\"\nvalues = [2000.0, 3000.0, 4000.0, 5000.0, 6000.0]\n[[factor]]\nkey = \"seat.mount_damping\"\nvalues = [200.0, 300.0, 500.0]\n",
-            root.join(FV).display(),
-            root.join("fixtures/stevens/synthetic-params.csv").display()
-        ),
-    )
-    .unwrap();
+    let (dir, study) = factor_study(
+        "study-plot",
+        "f_min = 2.0\nf_max = 12.0\npoints = 6",
+        &[
+            ("front.damping", "2000.0, 3000.0, 4000.0, 5000.0, 6000.0"),
+            ("seat.mount_damping", "200.0, 300.0, 500.0"),
+        ],
+    );
     let svg = dir.join("s.svg");
     ok(&["study", study.to_str().unwrap(), "--plot", svg.to_str().unwrap()]);
     let svg = std::fs::read_to_string(svg).unwrap();
