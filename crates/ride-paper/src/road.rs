@@ -3,9 +3,9 @@
 
 use crate::summary::{Rms, RoadSummary};
 use crate::{Fixtures, Result};
-use ride::random_road::{DEFAULT_POINTS, RoadSettings, road_response};
+use ride::random_road::{RoadSettings, road_response};
 use ride::table::{Figure, Plot, Scale, Series, Table};
-use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+use ride_road::spectrum::{Iso8608, RoadClass};
 
 /// The `roadC` figure: the seat acceleration PSD of both cars, and their r.m.s.
 ///
@@ -16,28 +16,10 @@ pub fn road_c(fx: &Fixtures) -> Result<(Figure, RoadSummary)> {
     let with = doc.build()?;
     let without = crate::prediction::without_top_mounts(&doc).build()?;
     let road = Iso8608::class(RoadClass::C);
-    let a = road_response(
-        &with,
-        &RoadSettings {
-            road,
-            speed: 20.0,
-            tracks: Tracks::Independent,
-            f_min: 0.5,
-            f_max: 80.0,
-            points: DEFAULT_POINTS,
-        },
-    )?;
-    let b = road_response(
-        &without,
-        &RoadSettings {
-            road,
-            speed: 20.0,
-            tracks: Tracks::Independent,
-            f_min: 0.5,
-            f_max: 80.0,
-            points: DEFAULT_POINTS,
-        },
-    )?;
+    // independent tracks, 0.5–80 Hz, ride::random_road::DEFAULT_POINTS frequencies
+    let settings = RoadSettings::new(road, 20.0);
+    let a = road_response(&with, &settings)?;
+    let b = road_response(&without, &settings)?;
     let mut t = Table::new(&["freq_hz", "road_psd", "with_top_mount", "without_top_mount"]);
     for k in 0..a.freq_hz.len() {
         t.push(vec![a.freq_hz[k], a.road_psd[k], a.seat_accel_psd[k], b.seat_accel_psd[k]]);
