@@ -4,7 +4,7 @@ use super::{Axis, B, CHAR, Canvas, H, R, T, W, esc, frame};
 use ride::table::{Scale, Series, Table};
 use std::fmt::Write;
 
-const COLOURS: [&str; 8] =
+pub(super) const COLOURS: [&str; 8] =
     ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"];
 const DASHES: [&str; 4] = ["", "8,4", "2,3", "10,3,2,3"];
 /// Height of one legend entry, px.
@@ -16,7 +16,7 @@ const RIGHT: f64 = 70.0;
 
 /// The dash of series `k`: the dash cycles at a different rate from the colour, so that no two
 /// of the first 32 series share both.
-fn dash(k: usize) -> &'static str {
+pub(super) fn dash(k: usize) -> &'static str {
     DASHES[(k + k / COLOURS.len()) % DASHES.len()]
 }
 
@@ -287,20 +287,4 @@ fn legend_entry(
         );
     }
     let _ = write!(s, r#"<text x="{}" y="{}">{}</text>"#, lx + 34.0, ly + 4.0, esc(label));
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn no_two_of_the_first_32_series_look_alike() {
-        // regression: colour k % 8 and dash k % 4 made series k and k + 8 identical
-        let style = |k: usize| (k % COLOURS.len(), dash(k));
-        for a in 0..32 {
-            for b in a + 1..32 {
-                assert_ne!(style(a), style(b), "series {a} and {b}");
-            }
-        }
-    }
 }

@@ -113,3 +113,15 @@ fn a_single_point_sits_in_the_middle_of_the_plot() {
     let z = Axis::new([0.0].into_iter(), Scale::Linear);
     assert!((z.frac(0.0) - 0.5).abs() < 1e-12);
 }
+
+#[test]
+fn no_two_of_the_first_32_series_look_alike() {
+    // regression: colour k % 8 and dash k % 4 made series k and k + 8 identical
+    use super::lines::{COLOURS, dash};
+    let style = |k: usize| (k % COLOURS.len(), dash(k));
+    for a in 0..32 {
+        for b in a + 1..32 {
+            assert_ne!(style(a), style(b), "series {a} and {b}");
+        }
+    }
+}
