@@ -182,7 +182,8 @@ fn frame(
         let _ = write!(
             s,
             r#"<text x="{x:.1}" y="{}" text-anchor="middle">{}</text>"#,
-            T + ph + 16.0,
+            // 18 px below the frame: clear of a bottom y tick label's descent at the corner
+            T + ph + 18.0,
             esc(&name)
         );
     }
