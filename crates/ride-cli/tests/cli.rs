@@ -60,7 +60,7 @@ fn usage_errors_exit_2_and_input_errors_exit_1() {
     for args in [
         &["frf", "fixtures/vehicles/none.toml"][..],
         &["frf", MX, "--set", "seat.mass=-1"],
-        &["predict", MX, "--stevens", "fixtures/stevens/synthetic-params.csv"],
+        &["predict", MX, "--stevens", "fixtures/stevens/synthetic-params.csv", "--input", "roll"],
     ] {
         assert_eq!(code(args), Some(1), "ride {args:?}");
     }
@@ -638,7 +638,7 @@ fn predict_gives_two_root_a_for_a_constant_power_law() {
     let mut lines = s.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "input,freq_hz,accel,accel_rms,dci,dci_rounded,flags,accel_wk"
+        "input,freq_hz,accel,accel_rms,dci,dci_rounded,flags,accel_w"
     );
     let mut n = 0;
     for l in lines {
@@ -714,12 +714,23 @@ fn predict_and_study_errors_leave_no_output() {
     // a rotation cannot be rated with a law fitted on m/s²; a wrong name lists the choices
     fails(
         &["predict", FV, "--stevens", sp, "--stimulus", "seat_pitch", "--out", o],
-        &["seat_pitch", "rotation", "rad/s²", "seat_bounce"],
+        &["seat_pitch", "rotational acceleration (rad/s2)", "unit = m/s2", "seat_bounce"],
     );
     fails(
         &["predict", FV, "--stevens", sp, "--stimulus", "seat", "--out", o],
         &["`seat`", "expected one of", "seat_bounce", "body_heave"],
     );
+    // the quarter car: heave at its one wheel, `seat` by default, its own DOFs listed
+    let q = ok(&["predict", MX, "--stevens", sp, "--freqs", "2,5", "--format", "json"]);
+    let q: serde_json::Value = serde_json::from_str(&q).unwrap();
+    assert_eq!(q["stimulus"], "seat");
+    assert_eq!(q["weighting"], "Wk");
+    assert_eq!(q["curves"].as_array().unwrap().len(), 1);
+    fails(
+        &["predict", MX, "--stevens", sp, "--stimulus", "seat_bounce", "--out", o],
+        &["`seat_bounce`", "expected one of wheel, body, seat"],
+    );
+    fails(&["predict", MX, "--stevens", sp, "--input", "pitch", "--out", o], &["heave input only"]);
     assert!(!out.exists(), "a failed run leaves no output file");
     ok(&[
         "predict",
@@ -747,7 +758,7 @@ fn predict_and_study_errors_leave_no_output() {
         "--summary",
         dir.join("s.json").to_str().unwrap(),
     ]);
-    assert!(s.starts_with("variant,freq_hz,accel,accel_rms,accel_wk,dci,dci_rounded,flags\n"));
+    assert!(s.starts_with("variant,freq_hz,accel,accel_rms,accel_w,dci,dci_rounded,flags\n"));
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("s.json")).unwrap()).unwrap();
     assert_eq!(j["variants"].as_array().unwrap().len(), 3);

@@ -254,10 +254,10 @@ fn fig13(
 fn iso_against_stevens(heave: &Curve) -> Figure {
     let pts = &heave.points;
     let max = |f: &dyn Fn(&Point) -> f64| pts.iter().map(f).fold(f64::MIN_POSITIVE, f64::max);
-    let (m_dci, m_wk, m_a) = (max(&|p| p.dci.raw), max(&|p| p.accel_wk), max(&|p| p.accel));
+    let (m_dci, m_wk, m_a) = (max(&|p| p.dci.raw), max(&|p| p.accel_w), max(&|p| p.accel));
     let mut t = Table::new(&["freq_hz", "stevens_dci", "iso_wk_accel", "unweighted_accel"]);
     for p in pts {
-        t.push(vec![p.freq_hz, p.dci.raw / m_dci, p.accel_wk / m_wk, p.accel / m_a]);
+        t.push(vec![p.freq_hz, p.dci.raw / m_dci, p.accel_w / m_wk, p.accel / m_a]);
     }
     Figure {
         id: "iso2631".into(),

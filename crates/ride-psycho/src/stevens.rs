@@ -7,6 +7,11 @@
 //! the way ISO 2631-1 expresses vibration). A prediction rates the stimulus in the declared
 //! measure; for a harmonic the amplitude is √2 times the r.m.s.
 //!
+//! The files also declare what kind of acceleration was rated ([`StimulusUnit`], column `unit`:
+//! `m/s2`, translational, where absent; or `rad/s2`, rotational). A law fitted on one kind rates
+//! only that kind: the pipeline refuses a rotational stimulus with translational parameters, and
+//! weights each kind with its own ISO 2631-1 curve (Wk for vertical, We for rotational motion).
+//!
 //! ## Fitting (eqs. 2–4)
 //! For each (motion, frequency) group the log-linear model `ln DCI = ln p + χ ln a` is fitted
 //! ([`IntervalMethod`]):
@@ -131,6 +136,43 @@ impl fmt::Display for StimulusMeasure {
     }
 }
 
+/// What kind of acceleration the ratings were given for: translational (m/s²) or rotational
+/// (rad/s²).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub enum StimulusUnit {
+    /// Translational acceleration, m/s² (the default; the paper's seat vertical acceleration).
+    #[default]
+    #[serde(rename = "m/s2")]
+    Translational,
+    /// Rotational acceleration, rad/s² (for example seat pitch or roll).
+    #[serde(rename = "rad/s2")]
+    Rotational,
+}
+
+impl StimulusUnit {
+    /// `m/s2` or `rad/s2`, as the files write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            StimulusUnit::Translational => "m/s2",
+            StimulusUnit::Rotational => "rad/s2",
+        }
+    }
+    /// The unit called `s` (`m/s2`, `m/s^2` or `m/s²`; `rad/s2`, `rad/s^2` or `rad/s²`).
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "m/s2" | "m/s^2" | "m/s²" => Some(Self::Translational),
+            "rad/s2" | "rad/s^2" | "rad/s²" => Some(Self::Rotational),
+            _ => None,
+        }
+    }
+}
+
+impl fmt::Display for StimulusUnit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// How the 95 % intervals of a fit were computed (module docs, "Fitting").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -165,7 +207,7 @@ pub struct Rating {
     pub motion: Motion,
     /// Frequency, Hz.
     pub freq_hz: f64,
-    /// Acceleration stimulus, m/s², in the measure `stimulus`.
+    /// Acceleration stimulus, in the measure `stimulus` and the unit `unit` (m/s² or rad/s²).
     pub accel: f64,
     /// Discomfort index (Table 5 scale).
     pub dci: f64,
@@ -173,12 +215,23 @@ pub struct Rating {
     pub subject: Option<String>,
     /// Whether `accel` is an r.m.s. value or an amplitude.
     pub stimulus: StimulusMeasure,
+    /// Whether `accel` is translational (m/s²) or rotational (rad/s²).
+    pub unit: StimulusUnit,
 }
 
 impl Rating {
     /// A rating of an anonymous subject, with an r.m.s. stimulus.
     pub fn new(row: usize, motion: Motion, freq_hz: f64, accel: f64, dci: f64) -> Self {
-        Self { row, motion, freq_hz, accel, dci, subject: None, stimulus: StimulusMeasure::Rms }
+        Self {
+            row,
+            motion,
+            freq_hz,
+            accel,
+            dci,
+            subject: None,
+            stimulus: StimulusMeasure::Rms,
+            unit: StimulusUnit::Translational,
+        }
     }
 }
 
@@ -232,18 +285,30 @@ fn cell_stimulus(rec: &csv::StringRecord, c: Option<usize>, row: usize) -> Resul
     })
 }
 
-/// One stimulus measure for a whole file: mixing r.m.s. and amplitudes is an error.
-fn one_stimulus(rows: impl Iterator<Item = (usize, StimulusMeasure)>) -> Result<StimulusMeasure> {
-    let mut first: Option<StimulusMeasure> = None;
+/// The stimulus unit of a record (`m/s2` where the column is absent).
+fn cell_unit(rec: &csv::StringRecord, c: Option<usize>, row: usize) -> Result<StimulusUnit> {
+    let Some(c) = c else { return Ok(StimulusUnit::Translational) };
+    let v = rec.get(c).unwrap_or("");
+    StimulusUnit::parse(v).ok_or_else(|| PsychoError::Row {
+        row,
+        message: format!("unit = `{v}`: expected m/s2 (translational) or rad/s2 (rotational)"),
+    })
+}
+
+/// One value of column `key` for a whole file: mixing r.m.s. and amplitudes, or translational
+/// and rotational accelerations, is an error.
+fn one_per_file<T: Copy + PartialEq + Default + fmt::Display>(
+    key: &str,
+    rows: impl Iterator<Item = (usize, T)>,
+) -> Result<T> {
+    let mut first: Option<T> = None;
     for (row, m) in rows {
         match first {
             None => first = Some(m),
             Some(f) if f != m => {
                 return Err(PsychoError::Row {
                     row,
-                    message: format!(
-                        "stimulus = {m}, but earlier rows say {f}: one file, one measure"
-                    ),
+                    message: format!("{key} = {m}, but earlier rows say {f}: one file, one {key}"),
                 });
             }
             _ => {}
@@ -255,7 +320,8 @@ fn one_stimulus(rows: impl Iterator<Item = (usize, StimulusMeasure)>) -> Result<
 /// Parses a ratings CSV: header required, columns `motion,freq_hz,accel,dci` in any order; an
 /// optional `subject` column (every rating's subject, for the random-intercept intervals) and an
 /// optional `stimulus` column (`rms` or `amplitude`, one value for the whole file; `rms` where
-/// absent); other columns are ignored.
+/// absent) and an optional `unit` column (`m/s2` or `rad/s2`, one value for the whole file;
+/// `m/s2` where absent); other columns are ignored.
 ///
 /// # Errors
 /// [`PsychoError::File`] for an empty file or a missing column, [`PsychoError::Row`] for
@@ -277,6 +343,7 @@ pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
     };
     let (cm, cf, ca, cd) = (col("motion")?, col("freq_hz")?, col("accel")?, col("dci")?);
     let (cs, cst) = (headers.iter().position(|h| h == "subject"), stimulus_column(&headers));
+    let cu = headers.iter().position(|h| h == "unit");
     let mut out = vec![];
     for (i, rec) in rdr.records().enumerate() {
         let row = i + 2;
@@ -309,12 +376,14 @@ pub fn parse_ratings(text: &str) -> Result<Vec<Rating>> {
             dci: get(cd, "dci")?,
             subject,
             stimulus: cell_stimulus(&rec, cst, row)?,
+            unit: cell_unit(&rec, cu, row)?,
         });
     }
     if out.is_empty() {
         return Err(PsychoError::File("the file has a header but no ratings".into()));
     }
-    one_stimulus(out.iter().map(|r| (r.row, r.stimulus)))?;
+    one_per_file("stimulus", out.iter().map(|r| (r.row, r.stimulus)))?;
+    one_per_file("unit", out.iter().map(|r| (r.row, r.unit)))?;
     Ok(out)
 }
 
@@ -345,15 +414,21 @@ pub struct StevensFit {
     pub p_ci95_lo: f64,
     /// 95 % interval of p, upper end.
     pub p_ci95_hi: f64,
-    /// Smallest acceleration in the group, m/s².
+    /// Smallest acceleration in the group, in `unit` (m/s² or rad/s²).
     pub accel_min: f64,
-    /// Largest acceleration in the group, m/s².
+    /// Largest acceleration in the group, in `unit`.
     pub accel_max: f64,
     /// Whether the accelerations are r.m.s. values or amplitudes.
     pub stimulus: StimulusMeasure,
+    /// Whether the accelerations are translational (m/s²) or rotational (rad/s²).
+    pub unit: StimulusUnit,
     /// How the intervals were computed.
     pub ci_method: IntervalMethod,
 }
+
+/// The largest exponent χ a parameters file may give: fitted exponents of vibration discomfort lie
+/// near 0.3–1.5 (the paper's Table 6: 0.47–0.57), so a larger one is a typing error, not data.
+pub const CHI_MAX: f64 = 5.0;
 
 /// Frequencies closer than this (relative) belong to one group.
 pub const FREQ_KEY_RTOL: f64 = 1e-9;
@@ -491,6 +566,7 @@ fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
         accel_min: g.iter().map(|r| r.accel).fold(f64::INFINITY, f64::min),
         accel_max: g.iter().map(|r| r.accel).fold(f64::NEG_INFINITY, f64::max),
         stimulus: first.stimulus,
+        unit: first.unit,
         ci_method: est.method,
     })
 }
@@ -631,7 +707,7 @@ pub fn summarize(fits: &[StevensFit]) -> Vec<ChiSummary> {
 }
 
 /// Column names of the fitted-parameter file, in order.
-pub const PARAMS_COLUMNS: [&str; 16] = [
+pub const PARAMS_COLUMNS: [&str; 17] = [
     "motion",
     "freq_hz",
     "p",
@@ -647,6 +723,7 @@ pub const PARAMS_COLUMNS: [&str; 16] = [
     "accel_min",
     "accel_max",
     "stimulus",
+    "unit",
     "ci_method",
 ];
 
@@ -658,14 +735,14 @@ pub fn params_to_csv(fits: &[StevensFit]) -> String {
     for f in fits {
         let mut rec = vec![f.motion.to_string()];
         rec.extend(f.values().iter().map(|x| fmt10(*x)));
-        rec.extend([f.stimulus.to_string(), f.ci_method.name().to_string()]);
+        rec.extend([f.stimulus.to_string(), f.unit.to_string(), f.ci_method.name().to_string()]);
         let _ = w.write_record(&rec);
     }
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }
 
 impl StevensFit {
-    /// The numeric columns of [`PARAMS_COLUMNS`] (all but `motion`, `stimulus` and
+    /// The numeric columns of [`PARAMS_COLUMNS`] (all but `motion`, `stimulus`, `unit` and
     /// `ci_method`), in that order.
     pub fn values(&self) -> [f64; 13] {
         [
@@ -686,9 +763,11 @@ impl StevensFit {
     }
 }
 
-/// The shortest decimal that reads back to the same f64 (full precision).
+/// The shortest decimal that reads back to the same f64 (full precision); an empty cell for an
+/// unknown value (the R² or acceleration range of hand-written parameters), which
+/// [`parse_params`] reads back as unknown.
 fn fmt10(v: f64) -> String {
-    format!("{v}")
+    if v.is_finite() { format!("{v}") } else { String::new() }
 }
 
 /// Parses a fitted-parameter file. Required columns: `motion,freq_hz,p,chi`; `r2`, `n` and the
@@ -709,14 +788,19 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
         })
     };
     let (cm, cf, cp, cc) = (need("motion")?, need("freq_hz")?, need("p")?, need("chi")?);
-    let (cst, cmeth) = (stimulus_column(&headers), col("ci_method"));
+    let (cst, cmeth, cu) = (stimulus_column(&headers), col("ci_method"), col("unit"));
     let mut out: Vec<StevensFit> = vec![];
     for (i, rec) in rdr.records().enumerate() {
         let row = i + 2;
         let rec = rec.map_err(|e| PsychoError::Row { row, message: e.to_string() })?;
         let num = |c: usize, name: &str| cell_number(&rec, c, name, row);
+        // an absent column or an empty cell (an unknown value: a hand-written file's R² or
+        // range, written back by `params_to_csv`) takes the default
         let opt = |name: &str, default: f64| -> Result<f64> {
-            col(name).map(|c| num(c, name)).unwrap_or(Ok(default))
+            match col(name) {
+                Some(c) if !rec.get(c).unwrap_or("").is_empty() => num(c, name),
+                _ => Ok(default),
+            }
         };
         let motion = cell_motion(&rec, cm, row)?;
         let (freq_hz, p, chi) = (num(cf, "freq_hz")?, num(cp, "p")?, num(cc, "chi")?);
@@ -726,22 +810,40 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
                 message: format!("freq_hz = {freq_hz}, p = {p}: expected both > 0"),
             });
         }
+        let bad = |message: String| Err(PsychoError::Row { row, message });
+        if !(chi > 0.0 && chi <= CHI_MAX) {
+            return bad(format!(
+                "chi = {chi}: expected 0 < chi ≤ {CHI_MAX} (Stevens exponents of vibration \
+                 discomfort lie near 0.3–1.5)"
+            ));
+        }
+        let n = opt("n", 0.0)?;
+        if n < 0.0 || n.fract() != 0.0 {
+            return bad(format!("n = {n}: expected a whole number of ratings ≥ 0"));
+        }
+        let (accel_min, accel_max) = (opt("accel_min", 0.0)?, opt("accel_max", f64::INFINITY)?);
+        if !(accel_min >= 0.0 && accel_min <= accel_max) {
+            return bad(format!(
+                "accel_min = {accel_min}, accel_max = {accel_max}: expected 0 ≤ accel_min ≤ accel_max"
+            ));
+        }
         out.push(StevensFit {
             motion,
             freq_hz,
             p,
             chi,
             r2: opt("r2", f64::NAN)?,
-            n: opt("n", 0.0)? as usize,
+            n: n as usize,
             se_ln_p: opt("se_ln_p", 0.0)?,
             se_chi: opt("se_chi", 0.0)?,
             chi_ci95_lo: opt("chi_ci95_lo", chi)?,
             chi_ci95_hi: opt("chi_ci95_hi", chi)?,
             p_ci95_lo: opt("p_ci95_lo", p)?,
             p_ci95_hi: opt("p_ci95_hi", p)?,
-            accel_min: opt("accel_min", 0.0)?,
-            accel_max: opt("accel_max", f64::INFINITY)?,
+            accel_min,
+            accel_max,
             stimulus: cell_stimulus(&rec, cst, row)?,
+            unit: cell_unit(&rec, cu, row)?,
             ci_method: match cmeth.map(|c| rec.get(c).unwrap_or("")) {
                 None => IntervalMethod::Ols,
                 Some(v) => IntervalMethod::parse(v).ok_or_else(|| PsychoError::Row {
@@ -754,7 +856,8 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
     if out.is_empty() {
         return Err(PsychoError::File("the parameters file has no rows".into()));
     }
-    one_stimulus(out.iter().enumerate().map(|(k, f)| (k + 2, f.stimulus)))?;
+    one_per_file("stimulus", out.iter().enumerate().map(|(k, f)| (k + 2, f.stimulus)))?;
+    one_per_file("unit", out.iter().enumerate().map(|(k, f)| (k + 2, f.unit)))?;
     // a repeated (motion, frequency), found by sorting: O(n log n); row k of `out` is line k + 2
     let mut order: Vec<usize> = (0..out.len()).collect();
     order.sort_by(|&a, &b| {
@@ -835,6 +938,7 @@ struct MotionModel {
 pub struct StevensModel {
     motions: BTreeMap<Motion, MotionModel>,
     stimulus: StimulusMeasure,
+    unit: StimulusUnit,
 }
 
 /// Degree of the smooth ln p(ln f) polynomial.
@@ -849,8 +953,11 @@ impl StevensModel {
         if fits.is_empty() {
             return Err(PsychoError::File("no Stevens parameters".into()));
         }
-        let stimulus = one_stimulus(fits.iter().map(|f| (0, f.stimulus)))
+        let stimulus = one_per_file("stimulus", fits.iter().map(|f| (0, f.stimulus)))
             .map_err(|_| PsychoError::File("the fits mix r.m.s. and amplitude stimuli".into()))?;
+        let unit = one_per_file("unit", fits.iter().map(|f| (0, f.unit))).map_err(|_| {
+            PsychoError::File("the fits mix translational and rotational stimuli".into())
+        })?;
         let mut motions = BTreeMap::new();
         for m in Motion::ALL {
             let mut f: Vec<&StevensFit> = fits.iter().filter(|x| x.motion == m).collect();
@@ -874,12 +981,17 @@ impl StevensModel {
                 },
             );
         }
-        Ok(Self { motions, stimulus })
+        Ok(Self { motions, stimulus, unit })
     }
 
     /// Whether the model rates r.m.s. values or amplitudes.
     pub fn stimulus(&self) -> StimulusMeasure {
         self.stimulus
+    }
+
+    /// Whether the model rates translational (m/s²) or rotational (rad/s²) acceleration.
+    pub fn unit(&self) -> StimulusUnit {
+        self.unit
     }
 
     /// The smooth constant p(f).
@@ -1000,6 +1112,51 @@ mod tests {
         for (a, b) in c.iter().zip([1.0, -2.0, 0.5, 0.1]) {
             assert!((a - b).abs() < 1e-10, "{c:?}");
         }
+    }
+
+    /// Issue 14, class 7 (garbage accepted): values no fit can give are refused with the range.
+    #[test]
+    fn parameter_files_with_impossible_values_are_refused() {
+        let head = "motion,freq_hz,p,chi,n,accel_min,accel_max\n";
+        for (row, needle) in [
+            ("heave,2,1.5,-50,10,0.1,1", "chi = -50: expected 0 < chi ≤ 5"),
+            ("heave,2,1.5,0,10,0.1,1", "chi = 0"),
+            ("heave,2,1.5,0.5,-7,0.1,1", "n = -7: expected a whole number"),
+            ("heave,2,1.5,0.5,2.5,0.1,1", "n = 2.5"),
+            ("heave,2,1.5,0.5,10,2,1", "accel_min = 2, accel_max = 1"),
+            ("heave,2,1.5,0.5,10,-1,1", "accel_min = -1"),
+        ] {
+            let e = parse_params(&format!("{head}{row}\n")).unwrap_err().to_string();
+            assert!(e.contains(needle) && e.contains("row 2"), "{row}: {e}");
+        }
+        assert!(parse_params(&format!("{head}heave,2,1.5,0.5,10,0.1,1\n")).is_ok());
+    }
+
+    #[test]
+    fn the_unit_column_is_one_per_file_and_round_trips() {
+        let fits = parse_params(
+            "motion,freq_hz,p,chi,unit\npitch,2,1.5,0.5,rad/s²\npitch,4,1.5,0.5,rad/s2\n",
+        )
+        .unwrap();
+        assert!(fits.iter().all(|f| f.unit == StimulusUnit::Rotational));
+        // written and read back: the same file (R² of hand-written parameters is unknown: NaN,
+        // an empty cell, which no `==` on the structs can compare)
+        let text = params_to_csv(&fits);
+        assert_eq!(params_to_csv(&parse_params(&text).unwrap()), text);
+        assert!(text.contains(",rad/s2,"), "{text}");
+        assert_eq!(StevensModel::new(&fits).unwrap().unit(), StimulusUnit::Rotational);
+        let e = parse_params(
+            "motion,freq_hz,p,chi,unit\npitch,2,1.5,0.5,rad/s2\npitch,4,1.5,0.5,m/s2\n",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("unit = m/s2, but earlier rows say rad/s2"), "{e}");
+        let e = parse_params("motion,freq_hz,p,chi,unit\npitch,2,1.5,0.5,deg/s2\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unit = `deg/s2`: expected m/s2"), "{e}");
+        let r = parse_ratings("motion,freq_hz,accel,dci,unit\nroll,2,0.5,2,rad/s2\n").unwrap();
+        assert_eq!(r[0].unit, StimulusUnit::Rotational);
     }
 
     #[test]

@@ -333,7 +333,7 @@ fn predict_rows(
         ("accel_rms", |p| p.accel_rms),
         ("dci", |p| p.dci.raw),
         ("dci_rounded", |p| p.dci.rounded),
-        ("accel_wk", |p| p.accel_wk),
+        ("accel_w", |p| p.accel_w),
     ];
     for (name, f) in cols {
         rows.numbers.push((name, curves.iter().flat_map(|c| c.points.iter().map(f)).collect()));

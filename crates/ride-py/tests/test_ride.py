@@ -78,7 +78,7 @@ def test_predict_agrees_with_the_cli():
     p = car.predict(PARAMS, input="all", freqs=np.array([2.0, 5.0, 13.0]))
     rows = list(csv.DictReader(run("predict", FV, "--stevens", PARAMS, "--freqs", "2,5,13").splitlines()))
     assert p["input"] == [r["input"] for r in rows]
-    for col in ("freq_hz", "accel", "accel_rms", "dci", "dci_rounded", "accel_wk"):
+    for col in ("freq_hz", "accel", "accel_rms", "dci", "dci_rounded", "accel_w"):
         # the CSV holds 10 significant digits
         assert np.allclose(p[col], [float(r[col]) for r in rows], rtol=1e-9, atol=0), col
     assert p["flags"] == [r["flags"] for r in rows]

@@ -10,8 +10,14 @@
 //! An arbitrary four-wheel input spectrum is first decomposed by eq. (10)'s pseudo-inverse
 //! ([`ride_road::wheel_map`]) into heave, pitch and roll; each part drives the vehicle on its own
 //! and is rated with its own parameters, and the warp part that eq. (10) cannot represent is
-//! reported with the acceleration it causes. The ISO 2631-1 Wk-weighted r.m.s. acceleration
-//! |Wk(f)|·a_rms of the same response is reported beside the DCI.
+//! reported with the acceleration it causes. The ISO 2631-1 weighted r.m.s. acceleration
+//! |W(f)|·a_rms of the same response is reported beside the DCI, with W = Wk for a translational
+//! (vertical) stimulus and We for a rotational one.
+//!
+//! The stimulus and the Stevens parameters must be of one kind ([`StimulusUnit`]): a rotational
+//! DOF (rad/s²) is rated only with parameters whose file declares `unit = rad/s2`, and a
+//! translational one only with `m/s2` parameters (the default). The quarter car takes heave input
+//! at its one wheel; its stimulus is `seat` by default.
 
 use crate::grid::FrequencyGrid;
 use crate::response::{par_map_freqs, physical_dof};
@@ -19,7 +25,7 @@ use crate::vehicle::Vehicle;
 use crate::{Error, Result};
 use ride_model::{C64, MaxwellForm};
 use ride_psycho::iso2631::Weighting;
-use ride_psycho::stevens::{Motion, Prediction, StevensModel};
+use ride_psycho::stevens::{Motion, Prediction, StevensModel, StimulusUnit};
 use ride_road::Pattern;
 use ride_road::spectrum::constant_velocity_displacement;
 use ride_road::wheel_map::WheelMap;
@@ -31,21 +37,83 @@ pub const DEFAULT_VELOCITY: f64 = 0.05;
 /// Which acceleration is the stimulus `a` of eq. (1).
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub enum Stimulus {
-    /// The occupant's vertical acceleration ω²|X_seat_bounce| (m/s²): the paper's choice.
+    /// The occupant's vertical acceleration ω²|X| (m/s²) of `seat_bounce` (full vehicle) or
+    /// `seat` (quarter car): the paper's choice.
     #[default]
     SeatVertical,
-    /// The acceleration ω²|X| (m/s²) of any translational DOF by name, for example `body_heave`.
-    /// A rotational DOF is refused: the parameters are fitted on m/s².
+    /// The acceleration ω²|X| of any DOF by name, for example `body_heave` (m/s²) or
+    /// `seat_pitch` (rad/s², with parameters fitted on rotational ratings).
     Dof(String),
 }
 
-impl Stimulus {
-    fn dof(&self) -> &str {
-        match self {
-            Stimulus::SeatVertical => "seat_bounce",
-            Stimulus::Dof(d) => d,
+/// A stimulus resolved on a model: which DOF, of which kind, weighted how.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResolvedStimulus {
+    /// The DOF's name.
+    pub dof: String,
+    /// Its index among the model's physical DOFs.
+    pub index: usize,
+    /// Translational (m/s²) or rotational (rad/s²).
+    pub unit: StimulusUnit,
+    /// The ISO 2631-1 weighting of its kind: Wk (vertical) or We (rotational).
+    pub weighting: Weighting,
+}
+
+impl ResolvedStimulus {
+    /// The acceleration unit, `m/s²` or `rad/s²`.
+    pub fn symbol(&self) -> &'static str {
+        match self.unit {
+            StimulusUnit::Translational => "m/s²",
+            StimulusUnit::Rotational => "rad/s²",
         }
     }
+}
+
+/// Resolves `stimulus` on `vehicle` and checks that `model` rates its kind of acceleration.
+///
+/// # Errors
+/// [`Error::Settings`] for a DOF the model does not have (the message lists its DOFs), or a
+/// stimulus whose kind (translational or rotational) differs from the parameters'.
+pub fn resolve_stimulus(
+    vehicle: &Vehicle,
+    stimulus: &Stimulus,
+    model: &StevensModel,
+) -> Result<ResolvedStimulus> {
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let name = match stimulus {
+        Stimulus::SeatVertical if sys.dof_index("seat_bounce").is_some() => "seat_bounce",
+        Stimulus::SeatVertical => "seat",
+        Stimulus::Dof(d) => d,
+    };
+    let index = physical_dof(&sys, name).map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
+    let (unit, weighting) = match sys.dofs()[index].unit {
+        ride_model::Unit::Radian => (StimulusUnit::Rotational, Weighting::We),
+        ride_model::Unit::Metre => (StimulusUnit::Translational, Weighting::Wk),
+    };
+    if unit != model.unit() {
+        let kind: Vec<&str> = sys.dofs()[..sys.physical_dofs()]
+            .iter()
+            .filter(|d| {
+                (d.unit == ride_model::Unit::Radian) == (model.unit() == StimulusUnit::Rotational)
+            })
+            .map(|d| d.name.as_str())
+            .collect();
+        let what = |u: StimulusUnit| match u {
+            StimulusUnit::Rotational => "rotational",
+            StimulusUnit::Translational => "translational",
+        };
+        return Err(Error::Settings(format!(
+            "stimulus `{name}` is {} acceleration ({unit}), but the Stevens parameters rate {} \
+             acceleration (unit = {}; m/s2 is the default where a file has no `unit` column): \
+             rate one of {}, or give parameters fitted on {} ratings (unit = {unit})",
+            what(unit),
+            what(model.unit()),
+            model.unit(),
+            if kind.is_empty() { "none of this model's DOFs".to_string() } else { kind.join(", ") },
+            what(unit),
+        )));
+    }
+    Ok(ResolvedStimulus { dof: name.to_string(), index, unit, weighting })
 }
 
 /// Settings of a prediction. Numerical settings only: the vehicle and the perception model are
@@ -83,12 +151,13 @@ impl Settings {
 pub struct Point {
     /// Frequency, Hz.
     pub freq_hz: f64,
-    /// Stimulus acceleration amplitude, m/s².
+    /// Stimulus acceleration amplitude, m/s² (translational) or rad/s² (rotational).
     pub accel: f64,
     /// Its r.m.s. value, accel/√2 (a harmonic).
     pub accel_rms: f64,
-    /// |Wk(f)|·accel_rms, the ISO 2631-1 weighted r.m.s. acceleration a_w of the same response.
-    pub accel_wk: f64,
+    /// |W(f)|·accel_rms, the ISO 2631-1 weighted r.m.s. acceleration a_w of the same response
+    /// (W = Wk for a translational stimulus, We for a rotational one).
+    pub accel_w: f64,
     /// The predicted DCI (raw, rounded, flags).
     pub dci: Prediction,
 }
@@ -132,38 +201,26 @@ fn check_velocity(v: f64) -> Result<()> {
 }
 
 /// Stimulus amplitude per unit road displacement amplitude pattern `weights`, per frequency:
-/// ω²·|X_dof|, computed in parallel over frequencies.
+/// ω²·|X_dof|, computed in parallel over frequencies. A quarter car (one road input) takes only
+/// the heave pattern.
 fn stimulus_per_metre(
     vehicle: &Vehicle,
-    stimulus: &Stimulus,
+    stim: &ResolvedStimulus,
     freqs: &[f64],
-    weights: &[[f64; 4]],
+    inputs: &[Motion],
     rear_delay_s: f64,
 ) -> Result<Vec<Vec<f64>>> {
     let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let i = physical_dof(&sys, stimulus.dof())
-        .map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
-    if sys.dofs()[i].unit == ride_model::Unit::Radian {
-        // a rotation would be rated in rad/s² with a law fitted on m/s² and weighted with Wk
-        let translational: Vec<&str> = sys.dofs()[..sys.physical_dofs()]
-            .iter()
-            .filter(|d| d.unit == ride_model::Unit::Metre)
-            .map(|d| d.name.as_str())
-            .collect();
-        return Err(Error::Settings(format!(
-            "stimulus `{}` is a rotation (rad/s²), but Stevens parameters are fitted on \
-             translational acceleration (m/s², weighted with Wk); a rotational stimulus needs \
-             ratings of rotational motion and the We weighting, which the parameter format does \
-             not declare: rate one of {}",
-            stimulus.dof(),
-            translational.join(", ")
-        )));
-    }
-    if sys.road_inputs().len() != 4 {
+    let n = sys.road_inputs().len();
+    if n != 4 && inputs.iter().any(|m| *m != Motion::Heave) {
         return Err(Error::Settings(
-            "the prediction pipeline needs a full_vehicle model (four wheels)".into(),
+            "a quarter car has one wheel: it takes heave input only (pitch and roll need a \
+             full_vehicle model)"
+                .into(),
         ));
     }
+    let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m).wheels()).collect();
+    let i = stim.index;
     par_map_freqs(&sys, freqs, |h, f| {
         let w = 2.0 * PI * f;
         let x = h.receptance(w)?;
@@ -172,7 +229,7 @@ fn stimulus_per_metre(
         let d = [C64::new(1.0, 0.0), lag, lag, C64::new(1.0, 0.0)];
         Ok(weights
             .iter()
-            .map(|p| w * w * (0..4).map(|k| x[(i, k)] * d[k] * p[k]).sum::<C64>().norm())
+            .map(|p| w * w * (0..n).map(|k| x[(i, k)] * d[k] * p[k]).sum::<C64>().norm())
             .collect())
     })
 }
@@ -182,6 +239,7 @@ fn rate(
     freqs: &[f64],
     accel: &[f64],
     model: &StevensModel,
+    weighting: Weighting,
     extrapolate: bool,
 ) -> Result<Curve> {
     let points = freqs
@@ -197,7 +255,7 @@ fn rate(
                 freq_hz: f,
                 accel: a,
                 accel_rms,
-                accel_wk: Weighting::Wk.magnitude(f) * accel_rms,
+                accel_w: weighting.magnitude(f) * accel_rms,
                 dci,
             })
         })
@@ -217,7 +275,8 @@ pub fn pattern(m: Motion) -> Pattern {
 /// Seat accelerations and DCI for pure heave, pitch or roll inputs at constant velocity amplitude.
 ///
 /// # Errors
-/// [`Error::Settings`] for a quarter car, a bad velocity or stimulus, or a frequency outside the
+/// [`Error::Settings`] for pitch or roll input on a quarter car, a bad velocity, a stimulus the
+/// model lacks or the parameters do not rate ([`resolve_stimulus`]), or a frequency outside the
 /// fitted range without extrapolation; [`Error::Model`] for a singular system.
 pub fn predict_patterns(
     vehicle: &Vehicle,
@@ -227,8 +286,8 @@ pub fn predict_patterns(
 ) -> Result<Vec<Curve>> {
     check_velocity(s.velocity)?;
     let freqs = s.grid.freqs();
-    let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m).wheels()).collect();
-    let per_m = stimulus_per_metre(vehicle, &s.stimulus, freqs, &weights, s.rear_delay_s)?;
+    let stim = resolve_stimulus(vehicle, &s.stimulus, model)?;
+    let per_m = stimulus_per_metre(vehicle, &stim, freqs, inputs, s.rear_delay_s)?;
     inputs
         .iter()
         .enumerate()
@@ -238,7 +297,7 @@ pub fn predict_patterns(
                 .zip(&per_m)
                 .map(|(f, row)| row[k] * constant_velocity_displacement(s.velocity, *f))
                 .collect();
-            rate(*m, freqs, &accel, model, s.extrapolate)
+            rate(*m, freqs, &accel, model, stim.weighting, s.extrapolate)
         })
         .collect()
 }
@@ -281,8 +340,8 @@ pub fn predict_spectrum(
         g.cg_to_front_axle + g.cg_to_rear_axle,
     )?;
     let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let i = physical_dof(&sys, s.stimulus.dof())
-        .map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
+    let stim = resolve_stimulus(vehicle, &s.stimulus, model)?;
+    let i = stim.index;
     // per frequency: accelerations of heave, pitch, roll parts and of the warp residual
     let rows = par_map_freqs(&sys, freqs, |h, f| {
         let k = freqs.partition_point(|x| *x < f);
@@ -303,7 +362,8 @@ pub fn predict_spectrum(
         .iter()
         .enumerate()
         .map(|(k, m)| {
-            rate(*m, freqs, &rows.iter().map(|r| r[k]).collect::<Vec<_>>(), model, s.extrapolate)
+            let accel: Vec<f64> = rows.iter().map(|r| r[k]).collect();
+            rate(*m, freqs, &accel, model, stim.weighting, s.extrapolate)
         })
         .collect::<Result<Vec<_>>>()?;
     Ok(Decomposed {

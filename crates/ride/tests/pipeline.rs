@@ -215,3 +215,66 @@ fn the_rear_wheels_lag_by_wheelbase_over_speed() {
     }
     assert!(heave.at_speed(&v, 0.0).is_err());
 }
+
+/// `constant_model`'s p = 2, χ = 0.5, declared as fitted on rotational ratings (rad/s²).
+fn rotational_model() -> StevensModel {
+    let mut s = String::from("motion,freq_hz,p,chi,unit\n");
+    for m in ["heave", "pitch", "roll"] {
+        for f in [1.0, 4.0, 9.0, 15.0] {
+            s.push_str(&format!("{m},{f},2,0.5,rad/s2\n"));
+        }
+    }
+    StevensModel::new(&parse_params(&s).unwrap()).unwrap()
+}
+
+#[test]
+fn a_rotational_stimulus_is_rated_with_rotational_parameters_and_we() {
+    let v = table4();
+    let grid = FrequencyGrid::new(1.0, 15.0, 29, ride::grid::Spacing::Linear).unwrap();
+    let s = Settings {
+        stimulus: ride::pipeline::Stimulus::Dof("seat_pitch".into()),
+        ..Settings::new(grid)
+    };
+    // rad/s² with m/s² parameters, and m/s² with rad/s² parameters, are both refused
+    let e = predict_patterns(&v, &[Motion::Pitch], &constant_model(), &s).unwrap_err();
+    assert!(e.to_string().contains("rotational acceleration (rad/s2)"), "{e}");
+    let vertical = Settings::new(s.grid.clone());
+    let e = predict_patterns(&v, &[Motion::Pitch], &rotational_model(), &vertical).unwrap_err();
+    assert!(e.to_string().contains("seat_pitch, seat_roll, body_pitch, body_roll"), "{e}");
+    // accepted with rotational parameters: ω·v·|X_seat_pitch| for the pitch pattern, weighted
+    // with We (ISO 2631-1 rotational), rated 2·√(a_rms)
+    let c = &predict_patterns(&v, &[Motion::Pitch], &rotational_model(), &s).unwrap()[0];
+    let sys = v.system(MaxwellForm::Condensed).unwrap();
+    let mut h = Harmonic::new(&sys);
+    let i = sys.dof_index("seat_pitch").unwrap();
+    let wheels = pattern(Motion::Pitch).wheels();
+    for p in &c.points {
+        let w = 2.0 * PI * p.freq_hz;
+        let x = h.receptance(w).unwrap();
+        let t: C64 = (0..4).map(|k| x[(i, k)] * wheels[k]).sum();
+        let a = w * ride::pipeline::DEFAULT_VELOCITY * t.norm();
+        assert!((p.accel - a).abs() <= 1e-12 * a, "{} Hz", p.freq_hz);
+        let we = ride_psycho::iso2631::Weighting::We.magnitude(p.freq_hz);
+        assert!((p.accel_w - we * p.accel_rms).abs() <= 1e-15 * p.accel_rms);
+        assert!((p.dci.raw - 2.0 * p.accel_rms.sqrt()).abs() <= 1e-12 * p.dci.raw);
+    }
+}
+
+#[test]
+fn a_quarter_car_takes_heave_input_with_the_seat_as_stimulus() {
+    let path = fixtures().join("vehicles/quarter-car-maxwell.toml");
+    let v = VehicleDoc::read(&path).unwrap().build().unwrap();
+    let s = Settings::new(FrequencyGrid::new(1.0, 15.0, 15, ride::grid::Spacing::Linear).unwrap());
+    let c = &predict_patterns(&v, &[Motion::Heave], &constant_model(), &s).unwrap()[0];
+    // the seat transmissibility of the one wheel, by an independent solve
+    let sys = v.system(MaxwellForm::Condensed).unwrap();
+    let mut h = Harmonic::new(&sys);
+    let seat = sys.dof_index("seat").unwrap();
+    for p in &c.points {
+        let w = 2.0 * PI * p.freq_hz;
+        let a = w * ride::pipeline::DEFAULT_VELOCITY * h.receptance(w).unwrap()[(seat, 0)].norm();
+        assert!((p.accel - a).abs() <= 1e-12 * a, "{} Hz", p.freq_hz);
+    }
+    let e = predict_patterns(&v, &[Motion::Roll], &constant_model(), &s).unwrap_err();
+    assert!(e.to_string().contains("heave input only"), "{e}");
+}

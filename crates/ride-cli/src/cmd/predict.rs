@@ -4,7 +4,7 @@
 use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, grid, usage};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
-use ride::pipeline::{Curve, Settings, Stimulus, predict_patterns};
+use ride::pipeline::{Curve, Settings, Stimulus, predict_patterns, resolve_stimulus};
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use ride_psycho::stevens::Motion;
 use serde::Serialize;
@@ -18,15 +18,17 @@ pub struct Args {
     /// Fitted Stevens parameters (columns motion,freq_hz,p,chi,...), e.g. from `ride fit-stevens`.
     #[arg(long)]
     stevens: PathBuf,
-    /// heave, pitch, roll or all.
+    /// heave, pitch, roll or all (a quarter car: heave, which all means there).
     #[arg(long, default_value = "all")]
     input: String,
     /// Velocity amplitude at each wheel, m/s.
     #[arg(long, default_value_t = ride::pipeline::DEFAULT_VELOCITY, allow_negative_numbers = true)]
     velocity: f64,
-    /// The stimulus DOF whose acceleration is rated (default: seat_bounce, the occupant's vertical acceleration).
-    #[arg(long, default_value = "seat_bounce")]
-    stimulus: String,
+    /// The stimulus DOF whose acceleration is rated (default: the occupant's vertical
+    /// acceleration, seat_bounce on a full vehicle, seat on a quarter car). A rotational DOF
+    /// such as seat_pitch needs parameters fitted on rotational ratings (column unit = rad/s2).
+    #[arg(long)]
+    stimulus: Option<String>,
     /// Predict at frequencies outside the fitted range (flagged) instead of failing.
     #[arg(long)]
     extrapolate: bool,
@@ -58,7 +60,7 @@ struct PointOut {
     freq_hz: f64,
     accel: f64,
     accel_rms: f64,
-    accel_wk: f64,
+    accel_w: f64,
     dci: f64,
     dci_rounded: f64,
     flags: String,
@@ -83,7 +85,9 @@ struct PredictReport {
     stimulus: String,
     /// What the Stevens parameters rate: `rms` or `amplitude`.
     stimulus_measure: String,
-    units: std::collections::BTreeMap<&'static str, &'static str>,
+    /// The ISO 2631-1 weighting of `accel_w`: Wk (translational) or We (rotational).
+    weighting: String,
+    units: std::collections::BTreeMap<&'static str, String>,
     curves: Vec<CurveOut>,
 }
 
@@ -96,7 +100,7 @@ impl PredictReport {
                 freq_hz: p.freq_hz,
                 accel: p.accel,
                 accel_rms: p.accel_rms,
-                accel_wk: p.accel_wk,
+                accel_w: p.accel_w,
                 dci: p.dci.raw,
                 dci_rounded: p.dci.rounded,
                 flags: p.dci.flags.to_text(),
@@ -123,7 +127,7 @@ impl Report for PredictReport {
             "dci",
             "dci_rounded",
             "flags",
-            "accel_wk",
+            "accel_w",
         ]);
         for c in &self.curves {
             for p in &c.points {
@@ -135,7 +139,7 @@ impl Report for PredictReport {
                     Cell::Num(p.dci),
                     Cell::Num(p.dci_rounded),
                     Cell::Text(p.flags.clone()),
-                    Cell::Num(p.accel_wk),
+                    Cell::Num(p.accel_w),
                 ]);
             }
         }
@@ -191,8 +195,11 @@ pub fn run(a: Args) -> Result<()> {
     let vm = a.model.doc()?.build()?;
     let v = &vm;
     let model = ride::perception::read_model(&a.stevens)?;
+    let quarter = matches!(vm, ride::vehicle::Vehicle::QuarterCar(_));
     let inputs: Vec<Motion> =
         match a.input.as_str() {
+            // a quarter car's one wheel takes heave only
+            "all" if quarter => vec![Motion::Heave],
             "all" => Motion::ALL.to_vec(),
             s => vec![Motion::parse(s).ok_or_else(|| {
                 usage(&format!("--input {s}"), "expected heave, pitch, roll or all")
@@ -205,11 +212,8 @@ pub fn run(a: Args) -> Result<()> {
         ));
     }
     let grid = grid(a.f_min, a.f_max, a.points, "linear", a.freqs.as_deref())?;
-    let stimulus = if a.stimulus == "seat_bounce" {
-        Stimulus::SeatVertical
-    } else {
-        Stimulus::Dof(a.stimulus.clone())
-    };
+    let stimulus = a.stimulus.clone().map_or(Stimulus::SeatVertical, Stimulus::Dof);
+    let stim = resolve_stimulus(v, &stimulus, &model)?;
     let rear_delay_s = match a.speed {
         Some(v) => {
             if !(v.is_finite() && v > 0.0) {
@@ -231,14 +235,18 @@ pub fn run(a: Args) -> Result<()> {
         model: a.model.model.clone(),
         stevens: a.stevens.clone(),
         velocity_mps: a.velocity,
-        stimulus: a.stimulus.clone(),
+        stimulus: stim.dof.clone(),
         stimulus_measure: model.stimulus().to_string(),
+        weighting: stim.weighting.name().to_string(),
         units: [
-            ("freq_hz", "Hz"),
-            ("accel", "m/s² amplitude"),
-            ("accel_rms", "m/s² r.m.s."),
-            ("accel_wk", "m/s² r.m.s., ISO 2631-1 Wk-weighted"),
-            ("dci", "Table 5 scale"),
+            ("freq_hz", "Hz".to_string()),
+            ("accel", format!("{} amplitude", stim.symbol())),
+            ("accel_rms", format!("{} r.m.s.", stim.symbol())),
+            (
+                "accel_w",
+                format!("{} r.m.s., ISO 2631-1 {}-weighted", stim.symbol(), stim.weighting.name()),
+            ),
+            ("dci", "Table 5 scale".to_string()),
         ]
         .into(),
         curves: curves.iter().map(PredictReport::curve).collect(),
