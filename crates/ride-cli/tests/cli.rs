@@ -408,6 +408,17 @@ fn calibrate_reaches_table_3_occupant_modes() {
         &["calibrate", FV, "--free", "seat.mount_half_spacing_y", "--target", "seat_roll=400"],
         &["calibration failed", "not reached"],
     );
+    // the front springs alone cannot take body heave below 1.935 Hz: the frequency has a
+    // minimum near 19.5 kN/m (softer, the damper–top-mount branch carries the corner), and the
+    // message says so, with the key and the target named
+    fails(
+        &["calibrate", FV, "--free", "front.spring_stiffness", "--target", "body_heave=1.3"],
+        &[
+            "free front.spring_stiffness, targets body_heave = 1.3 Hz",
+            "give [1.935",
+            "turning point",
+        ],
+    );
     fails(&["calibrate", FV, "--free", "seat.nope", "--target", "seat_roll=4"], &["seat.nope"]);
 }
 

@@ -138,8 +138,72 @@ pub fn calibrate(
         });
     }
     Err(ModelError::Calibration(format!(
-        "targets {targets:?} not reached: best values {:?} give {g:?} (largest error {:.4})",
+        "targets {targets:?} not reached: best values {:?} give {g:?} (largest error {:.4}); {}",
         to_x(&u),
-        maxabs(&r)
+        maxabs(&r),
+        diagnose(&mut eval, &u, &g, &r)
     )))
+}
+
+/// Why Gauss-Newton stopped short: a turning point (the residual's gradient Jᵀr all but vanishes,
+/// so no small change of the parameters brings the quantities closer) or a search that ran out. Gives
+/// each quantity's change per +1 % of each parameter.
+fn diagnose(
+    eval: &mut impl FnMut(&[f64]) -> Result<Vec<f64>>,
+    u: &[f64],
+    g: &[f64],
+    r: &[f64],
+) -> String {
+    let Ok(jac) = jacobian(eval, u, g) else {
+        return "the quantities cannot be evaluated around these values".into();
+    };
+    // d(quantity)/d(+1 % of parameter j) = J_ij · ln 1.01
+    let per_percent: Vec<Vec<f64>> =
+        (0..g.len()).map(|i| (0..u.len()).map(|j| jac[(i, j)] * 1.01f64.ln()).collect()).collect();
+    let grad: Vec<f64> =
+        (0..u.len()).map(|j| (0..g.len()).map(|i| jac[(i, j)] * r[i]).sum()).collect();
+    let fmt = |v: &[Vec<f64>]| {
+        let rows: Vec<String> = v
+            .iter()
+            .map(|row| {
+                let c: Vec<String> = row.iter().map(|x| format!("{x:+.4}")).collect();
+                format!("[{}]", c.join(", "))
+            })
+            .collect();
+        rows.join(", ")
+    };
+    // the residual's slope along the best direction, per unit of ln x: if even a change by a
+    // factor e would shrink the residual by under 1 % (linear estimate), nothing nearby helps
+    if norm(&grad) < 0.01 * norm(r) * norm(r) {
+        format!(
+            "these values are a turning point: moving the free parameters either way takes the \
+             quantities no closer (change per +1 % of each parameter: {}), so the targets lie \
+             beyond what these parameters can reach; free other parameters, or move the targets",
+            fmt(&per_percent)
+        )
+    } else {
+        format!(
+            "the search stopped while the quantities were still moving (change per +1 % of each \
+             parameter: {}); try other start values",
+            fmt(&per_percent)
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_target_beyond_a_turning_point_is_explained() {
+        // g(x) = 1 + (ln x)² has its minimum 1 at x = 1: 0.5 cannot be reached, from either side
+        let eval = |x: &[f64]| Ok(vec![1.0 + x[0].ln().powi(2)]);
+        for start in [0.2, 5.0] {
+            let e = calibrate(eval, &[start], &[0.5], 1e-6).unwrap_err().to_string();
+            assert!(e.contains("turning point") && e.contains("give [1."), "{e}");
+        }
+        // 2.0 is reachable (x = e or 1/e)
+        let ok = calibrate(eval, &[5.0], &[2.0], 1e-9).unwrap();
+        assert!((ok.values[0] - 1f64.exp()).abs() < 1e-6, "{ok:?}");
+    }
 }

@@ -90,7 +90,19 @@ pub fn calibrate_doc(
         target_freqs(&v, targets)
     };
     let t: Vec<f64> = targets.iter().map(|t| t.freq_hz).collect();
-    Ok(calibrate(eval, &start, &t, tolerance_hz)?)
+    // the solver's message gives values in the order of `free` and `targets`: name them
+    calibrate(eval, &start, &t, tolerance_hz).map_err(|e| match e {
+        ModelError::Calibration(m) => {
+            let named: Vec<String> =
+                targets.iter().map(|t| format!("{} = {} Hz", t.dof, t.freq_hz)).collect();
+            Error::Model(ModelError::Calibration(format!(
+                "free {}, targets {}: {m}",
+                free.join(", "),
+                named.join(", ")
+            )))
+        }
+        other => other.into(),
+    })
 }
 
 /// The text of the vehicle file `text` (read from `path`) with the calibrated values written in:
