@@ -2,7 +2,7 @@
 //! and the usage error (exit code 2) for a flag whose value cannot be used.
 
 use crate::cmd;
-use crate::output::{Report, emit, render, write_atomic};
+use crate::output::{Report, render};
 use anyhow::{Result, bail};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
@@ -186,7 +186,8 @@ pub fn grid(
 /// Where the result goes.
 #[derive(Debug, Args)]
 pub struct OutArgs {
-    /// Write the result to this file (atomically) instead of stdout.
+    /// Write the result to this file instead of stdout (`-`: stdout). Every output of a run is
+    /// committed together, or none is.
     #[arg(short = 'o', long = "out", value_name = "FILE")]
     pub output: Option<PathBuf>,
     /// Also draw the result as an SVG plot.
@@ -201,17 +202,47 @@ pub struct OutArgs {
 }
 
 impl OutArgs {
-    /// Renders the report (and its plot, if asked) before writing anything, then writes the
-    /// plot and the result.
+    /// Renders the report (and its plot, if asked) before writing anything, then commits the
+    /// plot and the result together ([`crate::outputs`]).
     pub fn write(&self, format: Format, report: &impl Report) -> Result<()> {
-        let text = render(format, report)?;
-        self.write_plot(report)?;
-        emit(self.output.as_deref(), &text)
+        let mut o = crate::outputs::Outputs::new();
+        self.stage(&mut o, format, report)?;
+        o.commit()
     }
 
-    /// Renders and writes only the plot, if `--plot` asks for one.
-    pub fn write_plot(&self, report: &impl Report) -> Result<()> {
-        let svg = match (&self.plot, report.figure()) {
+    /// Renders and stages the plot and the result into `o`, beside a command's other outputs.
+    pub fn stage(
+        &self,
+        o: &mut crate::outputs::Outputs,
+        format: Format,
+        report: &impl Report,
+    ) -> Result<()> {
+        let text = render(format, report)?;
+        self.stage_plot(o, report)?;
+        o.add_text(self.output.as_deref(), &text)
+    }
+
+    /// Renders and stages only the plot, if `--plot` asks for one.
+    pub fn stage_plot(&self, o: &mut crate::outputs::Outputs, report: &impl Report) -> Result<()> {
+        let svg = self.plot_svg(report.figure())?;
+        if let (Some(p), Some(svg)) = (&self.plot, &svg) {
+            o.add(p, svg.as_bytes())?;
+        }
+        Ok(())
+    }
+
+    /// The SVG of `figure` if `--plot` asks for one.
+    pub fn plot_svg(&self, figure: Option<ride::table::Figure>) -> Result<Option<String>> {
+        if let Some(p) = &self.plot {
+            let svg_ext = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+            if !svg_ext && p.as_os_str() != "-" {
+                return Err(usage(
+                    &format!("--plot {}", p.display()),
+                    "plots are SVG: name the file *.svg (rsvg-convert or resvg turns it into PNG)",
+                ));
+            }
+        }
+        let svg = match (&self.plot, figure) {
             (Some(_), Some(mut f)) => {
                 if let ride::table::Plot::Lines { x_scale, y_scale, .. } = &mut f.plot {
                     if self.log_x {
@@ -232,9 +263,29 @@ impl OutArgs {
             (Some(_), None) => bail!("--plot: this command has nothing to plot"),
             _ => None,
         };
-        if let (Some(p), Some(svg)) = (&self.plot, &svg) {
-            write_atomic(p, svg)?;
-        }
-        Ok(())
+        Ok(svg)
     }
+}
+
+/// The work cap ([`ride::grid::MAX_WORK`]), or the environment's `RIDE_MAX_WORK`.
+///
+/// # Errors
+/// `RIDE_MAX_WORK` is set but is not a number > 0.
+pub fn max_work() -> Result<f64> {
+    match std::env::var("RIDE_MAX_WORK") {
+        Err(_) => Ok(ride::grid::MAX_WORK),
+        Ok(v) => match v.trim().parse::<f64>() {
+            Ok(x) if x > 0.0 && !x.is_nan() => Ok(x),
+            _ => bail!("RIDE_MAX_WORK = `{v}`: expected a number of solves > 0"),
+        },
+    }
+}
+
+/// Checks a run's variants × frequencies against [`max_work`].
+///
+/// # Errors
+/// Over the cap (the message says how to raise it), or a bad `RIDE_MAX_WORK`.
+pub fn check_work(what: &str, variants: usize, points: usize) -> Result<()> {
+    let raise = "set RIDE_MAX_WORK=<solves> to allow more";
+    Ok(ride::grid::check_work(what, variants, points, max_work()?, raise)?)
 }

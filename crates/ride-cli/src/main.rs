@@ -5,10 +5,10 @@
 //! be used), 1 for an input or numerical error (a file that cannot be read or is invalid, a
 //! parameter out of range, a singular system).
 
-mod atomic;
 mod cli;
 mod cmd;
 mod output;
+mod outputs;
 mod plot;
 
 use clap::Parser;
@@ -16,6 +16,7 @@ use clap::Parser;
 fn main() {
     // clap prints usage errors and exits 2 (help and version exit 0)
     let cli = cli::Cli::parse();
+    outputs::install_signal_cleanup();
     if let Err(e) = cmd::run(cli) {
         // a closed pipe (`ride frf … | head -1`) is the reader's choice, not an error
         let broken_pipe = e.chain().any(|c| {

@@ -1,15 +1,13 @@
 //! The typed output layer: every command returns a [`Report`] (a `Serialize` result with a
 //! tabular view and, where it has one, a plot), and one renderer writes it as `csv` (the `csv`
-//! crate), `json` (serde) or `table` (aligned columns for a terminal). Files are written
-//! atomically (a temporary file in the same folder, renamed into place), so that a failed run
-//! never leaves a half-written output.
+//! crate), `json` (serde) or `table` (aligned columns for a terminal). Files are staged and
+//! committed together ([`crate::outputs`]), so that a failed run never leaves a half-written
+//! output.
 
 use crate::cli::Format;
 use anyhow::{Context, Result, bail};
 use ride::table::{Figure, Table, format_number};
 use serde::Serialize;
-use std::io::Write;
-use std::path::Path;
 
 /// One cell of a tabular result.
 #[derive(Debug, Clone, PartialEq)]
@@ -202,49 +200,6 @@ fn table_text(rows: &Rows) -> String {
         s.push_str(&line(r));
     }
     s
-}
-
-/// Writes `text` to `path` atomically.
-///
-/// # Errors
-/// The folder cannot be created or written, or the rename fails.
-pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("cannot create folder {}", dir.display()))?;
-    let mut tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot write in {}", dir.display()))?;
-    tmp.write_all(text.as_bytes()).with_context(|| format!("cannot write {}", path.display()))?;
-    #[cfg(unix)]
-    {
-        // a temporary file is private (0600); results are ordinary files
-        use std::os::unix::fs::PermissionsExt;
-        tmp.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644))
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    tmp.persist(path)
-        .map_err(|e| e.error)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
-}
-
-/// Writes to `path` if given, else to stdout.
-///
-/// # Errors
-/// As [`write_atomic`], or stdout cannot be written.
-pub fn emit(path: Option<&Path>, text: &str) -> Result<()> {
-    match path {
-        Some(p) => write_atomic(p, text),
-        None => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(text.as_bytes()).context("cannot write to stdout")?;
-            Ok(())
-        }
-    }
 }
 
 #[cfg(test)]

@@ -1057,3 +1057,34 @@ fn a_study_of_many_variants_plots_its_summary() {
     }
     assert_eq!(svg.matches("<polyline").count(), 3, "one peak line per seat damping");
 }
+
+/// Issue 14, class 6: work and input are bounded, with the limit and how to raise it named.
+#[test]
+fn class6_work_and_input_are_bounded() {
+    // 10⁵ values × 10⁶ frequencies = 10¹¹ solves: refused at once
+    fails(
+        &[
+            "sweep",
+            FV,
+            "--param",
+            "front.damping=1:100000:1",
+            "--points",
+            "1000000",
+            "--output",
+            "seat_bounce",
+        ],
+        &["1.000e11 solves", "limit of 2.000e8", "RIDE_MAX_WORK"],
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_ride"))
+        .current_dir(root())
+        .env("RIDE_MAX_WORK", "10")
+        .args(["sweep", MX, "--param", "suspension.damping=1000:2000:500", "--output", "wheel"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("limit of 1.000e1"));
+    // an endless input file fails after 512 MiB, not after memory runs out
+    if Path::new("/dev/zero").exists() {
+        fails(&["frf", "/dev/zero"], &["/dev/zero", "larger than 512 MiB"]);
+    }
+}

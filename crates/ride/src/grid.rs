@@ -17,6 +17,31 @@ pub enum Spacing {
 /// The largest grid accepted, so that a typo cannot exhaust memory.
 pub const MAX_POINTS: usize = 1_000_000;
 
+/// The most frequency solves one run does unless told otherwise (variants × frequencies): about
+/// 4 minutes of the full vehicle on one core, so that a typo cannot hang a machine.
+pub const MAX_WORK: f64 = 2e8;
+
+/// Checks that `variants × points` solves stay within `max`.
+///
+/// # Errors
+/// [`Error::Settings`] naming the product and the limit; `how_to_raise` says how to allow more.
+pub fn check_work(
+    what: &str,
+    variants: usize,
+    points: usize,
+    max: f64,
+    how_to_raise: &str,
+) -> Result<()> {
+    let work = variants as f64 * points as f64;
+    if work > max {
+        return Err(Error::Settings(format!(
+            "{what}: {variants} variants × {points} frequencies = {work:.3e} solves, over the limit \
+             of {max:.3e} ({how_to_raise})"
+        )));
+    }
+    Ok(())
+}
+
 /// A checked, strictly increasing list of positive frequencies, Hz.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyGrid(Vec<f64>);

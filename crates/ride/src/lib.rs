@@ -67,7 +67,28 @@ pub mod vehicle;
 
 pub use error::{Error, Result};
 
-/// Reads a text file, naming it in the error.
+/// The largest input file read (vehicle, study, ratings, parameters, profile, record): 512 MiB,
+/// over six times a 100 km profile at 5 cm, so that `/dev/zero` or a wrong file fails at once.
+pub const MAX_INPUT_BYTES: u64 = 512 << 20;
+
+/// Reads a text file of at most [`MAX_INPUT_BYTES`], naming it in the error.
 pub(crate) fn read_text(path: &std::path::Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|reason| Error::Io { path: path.into(), reason })
+    use std::io::Read;
+    let io = |reason| Error::Io { path: path.into(), reason };
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_INPUT_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(io)?;
+    if text.len() as u64 > MAX_INPUT_BYTES {
+        return Err(Error::File {
+            path: path.into(),
+            message: format!(
+                "larger than {} MiB: not an input file of this toolkit",
+                MAX_INPUT_BYTES >> 20
+            ),
+        });
+    }
+    Ok(text)
 }

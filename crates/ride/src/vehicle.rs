@@ -178,8 +178,7 @@ impl VehicleDoc {
     /// # Errors
     /// [`Error::Io`] if it cannot be read, [`Error::File`] if it is not TOML.
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|reason| Error::Io { path: path.into(), reason })?;
+        let text = crate::read_text(path)?;
         Self::parse(&text, path)
     }
 

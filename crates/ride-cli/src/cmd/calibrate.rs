@@ -2,7 +2,8 @@
 //! `--write`, a copy of the vehicle file with them.
 
 use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
-use crate::output::{Cell, Report, Rows, write_atomic};
+use crate::output::{Cell, Report, Rows};
+use crate::outputs::Outputs;
 use anyhow::Result;
 use ride::modes::{Target, calibrate_doc, calibrated_text};
 use ride::table::{Figure, Plot, Scale, Series, Table};
@@ -120,14 +121,15 @@ pub fn run(a: Args) -> Result<()> {
             .map(|(t, v)| (t.dof.clone(), t.freq_hz, *v))
             .collect(),
     };
-    // render before writing anything, so that a failure writes nothing
-    crate::output::render(a.format, &report)?;
+    // the written vehicle file, the plot and the result are committed together
+    let mut o = Outputs::new();
     if let Some(out) = &a.write {
         let text = std::fs::read_to_string(&a.model.model)
             .map_err(|reason| ride::Error::Io { path: a.model.model.clone(), reason })?;
         let edited =
             calibrated_text(&text, &a.model.model, &a.model.overrides()?, &a.free, &targets, &r)?;
-        write_atomic(out, &edited)?;
+        o.add(out, edited.as_bytes())?;
     }
-    a.out.write(a.format, &report)
+    a.out.stage(&mut o, a.format, &report)?;
+    o.commit()
 }

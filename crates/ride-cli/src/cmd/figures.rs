@@ -1,7 +1,8 @@
 //! `ride figures`: every figure of the paper (CSV, SVG), `summary.json` and `report.md`, or
 //! `--check`, the drift check against committed copies.
 
-use crate::output::{csv_text, json_text, write_atomic};
+use crate::output::{csv_text, json_text};
+use crate::outputs::Outputs;
 use anyhow::{Context, Result};
 use ride_paper::{Fixtures, Summary, check::check, figures, report};
 use std::path::PathBuf;
@@ -74,9 +75,12 @@ pub fn run(a: Args) -> Result<()> {
     files.push((summary_path, json_text(&summary)?));
     let report = report::markdown(&summary);
     files.push((a.out.join("report.md"), report.clone()));
+    // every file of the set or none
+    let mut o = Outputs::new();
     for (p, text) in &files {
-        write_atomic(p, text)?;
+        o.add(p, text.as_bytes())?;
     }
+    o.commit()?;
     eprintln!("wrote {} files to {}", files.len(), a.out.display());
     print!("{report}");
     Ok(())

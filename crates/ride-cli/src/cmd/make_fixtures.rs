@@ -1,6 +1,6 @@
 //! `ride make-fixtures`: the SYNTHETIC Stevens ratings (seeded) and their fitted parameters.
 
-use crate::output::write_atomic;
+use crate::outputs::Outputs;
 use anyhow::Result;
 use std::path::PathBuf;
 
@@ -29,8 +29,11 @@ pub fn run(a: Args) -> Result<()> {
     use ride_psycho::stevens::{fit, params_to_csv, parse_ratings};
     let ratings = ride_psycho::synthetic::ratings_csv(a.seed);
     let params = params_to_csv(&fit(&parse_ratings(&ratings)?)?);
-    write_atomic(&a.out.join("synthetic-ratings.csv"), &ratings)?;
-    write_atomic(&a.out.join("synthetic-params.csv"), &params)?;
+    // both files or neither
+    let mut o = Outputs::new();
+    o.add(&a.out.join("synthetic-ratings.csv"), ratings.as_bytes())?;
+    o.add(&a.out.join("synthetic-params.csv"), params.as_bytes())?;
+    o.commit()?;
     eprintln!(
         "wrote SYNTHETIC ratings (seed {}) and their fitted parameters to {}",
         a.seed,

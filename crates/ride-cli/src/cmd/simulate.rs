@@ -4,9 +4,8 @@
 //! bands of `--stevens` keep the seat acceleration alone, and the plot a decimated copy).
 
 use super::simulate_summary::{Lift, SimReport, Summary, band_dci};
-use crate::atomic::AtomicWriter;
 use crate::cli::{Format, ModelArgs, OutArgs, formats, usage};
-use crate::output::write_atomic;
+use crate::outputs::{Outputs, StagedWriter};
 use anyhow::Result;
 use ride::simulate::{Profile, SimSettings, prepare, stream};
 use ride::table::{Figure, Plot, Scale, Series, format_number};
@@ -42,7 +41,7 @@ pub struct Args {
 
 /// Where the CSV goes: a file put in place at the end, or stdout.
 enum Sink {
-    File(csv::Writer<AtomicWriter>),
+    File(csv::Writer<StagedWriter>),
     Stdout(csv::Writer<std::io::StdoutLock<'static>>),
     None,
 }
@@ -75,8 +74,11 @@ pub fn run(a: Args) -> Result<()> {
     })?;
     let mut sum = Summary::new(&run, 1.0 / a.dt, a.stevens.is_some())?;
     let mut sink = match (a.format, &a.out.output) {
-        (Format::Csv, Some(p)) => Sink::File(csv::Writer::from_writer(AtomicWriter::create(p)?)),
-        (Format::Csv, None) => Sink::Stdout(csv::Writer::from_writer(std::io::stdout().lock())),
+        // `-` streams to stdout too: a long run is not held in memory
+        (Format::Csv, Some(p)) if p.as_os_str() != "-" => {
+            Sink::File(csv::Writer::from_writer(StagedWriter::create(p)?))
+        }
+        (Format::Csv, _) => Sink::Stdout(csv::Writer::from_writer(std::io::stdout().lock())),
         _ => Sink::None,
     };
     let mut header = vec!["time_s".to_string()];
@@ -154,17 +156,19 @@ pub fn run(a: Args) -> Result<()> {
         ]
         .into(),
     };
-    // everything is computed: the plot, then the CSV put in place, or the summary
+    // everything is computed: the plot and the CSV (or the summary) are committed together
+    let mut o = Outputs::new();
     if let (Some(p), Some(f)) = (&a.out.plot, &plot) {
-        write_atomic(p, &crate::plot::render(f))?;
+        o.add(p, crate::plot::render(f).as_bytes())?;
     }
     match sink {
         Sink::File(w) => {
-            w.into_inner().map_err(|e| anyhow::anyhow!("cannot write the output: {e}"))?.finish()
+            o.add_writer(
+                w.into_inner().map_err(|e| anyhow::anyhow!("cannot write the output: {e}"))?,
+            )?;
         }
-        Sink::Stdout(mut w) => Ok(w.flush()?),
-        Sink::None => {
-            crate::output::emit(a.out.output.as_deref(), &crate::output::json_text(&report)?)
-        }
+        Sink::Stdout(mut w) => w.flush()?,
+        Sink::None => o.add_text(a.out.output.as_deref(), &crate::output::json_text(&report)?)?,
     }
+    o.commit()
 }

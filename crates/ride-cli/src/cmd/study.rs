@@ -2,7 +2,8 @@
 //! compared.
 
 use crate::cli::{ALL_FORMATS, Format, OutArgs, formats};
-use crate::output::{Cell, Report, Rows, json_text, write_atomic};
+use crate::output::{Cell, Report, Rows, json_text};
+use crate::outputs::Outputs;
 use anyhow::Result;
 use ride::study::{Study, VariantResult};
 use ride::table::{Figure, Plot, Scale, Series, Table};
@@ -140,6 +141,11 @@ pub fn run(a: Args) -> Result<()> {
     use std::io::IsTerminal;
     use std::sync::atomic::{AtomicBool, Ordering};
     let st = Study::read(&a.study)?;
+    crate::cli::check_work(
+        &a.study.display().to_string(),
+        st.variants.len(),
+        st.settings.grid.freqs().len(),
+    )?;
     let bar = progress(st.variants.len());
     let start = std::time::Instant::now();
     let tty = std::io::stderr().is_terminal();
@@ -180,20 +186,17 @@ pub fn run(a: Args) -> Result<()> {
     };
     let summary_text = json_text(&summary)?;
     let report = StudyReport { summary, results, freqs: st.settings.grid.freqs().to_vec() };
-    // everything is rendered first: write the summary, then the table and the plot
-    crate::output::render(a.format, &report)?;
     // two outputs, one stdout: the summary takes it unless --summary names a file; the
-    // per-frequency results take --out, or stdout when the summary went to its file
-    match &a.summary {
-        Some(p) => write_atomic(p, &summary_text)?,
-        None => crate::output::emit(None, &summary_text)?,
-    }
+    // per-frequency results take --out, or stdout when the summary went to its file. All are
+    // committed together.
+    let mut o = Outputs::new();
+    o.add_text(a.summary.as_deref(), &summary_text)?;
     if a.out.output.is_none() && a.summary.is_none() {
-        if a.out.plot.is_some() {
-            a.out.write_plot(&report)?;
-        }
+        a.out.stage_plot(&mut o, &report)?;
+        o.commit()?;
         eprintln!("per-frequency results not written: give --out FILE (or --summary FILE)");
         return Ok(());
     }
-    a.out.write(a.format, &report)
+    a.out.stage(&mut o, a.format, &report)?;
+    o.commit()
 }
