@@ -1088,3 +1088,22 @@ fn class6_work_and_input_are_bounded() {
         fails(&["frf", "/dev/zero"], &["/dev/zero", "larger than 512 MiB"]);
     }
 }
+
+/// Issue 14, classes 7 and 8: values outside the physical range are refused with the range, and
+/// numbers are printed as typed (1e308, not 309 digits); the phase of a weighting survives
+/// underflow.
+#[test]
+fn class7_parameters_outside_the_physical_range_are_refused() {
+    fails(
+        &["modes", FV, "--set", "front.tyre_stiffness=1e20"],
+        &["front.tyre_stiffness = 1e20", "at most 1e12 N/m"],
+    );
+    fails(&["frf", FV, "--set", "front.damping=1e308"], &["front.damping = 1e308", "1e9 N·s/m"]);
+    fails(&["modes", FV, "--set", "seat.x=1e6"], &["seat.x = 1000000", "1e3 m"]);
+    fails(
+        &["decompose", "0.01", "0.02", "0.03", "0.04", "--track", "1e300", "--wheelbase", "2.7"],
+        &["track = 1e300", "at most 1000 m"],
+    );
+    let w = ok(&["iso2631", "weighting", "--curve", "Wk", "--freqs", "1e-170"]);
+    assert_eq!(w.lines().nth(1), Some("1e-170,0,180"), "{w}");
+}

@@ -62,7 +62,7 @@ pub use ride_solver::{C64, Matrix};
 #[non_exhaustive]
 pub enum ModelError {
     /// A parameter is out of its physical range.
-    #[error("{key} = {value}: expected {expected}")]
+    #[error("{key} = {}: expected {expected}", ride_solver::display_number(*.value))]
     InvalidParameter {
         /// Dotted key path, as in the vehicle file (`seat.mass`).
         key: String,
@@ -97,10 +97,46 @@ pub const GRAVITY: f64 = 9.81;
 /// Result type of this crate.
 pub type Result<T> = std::result::Result<T, ModelError>;
 
-/// Checks that `value` is finite and strictly positive.
+/// The physical range of a parameter by its unit: the largest magnitude accepted. Beyond these a
+/// value is a typing error (1e20 N/m is stiffer than any steel part of a car by eight orders),
+/// and the eigen-solver can no longer resolve the model's other modes beside it.
+pub const PHYSICAL_MAX: [(&str, f64); 7] = [
+    ("N/m", 1e12),
+    ("N·m/rad", 1e12),
+    ("N·s/m", 1e9),
+    ("N·m·s/rad", 1e9),
+    ("kg·m²", 1e9),
+    ("kg", 1e7),
+    ("m", 1e3),
+];
+
+/// The largest magnitude accepted for a parameter in `unit` ([`PHYSICAL_MAX`]).
+fn physical_max(unit: &str) -> f64 {
+    let u = unit.split_whitespace().next().unwrap_or("");
+    PHYSICAL_MAX.iter().find(|(name, _)| *name == u).map_or(f64::INFINITY, |(_, m)| *m)
+}
+
+/// `value` within the physical range of `unit`, or the error saying the range.
+fn in_range(key: &str, value: f64, unit: &str) -> Result<f64> {
+    let max = physical_max(unit);
+    if value.abs() <= max {
+        Ok(value)
+    } else {
+        let u = unit.split_whitespace().next().unwrap_or("");
+        Err(ModelError::InvalidParameter {
+            key: key.into(),
+            value,
+            expected: format!(
+                "a magnitude of at most {max:e} {u} (the toolkit's physical range, docs/reliability.md)"
+            ),
+        })
+    }
+}
+
+/// Checks that `value` is finite, strictly positive and in its physical range.
 pub(crate) fn positive(key: &str, value: f64, unit: &str) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
-        Ok(value)
+        in_range(key, value, unit)
     } else {
         Err(ModelError::InvalidParameter {
             key: key.into(),
@@ -110,10 +146,10 @@ pub(crate) fn positive(key: &str, value: f64, unit: &str) -> Result<f64> {
     }
 }
 
-/// Checks that `value` is finite and non-negative.
+/// Checks that `value` is finite, non-negative and in its physical range.
 pub(crate) fn non_negative(key: &str, value: f64, unit: &str) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
-        Ok(value)
+        in_range(key, value, unit)
     } else {
         Err(ModelError::InvalidParameter {
             key: key.into(),
@@ -123,10 +159,10 @@ pub(crate) fn non_negative(key: &str, value: f64, unit: &str) -> Result<f64> {
     }
 }
 
-/// Checks that `value` is finite.
+/// Checks that `value` is finite and in its physical range.
 pub(crate) fn finite(key: &str, value: f64, unit: &str) -> Result<f64> {
     if value.is_finite() {
-        Ok(value)
+        in_range(key, value, unit)
     } else {
         Err(ModelError::InvalidParameter {
             key: key.into(),

@@ -79,6 +79,16 @@ impl ModalAnalysis {
 pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     let fo = first_order(sys)?;
     let evd = eigen(&fo.a).map_err(|e| ModelError::Modal(e.to_string()))?;
+    // a passive system (M > 0, C ≥ 0, K ≥ 0) cannot have a growing mode: a root with Re λ > 0
+    // beyond rounding means the numbers are wrong, not the car unstable
+    let scale = evd.values().iter().fold(0.0_f64, |s, l| s.max(l.norm()));
+    if let Some(l) = evd.values().iter().find(|l| l.re > 1e-9 * scale) {
+        return Err(ModelError::Modal(format!(
+            "a root λ = {:.6e}{:+.6e}i has a positive real part, impossible for a passive system: \
+             the parameters span too many orders of magnitude for the eigen-solver",
+            l.re, l.im
+        )));
+    }
     Ok(classify(sys, &fo.q, &fo.r, &evd))
 }
 

@@ -165,9 +165,38 @@ impl Weighting {
         self.response(freq_hz).norm()
     }
 
-    /// arg W(f), degrees.
+    /// arg W(f), degrees in (−180, 180]: the sum of each stage's phase, each from real
+    /// arithmetic, so that it stays right where |W| underflows (at 1e-170 Hz the high-pass gives
+    /// 180°, though |W| is 0 in f64).
     pub fn phase_deg(self, freq_hz: f64) -> f64 {
-        self.response(freq_hz).arg().to_degrees()
+        let p = self.parameters();
+        let w = 2.0 * PI * freq_hz;
+        // arg(s² + s·ωc/q + ωc²) at s = jω
+        let quad = |fc: f64, q: f64| {
+            let wc = 2.0 * PI * fc;
+            (w * wc / q).atan2(wc * wc - w * w)
+        };
+        let mut phase = PI - quad(p.f1, FRAC_1_SQRT_2);
+        if p.f2.is_finite() {
+            phase -= quad(p.f2, FRAC_1_SQRT_2);
+        }
+        if p.f4.is_finite() {
+            if p.f3.is_finite() {
+                phase += (w / (2.0 * PI * p.f3)).atan();
+            }
+            phase -= quad(p.f4, p.q4);
+        }
+        if p.f5.is_finite() {
+            phase += quad(p.f5, p.q5) - quad(p.f6, p.q6);
+        }
+        // into (−180°, 180°]
+        let mut deg = phase.to_degrees() % 360.0;
+        if deg > 180.0 {
+            deg -= 360.0;
+        } else if deg <= -180.0 {
+            deg += 360.0;
+        }
+        deg
     }
 }
 

@@ -184,3 +184,29 @@ fn time_domain_evaluation_of_a_steady_sine_and_of_a_shock() {
     let r = running_rms(&x, fs, 1.0, Integration::Exponential).unwrap();
     assert!((r[n - 1] / (amp / 2f64.sqrt()) - 1.0).abs() < 0.02);
 }
+
+/// Issue 14, class 7: the phase from stage sums agrees with arg W(f) of the complex product
+/// where that is representable, and keeps the high-pass's 180° where |W| underflows.
+#[test]
+fn phase_is_the_argument_of_the_response_and_survives_underflow() {
+    let all = [
+        Weighting::Wk,
+        Weighting::Wd,
+        Weighting::Wf,
+        Weighting::Wc,
+        Weighting::We,
+        Weighting::Wj,
+        Weighting::Wb,
+    ];
+    for w in all {
+        for k in 0..=400 {
+            let f = 10f64.powf(-3.0 + 6.0 * k as f64 / 400.0);
+            let (a, b) = (w.phase_deg(f), w.response(f).arg().to_degrees());
+            let d = (a - b).rem_euclid(360.0);
+            assert!(d.min(360.0 - d) < 1e-9, "{} at {f} Hz: {a} vs {b}", w.name());
+        }
+        // f → 0: the two-pole high-pass leads by 180°; the complex product has underflowed
+        assert!(w.magnitude(1e-170) < 1e-300);
+        assert!((w.phase_deg(1e-170) - 180.0).abs() < 1e-9, "{}", w.name());
+    }
+}

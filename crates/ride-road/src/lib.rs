@@ -40,7 +40,7 @@ pub use pattern::Pattern;
 #[non_exhaustive]
 pub enum RoadError {
     /// A geometric or road parameter is out of range.
-    #[error("{name} = {value}: expected {expected}")]
+    #[error("{name} = {}: expected {expected}", ride_solver::display_number(*.value))]
     Invalid {
         /// The parameter (`track`, `speed`, …).
         name: String,

@@ -57,14 +57,26 @@ pub struct ComplexDecomposition {
     pub residual_norm: f64,
 }
 
+/// The largest track or wheelbase accepted, m.
+pub const MAX_LENGTH: f64 = 1000.0;
+
 impl WheelMap {
     /// The map for track `track` (a) and wheelbase `wheelbase` (b), both in m.
     ///
     /// # Errors
     /// [`crate::RoadError::Invalid`] unless both are finite and > 0.
     pub fn new(track: f64, wheelbase: f64) -> Result<Self> {
-        positive("track", track, "m")?;
-        positive("wheelbase", wheelbase, "m")?;
+        for (name, v) in [("track", track), ("wheelbase", wheelbase)] {
+            positive(name, v, "m")?;
+            // a car's track and wheelbase are metres; 1e300 would leave the SVD nothing to resolve
+            if v > MAX_LENGTH {
+                return Err(crate::RoadError::Invalid {
+                    name: name.into(),
+                    value: v,
+                    expected: format!("at most {MAX_LENGTH} m (a vehicle's dimension)"),
+                });
+            }
+        }
         // column j is the sign pattern of motion j scaled by its lever arm: 1, b/2, a/2
         let arms = [1.0, wheelbase / 2.0, track / 2.0];
         let a = Matrix::from_fn(4, 3, |i, j| Pattern::MOTIONS[j].wheels()[i] * arms[j]);

@@ -70,6 +70,18 @@ pub enum SolveError {
         /// The tolerance it was compared against, 1024·n·ε·max|D_ij|.
         tolerance: f64,
     },
+    /// A decomposition does not reproduce its matrix to the stated tolerance.
+    #[error(
+        "the {what} is inaccurate (relative residual {residual:.3e}, tolerance {tolerance:.0e})"
+    )]
+    Inaccurate {
+        /// Which decomposition.
+        what: &'static str,
+        /// Its largest relative residual.
+        residual: f64,
+        /// The tolerance.
+        tolerance: f64,
+    },
     /// The matrix has no columns of full rank for a least-squares problem.
     #[error("the least-squares matrix is rank-deficient (|R_{index}{index}| = {value:.3e})")]
     RankDeficient {
@@ -108,6 +120,16 @@ fn check_finite_r(what: &'static str, m: &Matrix<f64>) -> Result<()> {
     match m.data().iter().position(|z| !z.is_finite()) {
         None => Ok(()),
         Some(p) => Err(SolveError::NonFinite { what, row: p / m.ncols(), col: p % m.ncols() }),
+    }
+}
+
+/// A number as a user types it, for messages and tables: the shortest round-trip form in
+/// 1e-5 ≤ |v| < 1e15 (and 0), scientific beyond (`1e308`, not 309 digits).
+pub fn display_number(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-5..1e15).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
     }
 }
 
@@ -175,8 +197,33 @@ pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
     let n = a.nrows();
     let values: Vec<C64> = (0..n).map(|k| s[k]).collect();
     let vectors = Matrix::from_fn(n, n, |i, j| u[(i, j)]);
+    // every pair must satisfy A·v = λ·v to near working precision relative to ‖A‖·‖v‖
+    let norm_a =
+        (0..n).map(|i| (0..n).map(|j| a[(i, j)].abs()).sum::<f64>()).fold(0.0_f64, f64::max);
+    let mut worst = 0.0_f64;
+    for k in 0..n {
+        let vnorm = (0..n).map(|i| vectors[(i, k)].norm()).fold(0.0_f64, f64::max);
+        let r = (0..n)
+            .map(|i| {
+                let av: C64 = (0..n).map(|j| vectors[(j, k)] * a[(i, j)]).sum();
+                (av - values[k] * vectors[(i, k)]).norm()
+            })
+            .fold(0.0_f64, f64::max);
+        worst = worst.max(r / (norm_a * vnorm).max(f64::MIN_POSITIVE));
+    }
+    if worst.is_nan() || worst > EIGEN_RESIDUAL_TOL {
+        return Err(SolveError::Inaccurate {
+            what: "eigen-decomposition",
+            residual: worst,
+            tolerance: EIGEN_RESIDUAL_TOL,
+        });
+    }
     Ok(Eigen { values, vectors })
 }
+
+/// The largest relative residual ‖A·v − λ·v‖/(‖A‖·‖v‖) an eigenpair may have: far above the
+/// 1e-15 a well-scaled 30-state model gives, far below what a result would need to be wrong.
+pub const EIGEN_RESIDUAL_TOL: f64 = 1e-9;
 
 /// Moore-Penrose pseudo-inverse of a real matrix, by thin SVD.
 ///

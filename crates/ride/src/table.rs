@@ -60,7 +60,7 @@ impl Table {
 /// reads back to the same f64, in plain notation between 1e-5 and 1e15 and in scientific
 /// notation outside.
 pub fn format_number(v: f64) -> String {
-    if v == 0.0 || (1e-5..1e15).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
+    ride_solver::display_number(v)
 }
 
 /// Axis scale.
