@@ -1107,3 +1107,30 @@ fn class7_parameters_outside_the_physical_range_are_refused() {
     let w = ok(&["iso2631", "weighting", "--curve", "Wk", "--freqs", "1e-170"]);
     assert_eq!(w.lines().nth(1), Some("1e-170,0,180"), "{w}");
 }
+
+/// Issue 14, class 8: errors name the right thing, and a file that is not TOML is not echoed.
+#[test]
+fn class8_errors_name_the_key_and_echo_nothing() {
+    let d = tempfile::tempdir().unwrap();
+    let secret = d.path().join("secret.txt");
+    std::fs::write(&secret, "root:x:0:0:secret-line\n").unwrap();
+    let o = ride(&["study", secret.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err.contains("line 1, column 5") && err.contains("not valid TOML"), "{err}");
+    assert!(!err.contains("secret-line"), "the file's text was echoed: {err}");
+    fails(&["frf", secret.to_str().unwrap()], &["not valid TOML"]);
+    fails(
+        &["random-road", FV, "--speed", "20", "--gd-n0", "1e308"],
+        &["--gd-n0", "gd_n0 = 1e308", "at most 1 m³"],
+    );
+    // a study's own keys are named as keys of its file, not as flags
+    let st = d.path().join("study.toml");
+    let text = std::fs::read_to_string(root().join("fixtures/studies/seat-variants.toml"))
+        .unwrap()
+        .replace("velocity = 0.05", "velocity = -1.0")
+        .replace("../vehicles/", &format!("{}/fixtures/vehicles/", root().display()))
+        .replace("../stevens/", &format!("{}/fixtures/stevens/", root().display()));
+    std::fs::write(&st, text).unwrap();
+    fails(&["study", st.to_str().unwrap()], &["study.toml: study.velocity = -1"]);
+}

@@ -94,6 +94,21 @@ impl Iso8608 {
     /// [`RoadError::Band`] unless n_min < n_max.
     pub fn new(gd_n0: f64, waviness: f64, n_min: f64, n_max: f64) -> Result<Self> {
         positive("gd_n0", gd_n0, "m³")?;
+        // ISO 8608's roughest class, H, ends at 0.065 m³; 1 m³ is a road no car drives on
+        if gd_n0 > 1.0 {
+            return Err(RoadError::Invalid {
+                name: "gd_n0".into(),
+                value: gd_n0,
+                expected: "at most 1 m³ (ISO 8608's class H ends at 0.065 m³)".into(),
+            });
+        }
+        if !(0.0..=6.0).contains(&waviness) {
+            return Err(RoadError::Invalid {
+                name: "waviness".into(),
+                value: waviness,
+                expected: "0 ≤ w ≤ 6 (ISO 8608: w = 2; measured roads 1.5–3.5)".into(),
+            });
+        }
         positive("n_min", n_min, "cycles/m")?;
         positive("n_max", n_max, "cycles/m")?;
         if !waviness.is_finite() {

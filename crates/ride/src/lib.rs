@@ -92,3 +92,18 @@ pub(crate) fn read_text(path: &std::path::Path) -> Result<String> {
     }
     Ok(text)
 }
+
+/// A TOML syntax error as `line L, column C: <what>`, without echoing the file's text (a file
+/// that is not TOML at all, say `/etc/passwd`, is not printed back).
+pub(crate) fn toml_error(text: &str, e: &toml::de::Error) -> String {
+    let msg = e.message().trim_end().replace('\n', "; ");
+    match e.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            format!("line {line}, column {col}: {msg} (not valid TOML)")
+        }
+        None => format!("{msg} (not valid TOML)"),
+    }
+}

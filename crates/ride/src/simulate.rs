@@ -37,8 +37,15 @@ impl Profile {
     /// [`Error::File`] naming the file and line or column for a missing column, a cell that is
     /// not a finite number, fewer than two points, or a distance that does not increase.
     pub fn read(path: &Path) -> Result<Self> {
+        Self::parse(&crate::read_text(path)?, path)
+    }
+
+    /// Parses profile CSV text, as [`Profile::read`]; `path` names it in errors.
+    ///
+    /// # Errors
+    /// As [`Profile::read`].
+    pub fn parse(text: &str, path: &Path) -> Result<Self> {
         let err = |m: String| Error::File { path: path.into(), message: m };
-        let text = crate::read_text(path)?;
         let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
         let h = rdr.headers().map_err(|e| err(e.to_string()))?.clone();
         let col = |n: &str| h.iter().position(|x| x == n);

@@ -265,7 +265,7 @@ impl Study {
 fn parse_file(path: &Path) -> Result<StudyFile> {
     let text = crate::read_text(path)?;
     let table: toml::Table =
-        toml::from_str(&text).map_err(|e| study_err(path, e.to_string().trim_end()))?;
+        toml::from_str(&text).map_err(|e| study_err(path, crate::toml_error(&text, &e)))?;
     serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
         let p = e.path().to_string();
         let inner = e.into_inner().to_string();

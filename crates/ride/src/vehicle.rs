@@ -187,10 +187,8 @@ impl VehicleDoc {
     /// # Errors
     /// [`Error::File`] if the text is not TOML.
     pub fn parse(text: &str, path: &Path) -> Result<Self> {
-        let table: toml::Table = toml::from_str(text).map_err(|e| Error::File {
-            path: path.into(),
-            message: e.to_string().trim_end().into(),
-        })?;
+        let table: toml::Table = toml::from_str(text)
+            .map_err(|e| Error::File { path: path.into(), message: crate::toml_error(text, &e) })?;
         Ok(Self { path: path.into(), table })
     }
 
