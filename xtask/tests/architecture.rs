@@ -1,5 +1,6 @@
 //! The invariants of `docs/architecture.md`, checked on the workspace's manifests and sources:
 //! each test fails if the invariant it names is broken.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use std::path::{Path, PathBuf};
 

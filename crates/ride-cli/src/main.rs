@@ -13,7 +13,27 @@ mod plot;
 
 use clap::Parser;
 
+/// A panic is a bug in `ride`, never the answer to bad input: say so briefly, with what to report.
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        let at =
+            info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        eprintln!(
+            "error: internal error in ride {} (a bug, not your input's fault): {what}{at}\n\
+             Please report it with the command line and the input files.",
+            env!("CARGO_PKG_VERSION")
+        );
+    }));
+}
+
 fn main() {
+    install_panic_hook();
     // clap prints usage errors and exits 2 (help and version exit 0)
     let cli = cli::Cli::parse();
     outputs::install_signal_cleanup();

@@ -9,6 +9,7 @@
 //!
 //! Each case must exit with its code, without a panic, with every substring on stderr, and must
 //! leave the working directory exactly as it found it: no output created, none changed.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -109,7 +110,7 @@ fn run_case(case: &Path) -> Vec<String> {
     if o.status.code() != Some(code) {
         bad.push(format!("{name}: exit {:?}, expected {code}: {err}", o.status.code()));
     }
-    if err.contains("panicked") {
+    if err.contains("panicked") || err.contains("internal error") {
         bad.push(format!("{name}: panic: {err}"));
     }
     if code != 0 && err.trim().is_empty() {

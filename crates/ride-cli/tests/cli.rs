@@ -1,4 +1,5 @@
 //! End-to-end tests of the `ride` binary: outputs and error messages on bad input.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -28,7 +29,7 @@ fn fails(args: &[&str], needles: &[&str]) {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success(), "ride {args:?} should fail");
     assert!(matches!(o.status.code(), Some(1 | 2)), "exit code {:?}: {err}", o.status.code());
-    assert!(!err.contains("panicked"), "panic: {err}");
+    assert!(!err.contains("panicked") && !err.contains("internal error"), "panic: {err}");
     for n in needles {
         assert!(err.contains(n), "ride {args:?}: `{n}` not in {err}");
     }

@@ -1,7 +1,7 @@
 //! Output guarantees (issue 14, classes 2–5 and 8; `docs/reliability.md`, "Outputs"): special
 //! files are written into, existing files keep their protection, a failed run writes none of its
 //! outputs, signals leave no temporaries, `-` is stdout.
-
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 #![cfg(unix)]
 
 use std::os::unix::fs::{MetadataExt, PermissionsExt};

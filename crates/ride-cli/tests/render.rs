@@ -4,6 +4,7 @@
 //! The glyphs are laid out with a real font (DejaVu Sans, the default sans-serif of most Linux
 //! desktops and one of the widest), so this measures what the plot writer only estimates. The
 //! PNGs are kept in `target/render/` for a look.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -2,6 +2,7 @@
 //! call (assemble D(ω) and B(ω) into reused buffers, solve), for the quarter car and the full
 //! vehicle, in the condensed and the explicit Maxwell forms.
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ride_model::{FullVehicleParams, Harmonic, MaxwellForm, QuarterCarParams};

@@ -16,6 +16,7 @@
 //! - Body roll equation: the mount part of the β coefficient has the same sign error as its
 //!   partner above, and in the α coefficient `+ (c_fs3 − c_fs4)` must read `− (c_fs3 − c_fs4)`
 //!   (invisible with four equal mounts).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride_model::{Axle, FullVehicleParams, Matrix, MaxwellForm};
 

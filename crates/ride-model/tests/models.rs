@@ -1,5 +1,6 @@
 //! Behaviour of the quarter-car and full-vehicle models: the two Maxwell forms, limits,
 //! symmetry, reciprocity, modes and calibration.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use proptest::prelude::*;
 use ride_model::*;

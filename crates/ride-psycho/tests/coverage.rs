@@ -6,6 +6,7 @@
 //! intervals cover the truth in 90–99 % of the groups for both p and χ (the binomial sd of a
 //! 95 % coverage over 400 groups is 1.1 %); pooled OLS, which treats the 56 ratings as
 //! independent, covers p far less often.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

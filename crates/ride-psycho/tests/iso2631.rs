@@ -1,5 +1,6 @@
 //! ISO 2631-1 weightings against ISO 8041-1 Annex B, their asymptotes, and the metrics against
 //! closed forms.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride_psycho::iso2631::*;
 use std::f64::consts::PI;

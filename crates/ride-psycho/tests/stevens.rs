@@ -1,4 +1,5 @@
 //! Stevens power-law fitting: exact recovery, invariances, the synthetic fixture, bad files.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use proptest::prelude::*;
 use ride_psycho::stevens::*;

@@ -1,5 +1,6 @@
 //! The wheel map, its pseudo-inverse and residual; ISO 8608 spectra; generated profiles.
 #![allow(clippy::needless_range_loop)] // matrix entries read best with indices
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;

@@ -1,6 +1,7 @@
 //! Times one dense complex solve at the sizes of the quarter car (n = 3) and the full vehicle
 //! (n = 10), through the allocation-free sweep path and through faer's convenience API.
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ride_solver::{C64, Matrix, SweepSolver};

@@ -1,6 +1,7 @@
 //! Property tests of the dense solver: residuals, agreement with an independent elimination,
 //! singular detection, pseudo-inverse identities and least squares.
 #![allow(clippy::needless_range_loop)] // the reference elimination reads best with indices
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use proptest::prelude::*;
 use ride_solver::{C64, Matrix, SolveError, SweepSolver, least_squares, pseudo_inverse, solve};

@@ -1,6 +1,7 @@
 //! The hot paths users run: frequency sweeps of the full vehicle (parallel over frequencies), the
 //! prediction pipeline, and parameter sweeps (parallel over values).
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ride::grid::{FrequencyGrid, Spacing};

@@ -1,6 +1,7 @@
 //! `ride::optimize` against brute force on the Maxwell quarter car (Table 2) on a class C road at
 //! 20 m/s: an optimum on an active constraint, an optimum on a bound, an infeasible problem, and
 //! the trade-off front against a dense grid of designs.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride::optimize::{Constraint, Evaluator, FreeKey, Problem, optimize, pareto};
 use ride::random_road::RoadSettings;

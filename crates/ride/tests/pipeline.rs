@@ -1,4 +1,5 @@
 //! The prediction pipeline: exact power law, decomposition against a hand composition, studies.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride::grid::FrequencyGrid;
 use ride::pipeline::{Settings, pattern, predict_patterns, predict_spectrum};

@@ -1,5 +1,6 @@
 //! Seat response to ISO 8608 random roads: grid convergence, the track bounds and an
 //! independent composition of the single-wheel responses.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride::random_road::{DEFAULT_POINTS, RoadSettings, road_response, third_octave_rms};
 use ride::vehicle::{Vehicle, VehicleDoc};

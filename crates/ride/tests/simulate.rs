@@ -1,5 +1,6 @@
 //! The time domain against the frequency domain (steady state of a sinusoidal profile), and
 //! against itself (halving the step).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride::grid::FrequencyGrid;
 use ride::simulate::{Profile, SimSettings, simulate};
