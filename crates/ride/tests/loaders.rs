@@ -71,20 +71,18 @@ proptest! {
     #[test]
     fn arbitrary_text_is_a_clean_error_for_every_loader(text in ".{0,400}") {
         check_vehicle(&text);
-        if let Ok(r) = parse_ratings(&text) {
-            if let Ok(fits) = fit(&r) {
+        if let Ok(r) = parse_ratings(&text)
+            && let Ok(fits) = fit(&r) {
                 prop_assert!(fits.iter().all(|f| f.p.is_finite() && f.chi.is_finite()));
             }
-        }
-        if let Ok(p) = parse_params(&text) {
-            if let Ok(m) = StevensModel::new(&p) {
+        if let Ok(p) = parse_params(&text)
+            && let Ok(m) = StevensModel::new(&p) {
                 for motion in Motion::ALL {
                     if let Ok(d) = m.predict(motion, 4.0, 0.5, true) {
                         prop_assert!(d.raw.is_finite());
                     }
                 }
             }
-        }
         if let Ok(p) = Profile::parse(&text, Path::new("p.csv")) {
             prop_assert!(p.at(false, 0.5).is_finite() && p.at(true, 0.5).is_finite());
         }
@@ -103,11 +101,10 @@ proptest! {
             ratings.push_str(&format!("{m},{a},{b},{c}\n"));
             params.push_str(&format!("{m},{a},{b},{c}\n"));
         }
-        if let Ok(r) = parse_ratings(&ratings) {
-            if let Ok(fits) = fit(&r) {
+        if let Ok(r) = parse_ratings(&ratings)
+            && let Ok(fits) = fit(&r) {
                 prop_assert!(fits.iter().all(|f| f.p.is_finite() && f.chi.is_finite()));
             }
-        }
         if let Ok(p) = parse_params(&params) {
             prop_assert!(p.iter().all(|f| f.chi > 0.0 && f.chi <= 5.0 && f.p > 0.0));
             if let Ok(m) = StevensModel::new(&p) {
