@@ -109,6 +109,11 @@ pub type Result<T> = std::result::Result<T, SolveError>;
 /// vehicle systems stay above 1e-6 of their largest entry even at resonance.
 const PIVOT_FACTOR: f64 = 1024.0;
 
+/// The largest pivot growth max|U_ij|/max|D_ij| a sweep solve accepts. LU with partial pivoting
+/// has a backward error of about n·ε·growth·‖D‖, so this bounds every solve's relative residual
+/// near 1e-9 at n = 14; the models' matrices grow by under 10.
+pub const GROWTH_MAX: f64 = 1e6;
+
 pub(crate) fn check_finite_c(what: &'static str, m: &Matrix<C64>) -> Result<()> {
     match m.data().iter().position(|z| !(z.re.is_finite() && z.im.is_finite())) {
         None => Ok(()),

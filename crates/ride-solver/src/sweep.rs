@@ -66,7 +66,9 @@ impl SweepSolver {
     /// [`SolveError::Shape`] when `d`, `f` or `x` do not have the sizes given to
     /// [`SweepSolver::new`], [`SolveError::NonFinite`] for NaN or infinite input and
     /// [`SolveError::Singular`] when the smallest pivot of the LU factor is below
-    /// `1024·n·ε·max|D_ij|`. `x` is unspecified after an error.
+    /// `1024·n·ε·max|D_ij|`, [`SolveError::Inaccurate`] when the LU factor's growth exceeds
+    /// [`crate::GROWTH_MAX`] (its backward error would exceed ≈ 1e-9). `x` is unspecified after
+    /// an error.
     pub fn solve_into(
         &mut self,
         d: &Matrix<C64>,
@@ -124,6 +126,22 @@ impl SweepSolver {
         // NaN pivots fail the comparison and count as singular too
         if n > 0 && (min_pivot.is_nan() || min_pivot <= tolerance) {
             return Err(SolveError::Singular { n, min_pivot, tolerance });
+        }
+        // the backward error of LU with partial pivoting is bounded by ≈ n·ε·ρ·‖D‖, with ρ the
+        // growth max|U_ij|/max|D_ij|: bounding ρ bounds every solve's relative residual
+        let mut umax = 0.0_f64;
+        for j in 0..n {
+            for v in &self.lu.col_as_slice(j)[..=j] {
+                umax = umax.max(v.re.abs().max(v.im.abs()));
+            }
+        }
+        let growth = umax / dmax.max(f64::MIN_POSITIVE);
+        if growth.is_nan() || growth > crate::GROWTH_MAX {
+            return Err(SolveError::Inaccurate {
+                what: "LU factorisation (pivot growth max|U|/max|D|)",
+                residual: growth,
+                tolerance: crate::GROWTH_MAX,
+            });
         }
         let stack = MemStack::new(&mut self.mem);
         solve::solve_in_place_with_conj(

@@ -196,3 +196,40 @@ fn eigenvalues_of_companion_matrix() {
     assert!((v[1] - C64::new(-z * w, wd)).norm() < 1e-12);
     assert!((v[0] - C64::new(-z * w, -wd)).norm() < 1e-12);
 }
+
+/// Wilkinson's matrix (1 on the diagonal, −1 below it, 1 in the last column) makes partial
+/// pivoting grow by exactly 2^(n−1) (Wilkinson, 1961): at n = 22 that is 2.1e6, over
+/// `GROWTH_MAX`, so the solve is refused; at n = 10 (growth 512) it is solved to 1e-12.
+#[test]
+fn pivot_growth_beyond_the_bound_is_refused() {
+    let wilkinson = |n: usize| {
+        Matrix::from_fn(n, n, |i, j| {
+            let v = if i == j || j == n - 1 {
+                1.0
+            } else if i > j {
+                -1.0
+            } else {
+                0.0
+            };
+            C64::new(v, 0.0)
+        })
+    };
+    for (n, refused) in [(10, false), (22, true)] {
+        let d = wilkinson(n);
+        let f = Matrix::from_fn(n, 1, |i, _| C64::new(1.0 + i as f64, 0.0));
+        let mut x = Matrix::zeros(n, 1);
+        let r = SweepSolver::new(n, 1).solve_into(&d, &f, &mut x);
+        match (r, refused) {
+            (Err(SolveError::Inaccurate { residual, .. }), true) => {
+                assert!((residual - 2f64.powi(n as i32 - 1)).abs() < 1e-6 * residual);
+            }
+            (Ok(()), false) => {
+                for i in 0..n {
+                    let di: C64 = (0..n).map(|j| d[(i, j)] * x[(j, 0)]).sum();
+                    assert!((di - f[(i, 0)]).norm() < 1e-12 * (1.0 + i as f64));
+                }
+            }
+            (other, _) => panic!("n = {n}: {other:?}"),
+        }
+    }
+}
