@@ -1084,6 +1084,14 @@ fn class6_work_and_input_are_bounded() {
         .unwrap();
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("limit of 1.000e1"));
+    // a plot shows what a screen can: 10⁵ frequencies of 10 DOFs draw in well under 1 MB (the
+    // plot writer keeps each pixel column's extremes; it wrote 119 MB at 10⁶ points before)
+    let d = tempfile::tempdir().unwrap();
+    let (csv, svg) = (d.path().join("f.csv"), d.path().join("f.svg"));
+    let args = ["frf", FV, "--points", "100000", "--out", csv.to_str().unwrap()];
+    ok(&[&args[..], &["--plot", svg.to_str().unwrap()]].concat());
+    let size = std::fs::metadata(&svg).unwrap().len();
+    assert!(size < 1_000_000, "{size} bytes of SVG");
     // an endless input file fails after 512 MiB, not after memory runs out
     if Path::new("/dev/zero").exists() {
         fails(&["frf", "/dev/zero"], &["/dev/zero", "larger than 512 MiB"]);

@@ -175,17 +175,19 @@ fn draw_series(
         // being drawn flat along the axis
         let shown =
             |v: f64| v.is_finite() && (axis.scale == Scale::Linear || (v > 0.0 && v >= axis.lo));
-        let mut runs: Vec<Vec<String>> = vec![vec![]];
+        let mut runs: Vec<Vec<(f64, f64)>> = vec![vec![]];
         for (a, b) in xv.iter().zip(&yv) {
             if shown(*b) {
                 if let Some(r) = runs.last_mut() {
-                    r.push(format!("{:.1},{:.1}", p.x(*a), p.y(axis, *b)));
+                    r.push((p.x(*a), p.y(axis, *b)));
                 }
             } else if runs.last().is_some_and(|r| !r.is_empty()) {
                 runs.push(vec![]);
             }
         }
-        for pts in runs.iter().filter(|r| !r.is_empty()) {
+        for run in runs.iter().filter(|r| !r.is_empty()) {
+            let pts: Vec<String> =
+                super::decimate(run).iter().map(|(x, y)| format!("{x:.1},{y:.1}")).collect();
             let _ = write!(
                 s,
                 r#"<polyline fill="none" stroke="{colour}" stroke-width="1.5" stroke-dasharray="{}" points="{}"/>"#,

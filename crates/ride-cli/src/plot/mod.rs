@@ -245,5 +245,37 @@ pub fn render(fig: &Figure) -> String {
     }
 }
 
+/// A line's pixel points reduced to what a screen shows: within each pixel column only the
+/// first, lowest, highest and last points, in their order, so that peaks survive and a 10⁶-point
+/// sweep draws as a few thousand points.
+fn decimate(pts: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(pts.len().min(4096));
+    let mut i = 0;
+    while i < pts.len() {
+        // pixel coordinates are finite and within the canvas: the column fits an i64
+        let column = pts[i].0.floor() as i64;
+        let mut j = i;
+        let (mut lo, mut hi) = (i, i);
+        while j < pts.len() && pts[j].0.floor() as i64 == column {
+            if pts[j].1 < pts[lo].1 {
+                lo = j;
+            }
+            if pts[j].1 > pts[hi].1 {
+                hi = j;
+            }
+            j += 1;
+        }
+        let mut keep = [i, lo, hi, j - 1];
+        keep.sort_unstable();
+        for (n, &k) in keep.iter().enumerate() {
+            if n == 0 || k != keep[n - 1] {
+                out.push(pts[k]);
+            }
+        }
+        i = j;
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests;

@@ -125,3 +125,27 @@ fn no_two_of_the_first_32_series_look_alike() {
         }
     }
 }
+
+#[test]
+fn decimation_keeps_each_pixel_columns_extremes_in_order() {
+    // 1000 points over 10 pixel columns: a sine with a spike in column 4
+    let pts: Vec<(f64, f64)> = (0..1000)
+        .map(|i| {
+            let x = i as f64 / 100.0;
+            let y = if i == 437 { 500.0 } else { (x * 3.0).sin() * 100.0 };
+            (x, y)
+        })
+        .collect();
+    let d = super::decimate(&pts);
+    assert!(d.len() <= 40, "{} points", d.len());
+    assert!(d.contains(&pts[437]), "the spike is lost");
+    assert_eq!((d[0], d[d.len() - 1]), (pts[0], pts[999]));
+    assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "order lost");
+    for c in 0..10 {
+        let col: Vec<f64> = pts.iter().filter(|p| p.0.floor() as i64 == c).map(|p| p.1).collect();
+        let kept: Vec<f64> = d.iter().filter(|p| p.0.floor() as i64 == c).map(|p| p.1).collect();
+        let (lo, hi) =
+            col.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+        assert!(kept.contains(&lo) && kept.contains(&hi), "column {c}");
+    }
+}
