@@ -159,7 +159,16 @@ pub fn csv_text(rows: &Rows) -> Result<String> {
 
 /// Pretty JSON with a final newline.
 pub fn json_text(v: &impl Serialize) -> Result<String> {
-    let mut s = serde_json::to_string_pretty(v)?;
+    let mut s = serde_json::to_string_pretty(v).map_err(|e| {
+        if e.to_string().contains("invalid UTF-8") {
+            anyhow::anyhow!(
+                "a file name in the result is not valid UTF-8, which JSON cannot hold: rename the \
+                 file, or use --format csv"
+            )
+        } else {
+            e.into()
+        }
+    })?;
     s.push('\n');
     Ok(s)
 }

@@ -1143,3 +1143,37 @@ fn class8_errors_name_the_key_and_echo_nothing() {
     std::fs::write(&st, text).unwrap();
     fails(&["study", st.to_str().unwrap()], &["study.toml: study.velocity = -1"]);
 }
+
+/// Issue 14, class 1: a file name that is not UTF-8 was a panic (exit 101) with JSON output.
+#[cfg(unix)]
+#[test]
+fn class1_a_non_utf8_file_name_is_a_clean_error() {
+    use std::os::unix::ffi::OsStrExt;
+    let d = tempfile::tempdir().unwrap();
+    let car = d.path().join(std::ffi::OsStr::from_bytes(b"\xff.toml"));
+    std::fs::copy(root().join(FV), &car).unwrap();
+    for cmd in [
+        &["frf", "--freqs", "1"][..],
+        &["predict", "--stevens", "fixtures/stevens/synthetic-params.csv", "--freqs", "2"],
+        &["random-road", "--speed", "20", "--points", "50"],
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_ride"))
+            .current_dir(root())
+            .arg(cmd[0])
+            .arg(&car)
+            .args(&cmd[1..])
+            .args(["--format", "json"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{cmd:?}: {err}");
+        assert!(err.contains("not valid UTF-8") && err.contains("--format csv"), "{err}");
+    }
+    // CSV has no file names in it: it works
+    let o = Command::new(env!("CARGO_BIN_EXE_ride"))
+        .current_dir(root())
+        .args(["frf".as_ref(), car.as_os_str(), "--freqs".as_ref(), "1".as_ref()])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+}
