@@ -7,7 +7,7 @@
 //! and a right-positive lateral axis; `docs/model.md` gives the conversion.
 
 use crate::assembly::{Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
-use crate::{Result, finite, non_negative, positive};
+use crate::{ModelError, Result, finite, non_negative, positive};
 use serde::{Deserialize, Serialize};
 
 /// The sprung body (`[body]`).
@@ -250,6 +250,26 @@ impl FullVehicleParams {
         finite("seat.y", s.y, "m")?;
         positive("seat.mount_half_spacing_x", s.mount_half_spacing_x, "m")?;
         positive("seat.mount_half_spacing_y", s.mount_half_spacing_y, "m")?;
+        // the seat's mounts stand on the body: inside the wheels' footprint (ISO 8855: x
+        // forward, y left; the front axle at +l_1, the rear at −l_2, the left wheels at +b_2)
+        let g = &self.geometry;
+        let (x_lo, x_hi) = (-g.cg_to_rear_axle, g.cg_to_front_axle);
+        let (y_lo, y_hi) = (-g.cg_to_right_wheels, g.cg_to_left_wheels);
+        for (key, centre, half, lo, hi) in [
+            ("seat.x", s.x, s.mount_half_spacing_x, x_lo, x_hi),
+            ("seat.y", s.y, s.mount_half_spacing_y, y_lo, y_hi),
+        ] {
+            if centre - half < lo || centre + half > hi {
+                return Err(ModelError::InvalidParameter {
+                    key: key.into(),
+                    value: centre,
+                    expected: format!(
+                        "the seat's mounts ({key} ± {half} m) inside the body's footprint between \
+                         the wheels, {lo} m to {hi} m"
+                    ),
+                });
+            }
+        }
         positive("seat.mount_stiffness", s.mount_stiffness, "N/m")?;
         non_negative("seat.mount_damping", s.mount_damping, "N·s/m")?;
         non_negative("seat.pitch_stiffness", s.pitch_stiffness, "N·m/rad")?;

@@ -286,6 +286,12 @@ fn check_rejects_out_of_range_values_by_key() {
     assert!(
         matches!(p.check(), Err(ModelError::InvalidParameter { key, .. }) if key == "front.damping")
     );
+    // the seat's mounts must stand on the body, inside the wheels' footprint (Table 4: the rear
+    // axle 1.57 m behind the CG, the front one 0.89 m ahead)
+    let mut p = FullVehicleParams::table4(0.2, 0.2);
+    p.seat.x = 0.8;
+    let e = p.check().unwrap_err().to_string();
+    assert!(e.contains("seat.x = 0.8") && e.contains("-1.57 m to 0.89 m"), "{e}");
     let mut p = FullVehicleParams::table4(0.2, 0.2);
     p.seat.mount_half_spacing_x = -0.1;
     assert!(
@@ -299,7 +305,9 @@ fn full_vehicle_params() -> impl Strategy<Value = FullVehicleParams> {
         (0.5..2.0f64, 0.5..2.0f64, 0.5..1.2f64, 0.5..1.2f64),
         (1e4..5e4f64, 500.0..6000.0f64, 2e4..3e5f64, 20.0..60.0f64),
         (0.0..3e5f64, prop::bool::ANY, prop::bool::ANY),
-        (-0.5..1.0f64, -0.8..0.8f64, 0.05..0.4f64, 0.05..0.4f64),
+        // the seat: where in the footprint its mounts fit (a fraction of the free length), and
+        // its mount half-spacings
+        (0.0..1.0f64, 0.0..1.0f64, 0.05..0.4f64, 0.05..0.4f64),
     )
         .prop_map(|(body, geo, corner, bar, seat)| {
             let mut p = FullVehicleParams::table4(seat.2, seat.3);
@@ -317,8 +325,8 @@ fn full_vehicle_params() -> impl Strategy<Value = FullVehicleParams> {
             p.roll_bar.stiffness = bar.0;
             p.roll_bar.kind = if bar.1 { RollBarKind::Body } else { RollBarKind::HubToHub };
             p.roll_bar.axle = if bar.2 { AxleId::Front } else { AxleId::Rear };
-            p.seat.x = seat.0;
-            p.seat.y = seat.1;
+            p.seat.x = -geo.1 + seat.2 + seat.0 * (geo.0 + geo.1 - 2.0 * seat.2);
+            p.seat.y = -geo.3 + seat.3 + seat.1 * (geo.2 + geo.3 - 2.0 * seat.3);
             p
         })
 }
