@@ -2,7 +2,7 @@
 //! and the usage error (exit code 2) for a flag whose value cannot be used.
 
 use crate::cmd;
-use crate::output::{Report, render};
+use crate::output::{Report, render_into};
 use anyhow::{Result, bail};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
@@ -217,9 +217,14 @@ impl OutArgs {
         format: Format,
         report: &impl Report,
     ) -> Result<()> {
-        let text = render(format, report)?;
         self.stage_plot(o, report)?;
-        o.add_text(self.output.as_deref(), &text)
+        // a file output is written straight into its staged temporary: a large result is never
+        // held whole in memory
+        let mut w = std::io::BufWriter::new(crate::outputs::StagedWriter::create(
+            self.output.as_deref().unwrap_or(std::path::Path::new("-")),
+        )?);
+        render_into(format, report, &mut w)?;
+        o.add_writer(w.into_inner().map_err(|e| e.into_error())?)
     }
 
     /// Renders and stages only the plot, if `--plot` asks for one.

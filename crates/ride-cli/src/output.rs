@@ -8,6 +8,7 @@ use crate::cli::Format;
 use anyhow::{Context, Result, bail};
 use ride::table::{Figure, Table, format_number};
 use serde::Serialize;
+use std::io::Write;
 
 /// One cell of a tabular result.
 #[derive(Debug, Clone, PartialEq)]
@@ -121,11 +122,12 @@ pub trait Report: Serialize {
     }
 }
 
-/// Renders a report in a format. A non-finite number is an error, never printed.
+/// Writes the report in `format` into `w`, streaming: the JSON and CSV texts are never held
+/// whole in memory. A non-finite number is an error, never printed.
 ///
 /// # Errors
-/// A non-finite value in the result.
-pub fn render(format: Format, r: &impl Report) -> Result<String> {
+/// A non-finite value in the result, or a write error.
+pub fn render_into(format: Format, r: &impl Report, w: &mut impl Write) -> Result<()> {
     let rows = r.rows();
     if let Some((row, col)) = rows.first_non_finite() {
         bail!(
@@ -133,18 +135,40 @@ pub fn render(format: Format, r: &impl Report) -> Result<String> {
             row + 1
         );
     }
-    Ok(match format {
-        Format::Csv => csv_text(&rows)?,
-        Format::Json => json_text(r)?,
-        Format::Table => {
-            let mut s = table_text(&rows);
-            for n in r.notes() {
-                s.push_str(&n);
-                s.push('\n');
+    match format {
+        Format::Csv => {
+            let mut c = csv::Writer::from_writer(w);
+            c.write_record(&rows.header)?;
+            for row in &rows.rows {
+                c.write_record(row.iter().map(Cell::text))?;
             }
-            s
+            c.flush()?;
         }
-    })
+        Format::Json => {
+            serde_json::to_writer_pretty(&mut *w, r).map_err(json_error)?;
+            w.write_all(b"\n")?;
+        }
+        Format::Table => {
+            w.write_all(table_text(&rows).as_bytes())?;
+            for n in r.notes() {
+                w.write_all(n.as_bytes())?;
+                w.write_all(b"\n")?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A serialisation error, explained where a file name is not UTF-8.
+fn json_error(e: serde_json::Error) -> anyhow::Error {
+    if e.to_string().contains("invalid UTF-8") {
+        anyhow::anyhow!(
+            "a file name in the result is not valid UTF-8, which JSON cannot hold: rename the \
+             file, or use --format csv"
+        )
+    } else {
+        e.into()
+    }
 }
 
 /// CSV text, quoted where a cell needs it.
@@ -159,16 +183,7 @@ pub fn csv_text(rows: &Rows) -> Result<String> {
 
 /// Pretty JSON with a final newline.
 pub fn json_text(v: &impl Serialize) -> Result<String> {
-    let mut s = serde_json::to_string_pretty(v).map_err(|e| {
-        if e.to_string().contains("invalid UTF-8") {
-            anyhow::anyhow!(
-                "a file name in the result is not valid UTF-8, which JSON cannot hold: rename the \
-                 file, or use --format csv"
-            )
-        } else {
-            e.into()
-        }
-    })?;
+    let mut s = serde_json::to_string_pretty(v).map_err(json_error)?;
     s.push('\n');
     Ok(s)
 }
