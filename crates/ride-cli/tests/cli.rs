@@ -1177,3 +1177,39 @@ fn class1_a_non_utf8_file_name_is_a_clean_error() {
         .unwrap();
     assert!(o.status.success());
 }
+
+/// Parallel over frequencies and designs, yet the same bytes whatever the thread count.
+#[test]
+fn output_bytes_are_identical_for_1_2_and_7_threads() {
+    let runs: [&[&str]; 5] = [
+        &["frf", FV, "--points", "2000", "--format", "json"],
+        &[
+            "sweep",
+            FV,
+            "--param",
+            "front.damping=500:6000:500",
+            "--points",
+            "300",
+            "--output",
+            "seat_bounce",
+        ],
+        &["study", "fixtures/studies/seat-variants.toml"],
+        &["random-road", FV, "--speed", "20", "--points", "400"],
+        &["predict", FV, "--stevens", "fixtures/stevens/synthetic-params.csv", "--format", "json"],
+    ];
+    for args in runs {
+        let out = |threads: &str| {
+            let o = Command::new(env!("CARGO_BIN_EXE_ride"))
+                .current_dir(root())
+                .env("RAYON_NUM_THREADS", threads)
+                .args(args)
+                .output()
+                .unwrap();
+            assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+            o.stdout
+        };
+        let one = out("1");
+        assert!(!one.is_empty());
+        assert!(out("2") == one && out("7") == one, "{args:?} differs with the thread count");
+    }
+}
