@@ -550,10 +550,21 @@ fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
     let r2 = if tss > 0.0 { 1.0 - rss / tss } else { 1.0 };
     let (lnp, chi) = (est.ln_p, est.chi);
     let (t_p, t_chi) = (t_quantile(0.975, est.df_ln_p)?, t_quantile(0.975, est.df_chi)?);
+    // a fit on accelerations that barely differ (found by fuzzing: one subject's three ratings
+    // within 1e-5 of each other) can give χ = −3e5 and p = e^(5e5) = inf: no law to report
+    let p = lnp.exp();
+    if !(p.is_finite() && p > 0.0 && chi.is_finite() && est.se_ln_p.is_finite())
+        || !est.se_chi.is_finite()
+    {
+        return Err(err(format!(
+            "the fit is degenerate (p = {p:e}, χ = {chi:e}): the accelerations (within each \
+             subject, where subjects are named) span too little to determine χ"
+        )));
+    }
     Ok(StevensFit {
         motion: first.motion,
         freq_hz: first.freq_hz,
-        p: lnp.exp(),
+        p,
         chi,
         r2,
         n,

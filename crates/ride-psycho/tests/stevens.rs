@@ -171,3 +171,22 @@ fn bad_ratings_files_name_the_row_or_group() {
     let e = fit(&r).unwrap_err().to_string();
     assert!(e.contains("group roll at 3 Hz") && e.contains("row 7: accel = NaN"), "{e}");
 }
+
+/// Found by the `stevens` fuzz target: one subject's three ratings at accelerations within 1e-5
+/// of each other gave χ ≈ −3e5 and p = inf, returned as a fit. It is now an error for that group.
+#[test]
+fn a_degenerate_fit_is_an_error_not_an_infinite_p() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/fuzz-degenerate-fit.csv"
+    ))
+    .unwrap();
+    let r = parse_ratings(&text).unwrap();
+    let e = fit(&r).unwrap_err().to_string();
+    assert!(e.contains("degenerate") && e.contains("heave") && e.contains("2 Hz"), "{e}");
+    // the same shape by hand: subject b's accelerations differ by 1e-5 relative
+    let hand = "subject,motion,freq_hz,accel,dci\na,heave,2,0.5,1.5\nb,heave,2,5.86407,4.95\n\
+                b,heave,2,5.86402,75.5\nb,heave,2,5.86407,4.95\n";
+    let e = fit(&parse_ratings(hand).unwrap()).unwrap_err().to_string();
+    assert!(e.contains("degenerate"), "{e}");
+}
