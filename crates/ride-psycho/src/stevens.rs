@@ -553,9 +553,8 @@ fn fit_group(g: &[&Rating]) -> Result<StevensFit> {
     // a fit on accelerations that barely differ (found by fuzzing: one subject's three ratings
     // within 1e-5 of each other) can give χ = −3e5 and p = e^(5e5) = inf: no law to report
     let p = lnp.exp();
-    if !(p.is_finite() && p > 0.0 && chi.is_finite() && est.se_ln_p.is_finite())
-        || !est.se_chi.is_finite()
-    {
+    let finite = p.is_finite() && p > 0.0 && chi.is_finite();
+    if !(finite && est.se_ln_p.is_finite() && est.se_chi.is_finite()) {
         return Err(err(format!(
             "the fit is degenerate (p = {p:e}, χ = {chi:e}): the accelerations (within each \
              subject, where subjects are named) span too little to determine χ"
