@@ -59,7 +59,7 @@ fn progress(steps: usize) -> (indicatif::ProgressBar, std::time::Instant, bool) 
     (bar, std::time::Instant::now(), std::io::stderr().is_terminal())
 }
 
-/// Runs `ride simulate`.
+/// Runs `ride simulate`: prepare the run, stream its samples, summarise, commit the outputs.
 pub fn run(a: Args) -> Result<()> {
     let v = a.model.doc()?.build()?;
     let profile = Profile::read(&a.profile)?;
@@ -73,39 +73,55 @@ pub fn run(a: Args) -> Result<()> {
         other => other.into(),
     })?;
     let mut sum = Summary::new(&run, 1.0 / a.dt, a.stevens.is_some())?;
-    let mut sink = match (a.format, &a.out.output) {
+    let mut sink = open_sink(&a)?;
+    let mut header = vec!["time_s".to_string()];
+    header.extend(run.dof_names());
+    header.extend(sum.names.iter().cloned());
+    sink.write(&header)?;
+    stream_samples(&run, &mut sum, &mut sink)?;
+    let report = summarise(&a, &mut sum)?;
+    commit(&a, &sum, sink, &report)
+}
+
+impl Sink {
+    /// Writes one CSV record, if there is a CSV.
+    fn write(&mut self, row: &[String]) -> Result<()> {
+        let r = match self {
+            Sink::File(w) => w.write_record(row),
+            Sink::Stdout(w) => w.write_record(row),
+            Sink::None => Ok(()),
+        };
+        r.map_err(|e| anyhow::anyhow!("cannot write the output: {e}"))
+    }
+}
+
+/// Where the CSV goes: a staged file, stdout (also for `-`), or nowhere (JSON summary).
+fn open_sink(a: &Args) -> Result<Sink> {
+    Ok(match (a.format, &a.out.output) {
         // `-` streams to stdout too: a long run is not held in memory
         (Format::Csv, Some(p)) if p.as_os_str() != "-" => {
             Sink::File(csv::Writer::from_writer(StagedWriter::create(p)?))
         }
         (Format::Csv, _) => Sink::Stdout(csv::Writer::from_writer(std::io::stdout().lock())),
         _ => Sink::None,
-    };
-    let mut header = vec!["time_s".to_string()];
-    header.extend(run.dof_names());
-    header.extend(sum.names.iter().cloned());
-    match &mut sink {
-        Sink::File(w) => w.write_record(&header)?,
-        Sink::Stdout(w) => w.write_record(&header)?,
-        Sink::None => {}
-    }
+    })
+}
+
+/// Runs the simulation, writing each sample's row and feeding the summary, with a progress bar
+/// on a terminal.
+fn stream_samples(run: &ride::simulate::Run<'_>, sum: &mut Summary, sink: &mut Sink) -> Result<()> {
     let (bar, start, tty) = progress(run.steps());
     let mut shown = false;
-    let mut row: Vec<String> = Vec::with_capacity(header.len());
-    stream(&run, &mut |t, q, c| {
+    let mut row: Vec<String> = Vec::new();
+    stream(run, &mut |t, q, c| {
         sum.push(t, c);
         if !matches!(sink, Sink::None) {
             row.clear();
             row.push(format_number(t));
             row.extend(q.iter().chain(c).map(|v| format_number(*v)));
-            let r = match &mut sink {
-                Sink::File(w) => w.write_record(&row),
-                Sink::Stdout(w) => w.write_record(&row),
-                Sink::None => Ok(()),
-            };
-            r.map_err(|e| ride::Error::Settings(format!("cannot write the output: {e}")))?;
+            sink.write(&row).map_err(|e| ride::Error::Settings(e.to_string()))?;
         }
-        if sum.samples % 4096 == 0 {
+        if sum.samples.is_multiple_of(4096) {
             if tty && !shown && start.elapsed().as_secs_f64() > 1.0 {
                 bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
                 shown = true;
@@ -115,21 +131,13 @@ pub fn run(a: Args) -> Result<()> {
         Ok(())
     })?;
     bar.finish_and_clear();
-    let plot = a.out.plot.as_ref().map(|_| Figure {
-        id: "simulate".into(),
-        title: "Seat and body vertical acceleration".into(),
-        table: sum.plot.clone(),
-        plot: Plot::lines(
-            "time_s",
-            vec![Series::line("seat_accel", "seat"), Series::line("body_accel", "body")],
-            "Time (s)",
-            "Acceleration (m/s²)",
-            Scale::Linear,
-            Scale::Linear,
-        ),
-    });
+    Ok(())
+}
+
+/// The summary of a finished run: extremes, wheel lift, ISO 2631-1 metrics, band DCI.
+fn summarise(a: &Args, sum: &mut Summary) -> Result<SimReport> {
     let n = sum.samples;
-    let report = SimReport {
+    Ok(SimReport {
         duration_s: sum.last_t,
         dt_s: a.dt,
         suspension_travel_max_abs: sum.by_corner("suspension_travel"),
@@ -155,11 +163,27 @@ pub fn run(a: Args) -> Result<()> {
             ("tyre_force", "N"),
         ]
         .into(),
-    };
-    // everything is computed: the plot and the CSV (or the summary) are committed together
+    })
+}
+
+/// Commits the plot and the CSV (or the JSON summary) together.
+fn commit(a: &Args, sum: &Summary, sink: Sink, report: &SimReport) -> Result<()> {
     let mut o = Outputs::new();
-    if let (Some(p), Some(f)) = (&a.out.plot, &plot) {
-        o.add(p, crate::plot::render(f).as_bytes())?;
+    if let Some(p) = &a.out.plot {
+        let f = Figure {
+            id: "simulate".into(),
+            title: "Seat and body vertical acceleration".into(),
+            table: sum.plot.clone(),
+            plot: Plot::lines(
+                "time_s",
+                vec![Series::line("seat_accel", "seat"), Series::line("body_accel", "body")],
+                "Time (s)",
+                "Acceleration (m/s²)",
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        };
+        o.add(p, crate::plot::render(&f).as_bytes())?;
     }
     match sink {
         Sink::File(w) => {
@@ -168,7 +192,7 @@ pub fn run(a: Args) -> Result<()> {
             )?;
         }
         Sink::Stdout(mut w) => w.flush()?,
-        Sink::None => o.add_text(a.out.output.as_deref(), &crate::output::json_text(&report)?)?,
+        Sink::None => o.add_text(a.out.output.as_deref(), &crate::output::json_text(report)?)?,
     }
     o.commit()
 }
