@@ -228,13 +228,21 @@ fn prediction_rows() -> Vec<ReportRow> {
 }
 
 /// The readings a careful reader would give beside the headline rows (`docs/reproduction.md`).
+/// An accessor of the readings group.
+fn r(
+    f: fn(&crate::summary::ReadingsSummary) -> Vec<f64>,
+) -> impl Fn(&Summary) -> Option<Vec<f64>> + Send + Sync + 'static {
+    move |s: &Summary| s.readings.as_ref().map(f)
+}
+
+/// The readings of the paper's text (`docs/model.md`, R1–R16): the rig, pitch isolation and the
+/// optimal damping, then the wheel hop.
 fn readings_rows() -> Vec<ReportRow> {
-    use crate::summary::ReadingsSummary;
-    fn r(
-        f: fn(&ReadingsSummary) -> Vec<f64>,
-    ) -> impl Fn(&Summary) -> Option<Vec<f64>> + Send + Sync + 'static {
-        move |s: &Summary| s.readings.as_ref().map(f)
-    }
+    [rig_and_damping_readings(), wheel_hop_readings()].into_iter().flatten().collect()
+}
+
+/// Table 3's rig peaks and damper-free modes, Fig. 9b's pitch isolation, Fig. 7b's optimum.
+fn rig_and_damping_readings() -> Vec<ReportRow> {
     vec![
         ReportRow::new(
             "Table 3 body heave / pitch / roll, model transmissibility peaks (Hz), what the rig measures",
@@ -274,6 +282,12 @@ fn readings_rows() -> Vec<ReportRow> {
             0,
             r(|x| vec![x.optimal_damping_wheel_velocity_ns_per_m]),
         ),
+    ]
+}
+
+/// The wheel-hop readings: the seat acceleration ratio and the body transmissibility.
+fn wheel_hop_readings() -> Vec<ReportRow> {
+    vec![
         ReportRow::new(
             "seat acceleration at the wheel hop, with / without top mount, each car at its own wheel hop",
             "abstract, §3.4",

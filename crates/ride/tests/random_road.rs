@@ -22,18 +22,7 @@ fn table4() -> Vehicle {
 fn rms_converges_when_the_grid_is_doubled() {
     let v = table4();
     let road = Iso8608::class(RoadClass::C);
-    let a = road_response(
-        &v,
-        &RoadSettings {
-            road,
-            speed: 20.0,
-            tracks: Tracks::Independent,
-            f_min: 0.5,
-            f_max: 80.0,
-            points: DEFAULT_POINTS,
-        },
-    )
-    .unwrap();
+    let a = road_response(&v, &RoadSettings::new(road, 20.0)).unwrap();
     let b = road_response(
         &v,
         &RoadSettings {
@@ -122,61 +111,26 @@ fn bad_random_road_input_is_an_error() {
     let v = table4();
     let road = Iso8608::class(RoadClass::C);
     assert!(
+        road_response(&v, &RoadSettings { points: 100, ..RoadSettings::new(road, 0.0) }).is_err()
+    );
+    assert!(
         road_response(
             &v,
-            &RoadSettings {
-                road,
-                speed: 0.0,
-                tracks: Tracks::Independent,
-                f_min: 0.5,
-                f_max: 80.0,
-                points: 100
-            }
+            &RoadSettings { f_min: 80.0, f_max: 0.5, points: 100, ..RoadSettings::new(road, 20.0) }
         )
         .is_err()
     );
     assert!(
         road_response(
             &v,
-            &RoadSettings {
-                road,
-                speed: 20.0,
-                tracks: Tracks::Independent,
-                f_min: 80.0,
-                f_max: 0.5,
-                points: 100
-            }
-        )
-        .is_err()
-    );
-    assert!(
-        road_response(
-            &v,
-            &RoadSettings {
-                road,
-                speed: 20.0,
-                tracks: Tracks::Independent,
-                f_min: 70.0,
-                f_max: 80.0,
-                points: 100
-            }
+            &RoadSettings { f_min: 70.0, points: 100, ..RoadSettings::new(road, 20.0) }
         )
         .is_err(),
         "band misses 0.22–56.6 Hz"
     );
     assert!(
-        road_response(
-            &v,
-            &RoadSettings {
-                road,
-                speed: f64::NAN,
-                tracks: Tracks::Independent,
-                f_min: 0.5,
-                f_max: 80.0,
-                points: 100
-            }
-        )
-        .is_err()
+        road_response(&v, &RoadSettings { points: 100, ..RoadSettings::new(road, f64::NAN) })
+            .is_err()
     );
 }
 
