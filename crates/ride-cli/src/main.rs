@@ -10,6 +10,7 @@ mod cmd;
 mod output;
 mod outputs;
 mod plot;
+mod progress;
 
 use clap::Parser;
 

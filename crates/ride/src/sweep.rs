@@ -80,6 +80,22 @@ pub fn sweep_peak(
     output: &str,
     grid: &FrequencyGrid,
 ) -> Result<Vec<SweepPoint>> {
+    sweep_peak_with_progress(doc, range, input, output, grid, &|| {})
+}
+
+/// As [`sweep_peak`], calling `tick` once per finished value (from any thread), for a progress
+/// display.
+///
+/// # Errors
+/// As [`sweep_peak`].
+pub fn sweep_peak_with_progress(
+    doc: &VehicleDoc,
+    range: &ParamRange,
+    input: &str,
+    output: &str,
+    grid: &FrequencyGrid,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>> {
     // check the path once, up front, so that a typo is one clear error
     let mut probe = doc.clone();
     probe.set(&Override::number(&range.key, range.values[0]))?;
@@ -92,7 +108,9 @@ pub fn sweep_peak(
             d.set(&Override::number(&range.key, value))?;
             let v = d.build()?;
             let p = v.input(input)?;
-            Ok(SweepPoint { value, peak: peak(&v, &p, output, grid)? })
+            let point = SweepPoint { value, peak: peak(&v, &p, output, grid)? };
+            tick();
+            Ok(point)
         })
         .collect()
 }
@@ -109,13 +127,35 @@ pub fn sweep_metric(
     evaluator: &crate::optimize::Evaluator,
     metric: &str,
 ) -> Result<Vec<(f64, f64)>> {
+    sweep_metric_with_progress(doc, range, evaluator, metric, &|| {})
+}
+
+/// As [`sweep_metric`], calling `tick` once per finished value.
+///
+/// # Errors
+/// As [`sweep_metric`].
+pub fn sweep_metric_with_progress(
+    doc: &VehicleDoc,
+    range: &ParamRange,
+    evaluator: &crate::optimize::Evaluator,
+    metric: &str,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Vec<(f64, f64)>> {
     let design = |value: f64| -> Result<f64> {
         let mut d = doc.clone();
         d.set(&Override::number(&range.key, value))?;
         Ok(evaluator.evaluate(&d.build()?, &[metric])?[0])
     };
     design(range.values[0])?;
-    range.values.par_iter().map(|&v| Ok((v, design(v)?))).collect()
+    range
+        .values
+        .par_iter()
+        .map(|&v| {
+            let m = design(v)?;
+            tick();
+            Ok((v, m))
+        })
+        .collect()
 }
 
 #[cfg(test)]

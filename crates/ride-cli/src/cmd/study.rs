@@ -123,41 +123,17 @@ impl Report for StudyReport {
     }
 }
 
-/// A progress bar on a terminal, shown once the run has taken a second.
-fn progress(len: usize) -> indicatif::ProgressBar {
-    use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::hidden());
-    if let Ok(style) =
-        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} variants ({elapsed})")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message("study");
-    bar
-}
-
 /// Runs `ride study`.
 pub fn run(a: Args) -> Result<()> {
-    use std::io::IsTerminal;
-    use std::sync::atomic::{AtomicBool, Ordering};
     let st = Study::read(&a.study)?;
     crate::cli::check_work(
         &a.study.display().to_string(),
         st.variants.len(),
         st.settings.grid.freqs().len(),
     )?;
-    let bar = progress(st.variants.len());
-    let start = std::time::Instant::now();
-    let tty = std::io::stderr().is_terminal();
-    let shown = AtomicBool::new(false);
-    let tick = || {
-        if tty && start.elapsed().as_secs_f64() > 1.0 && !shown.swap(true, Ordering::Relaxed) {
-            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
-        }
-        bar.inc(1);
-    };
-    let results = st.run(&tick)?;
-    bar.finish_and_clear();
+    let bar = crate::progress::Progress::new("study", st.variants.len(), "variants");
+    let results = st.run(&|| bar.tick())?;
+    bar.finish();
     let mut units = crate::output::units(&[
         ("peak_dci", crate::output::DCI_SCALE),
         ("mean_dci", crate::output::DCI_SCALE),

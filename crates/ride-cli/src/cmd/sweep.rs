@@ -3,7 +3,7 @@
 use crate::cli::{ALL_FORMATS, Format, GridArgs, ModelArgs, OutArgs, formats, usage};
 use crate::output::{Report, Rows};
 use anyhow::Result;
-use ride::sweep::{ParamRange, SweepPoint, sweep_peak};
+use ride::sweep::{ParamRange, SweepPoint, sweep_peak_with_progress};
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use serde::Serialize;
 
@@ -143,12 +143,14 @@ fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
         ..RoadSettings::new(ride_road::spectrum::Iso8608::class(class), speed)
     };
     let evaluator = ride::optimize::Evaluator { road, stevens: None };
+    let bar = crate::progress::Progress::new("sweep", range.values.len(), "values");
     let points =
-        ride::sweep::sweep_metric(doc, range, &evaluator, &a.reduce).map_err(|e| match e {
-            ride::Error::Settings(ref m) if m.starts_with("metric") => usage("--reduce", e),
-            ride::Error::Override { .. } => usage("--param", e),
-            other => other.into(),
-        })?;
+        ride::sweep::sweep_metric_with_progress(doc, range, &evaluator, &a.reduce, &|| bar.tick())
+            .map_err(|e| match e {
+                ride::Error::Settings(ref m) if m.starts_with("metric") => usage("--reduce", e),
+                ride::Error::Override { .. } => usage("--param", e),
+                other => other.into(),
+            })?;
     let report = MetricSweep {
         units: crate::output::units(&[
             ("points[0]", crate::output::KEY_UNIT),
@@ -179,11 +181,14 @@ pub fn run(a: Args) -> Result<()> {
             format!("DOF `{output_dof}`: expected one of {}", v.dof_names().join(", ")),
         ));
     }
+    let bar = crate::progress::Progress::new("sweep", range.values.len(), "values");
     let pts: Vec<SweepPoint> =
-        sweep_peak(&doc, &range, &a.input, &output_dof, &grid).map_err(|e| match e {
-            ride::Error::Override { .. } => usage("--param", e),
-            other => other.into(),
-        })?;
+        sweep_peak_with_progress(&doc, &range, &a.input, &output_dof, &grid, &|| bar.tick())
+            .map_err(|e| match e {
+                ride::Error::Override { .. } => usage("--param", e),
+                other => other.into(),
+            })?;
+    bar.finish();
     let edge: Vec<f64> = pts.iter().filter(|p| p.peak.at_band_edge).map(|p| p.value).collect();
     if !edge.is_empty() {
         eprintln!(
