@@ -44,6 +44,7 @@ pub mod calibrate;
 pub mod channels;
 mod full_vehicle;
 pub mod modal;
+pub mod pole_residue;
 mod quarter_car;
 
 pub use assembly::{Dof, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
@@ -54,6 +55,7 @@ pub use full_vehicle::{
     Seat, SprungBody,
 };
 pub use modal::{FirstOrder, ModalAnalysis, Mode, RealRoot, first_order, modes};
+pub use pole_residue::PoleResidue;
 pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Suspension, Tyre};
 pub use ride_solver::{C64, Matrix};
 

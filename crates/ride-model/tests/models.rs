@@ -459,3 +459,47 @@ fn an_infinite_top_mount_is_the_kelvin_voigt_corner() {
     fv.front.top_mount_stiffness = Some(f64::NEG_INFINITY);
     assert!(fv.check().is_err());
 }
+
+/// The pole–residue form against the direct condensed solve: every DOF, every wheel, 1e-10
+/// relative to the largest response of that DOF, on a grid over the band of interest.
+fn pole_residue_agrees(p: &FullVehicleParams) -> f64 {
+    let v = p.check().unwrap();
+    let (cond, expl) =
+        (v.assemble(MaxwellForm::Condensed).unwrap(), v.assemble(MaxwellForm::Explicit).unwrap());
+    let freqs: Vec<f64> = (0..120).map(|k| 0.3 * 1.05f64.powi(k)).collect();
+    let direct = responses(&cond, &freqs);
+    let mut worst = 0.0_f64;
+    for dof in 0..cond.physical_dofs() {
+        let name = &cond.dofs()[dof].name;
+        let e = expl.dof_index(name).unwrap();
+        let pr = PoleResidue::new(&expl, e).unwrap().expect("well-conditioned eigenvectors");
+        let scale =
+            direct.iter().flat_map(|x| (0..4).map(move |j| x[(dof, j)].norm())).fold(0.0, f64::max);
+        for (x, f) in direct.iter().zip(&freqs) {
+            for j in 0..4 {
+                let mut u = [C64::new(0.0, 0.0); 4];
+                u[j] = C64::new(1.0, 0.0);
+                let h = pr.response(2.0 * PI * f, &u);
+                worst = worst.max((h - x[(dof, j)]).norm() / scale);
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn pole_residue_form_matches_the_direct_solve_on_table_4() {
+    let worst = pole_residue_agrees(&FullVehicleParams::table4(0.2025662, 0.1682618));
+    eprintln!("pole–residue vs direct, Table 4: {worst:e}");
+    assert!(worst < 1e-10, "{worst:e}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    #[test]
+    fn pole_residue_form_matches_the_direct_solve_for_random_vehicles(p in full_vehicle_params()) {
+        let worst = pole_residue_agrees(&p);
+        prop_assert!(worst < 1e-10, "{worst:e}");
+    }
+}

@@ -175,10 +175,23 @@ pub fn peak(
 ) -> Result<Peak> {
     let sys = vehicle.system(MaxwellForm::Condensed)?;
     let i = physical_dof(&sys, dof)?;
+    // the design's pole–residue form, O(states) a frequency (issue 11); the direct solve where
+    // its eigenvectors are too ill-conditioned to trust
+    let modal = pole_residue(vehicle, dof);
     let mut h = Harmonic::new(&sys);
     let mut out = vec![C64::new(0.0, 0.0); sys.physical_dofs()];
+    let mut u = [C64::new(0.0, 0.0); 4];
+    let n = input.weights.len().min(4);
     let mut mag = |f: f64| -> Result<f64> {
-        pattern_response(&mut h, 2.0 * PI * f, input, &mut out)?;
+        let w = 2.0 * PI * f;
+        if let Some(pr) = &modal {
+            input.at(w, &mut u[..n]);
+            let x = pr.response(w, &u[..n]);
+            if x.re.is_finite() && x.im.is_finite() {
+                return Ok(x.norm());
+            }
+        }
+        pattern_response(&mut h, w, input, &mut out)?;
         Ok(out[i].norm())
     };
     let freqs = grid.freqs();
@@ -199,6 +212,14 @@ pub fn peak(
     } else {
         Peak { magnitude: best.1, freq_hz: freqs[k], at_band_edge: false }
     })
+}
+
+/// The pole–residue form of DOF `dof`'s response, or `None` when it cannot be trusted (or the
+/// model has no first-order form): the caller then solves directly.
+fn pole_residue(vehicle: &Vehicle, dof: &str) -> Option<ride_model::PoleResidue> {
+    let sys = vehicle.system(MaxwellForm::Explicit).ok()?;
+    let i = sys.dof_index(dof)?;
+    ride_model::PoleResidue::new(&sys, i).ok().flatten()
 }
 
 /// Golden-section search for the maximum of a unimodal `g` on [a, b], to `rtol` relative in x:

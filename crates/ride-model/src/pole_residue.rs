@@ -1,0 +1,109 @@
+//! The pole–residue (modal) form of one DOF's harmonic response, computed once per design.
+//!
+//! With the first-order form ṡ = A·s + B_u·u + B_v·u̇ ([`crate::first_order`]) and A = V·Λ·V⁻¹,
+//! the response of state i to road input j at ω is
+//!
+//! ```text
+//! H_ij(ω) = Σ_k V_ik · (V⁻¹·(B_u + jω·B_v))_kj / (jω − λ_k) = Σ_k (r_kj + jω·s_kj) / (jω − λ_k)
+//! ```
+//!
+//! so a frequency costs O(states) instead of an O(n³) factorisation. It is only as good as V is
+//! well conditioned: [`PoleResidue::new`] returns `None` (use the direct solve) when the
+//! eigenvectors' condition number ‖V‖₁·‖V⁻¹‖₁ exceeds [`MAX_CONDITION`] or when V·Λ·V⁻¹ does not
+//! reproduce A to [`MAX_RECONSTRUCTION`] relative.
+
+use crate::assembly::System;
+use crate::modal::first_order;
+use crate::{ModelError, Result};
+use ride_solver::{C64, Matrix, eigen, solve};
+
+/// The largest condition number of the eigenvectors accepted (‖V‖₁·‖V⁻¹‖₁).
+pub const MAX_CONDITION: f64 = 1e8;
+
+/// The largest relative error of V·Λ·V⁻¹ against A accepted.
+pub const MAX_RECONSTRUCTION: f64 = 1e-11;
+
+/// One DOF's response to every road input, in pole–residue form.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoleResidue {
+    poles: Vec<C64>,
+    /// `r[k * inputs + j]`: the residue of pole k for input j (the B_u part).
+    r: Vec<C64>,
+    /// `s[k * inputs + j]`: the jω-proportional part (the B_v part).
+    s: Vec<C64>,
+    inputs: usize,
+}
+
+fn norm1(m: &Matrix<C64>) -> f64 {
+    (0..m.ncols())
+        .map(|j| (0..m.nrows()).map(|i| m[(i, j)].norm()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+impl PoleResidue {
+    /// The pole–residue form of DOF `dof` (an index of `sys`, a massed DOF) of an
+    /// explicit-form system, or `None` when the eigenvectors are too ill-conditioned to trust
+    /// (the module docs), so that the caller uses the direct solve.
+    ///
+    /// # Errors
+    /// [`ModelError::Modal`] as [`crate::modes`], or for a DOF that is not massed.
+    pub fn new(sys: &System, dof: usize) -> Result<Option<Self>> {
+        let fo = first_order(sys)?;
+        let state = fo.q.iter().position(|&d| d == dof).ok_or_else(|| {
+            ModelError::Modal(format!("DOF {dof} is not a massed DOF of the first-order form"))
+        })?;
+        let Ok(evd) = eigen(&fo.a) else { return Ok(None) };
+        let n = fo.a.nrows();
+        let v = evd.vectors();
+        let identity = Matrix::from_fn(n, n, |i, j| C64::new(f64::from(u8::from(i == j)), 0.0));
+        let Ok(w) = solve(v, &identity) else { return Ok(None) };
+        if norm1(v) * norm1(&w) > MAX_CONDITION {
+            return Ok(None);
+        }
+        // V·Λ·W against A
+        let lam = evd.values();
+        let anorm =
+            (0..n).map(|j| (0..n).map(|i| fo.a[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
+        let mut worst = 0.0_f64;
+        for i in 0..n {
+            for j in 0..n {
+                let a: C64 = (0..n).map(|k| v[(i, k)] * lam[k] * w[(k, j)]).sum();
+                worst = worst.max((a - fo.a[(i, j)]).norm());
+            }
+        }
+        if worst.is_nan() || worst > MAX_RECONSTRUCTION * anorm.max(f64::MIN_POSITIVE) {
+            return Ok(None);
+        }
+        let inputs = fo.b_u.ncols();
+        let (mut r, mut s) = (Vec::with_capacity(n * inputs), Vec::with_capacity(n * inputs));
+        for k in 0..n {
+            for j in 0..inputs {
+                let wb = |b: &Matrix<f64>| -> C64 { (0..n).map(|m| w[(k, m)] * b[(m, j)]).sum() };
+                r.push(v[(state, k)] * wb(&fo.b_u));
+                s.push(v[(state, k)] * wb(&fo.b_v));
+            }
+        }
+        Ok(Some(Self { poles: lam.to_vec(), r, s, inputs }))
+    }
+
+    /// The number of road inputs.
+    pub fn inputs(&self) -> usize {
+        self.inputs
+    }
+
+    /// The DOF's response at `omega` (rad/s) to the road inputs `u` (one complex amplitude per
+    /// input): Σ_j H_j(ω)·u_j. No allocation.
+    pub fn response(&self, omega: f64, u: &[C64]) -> C64 {
+        let jw = C64::new(0.0, omega);
+        let mut total = C64::new(0.0, 0.0);
+        for (k, lam) in self.poles.iter().enumerate() {
+            let row = k * self.inputs;
+            let mut num = C64::new(0.0, 0.0);
+            for (j, uj) in u.iter().enumerate().take(self.inputs) {
+                num += (self.r[row + j] + jw * self.s[row + j]) * uj;
+            }
+            total += num / (jw - lam);
+        }
+        total
+    }
+}
