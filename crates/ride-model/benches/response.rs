@@ -1,11 +1,12 @@
 //! Times the per-frequency harmonic response of the assembled models: one `Harmonic::receptance`
 //! call (assemble D(ω) and B(ω) into reused buffers, solve), for the quarter car and the full
-//! vehicle, in the condensed and the explicit Maxwell forms.
+//! vehicle, in the condensed and the explicit Maxwell forms; and the pole–residue form of one
+//! DOF (its construction once per design, then one frequency).
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use ride_model::{FullVehicleParams, Harmonic, MaxwellForm, QuarterCarParams};
+use ride_model::{C64, FullVehicleParams, Harmonic, MaxwellForm, PoleResidue, QuarterCarParams};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -28,6 +29,22 @@ fn bench(c: &mut Criterion) {
             });
         }
     }
+    g.finish();
+    let mut g = c.benchmark_group("pole-residue, seat bounce of the full vehicle");
+    let sys = fv.assemble(MaxwellForm::Explicit).unwrap();
+    let seat = sys.dof_index("seat_bounce").unwrap();
+    g.bench_function("construction (eigen-decomposition, checks), once per design", |b| {
+        b.iter(|| black_box(PoleResidue::new(black_box(&sys), seat).unwrap()))
+    });
+    let pr = PoleResidue::new(&sys, seat).unwrap().unwrap();
+    let u = [C64::new(1.0, 0.0); 4];
+    let mut w = 1.0;
+    g.bench_function("one frequency, four road inputs", |b| {
+        b.iter(|| {
+            w = if w > 600.0 { 1.0 } else { w + 0.37 };
+            black_box(pr.response(black_box(w), &u))
+        })
+    });
     g.finish();
 }
 
