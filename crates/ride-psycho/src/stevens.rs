@@ -820,23 +820,9 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
                 message: format!("freq_hz = {freq_hz}, p = {p}: expected both > 0"),
             });
         }
-        let bad = |message: String| Err(PsychoError::Row { row, message });
-        if !(chi > 0.0 && chi <= CHI_MAX) {
-            return bad(format!(
-                "chi = {chi}: expected 0 < chi ≤ {CHI_MAX} (Stevens exponents of vibration \
-                 discomfort lie near 0.3–1.5)"
-            ));
-        }
         let n = opt("n", 0.0)?;
-        if n < 0.0 || n.fract() != 0.0 {
-            return bad(format!("n = {n}: expected a whole number of ratings ≥ 0"));
-        }
         let (accel_min, accel_max) = (opt("accel_min", 0.0)?, opt("accel_max", f64::INFINITY)?);
-        if !(accel_min >= 0.0 && accel_min <= accel_max) {
-            return bad(format!(
-                "accel_min = {accel_min}, accel_max = {accel_max}: expected 0 ≤ accel_min ≤ accel_max"
-            ));
-        }
+        check_fit_values(row, chi, n, accel_min, accel_max)?;
         out.push(StevensFit {
             motion,
             freq_hz,
@@ -868,7 +854,33 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
     }
     one_per_file("stimulus", out.iter().enumerate().map(|(k, f)| (k + 2, f.stimulus)))?;
     one_per_file("unit", out.iter().enumerate().map(|(k, f)| (k + 2, f.unit)))?;
-    // a repeated (motion, frequency), found by sorting: O(n log n); row k of `out` is line k + 2
+    check_repeats(&out)?;
+    Ok(out)
+}
+
+/// Values no fit can give: χ outside (0, [`CHI_MAX`]], a fractional or negative n, or an
+/// acceleration range that is negative or reversed.
+fn check_fit_values(row: usize, chi: f64, n: f64, accel_min: f64, accel_max: f64) -> Result<()> {
+    let bad = |message: String| Err(PsychoError::Row { row, message });
+    if !(chi > 0.0 && chi <= CHI_MAX) {
+        return bad(format!(
+            "chi = {chi}: expected 0 < chi ≤ {CHI_MAX} (Stevens exponents of vibration \
+             discomfort lie near 0.3–1.5)"
+        ));
+    }
+    if n < 0.0 || n.fract() != 0.0 {
+        return bad(format!("n = {n}: expected a whole number of ratings ≥ 0"));
+    }
+    if !(accel_min >= 0.0 && accel_min <= accel_max) {
+        return bad(format!(
+            "accel_min = {accel_min}, accel_max = {accel_max}: expected 0 ≤ accel_min ≤ accel_max"
+        ));
+    }
+    Ok(())
+}
+
+/// A repeated (motion, frequency), found by sorting: O(n log n); row k of `out` is line k + 2.
+fn check_repeats(out: &[StevensFit]) -> Result<()> {
     let mut order: Vec<usize> = (0..out.len()).collect();
     order.sort_by(|&a, &b| {
         out[a].motion.cmp(&out[b].motion).then(out[a].freq_hz.total_cmp(&out[b].freq_hz))
@@ -882,7 +894,7 @@ pub fn parse_params(text: &str) -> Result<Vec<StevensFit>> {
             });
         }
     }
-    Ok(out)
+    Ok(())
 }
 
 /// Flags of a prediction. Each says why the value needs care; none changes it.

@@ -127,22 +127,7 @@ impl SweepSolver {
         if n > 0 && (min_pivot.is_nan() || min_pivot <= tolerance) {
             return Err(SolveError::Singular { n, min_pivot, tolerance });
         }
-        // the backward error of LU with partial pivoting is bounded by ≈ n·ε·ρ·‖D‖, with ρ the
-        // growth max|U_ij|/max|D_ij|: bounding ρ bounds every solve's relative residual
-        let mut umax = 0.0_f64;
-        for j in 0..n {
-            for v in &self.lu.col_as_slice(j)[..=j] {
-                umax = umax.max(v.re.abs().max(v.im.abs()));
-            }
-        }
-        let growth = umax / dmax.max(f64::MIN_POSITIVE);
-        if growth.is_nan() || growth > crate::GROWTH_MAX {
-            return Err(SolveError::Inaccurate {
-                what: "LU factorisation (pivot growth max|U|/max|D|)",
-                residual: growth,
-                tolerance: crate::GROWTH_MAX,
-            });
-        }
+        check_growth(&self.lu, n, dmax)?;
         let stack = MemStack::new(&mut self.mem);
         solve::solve_in_place_with_conj(
             self.lu.as_ref(),
@@ -164,4 +149,25 @@ impl SweepSolver {
         }
         Ok(())
     }
+}
+
+/// The backward error of LU with partial pivoting is bounded by ≈ n·ε·ρ·‖D‖, with ρ the growth
+/// max|U_ij|/max|D_ij|: bounding ρ by [`crate::GROWTH_MAX`] bounds every solve's relative
+/// residual. Reads the factor only (n²/2 entries).
+fn check_growth(lu: &Mat<C64>, n: usize, dmax: f64) -> Result<()> {
+    let mut umax = 0.0_f64;
+    for j in 0..n {
+        for v in &lu.col_as_slice(j)[..=j] {
+            umax = umax.max(v.re.abs().max(v.im.abs()));
+        }
+    }
+    let growth = umax / dmax.max(f64::MIN_POSITIVE);
+    if growth.is_nan() || growth > crate::GROWTH_MAX {
+        return Err(SolveError::Inaccurate {
+            what: "LU factorisation (pivot growth max|U|/max|D|)",
+            residual: growth,
+            tolerance: crate::GROWTH_MAX,
+        });
+    }
+    Ok(())
 }
