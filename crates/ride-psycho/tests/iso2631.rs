@@ -130,15 +130,7 @@ fn digital_weightings_are_within_iso_8041_tolerance_of_the_analog_ones() {
     // curve, at 400 Hz and 1 kHz
     let tol_db = 0.5;
     for fs in [400.0_f64, 1000.0] {
-        for w in [
-            Weighting::Wk,
-            Weighting::Wd,
-            Weighting::Wf,
-            Weighting::Wc,
-            Weighting::We,
-            Weighting::Wj,
-            Weighting::Wb,
-        ] {
+        for w in Weighting::ALL {
             for k in -3..=30 {
                 let f = 10f64.powf(k as f64 / 10.0);
                 if f > (fs / 6.0).min(80.0) || (w == Weighting::Wf && f > 0.63) {
@@ -190,16 +182,7 @@ fn time_domain_evaluation_of_a_steady_sine_and_of_a_shock() {
 /// where that is representable, and keeps the high-pass's 180° where |W| underflows.
 #[test]
 fn phase_is_the_argument_of_the_response_and_survives_underflow() {
-    let all = [
-        Weighting::Wk,
-        Weighting::Wd,
-        Weighting::Wf,
-        Weighting::Wc,
-        Weighting::We,
-        Weighting::Wj,
-        Weighting::Wb,
-    ];
-    for w in all {
+    for w in Weighting::ALL {
         for k in 0..=400 {
             let f = 10f64.powf(-3.0 + 6.0 * k as f64 / 400.0);
             let (a, b) = (w.phase_deg(f), w.response(f).arg().to_degrees());
