@@ -177,16 +177,36 @@ pub fn peak(
     let i = physical_dof(&sys, dof)?;
     // the design's pole–residue form, O(states) a frequency (issue 11); the direct solve where
     // its eigenvectors are too ill-conditioned to trust
-    let modal = pole_residue(vehicle, dof);
+    // the inputs are combined per pole: the front wheels' part, and the rear wheels' part that
+    // lags them by the rear delay, each one division per pole and frequency
+    let modal = pole_residue(vehicle, dof).map(|pr| {
+        let n = input.weights.len();
+        let part = |rear: bool| -> Vec<C64> {
+            (0..n)
+                .map(|j| {
+                    let is_rear = n == 4 && (j == 1 || j == 2);
+                    C64::new(if is_rear == rear { input.weights[j] } else { 0.0 }, 0.0)
+                })
+                .collect()
+        };
+        if input.rear_delay_s == 0.0 || n != 4 {
+            // in phase (or one wheel): every input in one combined form
+            let all: Vec<C64> = input.weights.iter().map(|w| C64::new(*w, 0.0)).collect();
+            (pr.combine(&all), None)
+        } else {
+            (pr.combine(&part(false)), Some(pr.combine(&part(true))))
+        }
+    });
     let mut h = Harmonic::new(&sys);
     let mut out = vec![C64::new(0.0, 0.0); sys.physical_dofs()];
-    let mut u = [C64::new(0.0, 0.0); 4];
-    let n = input.weights.len().min(4);
+    let one = [C64::new(1.0, 0.0)];
     let mut mag = |f: f64| -> Result<f64> {
         let w = 2.0 * PI * f;
-        if let Some(pr) = &modal {
-            input.at(w, &mut u[..n]);
-            let x = pr.response(w, &u[..n]);
+        if let Some((front, rear)) = &modal {
+            let mut x = front.response(w, &one);
+            if let Some(rear) = rear {
+                x += C64::from_polar(1.0, -w * input.rear_delay_s) * rear.response(w, &one);
+            }
             if x.re.is_finite() && x.im.is_finite() {
                 return Ok(x.norm());
             }
