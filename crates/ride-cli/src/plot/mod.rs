@@ -156,18 +156,52 @@ fn frame(
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
     );
     let _ = write!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
-    // a long title is set smaller and centred on the canvas, so that it stays inside it
+    write_title(s, c, title);
+    grid_and_ticks(s, c, xa, ya, x_ticks);
+    let _ = write!(
+        s,
+        r#"<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="none" stroke="black"/>"#
+    );
+    let _ = write!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+        L + pw / 2.0,
+        h - 18.0,
+        esc(x_label)
+    );
+    let mid = T + ph / 2.0;
+    let _ = write!(
+        s,
+        r#"<text x="20" y="{mid}" text-anchor="middle" transform="rotate(-90 20 {mid})">{}</text>"#,
+        esc(y_label)
+    );
+}
+
+/// The title: a long one is set smaller and centred on the canvas, so that it stays inside it.
+fn write_title(s: &mut String, c: Canvas, title: &str) {
+    let (pw, _) = c.plot_size();
     let chars = title.chars().count() as f64;
     let (tx, size) = if 0.55 * 14.0 * chars <= pw + 2.0 * L {
         (L + pw / 2.0, 14.0)
     } else {
-        (w / 2.0, (((w - 20.0) / (0.55 * chars)).min(14.0) * 10.0).floor() / 10.0)
+        (c.w / 2.0, (((c.w - 20.0) / (0.55 * chars)).min(14.0) * 10.0).floor() / 10.0)
     };
     let _ = write!(
         s,
         r#"<text x="{tx}" y="24" text-anchor="middle" font-size="{size}">{}</text>"#,
         esc(title)
     );
+}
+
+/// The grid lines and tick labels of both axes; `x_ticks` names the x ticks where given.
+fn grid_and_ticks(
+    s: &mut String,
+    c: Canvas,
+    xa: &Axis,
+    ya: &Axis,
+    x_ticks: Option<&[(f64, String)]>,
+) {
+    let (pw, ph) = c.plot_size();
     let x_ticks: Vec<(f64, String)> = match x_ticks {
         Some(named) => named.to_vec(),
         None => xa.ticks().into_iter().map(|t| (t, tick_label(xa, t))).collect(),
@@ -202,23 +236,6 @@ fn frame(
             tick_label(ya, t)
         );
     }
-    let _ = write!(
-        s,
-        r#"<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="none" stroke="black"/>"#
-    );
-    let _ = write!(
-        s,
-        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
-        L + pw / 2.0,
-        h - 18.0,
-        esc(x_label)
-    );
-    let mid = T + ph / 2.0;
-    let _ = write!(
-        s,
-        r#"<text x="20" y="{mid}" text-anchor="middle" transform="rotate(-90 20 {mid})">{}</text>"#,
-        esc(y_label)
-    );
 }
 
 /// Renders a figure as SVG text.
