@@ -19,15 +19,23 @@ fn table4() -> Vehicle {
     VehicleDoc::read(&fixtures().join("vehicles/full-vehicle.toml")).unwrap().build().unwrap()
 }
 
-/// p = 2 and χ = 0.5 at every frequency, for every motion.
-fn constant_model() -> StevensModel {
-    let mut s = String::from("motion,freq_hz,p,chi\n");
+/// p = 2 and χ = 0.5 at every frequency, for every motion, with no `unit` column (so m/s²) or
+/// the one given.
+fn constant_law(unit: Option<&str>) -> StevensModel {
+    let mut s = String::from("motion,freq_hz,p,chi");
+    s.push_str(if unit.is_some() { ",unit\n" } else { "\n" });
     for m in ["heave", "pitch", "roll"] {
         for f in [1.0, 4.0, 9.0, 15.0] {
-            s.push_str(&format!("{m},{f},2,0.5\n"));
+            s.push_str(&format!("{m},{f},2,0.5"));
+            s.push_str(&unit.map_or("\n".to_string(), |u| format!(",{u}\n")));
         }
     }
     StevensModel::new(&parse_params(&s).unwrap()).unwrap()
+}
+
+/// p = 2 and χ = 0.5 at every frequency, for every motion (m/s², the default unit).
+fn constant_model() -> StevensModel {
+    constant_law(None)
 }
 
 #[test]
@@ -219,13 +227,7 @@ fn the_rear_wheels_lag_by_wheelbase_over_speed() {
 
 /// `constant_model`'s p = 2, χ = 0.5, declared as fitted on rotational ratings (rad/s²).
 fn rotational_model() -> StevensModel {
-    let mut s = String::from("motion,freq_hz,p,chi,unit\n");
-    for m in ["heave", "pitch", "roll"] {
-        for f in [1.0, 4.0, 9.0, 15.0] {
-            s.push_str(&format!("{m},{f},2,0.5,rad/s2\n"));
-        }
-    }
-    StevensModel::new(&parse_params(&s).unwrap()).unwrap()
+    constant_law(Some("rad/s2"))
 }
 
 #[test]
