@@ -745,13 +745,19 @@ pub fn params_to_csv(fits: &[StevensFit]) -> String {
     for f in fits {
         let mut rec = vec![f.motion.to_string()];
         rec.extend(f.values().iter().map(|x| fmt10(*x)));
-        rec.extend([f.stimulus.to_string(), f.unit.to_string(), f.ci_method.name().to_string()]);
+        rec.extend(f.labels().map(str::to_string));
         let _ = w.write_record(&rec);
     }
     String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
 }
 
 impl StevensFit {
+    /// The text columns of [`PARAMS_COLUMNS`] after the numbers: `stimulus`, `unit` and
+    /// `ci_method`, in that order.
+    pub fn labels(&self) -> [&'static str; 3] {
+        [self.stimulus.name(), self.unit.name(), self.ci_method.name()]
+    }
+
     /// The numeric columns of [`PARAMS_COLUMNS`] (all but `motion`, `stimulus`, `unit` and
     /// `ci_method`), in that order.
     pub fn values(&self) -> [f64; 13] {

@@ -39,11 +39,7 @@ impl Report for FitReport {
         for f in &self.parameters {
             let mut row = vec![Cell::Text(f.motion.to_string())];
             row.extend(f.values().into_iter().map(Cell::Num));
-            row.extend([
-                Cell::Text(f.stimulus.to_string()),
-                Cell::Text(f.unit.to_string()),
-                Cell::Text(f.ci_method.name().into()),
-            ]);
+            row.extend(f.labels().map(|l| Cell::Text(l.into())));
             r.rows.push(row);
         }
         r
