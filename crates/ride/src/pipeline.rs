@@ -23,7 +23,7 @@ use crate::grid::FrequencyGrid;
 use crate::response::{par_map_freqs, physical_dof};
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
-use ride_model::{C64, MaxwellForm};
+use ride_model::{C64, MaxwellForm, System};
 use ride_psycho::iso2631::Weighting;
 use ride_psycho::stevens::{Motion, Prediction, StevensModel, StimulusUnit};
 use ride_road::Pattern;
@@ -79,13 +79,17 @@ pub fn resolve_stimulus(
     stimulus: &Stimulus,
     model: &StevensModel,
 ) -> Result<ResolvedStimulus> {
-    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    resolve_on(&vehicle.system(MaxwellForm::Condensed)?, stimulus, model)
+}
+
+/// [`resolve_stimulus`] on an assembled system.
+fn resolve_on(sys: &System, stimulus: &Stimulus, model: &StevensModel) -> Result<ResolvedStimulus> {
     let name = match stimulus {
         Stimulus::SeatVertical if sys.dof_index("seat_bounce").is_some() => "seat_bounce",
         Stimulus::SeatVertical => "seat",
         Stimulus::Dof(d) => d,
     };
-    let index = physical_dof(&sys, name).map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
+    let index = physical_dof(sys, name).map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
     let (unit, weighting) = match sys.dofs()[index].unit {
         ride_model::Unit::Radian => (StimulusUnit::Rotational, Weighting::We),
         ride_model::Unit::Metre => (StimulusUnit::Translational, Weighting::Wk),
@@ -204,13 +208,12 @@ fn check_velocity(v: f64) -> Result<()> {
 /// ω²·|X_dof|, computed in parallel over frequencies. A quarter car (one road input) takes only
 /// the heave pattern.
 fn stimulus_per_metre(
-    vehicle: &Vehicle,
+    sys: &System,
     stim: &ResolvedStimulus,
     freqs: &[f64],
     inputs: &[Motion],
     rear_delay_s: f64,
 ) -> Result<Vec<Vec<f64>>> {
-    let sys = vehicle.system(MaxwellForm::Condensed)?;
     let n = sys.road_inputs().len();
     if n != 4 && inputs.iter().any(|m| *m != Motion::Heave) {
         return Err(Error::Settings(
@@ -221,7 +224,7 @@ fn stimulus_per_metre(
     }
     let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m).wheels()).collect();
     let i = stim.index;
-    par_map_freqs(&sys, freqs, |h, f| {
+    par_map_freqs(sys, freqs, |h, f| {
         let w = 2.0 * PI * f;
         let x = h.receptance(w)?;
         // rear wheels (RL, RR) lag the front ones on a road
@@ -286,8 +289,9 @@ pub fn predict_patterns(
 ) -> Result<Vec<Curve>> {
     check_velocity(s.velocity)?;
     let freqs = s.grid.freqs();
-    let stim = resolve_stimulus(vehicle, &s.stimulus, model)?;
-    let per_m = stimulus_per_metre(vehicle, &stim, freqs, inputs, s.rear_delay_s)?;
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let stim = resolve_on(&sys, &s.stimulus, model)?;
+    let per_m = stimulus_per_metre(&sys, &stim, freqs, inputs, s.rear_delay_s)?;
     inputs
         .iter()
         .enumerate()
@@ -340,7 +344,7 @@ pub fn predict_spectrum(
         g.cg_to_front_axle + g.cg_to_rear_axle,
     )?;
     let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let stim = resolve_stimulus(vehicle, &s.stimulus, model)?;
+    let stim = resolve_on(&sys, &s.stimulus, model)?;
     let i = stim.index;
     // per frequency: accelerations of heave, pitch, roll parts and of the warp residual
     let rows = par_map_freqs(&sys, freqs, |h, f| {
