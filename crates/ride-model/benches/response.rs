@@ -45,6 +45,15 @@ fn bench(c: &mut Criterion) {
             black_box(pr.response(black_box(w), &u))
         })
     });
+    // what `sweep --reduce peak` evaluates: the four wheels combined into one heave input
+    let heave = pr.combine(&u);
+    let one = [C64::new(1.0, 0.0)];
+    g.bench_function("one frequency, heave (inputs combined)", |b| {
+        b.iter(|| {
+            w = if w > 600.0 { 1.0 } else { w + 0.37 };
+            black_box(heave.response(black_box(w), &one))
+        })
+    });
     g.finish();
 }
 

@@ -20,7 +20,7 @@
 use crate::assembly::System;
 use crate::modal::first_order;
 use crate::{ModelError, Result};
-use ride_solver::{C64, Matrix, eigen, solve};
+use ride_solver::{C64, Matrix, PoleSum, eigen, modulus, solve};
 
 /// The largest condition number of the eigenvectors accepted (‖V‖₁·‖V⁻¹‖₁).
 pub const MAX_CONDITION: f64 = 1e8;
@@ -38,11 +38,13 @@ pub struct PoleResidue {
     s: Vec<C64>,
     inputs: usize,
     condition: f64,
+    /// One SIMD pole sum per input, for evaluation.
+    sums: Vec<PoleSum>,
 }
 
 fn norm1(m: &Matrix<C64>) -> f64 {
     (0..m.ncols())
-        .map(|j| (0..m.nrows()).map(|i| m[(i, j)].norm()).sum::<f64>())
+        .map(|j| (0..m.nrows()).map(|i| modulus(m[(i, j)])).sum::<f64>())
         .fold(0.0, f64::max)
 }
 
@@ -71,11 +73,20 @@ impl PoleResidue {
         let lam = evd.values();
         let anorm =
             (0..n).map(|j| (0..n).map(|i| fo.a[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
+        // row i of V·Λ·W, accumulated over contiguous rows of W
         let mut worst = 0.0_f64;
-        for i in 0..n {
-            for j in 0..n {
-                let a: C64 = (0..n).map(|k| v[(i, k)] * lam[k] * w[(k, j)]).sum();
-                worst = worst.max((a - fo.a[(i, j)]).norm());
+        let mut row = vec![C64::new(0.0, 0.0); n];
+        for (i, v_row) in v.data().chunks_exact(n).enumerate() {
+            row.fill(C64::new(0.0, 0.0));
+            for ((vk, lk), w_k) in v_row.iter().zip(lam).zip(w.data().chunks_exact(n)) {
+                let vl = vk * lk;
+                for (acc, x) in row.iter_mut().zip(w_k) {
+                    *acc += vl * x;
+                }
+            }
+            for (j, x) in row.iter().enumerate() {
+                let e = modulus(x - fo.a[(i, j)]);
+                worst = if e.is_nan() { f64::NAN } else { worst.max(e) };
             }
         }
         if worst.is_nan() || worst > MAX_RECONSTRUCTION * anorm.max(f64::MIN_POSITIVE) {
@@ -90,7 +101,22 @@ impl PoleResidue {
                 s.push(v[(state, k)] * wb(&fo.b_v));
             }
         }
-        Ok(Some(Self { poles: lam.to_vec(), r, s, inputs, condition }))
+        Ok(Some(Self::from_parts(lam.to_vec(), r, s, inputs, condition)))
+    }
+
+    fn from_parts(
+        poles: Vec<C64>,
+        r: Vec<C64>,
+        s: Vec<C64>,
+        inputs: usize,
+        condition: f64,
+    ) -> Self {
+        let column = |m: &[C64], j: usize| -> Vec<C64> {
+            (0..poles.len()).map(|k| m[k * inputs + j]).collect()
+        };
+        let sums =
+            (0..inputs).map(|j| PoleSum::new(&poles, &column(&r, j), &column(&s, j))).collect();
+        Self { poles, r, s, inputs, condition, sums }
     }
 
     /// The form for one combined input: the inputs weighted by `weights` (one per input) and
@@ -103,13 +129,13 @@ impl PoleResidue {
                 .map(|j| m[k * self.inputs + j] * weights.get(j).copied().unwrap_or_default())
                 .sum()
         };
-        Self {
-            poles: self.poles.clone(),
-            r: (0..n).map(|k| mix(&self.r, k)).collect(),
-            s: (0..n).map(|k| mix(&self.s, k)).collect(),
-            inputs: 1,
-            condition: self.condition,
-        }
+        Self::from_parts(
+            self.poles.clone(),
+            (0..n).map(|k| mix(&self.r, k)).collect(),
+            (0..n).map(|k| mix(&self.s, k)).collect(),
+            1,
+            self.condition,
+        )
     }
 
     /// The eigenvectors' condition number ‖V‖₁·‖V⁻¹‖₁: the factor by which rounding errors may
@@ -126,23 +152,6 @@ impl PoleResidue {
     /// The DOF's response at `omega` (rad/s) to the road inputs `u` (one complex amplitude per
     /// input): Σ_j H_j(ω)·u_j. No allocation.
     pub fn response(&self, omega: f64, u: &[C64]) -> C64 {
-        let jw = C64::new(0.0, omega);
-        let mut total = C64::new(0.0, 0.0);
-        if self.inputs == 1 {
-            let u0 = u.first().copied().unwrap_or_default();
-            for ((lam, r), s) in self.poles.iter().zip(&self.r).zip(&self.s) {
-                total += (r + jw * s) / (jw - lam);
-            }
-            return total * u0;
-        }
-        for (k, lam) in self.poles.iter().enumerate() {
-            let row = k * self.inputs;
-            let mut num = C64::new(0.0, 0.0);
-            for (j, uj) in u.iter().enumerate().take(self.inputs) {
-                num += (self.r[row + j] + jw * self.s[row + j]) * uj;
-            }
-            total += num / (jw - lam);
-        }
-        total
+        self.sums.iter().zip(u).map(|(sum, uj)| sum.eval(omega) * uj).sum()
     }
 }

@@ -519,9 +519,17 @@ fn a_combined_pole_residue_form_equals_the_weighted_sum_of_its_inputs() {
     let pr = PoleResidue::new(&sys, sys.dof_index("seat_bounce").unwrap()).unwrap().unwrap();
     let w = [C64::new(1.0, 0.0), C64::new(-0.5, 0.2), C64::new(0.0, 1.0), C64::new(2.0, 0.0)];
     let c = pr.combine(&w);
-    for f in [0.5, 2.0, 9.0, 13.3, 40.0] {
-        let omega = 2.0 * PI * f;
-        let (a, b) = (pr.response(omega, &w), c.response(omega, &[C64::new(1.0, 0.0)]));
-        assert!((a - b).norm() <= 1e-13 * a.norm(), "{f} Hz: {a} vs {b}");
+    let freqs = [0.5, 2.0, 9.0, 13.3, 40.0];
+    let pairs: Vec<(C64, C64)> = freqs
+        .iter()
+        .map(|f| 2.0 * PI * f)
+        .map(|omega| (pr.response(omega, &w), c.response(omega, &[C64::new(1.0, 0.0)])))
+        .collect();
+    // relative to the largest response, as the other pole-residue tests: the two only differ in
+    // the order of summation, so the difference is rounding on the terms' scale, not on a small
+    // response's (at 40 Hz it is 1e-4 of the peak)
+    let scale = pairs.iter().map(|(a, _)| a.norm()).fold(0.0, f64::max);
+    for (f, (a, b)) in freqs.iter().zip(pairs) {
+        assert!((a - b).norm() <= 1e-13 * scale, "{f} Hz: {a} vs {b}");
     }
 }

@@ -9,6 +9,7 @@
 //! | D X = F, dense complex, one or several right-hand sides | [`solve`] | LU with partial pivoting |
 //! | the same, for many frequencies, without allocation | [`SweepSolver`] | in-place LU, reused scratch |
 //! | eigenvalues and eigenvectors of a real matrix | [`eigen`] | faer's dense EVD |
+//! | Σ_k (r_k + jω·s_k)/(jω − λ_k) at many ω, without allocation | [`PoleSum`] | SIMD chosen at run time (pulp) |
 //! | Moore-Penrose pseudo-inverse of a real matrix | [`pseudo_inverse`] | thin SVD |
 //! | least squares A x ≈ b | [`least_squares`] | Householder QR |
 //!
@@ -31,9 +32,11 @@
 #![warn(rustdoc::broken_intra_doc_links)]
 
 mod matrix;
+mod pole_sum;
 mod sweep;
 
 pub use matrix::Matrix;
+pub use pole_sum::PoleSum;
 pub use sweep::SweepSolver;
 
 use faer::linalg::solvers::SolveLstsq;
@@ -42,6 +45,15 @@ use faer::{Mat, MatRef};
 /// Complex double, the scalar of every frequency-domain quantity (`num_complex::Complex64`,
 /// which is also `faer::c64`).
 pub type C64 = num_complex::Complex64;
+
+/// |z|, as `z.norm()`, without the cost of `hypot` where it is not needed: √(re² + im²) when
+/// re² + im² is a normal number, and `hypot` (which cannot overflow or underflow) otherwise.
+/// The two agree to within an ulp or two.
+#[inline]
+pub fn modulus(z: C64) -> f64 {
+    let s = z.norm_sqr();
+    if s.is_normal() { s.sqrt() } else { z.norm() }
+}
 
 /// What can go wrong in a dense solve or decomposition.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -205,17 +217,30 @@ pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
     // every pair must satisfy A·v = λ·v to near working precision relative to ‖A‖·‖v‖
     let norm_a =
         (0..n).map(|i| (0..n).map(|j| a[(i, j)].abs()).sum::<f64>()).fold(0.0_f64, f64::max);
-    let mut worst = 0.0_f64;
-    for k in 0..n {
-        let vnorm = (0..n).map(|i| vectors[(i, k)].norm()).fold(0.0_f64, f64::max);
-        let r = (0..n)
-            .map(|i| {
-                let av: C64 = (0..n).map(|j| vectors[(j, k)] * a[(i, j)]).sum();
-                (av - values[k] * vectors[(i, k)]).norm()
-            })
-            .fold(0.0_f64, f64::max);
-        worst = worst.max(r / (norm_a * vnorm).max(f64::MIN_POSITIVE));
+    let mut vnorm = vec![0.0_f64; n];
+    for row in vectors.data().chunks_exact(n) {
+        for (m, x) in vnorm.iter_mut().zip(row) {
+            *m = m.max(modulus(*x));
+        }
     }
+    // residual[k] = max_i |(A·V)_ik − λ_k·V_ik|, A·V formed row by row over contiguous rows of V
+    let mut residual = vec![0.0_f64; n];
+    let mut av = vec![C64::new(0.0, 0.0); n];
+    for (i, v_row) in vectors.data().chunks_exact(n).enumerate() {
+        av.fill(C64::new(0.0, 0.0));
+        for (j, v_j) in vectors.data().chunks_exact(n).enumerate() {
+            let aij = a[(i, j)];
+            for (acc, x) in av.iter_mut().zip(v_j) {
+                *acc += x * aij;
+            }
+        }
+        for k in 0..n {
+            residual[k] = residual[k].max(modulus(av[k] - values[k] * v_row[k]));
+        }
+    }
+    let worst = (0..n)
+        .map(|k| residual[k] / (norm_a * vnorm[k]).max(f64::MIN_POSITIVE))
+        .fold(0.0_f64, |w, r| if r.is_nan() { f64::NAN } else { w.max(r) });
     if worst.is_nan() || worst > EIGEN_RESIDUAL_TOL {
         return Err(SolveError::Inaccurate {
             what: "eigen-decomposition",

@@ -122,7 +122,8 @@ impl SweepSolver {
             stack,
             Default::default(),
         );
-        let min_pivot = (0..n).map(|i| self.lu[(i, i)].norm()).fold(f64::INFINITY, f64::min);
+        let min_pivot =
+            (0..n).map(|i| crate::modulus(self.lu[(i, i)])).fold(f64::INFINITY, f64::min);
         // NaN pivots fail the comparison and count as singular too
         if n > 0 && (min_pivot.is_nan() || min_pivot <= tolerance) {
             return Err(SolveError::Singular { n, min_pivot, tolerance });

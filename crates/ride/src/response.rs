@@ -208,11 +208,11 @@ pub fn peak(
                 x += C64::from_polar(1.0, -w * input.rear_delay_s) * rear.response(w, &one);
             }
             if x.re.is_finite() && x.im.is_finite() {
-                return Ok(x.norm());
+                return Ok(ride_solver::modulus(x));
             }
         }
         pattern_response(&mut h, w, input, &mut out)?;
-        Ok(out[i].norm())
+        Ok(ride_solver::modulus(out[i]))
     };
     let freqs = grid.freqs();
     let mut best = (0, f64::NEG_INFINITY);
