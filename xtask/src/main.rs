@@ -10,8 +10,13 @@
 //!   `docs/figures` beyond the tolerance;
 //! - `--only ID`: one figure group (fig06, fig07, …).
 //!
+//! `cargo xtask bench-compare [--runs N]` times `ride sweep` against the numpy implementation of
+//! the same sweep in `bench/numpy/` ([`bench_compare`]).
+//!
 //! `cargo xtask make-fixtures` regenerates the synthetic Stevens ratings in `fixtures/stevens/`
 //! from their seeded generator (`ride make-fixtures`).
+
+mod bench_compare;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -40,6 +45,7 @@ fn ride(args: &[String]) -> Result<(), String> {
 }
 
 const USAGE: &str = "usage: cargo xtask reproduce-figures [--out-dir DIR] [--check] [--only ID]
+       cargo xtask bench-compare [--runs N]
        cargo xtask make-fixtures";
 
 fn main() -> ExitCode {
@@ -47,6 +53,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("reproduce-figures") => reproduce(&args[1..]),
         Some("make-fixtures") => make_fixtures(&args[1..]),
+        Some("bench-compare") => bench_compare::run(&root(), &args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {

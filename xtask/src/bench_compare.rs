@@ -1,0 +1,194 @@
+//! `cargo xtask bench-compare [--runs N]`: `ride sweep` against the numpy implementation of the
+//! same sweep in `bench/numpy/sweep.py`, as whole processes, in one run (issue 11).
+//!
+//! It builds `ride` in release mode, makes a Python virtual environment with numpy in
+//! `target/bench-venv` (once), checks that the two programs give the same peaks (the numpy
+//! script compares them), then times each case `--runs` times (default 5), alternating the
+//! programs, and prints the medians and their ratios as a Markdown table.
+//!
+//! Timing is this driver's only job: the numbers, and their agreement, come from the two
+//! programs.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+/// numpy as pinned for the comparison in `docs/performance.md`.
+const NUMPY: &str = "numpy==2.4.6";
+
+struct Case {
+    name: &'static str,
+    model: &'static str,
+    param: &'static str,
+    output: &'static str,
+}
+
+const CASES: [Case; 2] = [
+    Case {
+        name: "full vehicle (10 DOF, 4 Maxwell corners)",
+        model: "fixtures/vehicles/full-vehicle.toml",
+        param: "front.damping=500:6000:10",
+        output: "seat_bounce",
+    },
+    Case {
+        name: "quarter car (3 DOF, Maxwell corner)",
+        model: "fixtures/vehicles/quarter-car-maxwell.toml",
+        param: "suspension.damping=500:6000:10",
+        output: "seat",
+    },
+];
+
+/// The grid of issue 11's sweep.
+const GRID: [&str; 6] = ["--f-min", "0.5", "--f-max", "30", "--points", "2000"];
+
+pub fn run(root: &Path, args: &[String]) -> Result<(), String> {
+    let mut runs = 5usize;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--runs" => {
+                runs = it
+                    .next()
+                    .and_then(|n| n.parse().ok())
+                    .filter(|&n| n >= 1)
+                    .ok_or("--runs needs a whole number ≥ 1")?
+            }
+            other => return Err(format!("bench-compare: unknown argument `{other}`")),
+        }
+    }
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    status(
+        Command::new(cargo).current_dir(root).args([
+            "build",
+            "--quiet",
+            "--release",
+            "-p",
+            "ride-cli",
+        ]),
+        "cargo build --release -p ride-cli",
+    )?;
+    let ride = target.join("release/ride");
+    let python = venv(&target.join("bench-venv"))?;
+    let script = root.join("bench/numpy/sweep.py");
+    let scratch = target.join("bench-compare");
+    std::fs::create_dir_all(&scratch).map_err(|e| format!("{}: {e}", scratch.display()))?;
+
+    println!(
+        "| sweep (551 variants × 2000 frequencies, peak refined) | ride, 2 threads | ride, 1 thread | numpy | numpy ÷ ride (2 threads) | 2 threads ÷ 1 |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for case in &CASES {
+        let ride_args: Vec<String> =
+            ["sweep", case.model, "--param", case.param, "--input", "heave"]
+                .into_iter()
+                .chain(["--output", case.output, "--reduce", "peak"])
+                .chain(GRID)
+                .map(String::from)
+                .collect();
+        let numpy_args: Vec<String> = [script.display().to_string(), case.model.into()]
+            .into_iter()
+            .chain(["--param", case.param, "--output", case.output].map(String::from))
+            .chain(GRID.map(String::from))
+            .collect();
+        // agreement first: ride's CSV, checked by the numpy script against its own result
+        let csv = scratch.join(format!("{}.csv", case.output));
+        let out = Command::new(&ride)
+            .current_dir(root)
+            .args(&ride_args)
+            .args(["--out", &csv.display().to_string()])
+            .output()
+            .map_err(|e| format!("cannot run {}: {e}", ride.display()))?;
+        if !out.status.success() {
+            return Err(format!("ride sweep failed: {}", String::from_utf8_lossy(&out.stderr)));
+        }
+        let check = Command::new(&python)
+            .current_dir(root)
+            .args(&numpy_args)
+            .args(["--check-against", &csv.display().to_string()])
+            .stdout(Stdio::null())
+            .output()
+            .map_err(|e| format!("cannot run {}: {e}", python.display()))?;
+        let said = String::from_utf8_lossy(&check.stderr);
+        eprintln!(
+            "{}: {}",
+            case.name,
+            said.lines().find(|l| l.starts_with("agreement")).unwrap_or(&said)
+        );
+        if !check.status.success() {
+            return Err(format!("{}: ride and numpy disagree", case.name));
+        }
+        let (mut two, mut one, mut np) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..runs {
+            two.push(time(Command::new(&ride).current_dir(root).args(&ride_args))?);
+            one.push(time(
+                Command::new(&ride)
+                    .current_dir(root)
+                    .args(&ride_args)
+                    .env("RAYON_NUM_THREADS", "1"),
+            )?);
+            np.push(time(Command::new(&python).current_dir(root).args(&numpy_args))?);
+        }
+        let (two, one, np) = (median(two), median(one), median(np));
+        println!(
+            "| {} | {:.3} s | {:.3} s | {:.3} s | {:.1}× | {:.2}× |",
+            case.name,
+            two,
+            one,
+            np,
+            np / two,
+            one / two
+        );
+    }
+    println!(
+        "\nMedians of {runs} runs each, whole processes (start-up, file reading and output included)."
+    );
+    Ok(())
+}
+
+/// The virtual environment's python, with numpy installed in it (once).
+fn venv(dir: &Path) -> Result<PathBuf, String> {
+    let python = dir.join("bin/python");
+    if !python.exists() {
+        status(Command::new("python3").args(["-m", "venv"]).arg(dir), "python3 -m venv")?;
+    }
+    let has_numpy = Command::new(&python)
+        .args(["-c", "import numpy"])
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !has_numpy {
+        status(
+            Command::new(&python).args(["-m", "pip", "install", "--quiet", NUMPY]),
+            "pip install numpy",
+        )?;
+    }
+    Ok(python)
+}
+
+fn status(cmd: &mut Command, what: &str) -> Result<(), String> {
+    match cmd.status() {
+        Ok(s) if s.success() => Ok(()),
+        Ok(s) => Err(format!("`{what}` failed ({s})")),
+        Err(e) => Err(format!("cannot run `{what}`: {e}")),
+    }
+}
+
+/// Wall time of one whole run, seconds, its output discarded.
+fn time(cmd: &mut Command) -> Result<f64, String> {
+    let start = Instant::now();
+    let s = cmd.stdout(Stdio::null()).stderr(Stdio::null()).status();
+    let elapsed = start.elapsed().as_secs_f64();
+    match s {
+        Ok(s) if s.success() => Ok(elapsed),
+        Ok(s) => Err(format!("{cmd:?} failed ({s})")),
+        Err(e) => Err(format!("cannot run {cmd:?}: {e}")),
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
