@@ -1,8 +1,9 @@
 //! Output files, committed together or not at all (`docs/reliability.md`, "Outputs").
 //!
 //! Every output of one command is staged first: a regular file into a temporary file beside it,
-//! named `.ride-tmp-<pid>-…`; stdout and special files (a FIFO, a terminal, `/dev/null`) in
-//! memory. Only when every output is staged are they committed, in order: temporaries renamed
+//! named `.ride-tmp-<pid>-…`; stdout and special files (a FIFO, a terminal, `/dev/null`) in a
+//! spool: memory up to [`SPOOL_MEMORY`], then an unnamed temporary file, so that a streamed
+//! result of any size stays out of memory. Only when every output is staged are they committed, in order: temporaries renamed
 //! into place, special files and stdout written. So a run that fails writes nothing.
 //!
 //! - `-` is stdout.
@@ -23,6 +24,10 @@ use std::sync::Mutex;
 
 /// The prefix of every temporary output file.
 const PREFIX: &str = ".ride-tmp-";
+
+/// The memory an output to stdout or to a special file takes before it spills into an unnamed
+/// temporary file (which the system removes however the process ends).
+pub const SPOOL_MEMORY: usize = 32 << 20;
 
 /// Temporaries of this process, removed by the signal handler.
 static TEMPS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
@@ -46,9 +51,9 @@ enum Dest {
     /// A regular file, staged in a temporary beside it; `in_place` for a hard-linked file.
     File { target: PathBuf, tmp: tempfile::NamedTempFile, in_place: bool },
     /// A special file (FIFO, character device), written into at commit.
-    Special(PathBuf, Vec<u8>),
+    Special(PathBuf, tempfile::SpooledTempFile),
     /// Standard output, written last.
-    Stdout(Vec<u8>),
+    Stdout(tempfile::SpooledTempFile),
 }
 
 /// The outputs of one command, staged and then committed together.
@@ -132,16 +137,18 @@ impl Outputs {
                     std::io::copy(staged, &mut f).with_context(err)?;
                     f.flush().with_context(err)?;
                 }
-                Dest::Special(p, bytes) => {
+                Dest::Special(p, mut spool) => {
                     let mut f = fs::OpenOptions::new().write(true).open(&p).with_context(err)?;
-                    f.write_all(&bytes).and_then(|()| f.flush()).with_context(err)?;
+                    spool.seek(std::io::SeekFrom::Start(0)).with_context(err)?;
+                    std::io::copy(&mut spool, &mut f).and_then(|_| f.flush()).with_context(err)?;
                 }
-                Dest::Stdout(bytes) => stdout.push(bytes),
+                Dest::Stdout(spool) => stdout.push(spool),
             }
         }
         let mut out = std::io::stdout().lock();
-        for b in stdout {
-            out.write_all(&b).context("cannot write to stdout")?;
+        for mut spool in stdout {
+            spool.seek(std::io::SeekFrom::Start(0)).context("cannot write to stdout")?;
+            std::io::copy(&mut spool, &mut out).context("cannot write to stdout")?;
         }
         out.flush().context("cannot write to stdout")
     }
@@ -160,8 +167,8 @@ impl StagedWriter {
     /// As [`Outputs::add`].
     pub fn create(path: &Path) -> Result<Self> {
         let dest = match plan(path)? {
-            Plan::Stdout => Dest::Stdout(Vec::new()),
-            Plan::Special(p) => Dest::Special(p, Vec::new()),
+            Plan::Stdout => Dest::Stdout(tempfile::SpooledTempFile::new(SPOOL_MEMORY)),
+            Plan::Special(p) => Dest::Special(p, tempfile::SpooledTempFile::new(SPOOL_MEMORY)),
             Plan::Regular { target, existing } => stage_file(path, target, existing.as_ref())?,
         };
         Ok(Self { path: path.to_path_buf(), dest })
@@ -172,13 +179,13 @@ impl Write for StagedWriter {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
         match &mut self.dest {
             Dest::File { tmp, .. } => tmp.write(buf),
-            Dest::Special(_, v) | Dest::Stdout(v) => v.write(buf),
+            Dest::Special(_, s) | Dest::Stdout(s) => s.write(buf),
         }
     }
     fn flush(&mut self) -> std::io::Result<()> {
         match &mut self.dest {
             Dest::File { tmp, .. } => tmp.flush(),
-            _ => Ok(()),
+            Dest::Special(_, s) | Dest::Stdout(s) => s.flush(),
         }
     }
 }
