@@ -165,6 +165,11 @@ impl GridArgs {
     }
 }
 
+/// The spacing named by `--spacing`.
+pub fn spacing(s: &str) -> Spacing {
+    if s == "log" { Spacing::Log } else { Spacing::Linear }
+}
+
 /// A grid from flag values, or a usage error naming the flags.
 pub fn grid(
     f_min: f64,
@@ -175,11 +180,8 @@ pub fn grid(
 ) -> Result<FrequencyGrid> {
     match freqs {
         Some(f) => FrequencyGrid::from_list(f.to_vec()).map_err(|e| usage("--freqs", e)),
-        None => {
-            let s = if spacing == "log" { Spacing::Log } else { Spacing::Linear };
-            FrequencyGrid::new(f_min, f_max, points, s)
-                .map_err(|e| usage("--f-min, --f-max, --points", e))
-        }
+        None => FrequencyGrid::new(f_min, f_max, points, self::spacing(spacing))
+            .map_err(|e| usage("--f-min, --f-max, --points", e)),
     }
 }
 

@@ -7,6 +7,7 @@
 
 mod cli;
 mod cmd;
+mod csv_stream;
 mod output;
 mod outputs;
 mod plot;

@@ -5,7 +5,7 @@
 //! output.
 
 use crate::cli::Format;
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use ride::table::{Figure, Table, format_number};
 use serde::Serialize;
 use std::io::Write;
@@ -20,7 +20,7 @@ pub enum Cell {
 }
 
 impl Cell {
-    fn text(&self) -> String {
+    pub(crate) fn text(&self) -> String {
         match self {
             Cell::Num(v) => format_number(*v),
             Cell::Text(s) => s.clone(),
@@ -59,7 +59,7 @@ impl Rows {
     }
 
     /// The first non-finite number, as (row, column name).
-    fn first_non_finite(&self) -> Option<(usize, &str)> {
+    pub(crate) fn first_non_finite(&self) -> Option<(usize, &str)> {
         self.rows.iter().enumerate().find_map(|(r, row)| {
             row.iter()
                 .position(|c| matches!(c, Cell::Num(v) if !v.is_finite()))
@@ -130,10 +130,7 @@ pub trait Report: Serialize {
 pub fn render_into(format: Format, r: &impl Report, w: &mut impl Write) -> Result<()> {
     let rows = r.rows();
     if let Some((row, col)) = rows.first_non_finite() {
-        bail!(
-            "the result has a non-finite value (row {}, column `{col}`): refusing to write it",
-            row + 1
-        );
+        return Err(non_finite(row, col));
     }
     match format {
         Format::Csv => {
@@ -157,6 +154,14 @@ pub fn render_into(format: Format, r: &impl Report, w: &mut impl Write) -> Resul
         }
     }
     Ok(())
+}
+
+/// The error for a non-finite number at `row` (0-based) of column `col`.
+pub(crate) fn non_finite(row: usize, col: &str) -> anyhow::Error {
+    anyhow::anyhow!(
+        "the result has a non-finite value (row {}, column `{col}`): refusing to write it",
+        row + 1
+    )
 }
 
 /// A serialisation error, explained where a file name is not UTF-8.

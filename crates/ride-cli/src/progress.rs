@@ -30,6 +30,11 @@ impl Progress {
 
     /// One item done (callable from any thread).
     pub fn tick(&self) {
+        self.advance(1);
+    }
+
+    /// `n` items done (callable from any thread).
+    pub fn advance(&self, n: usize) {
         use std::sync::atomic::Ordering;
         if self.tty
             && self.start.elapsed().as_secs_f64() > 1.0
@@ -37,7 +42,7 @@ impl Progress {
         {
             self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
         }
-        self.bar.inc(1);
+        self.bar.inc(n as u64);
     }
 
     /// Removes the bar.

@@ -308,6 +308,24 @@ fn frf_prints_finite_magnitudes_and_set_changes_them() {
 }
 
 #[test]
+fn a_streamed_frf_is_the_whole_result_byte_for_byte() {
+    // CSV without --plot is computed and written 65 536 frequencies at a time; with --plot the
+    // whole result is built first. 66 000 points cross one block boundary.
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b, svg) =
+        (dir.path().join("a.csv"), dir.path().join("b.csv"), dir.path().join("p.svg"));
+    let grid = ["--points", "66000", "--spacing", "log", "--channels", "tyre_force"];
+    ok(&[&["frf", MX, "--out", a.to_str().unwrap()], &grid[..]].concat());
+    let plot = ["--out", b.to_str().unwrap(), "--plot", svg.to_str().unwrap()];
+    ok(&[&["frf", MX], &plot[..], &grid[..]].concat());
+    let (a, b) = (std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
+    assert_eq!(a.iter().filter(|&&c| c == b'\n').count(), 66001);
+    assert!(a == b, "the streamed CSV differs from the whole result's");
+    // to stdout, through the spool, the same text again
+    assert!(ok(&[&["frf", MX], &grid[..]].concat()).as_bytes() == a.as_slice());
+}
+
+#[test]
 fn frf_full_vehicle_dofs_and_json() {
     let a = ok(&["frf", FV, "--input", "roll", "--freqs", "1,5"]);
     let head = a.lines().next().unwrap();

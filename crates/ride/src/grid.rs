@@ -14,8 +14,12 @@ pub enum Spacing {
     Log,
 }
 
-/// The largest grid accepted, so that a typo cannot exhaust memory.
+/// The largest grid held in memory, so that a typo cannot exhaust it.
 pub const MAX_POINTS: usize = 1_000_000;
+
+/// The largest grid generated block by block ([`FrequencyGrid::blocks`]), for results that are
+/// streamed: memory then stays flat, and the work cap ([`MAX_WORK`]) is what bounds the run.
+pub const MAX_STREAMED_POINTS: usize = 1_000_000_000;
 
 /// The most frequency solves one run does unless told otherwise (variants × frequencies): about
 /// 4 minutes of the full vehicle on one core, so that a typo cannot hang a machine.
@@ -42,6 +46,35 @@ pub fn check_work(
     Ok(())
 }
 
+impl Spacing {
+    /// Frequency `i` of `points` from `f_min` to `f_max` inclusive, Hz.
+    fn at(self, f_min: f64, f_max: f64, points: usize, i: usize) -> f64 {
+        let t = i as f64 / (points - 1) as f64;
+        match self {
+            Spacing::Linear => f_min + (f_max - f_min) * t,
+            Spacing::Log => f_min * (f_max / f_min).powf(t),
+        }
+    }
+}
+
+/// 0 < f_min < f_max, both finite, and 2 ≤ points ≤ `max`.
+fn check_limits(f_min: f64, f_max: f64, points: usize, max: usize) -> Result<()> {
+    if !(f_min.is_finite() && f_max.is_finite() && f_min > 0.0) {
+        return Err(Error::Settings(format!(
+            "f_min = {f_min}, f_max = {f_max}: expected finite frequencies > 0 Hz"
+        )));
+    }
+    if f_min >= f_max {
+        return Err(Error::Settings(format!(
+            "f_min = {f_min} Hz must be below f_max = {f_max} Hz"
+        )));
+    }
+    if !(2..=max).contains(&points) {
+        return Err(Error::Settings(format!("points = {points}: expected 2 to {max} points")));
+    }
+    Ok(())
+}
+
 /// A checked, strictly increasing list of positive frequencies, Hz.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyGrid(Vec<f64>);
@@ -52,27 +85,31 @@ impl FrequencyGrid {
     /// # Errors
     /// [`Error::Settings`] unless 0 < f_min < f_max (both finite) and points ≥ 2.
     pub fn new(f_min: f64, f_max: f64, points: usize, spacing: Spacing) -> Result<Self> {
-        if !(f_min.is_finite() && f_max.is_finite() && f_min > 0.0) {
-            return Err(Error::Settings(format!(
-                "f_min = {f_min}, f_max = {f_max}: expected finite frequencies > 0 Hz"
-            )));
+        check_limits(f_min, f_max, points, MAX_POINTS)?;
+        Ok(Self((0..points).map(|i| spacing.at(f_min, f_max, points, i)).collect()))
+    }
+
+    /// The grid of [`FrequencyGrid::new`], frequency for frequency the same bits, as consecutive
+    /// blocks of at most `block` frequencies generated one at a time: up to
+    /// [`MAX_STREAMED_POINTS`], for a result that is written out block by block.
+    ///
+    /// # Errors
+    /// As [`FrequencyGrid::new`], with [`MAX_STREAMED_POINTS`] as the limit, or `block` = 0.
+    pub fn blocks(
+        f_min: f64,
+        f_max: f64,
+        points: usize,
+        spacing: Spacing,
+        block: usize,
+    ) -> Result<impl Iterator<Item = FrequencyGrid>> {
+        check_limits(f_min, f_max, points, MAX_STREAMED_POINTS)?;
+        if block == 0 {
+            return Err(Error::Settings("block = 0: expected at least one frequency".into()));
         }
-        if f_min >= f_max {
-            return Err(Error::Settings(format!(
-                "f_min = {f_min} Hz must be below f_max = {f_max} Hz"
-            )));
-        }
-        if !(2..=MAX_POINTS).contains(&points) {
-            return Err(Error::Settings(format!(
-                "points = {points}: expected 2 to {MAX_POINTS} points"
-            )));
-        }
-        let t = |i: usize| i as f64 / (points - 1) as f64;
-        let v = match spacing {
-            Spacing::Linear => (0..points).map(|i| f_min + (f_max - f_min) * t(i)).collect(),
-            Spacing::Log => (0..points).map(|i| f_min * (f_max / f_min).powf(t(i))).collect(),
-        };
-        Ok(Self(v))
+        Ok((0..points).step_by(block).map(move |start| {
+            let end = (start + block).min(points);
+            Self((start..end).map(|i| spacing.at(f_min, f_max, points, i)).collect())
+        }))
     }
 
     /// An explicit list of frequencies.
@@ -108,5 +145,35 @@ impl FrequencyGrid {
     /// Highest frequency, Hz.
     pub fn max(&self) -> f64 {
         self.0[self.0.len() - 1]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn blocks_are_the_grid_bit_for_bit() {
+        for spacing in [Spacing::Linear, Spacing::Log] {
+            let whole = FrequencyGrid::new(0.3, 47.0, 1001, spacing).unwrap();
+            for block in [1, 7, 1000, 1001, 5000] {
+                let joined: Vec<f64> = FrequencyGrid::blocks(0.3, 47.0, 1001, spacing, block)
+                    .unwrap()
+                    .flat_map(|b| b.freqs().to_vec())
+                    .collect();
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&joined), bits(whole.freqs()), "{spacing:?}, block {block}");
+            }
+        }
+    }
+
+    #[test]
+    fn blocks_go_beyond_the_in_memory_limit_but_not_without_bounds() {
+        assert!(FrequencyGrid::new(1.0, 2.0, MAX_POINTS + 1, Spacing::Linear).is_err());
+        let mut b = FrequencyGrid::blocks(1.0, 2.0, 10 * MAX_POINTS, Spacing::Linear, 4).unwrap();
+        assert_eq!(b.next().map(|g| g.freqs().len()), Some(4));
+        assert!(FrequencyGrid::blocks(1.0, 2.0, MAX_STREAMED_POINTS + 1, Spacing::Log, 4).is_err());
+        assert!(FrequencyGrid::blocks(1.0, 2.0, 10, Spacing::Log, 0).is_err());
+        assert!(FrequencyGrid::blocks(2.0, 1.0, 10, Spacing::Log, 4).is_err());
     }
 }

@@ -1,10 +1,13 @@
 //! `ride frf`: the response of every DOF to an input pattern, per unit road displacement.
 
 use crate::cli::{ALL_FORMATS, Format, GridArgs, ModelArgs, OutArgs, formats, usage};
+use crate::csv_stream::CsvStream;
 use crate::output::{Report, Rows};
 use anyhow::Result;
+use ride::grid::FrequencyGrid;
 use ride::response::Frf;
 use ride::table::{Figure, Plot, Scale, Series, Table};
+use ride::vehicle::{InputPattern, Vehicle};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -126,6 +129,9 @@ impl Report for FrfReport {
     }
 }
 
+/// Frequencies per block of a streamed FRF: about 20 MB of rows for the full vehicle.
+const BLOCK: usize = 1 << 16;
+
 /// Runs `ride frf`.
 pub fn run(a: Args) -> Result<()> {
     let v = a.model.doc()?.build()?;
@@ -133,13 +139,21 @@ pub fn run(a: Args) -> Result<()> {
     if let Some(speed) = a.speed {
         input = input.at_speed(&v, speed).map_err(|e| usage("--speed", e))?;
     }
-    let grid = a.grid.grid()?;
-    let r = ride::response::frf(&v, &input, &grid)?;
+    if a.format == Format::Csv && a.out.plot.is_none() {
+        return stream(&a, &v, &input);
+    }
+    let report = report(&a, &v, &input, &a.grid.grid()?)?;
+    a.out.write(a.format, &report)
+}
+
+/// The FRF of every DOF and of the asked channels over `grid`.
+fn report(a: &Args, v: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> Result<FrfReport> {
+    let r = ride::response::frf(v, input, grid)?;
     let mut report = FrfReport::new(a.model.model.clone(), a.input.clone(), &r);
     // a log-spaced grid gets a log frequency axis
     report.log_x = a.grid.freqs.is_none() && a.grid.spacing == "log";
     if !a.channels.is_empty() {
-        let ch = ride::response::channel_frf(&v, &input, &grid, &a.channels)
+        let ch = ride::response::channel_frf(v, input, grid, &a.channels)
             .map_err(|e| usage("--channels", e))?;
         report.dofs.extend(ch.iter().map(|c| DofResponse {
             name: c.name.clone(),
@@ -148,5 +162,48 @@ pub fn run(a: Args) -> Result<()> {
             phase_deg: c.values.iter().map(|z| z.arg().to_degrees()).collect(),
         }));
     }
-    a.out.write(a.format, &report)
+    Ok(report)
+}
+
+/// CSV without a plot: computed and written [`BLOCK`] frequencies at a time, so that memory stays
+/// flat however many frequencies are asked for (up to `ride::grid::MAX_STREAMED_POINTS`, within
+/// the work cap). The text is byte for byte that of the whole result.
+fn stream(a: &Args, v: &Vehicle, input: &InputPattern) -> Result<()> {
+    let g = &a.grid;
+    let (points, blocks): (usize, Box<dyn Iterator<Item = FrequencyGrid>>) = match &g.freqs {
+        Some(_) => {
+            let whole = g.grid()?;
+            let parts: Vec<FrequencyGrid> = whole
+                .freqs()
+                .chunks(BLOCK)
+                .map(|c| FrequencyGrid::from_list(c.to_vec()))
+                .collect::<Result<_, _>>()?;
+            (whole.freqs().len(), Box::new(parts.into_iter()))
+        }
+        None => {
+            let blocks = FrequencyGrid::blocks(
+                g.f_min,
+                g.f_max,
+                g.points,
+                crate::cli::spacing(&g.spacing),
+                BLOCK,
+            )
+            .map_err(|e| usage("--f-min, --f-max, --points", e))?;
+            (g.points, Box::new(blocks))
+        }
+    };
+    crate::cli::check_work("frf", 1, points)?;
+    let path = a.out.output.as_deref().unwrap_or(std::path::Path::new("-"));
+    let staged = crate::outputs::StagedWriter::create(path)?;
+    let mut csv = CsvStream::new(std::io::BufWriter::new(staged));
+    let bar = crate::progress::Progress::new("frf", points, "frequencies");
+    for grid in blocks {
+        csv.block(&report(a, v, input, &grid)?.rows())?;
+        bar.advance(grid.freqs().len());
+    }
+    bar.finish();
+    let staged = csv.finish()?.into_inner().map_err(|e| e.into_error())?;
+    let mut o = crate::outputs::Outputs::new();
+    o.add_writer(staged)?;
+    o.commit()
 }
