@@ -12,10 +12,10 @@
 //! eigenvectors' condition number ‖V‖₁·‖V⁻¹‖₁ exceeds [`MAX_CONDITION`] or when V·Λ·V⁻¹ does not
 //! reproduce A to [`MAX_RECONSTRUCTION`] relative.
 //!
-//! Accuracy: against the direct solve, 7.3e-12 relative (to each DOF's largest response) on
-//! Table 4 and at worst 3.1e-10 on random vehicles (`crates/ride-model/tests/models.rs`). The
-//! error is that of the eigenvalues themselves, about ε·‖A‖ absolute, which the slow modes feel
-//! most; it does not track cond(V), which is near 1e3–1e4 for these models.
+//! Accuracy: against the direct solve, relative to each DOF's largest response, 2.1e-14 on
+//! Table 4 and at worst 3.1e-13 on 400 random vehicles (`crates/ride-model/tests/models.rs`).
+//! That rests on [`ride_solver::eigen`] balancing the state matrix first: unbalanced, the
+//! eigenvalues' rounding of about ε·‖A‖ (‖A‖ ≈ k_t/m_u) gave up to 1.6e-10 on the slow modes.
 
 use crate::assembly::System;
 use crate::modal::first_order;

@@ -492,8 +492,9 @@ fn pole_residue_agrees(p: &FullVehicleParams) -> (f64, f64) {
 #[test]
 fn pole_residue_form_matches_the_direct_solve_on_table_4() {
     let (worst, _) = pole_residue_agrees(&FullVehicleParams::table4(0.2025662, 0.1682618));
+    // 2.1e-14 measured (balanced eigen-decomposition)
     eprintln!("pole–residue vs direct, Table 4: {worst:e}");
-    assert!(worst < 1e-10, "{worst:e}");
+    assert!(worst < 1e-12, "{worst:e}");
 }
 
 proptest! {
@@ -501,11 +502,12 @@ proptest! {
 
     #[test]
     fn pole_residue_form_matches_the_direct_solve_for_random_vehicles(p in full_vehicle_params()) {
-        // the eigenvalues' own rounding (≈ ε·‖A‖) limits the form: 3.1e-10 is the worst seen in
-        // 500 random vehicles, Table 4 gives 7e-12 (above)
+        // issue 11 asks for 1e-10. With the state matrix balanced before its eigen-decomposition
+        // the worst seen in 400 random vehicles is 3.1e-13 (unbalanced it was 1.6e-10), so this
+        // asserts 1e-11
         let (worst, cond) = pole_residue_agrees(&p);
         prop_assert!(cond < ride_model::pole_residue::MAX_CONDITION);
-        prop_assert!(worst < 1e-9, "{worst:e}");
+        prop_assert!(worst < 1e-11, "{worst:e}");
     }
 }
 

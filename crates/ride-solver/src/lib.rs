@@ -166,6 +166,48 @@ pub fn solve(d: &Matrix<C64>, f: &Matrix<C64>) -> Result<Matrix<C64>> {
     Ok(x)
 }
 
+/// Parlett–Reinsch balancing (LAPACK's `gebal` without permutations, radix 2): B = D⁻¹·A·D
+/// with D = diag(d) such that each row of B and its column have comparable 1-norms off the
+/// diagonal. Scaling by powers of two is exact, and B has A's eigenvalues.
+fn balance(a: &Matrix<f64>) -> (Matrix<f64>, Vec<f64>) {
+    let n = a.nrows();
+    let mut b = a.clone();
+    let mut d = vec![1.0_f64; n];
+    // at most a few sweeps are ever needed; the bound only guards against cycling
+    for _ in 0..64 {
+        let mut done = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&j| j != i).map(|j| b[(j, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&j| j != i).map(|j| b[(i, j)].abs()).sum();
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let (mut f, mut cs, s) = (1.0_f64, c, c + r);
+            // 2^±500 bounds the scale, as LAPACK bounds it by the safe minimum
+            while cs < r / 2.0 && f < 1e150 {
+                f *= 2.0;
+                cs *= 4.0;
+            }
+            while cs > r * 2.0 && f > 1e-150 {
+                f /= 2.0;
+                cs /= 4.0;
+            }
+            if (cs + r) / f < 0.95 * s {
+                done = false;
+                d[i] *= f;
+                for j in 0..n {
+                    b[(i, j)] /= f;
+                    b[(j, i)] *= f;
+                }
+            }
+        }
+        if done {
+            break;
+        }
+    }
+    (b, d)
+}
+
 fn to_faer(m: &Matrix<f64>) -> Mat<f64> {
     Mat::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)])
 }
@@ -206,14 +248,18 @@ pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
         )));
     }
     check_finite_r("matrix", a)?;
-    let evd = to_faer(a)
+    let n = a.nrows();
+    // balance first: B = D⁻¹·A·D with D a diagonal of powers of two (exact), so that rows and
+    // columns of very different scale (k/m next to 1 in a first-order form) do not set the
+    // rounding of the small eigenvalues; the eigenvectors of A are D times those of B
+    let (b, d) = balance(a);
+    let evd = to_faer(&b)
         .eigen()
         .map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
     let u = evd.U();
     let s = evd.S();
-    let n = a.nrows();
     let values: Vec<C64> = (0..n).map(|k| s[k]).collect();
-    let vectors = Matrix::from_fn(n, n, |i, j| u[(i, j)]);
+    let vectors = Matrix::from_fn(n, n, |i, j| u[(i, j)] * d[i]);
     // every pair must satisfy A·v = λ·v to near working precision relative to ‖A‖·‖v‖
     let norm_a =
         (0..n).map(|i| (0..n).map(|j| a[(i, j)].abs()).sum::<f64>()).fold(0.0_f64, f64::max);

@@ -233,3 +233,21 @@ fn pivot_growth_beyond_the_bound_is_refused() {
         }
     }
 }
+
+#[test]
+fn eigenvalues_of_a_badly_scaled_matrix_are_accurate() {
+    // A = D⁻¹·T·D with T = tridiag(1, [1, 2, 3], 1) and D = diag(1, 2⁻²⁰, 2⁻⁴⁰): entries from
+    // 1e-12 to 1e12, eigenvalues those of T, 2 − √3, 2 and 2 + √3 (closed form: T's characteristic
+    // polynomial is −(λ − 2)(λ² − 4λ + 1)). Unbalanced, the QR iteration's rounding is about
+    // ε·‖A‖ ≈ 2e-4 absolute; `eigen` balances first and so sees T itself.
+    let d = [1.0, 2f64.powi(-20), 2f64.powi(-40)];
+    let t = [[1.0, 1.0, 0.0], [1.0, 2.0, 1.0], [0.0, 1.0, 3.0]];
+    let a = Matrix::from_fn(3, 3, |i, j| t[i][j] * d[j] / d[i]);
+    let e = ride_solver::eigen(&a).unwrap();
+    let mut v = e.values().to_vec();
+    v.sort_by(|a, b| a.re.total_cmp(&b.re));
+    let r3 = 3f64.sqrt();
+    for (got, want) in v.iter().zip([2.0 - r3, 2.0, 2.0 + r3]) {
+        assert!((got - C64::new(want, 0.0)).norm() < 1e-14, "{got} vs {want}");
+    }
+}
