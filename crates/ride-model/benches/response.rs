@@ -30,6 +30,22 @@ fn bench(c: &mut Criterion) {
         }
     }
     g.finish();
+    // what each design of a sweep pays before its first frequency
+    let mut g = c.benchmark_group("assembly of the full vehicle");
+    g.bench_function("check and assemble (condensed)", |b| {
+        let p = FullVehicleParams::table4(0.2026, 0.1683);
+        b.iter(|| black_box(&p).check().unwrap().assemble(MaxwellForm::Condensed).unwrap())
+    });
+    let sys = fv.assemble(MaxwellForm::Condensed).unwrap();
+    let n = sys.dofs().len();
+    let mut dm = ride_solver::Matrix::zeros(n, n);
+    g.bench_function("D(ω) into a reused matrix", |b| {
+        b.iter(|| {
+            sys.dynamic_matrix_into(black_box(12.0), &mut dm);
+            black_box(dm.data()[0])
+        })
+    });
+    g.finish();
     let mut g = c.benchmark_group("pole-residue, seat bounce of the full vehicle");
     let sys = fv.assemble(MaxwellForm::Explicit).unwrap();
     let seat = sys.dof_index("seat_bounce").unwrap();

@@ -59,10 +59,43 @@ impl Channel {
     }
 
     /// The channel's receptance to road input `w` alone (unit displacement there).
+    /// The channel's receptance to each road input alone, into `out` (one per input, at most
+    /// `x.ncols()`): [`Channel::per_input`] for every input at once, each term's polynomial
+    /// evaluated once. Allocates nothing.
+    pub fn per_inputs(&self, omega: f64, x: &Matrix<C64>, out: &mut [C64]) {
+        let s = C64::new(0.0, omega);
+        out.fill(C64::new(0.0, 0.0));
+        for (t, c) in &self.terms {
+            let coeff = c[0] + s * c[1] + s * s * c[2];
+            match *t {
+                Term::Dof(i) => {
+                    for (w, o) in out.iter_mut().enumerate().take(x.ncols()) {
+                        *o += coeff * x[(i, w)];
+                    }
+                }
+                Term::Road(r) => {
+                    if let Some(o) = out.get_mut(r) {
+                        *o += coeff;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Allocates nothing: it is evaluated per frequency, channel and wheel.
     pub fn per_input(&self, omega: f64, x: &Matrix<C64>, w: usize) -> C64 {
-        let mut u = vec![C64::new(0.0, 0.0); x.ncols()];
-        u[w] = C64::new(1.0, 0.0);
-        self.response(omega, x, &u)
+        let s = C64::new(0.0, omega);
+        self.terms
+            .iter()
+            .map(|(t, c)| {
+                let coeff = c[0] + s * c[1] + s * s * c[2];
+                match *t {
+                    Term::Dof(i) => coeff * x[(i, w)],
+                    Term::Road(r) if r == w => coeff,
+                    Term::Road(_) => C64::new(0.0, 0.0),
+                }
+            })
+            .sum()
     }
 }
 
@@ -98,5 +131,28 @@ pub(crate) fn tyre_force(
         unit: "N",
         terms: vec![(Term::Road(road), [k, c, 0.0]), (Term::Dof(hub), [-k, -c, 0.0])],
         static_value: Some(load),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn per_inputs_is_per_input_for_every_input() {
+        // a tyre force (DOF and road terms, all three polynomial orders) and a travel channel
+        let mut force = tyre_force("tyre_force_fl", 1, 0, 1.6e5, 300.0, 4000.0);
+        force.terms.push((Term::Dof(0), [0.0, 0.0, 2.0]));
+        let chans = [force, travel("travel", &[(0, 1.0), (2, -0.4)], 1)];
+        let x = Matrix::from_fn(3, 4, |i, j| C64::new(1.0 + i as f64, 0.5 * j as f64 - 0.2));
+        for c in &chans {
+            for w in [0.0, 3.0, 70.0] {
+                let mut all = [C64::new(9.0, 9.0); 4];
+                c.per_inputs(w, &x, &mut all);
+                for (k, v) in all.iter().enumerate() {
+                    assert_eq!(*v, c.per_input(w, &x, k), "{} input {k} at ω = {w}", c.name);
+                }
+            }
+        }
     }
 }

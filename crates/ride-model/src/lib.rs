@@ -55,7 +55,7 @@ pub use full_vehicle::{
     Seat, SprungBody,
 };
 pub use modal::{FirstOrder, ModalAnalysis, Mode, RealRoot, first_order, modes};
-pub use pole_residue::PoleResidue;
+pub use pole_residue::{ModalReceptance, PoleResidue};
 pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Suspension, Tyre};
 pub use ride_solver::{C64, Matrix};
 

@@ -20,7 +20,7 @@
 use crate::assembly::System;
 use crate::modal::first_order;
 use crate::{ModelError, Result};
-use ride_solver::{C64, Matrix, PoleSum, eigen, modulus, solve};
+use ride_solver::{C64, Matrix, PoleSum, PoleSums, eigen, modulus, solve};
 
 /// The largest condition number of the eigenvectors accepted (‖V‖₁·‖V⁻¹‖₁).
 pub const MAX_CONDITION: f64 = 1e8;
@@ -48,18 +48,21 @@ fn norm1(m: &Matrix<C64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-impl PoleResidue {
-    /// The pole–residue form of DOF `dof` (an index of `sys`, a massed DOF) of an
-    /// explicit-form system, or `None` when the eigenvectors are too ill-conditioned to trust
-    /// (the module docs), so that the caller uses the direct solve.
-    ///
-    /// # Errors
-    /// [`ModelError::Modal`] as [`crate::modes`], or for a DOF that is not massed.
-    pub fn new(sys: &System, dof: usize) -> Result<Option<Self>> {
+/// A first-order form's checked decomposition A = V·Λ·W with W = V⁻¹, and W·B_u, W·B_v.
+struct Decomposition {
+    /// The massed DOF of each position state.
+    q: Vec<usize>,
+    poles: Vec<C64>,
+    v: Matrix<C64>,
+    wb_u: Matrix<C64>,
+    wb_v: Matrix<C64>,
+    condition: f64,
+}
+
+impl Decomposition {
+    /// The decomposition of `sys`'s first-order form, or `None` when it cannot be trusted.
+    fn new(sys: &System) -> Result<Option<Self>> {
         let fo = first_order(sys)?;
-        let state = fo.q.iter().position(|&d| d == dof).ok_or_else(|| {
-            ModelError::Modal(format!("DOF {dof} is not a massed DOF of the first-order form"))
-        })?;
         let Ok(evd) = eigen(&fo.a) else { return Ok(None) };
         let n = fo.a.nrows();
         let v = evd.vectors();
@@ -93,15 +96,52 @@ impl PoleResidue {
             return Ok(None);
         }
         let inputs = fo.b_u.ncols();
-        let (mut r, mut s) = (Vec::with_capacity(n * inputs), Vec::with_capacity(n * inputs));
+        let wb = |b: &Matrix<f64>| {
+            Matrix::from_fn(n, inputs, |k, j| (0..n).map(|m| w[(k, m)] * b[(m, j)]).sum())
+        };
+        let (wb_u, wb_v) = (wb(&fo.b_u), wb(&fo.b_v));
+        Ok(Some(Self { q: fo.q, poles: lam.to_vec(), v: v.clone(), wb_u, wb_v, condition }))
+    }
+
+    /// The state of massed DOF `dof`.
+    fn state(&self, dof: usize) -> Result<usize> {
+        self.q.iter().position(|&d| d == dof).ok_or_else(|| {
+            ModelError::Modal(format!("DOF {dof} is not a massed DOF of the first-order form"))
+        })
+    }
+
+    /// The residues of `state`: `(r, s)` with `r[k * inputs + j] = V_state,k·(W·B_u)_kj`.
+    fn residues(&self, state: usize) -> (Vec<C64>, Vec<C64>) {
+        let (n, inputs) = (self.poles.len(), self.wb_u.ncols());
+        let mut r = Vec::with_capacity(n * inputs);
+        let mut s = Vec::with_capacity(n * inputs);
         for k in 0..n {
             for j in 0..inputs {
-                let wb = |b: &Matrix<f64>| -> C64 { (0..n).map(|m| w[(k, m)] * b[(m, j)]).sum() };
-                r.push(v[(state, k)] * wb(&fo.b_u));
-                s.push(v[(state, k)] * wb(&fo.b_v));
+                r.push(self.v[(state, k)] * self.wb_u[(k, j)]);
+                s.push(self.v[(state, k)] * self.wb_v[(k, j)]);
             }
         }
-        Ok(Some(Self::from_parts(lam.to_vec(), r, s, inputs, condition)))
+        (r, s)
+    }
+}
+
+impl PoleResidue {
+    /// The pole–residue form of DOF `dof` (an index of `sys`, a massed DOF) of an
+    /// explicit-form system, or `None` when the eigenvectors are too ill-conditioned to trust
+    /// (the module docs), so that the caller uses the direct solve.
+    ///
+    /// # Errors
+    /// [`ModelError::Modal`] as [`crate::modes`], or for a DOF that is not massed.
+    pub fn new(sys: &System, dof: usize) -> Result<Option<Self>> {
+        let Some(d) = Decomposition::new(sys)? else {
+            // the DOF must still be a massed one, decomposition or not
+            first_order(sys)?.q.iter().position(|&q| q == dof).ok_or_else(|| {
+                ModelError::Modal(format!("DOF {dof} is not a massed DOF of the first-order form"))
+            })?;
+            return Ok(None);
+        };
+        let (r, s) = d.residues(d.state(dof)?);
+        Ok(Some(Self::from_parts(d.poles.clone(), r, s, d.wb_u.ncols(), d.condition)))
     }
 
     fn from_parts(
@@ -153,5 +193,53 @@ impl PoleResidue {
     /// input): Σ_j H_j(ω)·u_j. No allocation.
     pub fn response(&self, omega: f64, u: &[C64]) -> C64 {
         self.sums.iter().zip(u).map(|(sum, uj)| sum.eval(omega) * uj).sum()
+    }
+}
+
+/// The receptance of several DOFs to every road input (DOFs × inputs) in pole–residue form, from
+/// one decomposition: what the random-road integrals evaluate per frequency. The entries share
+/// their poles' reciprocals ([`PoleSums`]); [`ModalReceptance::receptance`] writes into a reused
+/// matrix, allocating nothing.
+///
+/// Its error is relative to each entry's largest response over frequency (the module docs), so
+/// it suits integrals and peaks; an entry far below its peak (a rotation at 100 Hz) is only good
+/// to that absolute error, and per-frequency outputs use the direct solve.
+#[derive(Debug, Clone)]
+pub struct ModalReceptance {
+    sums: PoleSums,
+    scratch: Vec<f64>,
+    x: Matrix<C64>,
+}
+
+impl ModalReceptance {
+    /// The form for DOFs `dofs` (indices of the explicit-form system `sys`, massed DOFs): row i
+    /// of the receptance is `dofs[i]`. `None` when the decomposition cannot be trusted.
+    ///
+    /// # Errors
+    /// As [`PoleResidue::new`].
+    pub fn new(sys: &System, dofs: &[usize]) -> Result<Option<Self>> {
+        let Some(d) = Decomposition::new(sys)? else { return Ok(None) };
+        let inputs = d.wb_u.ncols();
+        let (mut rs, mut ss) = (Vec::new(), Vec::new());
+        for &dof in dofs {
+            let (r, s) = d.residues(d.state(dof)?);
+            for j in 0..inputs {
+                let col = |m: &[C64]| -> Vec<C64> {
+                    m.iter().skip(j).step_by(inputs.max(1)).copied().collect()
+                };
+                rs.push(col(&r));
+                ss.push(col(&s));
+            }
+        }
+        let sums = PoleSums::new(&d.poles, &rs, &ss);
+        let scratch = vec![0.0; sums.scratch_len()];
+        Ok(Some(Self { sums, scratch, x: Matrix::zeros(dofs.len(), inputs) }))
+    }
+
+    /// The receptance at `omega` (rad/s): entry (i, j) is DOF `dofs[i]`'s response to a unit
+    /// displacement of road input j. Not finite only if ω sits exactly on an undamped pole.
+    pub fn receptance(&mut self, omega: f64) -> &Matrix<C64> {
+        self.sums.eval_into(omega, &mut self.scratch, self.x.data_mut());
+        &self.x
     }
 }

@@ -535,3 +535,25 @@ fn a_combined_pole_residue_form_equals_the_weighted_sum_of_its_inputs() {
         assert!((a - b).norm() <= 1e-13 * scale, "{f} Hz: {a} vs {b}");
     }
 }
+
+#[test]
+fn the_modal_receptance_is_the_direct_one_on_table_4() {
+    // every physical DOF × every wheel, relative to each entry's largest value over the band
+    let v = FullVehicleParams::table4(0.2025662, 0.1682618).check().unwrap();
+    let (cond, expl) =
+        (v.assemble(MaxwellForm::Condensed).unwrap(), v.assemble(MaxwellForm::Explicit).unwrap());
+    let np = cond.physical_dofs();
+    let rows: Vec<usize> = (0..np).map(|i| expl.dof_index(&cond.dofs()[i].name).unwrap()).collect();
+    let mut modal = ride_model::ModalReceptance::new(&expl, &rows).unwrap().expect("trusted");
+    let freqs: Vec<f64> = (0..120).map(|k| 0.3 * 1.05f64.powi(k)).collect();
+    let direct = responses(&cond, &freqs);
+    for i in 0..np {
+        for j in 0..4 {
+            let scale = direct.iter().map(|x| x[(i, j)].norm()).fold(0.0, f64::max);
+            for (x, f) in direct.iter().zip(&freqs) {
+                let m = modal.receptance(2.0 * PI * f)[(i, j)];
+                assert!((m - x[(i, j)]).norm() <= 1e-12 * scale, "({i}, {j}) at {f} Hz");
+            }
+        }
+    }
+}

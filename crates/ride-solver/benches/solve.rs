@@ -1,5 +1,7 @@
-//! Times one dense complex solve at the sizes of the quarter car (n = 3) and the full vehicle
-//! (n = 10), through the allocation-free sweep path and through faer's convenience API.
+//! Times one dense complex solve at the sizes of the quarter car (n = 3), the full vehicle (n = 10,
+//! condensed Maxwell form) and the full vehicle with its four top-mount nodes explicit (n = 14),
+//! through the allocation-free sweep path and through faer's convenience API; and the SIMD pole
+//! sum of the full vehicle's size (24 poles) at one frequency.
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
@@ -34,7 +36,7 @@ fn system(n: usize) -> (Matrix<C64>, Matrix<C64>) {
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("dense complex solve");
-    for n in [3usize, 10] {
+    for n in [3usize, 10, 14] {
         let (d, f) = system(n);
         let mut solver = SweepSolver::new(n, 1);
         let mut x = Matrix::zeros(n, 1);
@@ -46,6 +48,15 @@ fn bench(c: &mut Criterion) {
         });
     }
     g.finish();
+    let poles: Vec<C64> = (0..24).map(|k| C64::new(-1.0 - k as f64, 3.0 * k as f64)).collect();
+    let sum = ride_solver::PoleSum::new(&poles, &poles, &poles);
+    let mut w = 1.0;
+    c.bench_function("pole sum, 24 poles, one frequency", |b| {
+        b.iter(|| {
+            w = if w > 600.0 { 1.0 } else { w + 0.37 };
+            sum.eval(black_box(w))
+        })
+    });
 }
 
 criterion_group!(benches, bench);

@@ -36,7 +36,7 @@ mod pole_sum;
 mod sweep;
 
 pub use matrix::Matrix;
-pub use pole_sum::PoleSum;
+pub use pole_sum::{PoleSum, PoleSums};
 pub use sweep::SweepSolver;
 
 use faer::linalg::solvers::SolveLstsq;

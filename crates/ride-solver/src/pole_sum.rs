@@ -118,17 +118,123 @@ impl pulp::WithSimd for Eval<'_> {
                 }
             }
         }
-        // a fixed pairwise reduction of the lanes
-        let mut width = LANES / 2;
-        while width > 0 {
-            for l in 0..width {
-                acc_re[l] += acc_re[l + width];
-                acc_im[l] += acc_im[l + width];
-            }
-            width /= 2;
-        }
-        C64::new(acc_re[0], acc_im[0])
+        reduce(acc_re, acc_im)
     }
+}
+
+/// Several sums over the same poles, Σ_k (r_ok + jω·s_ok)/(jω − λ_k) for outputs o: a whole
+/// receptance matrix in pole–residue form. The reciprocals 1/(jω − λ_k) are formed once per
+/// frequency and shared by every output, so an output costs a multiply-add per pole.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoleSums {
+    /// The poles' lanes: `a` = −Re λ, `b` = −Im λ (the `rr`… fields unused).
+    poles: Vec<Block>,
+    /// `res[o * poles.len() + i]`: output o's residues in block i.
+    res: Vec<Block>,
+    outputs: usize,
+}
+
+impl PoleSums {
+    /// The sums over `poles` with residues `r[o]` and `s[o]` for each output o (one entry per
+    /// pole, missing entries count as zero).
+    pub fn new(poles: &[C64], r: &[Vec<C64>], s: &[Vec<C64>]) -> Self {
+        let none: Vec<C64> = vec![];
+        let outputs = r.len().max(s.len());
+        let blocks = |o: usize| {
+            PoleSum::new(poles, r.get(o).unwrap_or(&none), s.get(o).unwrap_or(&none)).blocks
+        };
+        let shape = PoleSum::new(poles, &[], &[]).blocks;
+        Self { poles: shape, res: (0..outputs).flat_map(blocks).collect(), outputs }
+    }
+
+    /// The number of outputs.
+    pub fn outputs(&self) -> usize {
+        self.outputs
+    }
+
+    /// The scratch length [`PoleSums::eval_into`] needs.
+    pub fn scratch_len(&self) -> usize {
+        2 * LANES * self.poles.len()
+    }
+
+    /// Every output's sum at `omega` (rad/s) into `out` (one per output), using `scratch`
+    /// ([`PoleSums::scratch_len`] values) for the shared reciprocals. Allocates nothing.
+    ///
+    /// # Panics
+    /// If `out` or `scratch` is shorter than asked.
+    pub fn eval_into(&self, omega: f64, scratch: &mut [f64], out: &mut [C64]) {
+        pulp::Arch::new().dispatch(EvalMany { sums: self, omega, scratch, out });
+    }
+}
+
+struct EvalMany<'a> {
+    sums: &'a PoleSums,
+    omega: f64,
+    scratch: &'a mut [f64],
+    out: &'a mut [C64],
+}
+
+impl pulp::WithSimd for EvalMany<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        let nb = self.sums.poles.len();
+        let w = simd.splat_f64s(self.omega);
+        let one = simd.splat_f64s(1.0);
+        let (pq, _) = S::as_mut_simd_f64s(&mut self.scratch[..2 * LANES * nb]);
+        let per = LANES / S::F64_LANES.max(1);
+        // 1/(x + j·y) = p − j·q with p = x/(x² + y²), q = y/(x² + y²), once per pole
+        for (i, blk) in self.sums.poles.iter().enumerate() {
+            let (a, _) = S::as_simd_f64s(&blk.a);
+            let (b, _) = S::as_simd_f64s(&blk.b);
+            for l in 0..per {
+                let (x, y) = (a[l], simd.add_f64s(w, b[l]));
+                let den = simd.add_f64s(simd.mul_f64s(x, x), simd.mul_f64s(y, y));
+                let inv = simd.div_f64s(one, den);
+                pq[(2 * i) * per + l] = simd.mul_f64s(x, inv);
+                pq[(2 * i + 1) * per + l] = simd.mul_f64s(y, inv);
+            }
+        }
+        for (o, out) in self.out.iter_mut().enumerate().take(self.sums.outputs) {
+            let mut acc_re = [0.0_f64; LANES];
+            let mut acc_im = [0.0_f64; LANES];
+            {
+                let (are, _) = S::as_mut_simd_f64s(&mut acc_re);
+                let (aim, _) = S::as_mut_simd_f64s(&mut acc_im);
+                for (i, blk) in self.sums.res[o * nb..(o + 1) * nb].iter().enumerate() {
+                    let (rr, _) = S::as_simd_f64s(&blk.rr);
+                    let (ri, _) = S::as_simd_f64s(&blk.ri);
+                    let (sr, _) = S::as_simd_f64s(&blk.sr);
+                    let (si, _) = S::as_simd_f64s(&blk.si);
+                    for l in 0..per {
+                        let (p, q) = (pq[(2 * i) * per + l], pq[(2 * i + 1) * per + l]);
+                        let nr = simd.sub_f64s(rr[l], simd.mul_f64s(w, si[l]));
+                        let ni = simd.add_f64s(ri[l], simd.mul_f64s(w, sr[l]));
+                        let re = simd.add_f64s(simd.mul_f64s(nr, p), simd.mul_f64s(ni, q));
+                        let im = simd.sub_f64s(simd.mul_f64s(ni, p), simd.mul_f64s(nr, q));
+                        are[l] = simd.add_f64s(are[l], re);
+                        aim[l] = simd.add_f64s(aim[l], im);
+                    }
+                }
+            }
+            *out = reduce(acc_re, acc_im);
+        }
+    }
+}
+
+/// A fixed pairwise reduction of the lanes.
+#[inline(always)]
+fn reduce(mut acc_re: [f64; LANES], mut acc_im: [f64; LANES]) -> C64 {
+    let mut width = LANES / 2;
+    while width > 0 {
+        for l in 0..width {
+            acc_re[l] += acc_re[l + width];
+            acc_im[l] += acc_im[l + width];
+        }
+        width /= 2;
+    }
+    C64::new(acc_re[0], acc_im[0])
 }
 
 #[cfg(test)]
@@ -176,6 +282,31 @@ mod tests {
             ] {
                 assert_eq!(other.re.to_bits(), dispatched.re.to_bits());
                 assert_eq!(other.im.to_bits(), dispatched.im.to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn shared_reciprocals_give_each_output_its_own_sum() {
+        let poles: Vec<C64> =
+            (0..19).map(|k| C64::new(-0.2 - 0.03 * k as f64, 1.7 * k as f64 - 12.0)).collect();
+        let r: Vec<Vec<C64>> = (0..5)
+            .map(|o| (0..19).map(|k| C64::new((k * o) as f64 * 0.1, 1.0 - o as f64)).collect())
+            .collect();
+        let s: Vec<Vec<C64>> = (0..5)
+            .map(|o| (0..19).map(|k| C64::new(1e-3 * (k + o) as f64, 0.0)).collect())
+            .collect();
+        let many = PoleSums::new(&poles, &r, &s);
+        assert_eq!(many.outputs(), 5);
+        let mut scratch = vec![0.0; many.scratch_len()];
+        let mut out = vec![C64::new(0.0, 0.0); 5];
+        for w in [0.0, 1.3, 8.0, 250.0] {
+            many.eval_into(w, &mut scratch, &mut out);
+            for o in 0..5 {
+                // reference: the same sum in num-complex arithmetic
+                let want = direct(&poles, &r[o], &s[o], w);
+                let scale = want.norm().max(1.0);
+                assert!((out[o] - want).norm() <= 1e-13 * scale, "ω = {w}, output {o}");
             }
         }
     }

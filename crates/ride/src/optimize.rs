@@ -20,7 +20,7 @@
 //! value at the first's optimum, each solve started from the previous one.
 
 use crate::pipeline::{Settings, predict_patterns};
-use crate::random_road::{RoadSettings, road_response};
+use crate::random_road::{RoadSettings, road_metrics};
 use crate::vehicle::{Override, Vehicle, VehicleDoc};
 use crate::{Error, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -115,7 +115,7 @@ impl Evaluator {
     /// any error of the road response or the prediction.
     pub fn evaluate(&self, v: &Vehicle, names: &[&str]) -> Result<Vec<f64>> {
         let road = if names.iter().any(|n| *n != "dci_mean") {
-            Some(road_response(v, &self.road)?)
+            Some(road_metrics(v, &self.road)?)
         } else {
             None
         };

@@ -18,7 +18,7 @@
 //! checks the quarter car against the exact (Lyapunov) r.m.s. on a white road velocity.
 
 use crate::grid::{FrequencyGrid, Spacing};
-use crate::response::par_map_freqs;
+use crate::response::par_map_with;
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
 use ride_model::{C64, Channel, MaxwellForm};
@@ -210,6 +210,18 @@ fn band(s: &RoadSettings) -> Result<FrequencyGrid> {
     FrequencyGrid::new(a, b, s.points, Spacing::Log)
 }
 
+/// The pole–residue receptance of `sys`'s physical DOFs (rows in `sys`'s order), or `None`
+/// when the design's decomposition cannot be trusted or the model has no first-order form.
+fn modal_receptance(
+    vehicle: &Vehicle,
+    sys: &ride_model::System,
+) -> Option<ride_model::ModalReceptance> {
+    let explicit = vehicle.system(MaxwellForm::Explicit).ok()?;
+    let dofs: Option<Vec<usize>> =
+        sys.dofs()[..sys.physical_dofs()].iter().map(|d| explicit.dof_index(&d.name)).collect();
+    ride_model::ModalReceptance::new(&explicit, &dofs?).ok().flatten()
+}
+
 /// The vehicle's output channels.
 ///
 /// # Errors
@@ -221,12 +233,37 @@ pub fn channels(v: &Vehicle) -> Result<Vec<Channel>> {
     })
 }
 
-/// Every channel's PSD and r.m.s. on the road of `s`, for either model.
+/// Every channel's PSD and r.m.s. on the road of `s`, for either model, each frequency solved
+/// directly: every PSD value is as accurate as the solve.
 ///
 /// # Errors
 /// [`Error::Road`] for a non-positive speed; [`Error::Settings`] for a requested band that
 /// misses the road's temporal band; [`Error::Model`] for a singular system.
 pub fn road_response(vehicle: &Vehicle, s: &RoadSettings) -> Result<RandomRoad> {
+    road_response_in(vehicle, s, Form::Direct)
+}
+
+/// As [`road_response`], for the r.m.s. values and metrics that sweeps, studies and optimisers
+/// reduce a design to: the receptance comes from the design's pole–residue form
+/// ([`ride_model::ModalReceptance`], one eigen-decomposition, then O(states) a frequency) where
+/// it can be trusted, and from the direct solve where not. The r.m.s. agree with
+/// [`road_response`]'s to 1e-10 relative (tested); a PSD value far below its peak is only good to
+/// about 1e-13 of that peak.
+///
+/// # Errors
+/// As [`road_response`].
+pub fn road_metrics(vehicle: &Vehicle, s: &RoadSettings) -> Result<RandomRoad> {
+    road_response_in(vehicle, s, Form::Modal)
+}
+
+/// How the receptance is evaluated per frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Form {
+    Direct,
+    Modal,
+}
+
+fn road_response_in(vehicle: &Vehicle, s: &RoadSettings, form: Form) -> Result<RandomRoad> {
     let tau = match vehicle {
         Vehicle::FullVehicle(fv) => {
             let g = &fv.params().geometry;
@@ -237,26 +274,38 @@ pub fn road_response(vehicle: &Vehicle, s: &RoadSettings) -> Result<RandomRoad> 
     let grid = band(s)?;
     let chans = channels(vehicle)?;
     let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let modal = if form == Form::Modal { modal_receptance(vehicle, &sys) } else { None };
     let four = sys.road_inputs().len() == 4;
-    let rows = par_map_freqs(&sys, grid.freqs(), |h, f| {
+    let row = |x: &ride_model::Matrix<C64>, f: f64| -> Vec<f64> {
         let w = 2.0 * PI * f;
-        let x = h.receptance(w)?;
         let g = s.road.temporal_psd(f, s.speed);
         let d = C64::from_polar(1.0, -w * tau);
-        Ok(chans
+        chans
             .iter()
             .map(|c| {
-                let t = |k: usize| c.per_input(w, x, k);
+                let mut t = [C64::new(0.0, 0.0); 4];
+                c.per_inputs(w, x, &mut t);
                 // wheel order FL, RL, RR, FR; each track drives its front wheel and, τ later,
                 // its rear one
                 let gain = if four {
-                    s.tracks.gain(t(0) + t(1) * d, t(3) + t(2) * d)
+                    s.tracks.gain(t[0] + t[1] * d, t[3] + t[2] * d)
                 } else {
-                    t(0).norm_sqr()
+                    t[0].norm_sqr()
                 };
                 g * gain
             })
-            .collect::<Vec<f64>>())
+            .collect()
+    };
+    let init = || (modal.clone(), ride_model::Harmonic::new(&sys));
+    let rows = par_map_with(grid.freqs(), init, |(m, h), f| {
+        let w = 2.0 * PI * f;
+        if let Some(m) = m {
+            let x = m.receptance(w);
+            if x.data().iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+                return Ok(row(x, f));
+            }
+        }
+        Ok(row(h.receptance(w)?, f))
     })?;
     let freqs = grid.freqs().to_vec();
     let mut out = Vec::with_capacity(chans.len());

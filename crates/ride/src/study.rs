@@ -199,7 +199,7 @@ impl Study {
         let st = Self { vehicle, stevens_path, stevens, input, settings, variants, metrics };
         if let Some((names, road)) = &st.metrics {
             // every metric name is checked on the baseline before the run
-            let r = crate::random_road::road_response(&st.vehicle.build()?, road)
+            let r = crate::random_road::road_metrics(&st.vehicle.build()?, road)
                 .map_err(|e| study_err(path, format!("study.road: {e}")))?;
             for n in names {
                 r.metric(n).map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
@@ -228,7 +228,7 @@ impl Study {
                     predict_patterns(&v, &[self.input], &self.stevens, &self.settings)?.remove(0);
                 let mut m = BTreeMap::new();
                 if let Some((names, road)) = &self.metrics {
-                    let r = crate::random_road::road_response(&v, road)?;
+                    let r = crate::random_road::road_metrics(&v, road)?;
                     for n in names {
                         m.insert(n.clone(), r.metric(n)?);
                     }

@@ -2,7 +2,9 @@
 //! independent composition of the single-wheel responses.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::random_road::{DEFAULT_POINTS, RoadSettings, road_response, third_octave_rms};
+use ride::random_road::{
+    DEFAULT_POINTS, RoadSettings, road_metrics, road_response, third_octave_rms,
+};
 use ride::vehicle::{Vehicle, VehicleDoc};
 use ride_model::{C64, Harmonic, MaxwellForm};
 use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
@@ -218,5 +220,44 @@ fn quarter_car_rms_agrees_with_the_lyapunov_solution_on_a_white_road_velocity() 
     {
         let got = r.channel(name).unwrap().rms;
         assert!((got / e - 1.0).abs() < 0.005, "{name}: {got} against the exact {e}");
+    }
+}
+
+/// The largest relative difference of any channel's r.m.s. (and the Wk-weighted seat r.m.s.)
+/// between the pole–residue and the direct evaluation.
+fn metrics_vs_direct(v: &Vehicle, s: &RoadSettings) -> f64 {
+    let (direct, modal) = (road_response(v, s).unwrap(), road_metrics(v, s).unwrap());
+    let pairs = direct.channels.iter().zip(&modal.channels).map(|(a, b)| (a.rms, b.rms));
+    pairs
+        .chain([(direct.seat_accel_rms_wk, modal.seat_accel_rms_wk)])
+        .map(|(a, b)| (a / b - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn road_metrics_in_pole_residue_form_agree_with_the_direct_solve() {
+    // every channel of both models (seat and body acceleration, travel, tyre forces), over the
+    // road's whole band, on classes A and E, identical and independent tracks
+    let qc = VehicleDoc::read(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fixtures/vehicles/quarter-car-maxwell.toml"),
+    )
+    .unwrap()
+    .build()
+    .unwrap();
+    for v in [table4(), qc] {
+        for (class, tracks) in
+            [(RoadClass::A, Tracks::Identical), (RoadClass::E, Tracks::Independent)]
+        {
+            let s = RoadSettings {
+                tracks,
+                f_max: 80.0,
+                points: 600,
+                ..RoadSettings::new(Iso8608::class(class), 25.0)
+            };
+            let worst = metrics_vs_direct(&v, &s);
+            eprintln!("{class:?} {tracks:?}: {worst:e}");
+            assert!(worst < 1e-10, "{class:?} {tracks:?}: {worst:e}");
+        }
     }
 }
