@@ -1,5 +1,6 @@
 //! The hot paths users run: frequency sweeps of the full vehicle (parallel over frequencies), the
-//! prediction pipeline, and parameter sweeps (parallel over values).
+//! prediction pipeline, and parameter sweeps (parallel over values), including a tenth of issue
+//! 11's full-vehicle sweep (56 of its 551 dampings, the same 2000 frequencies).
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
@@ -39,6 +40,12 @@ fn bench(c: &mut Criterion) {
     let band = FrequencyGrid::new(5.0, 30.0, 501, Spacing::Linear).expect("grid");
     g.bench_function("quarter car peak sweep, 117 dampings x 501 frequencies", |b| {
         b.iter(|| sweep_peak(black_box(&qc), &range, "heave", "wheel", &band).expect("sweep"))
+    });
+    let fv = VehicleDoc::read(&fx.join("vehicles/full-vehicle.toml")).expect("fixture");
+    let range = ParamRange::parse("front.damping=500:6000:100").expect("range");
+    let band = FrequencyGrid::new(0.5, 30.0, 2000, Spacing::Linear).expect("grid");
+    g.bench_function("full vehicle peak sweep, 56 dampings x 2000 frequencies", |b| {
+        b.iter(|| sweep_peak(black_box(&fv), &range, "heave", "seat_bounce", &band).expect("sweep"))
     });
     g.finish();
 }
