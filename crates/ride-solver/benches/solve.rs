@@ -6,7 +6,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use ride_solver::{C64, Matrix, SweepSolver};
+use ride_solver::{Backend, C64, Matrix, SweepSolver};
 use std::hint::black_box;
 
 /// faer's one-shot convenience LU, allocating per call and unchecked: the reference the checked,
@@ -36,13 +36,17 @@ fn system(n: usize) -> (Matrix<C64>, Matrix<C64>) {
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("dense complex solve");
-    for n in [3usize, 10, 14] {
+    for n in [3usize, 4, 6, 8, 10, 14] {
         let (d, f) = system(n);
-        let mut solver = SweepSolver::new(n, 1);
         let mut x = Matrix::zeros(n, 1);
-        g.bench_with_input(BenchmarkId::new("sweep solver", n), &n, |b, _| {
-            b.iter(|| solver.solve_into(black_box(&d), black_box(&f), &mut x).unwrap())
-        });
+        for (name, backend) in
+            [("sweep solver", Backend::Auto), ("sweep solver, faer", Backend::Faer)]
+        {
+            let mut solver = SweepSolver::with_backend(n, 1, backend);
+            g.bench_with_input(BenchmarkId::new(name, n), &n, |b, _| {
+                b.iter(|| solver.solve_into(black_box(&d), black_box(&f), &mut x).unwrap())
+            });
+        }
         g.bench_with_input(BenchmarkId::new("faer convenience", n), &n, |b, _| {
             b.iter(|| faer_convenience(black_box(&d), black_box(&f)))
         });

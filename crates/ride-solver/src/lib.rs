@@ -37,7 +37,7 @@ mod sweep;
 
 pub use matrix::Matrix;
 pub use pole_sum::{PoleSum, PoleSums};
-pub use sweep::SweepSolver;
+pub use sweep::{Backend, SMALL_MAX, SweepSolver};
 
 use faer::linalg::solvers::SolveLstsq;
 use faer::{Mat, MatRef};

@@ -4,7 +4,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use proptest::prelude::*;
-use ride_solver::{C64, Matrix, SolveError, SweepSolver, least_squares, pseudo_inverse, solve};
+use ride_solver::{
+    Backend, C64, Matrix, SMALL_MAX, SolveError, SweepSolver, least_squares, pseudo_inverse, solve,
+};
 
 /// Independent reference: Gaussian elimination with partial pivoting written here, in plain
 /// complex arithmetic, sharing no code with faer.
@@ -63,8 +65,30 @@ fn system() -> impl Strategy<Value = (Matrix<C64>, Matrix<C64>)> {
     (1usize..=12, 1usize..=3).prop_flat_map(|(n, k)| (well_conditioned(n), rhs(n, k)))
 }
 
+/// A well-conditioned system whose rows are shifted cyclically by `shift`, so that elimination
+/// must pivot at every step when `shift` > 0 (the dominant entry of a row is off the diagonal).
+fn pivoting_system() -> impl Strategy<Value = (Matrix<C64>, Matrix<C64>)> {
+    (1usize..=SMALL_MAX, 1usize..=4, 0usize..SMALL_MAX).prop_flat_map(|(n, k, shift)| {
+        (well_conditioned(n), rhs(n, k))
+            .prop_map(move |(d, f)| (Matrix::from_fn(n, n, |i, j| d[((i + shift) % n, j)]), f))
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn the_small_system_path_agrees_with_faer((d, f) in pivoting_system()) {
+        // issue 11: the fast path and faer to 1e-10 relative, on systems that need pivoting
+        let (n, k) = (d.nrows(), f.ncols());
+        let solve_on = |backend| {
+            let mut x = Matrix::zeros(n, k);
+            SweepSolver::with_backend(n, k, backend).solve_into(&d, &f, &mut x).map(|()| x)
+        };
+        let (x, y) = (solve_on(Backend::Auto).unwrap(), solve_on(Backend::Faer).unwrap());
+        let diff: f64 = x.data().iter().zip(y.data()).map(|(a, b)| (a - b).norm_sqr()).sum::<f64>().sqrt();
+        prop_assert!(diff <= 1e-10 * frob(&y), "diff {diff}");
+    }
 
     #[test]
     fn residual_is_small_relative_to_norms((d, f) in system()) {
