@@ -192,6 +192,9 @@ impl PoleResidue {
     /// The DOF's response at `omega` (rad/s) to the road inputs `u` (one complex amplitude per
     /// input): Σ_j H_j(ω)·u_j. No allocation.
     pub fn response(&self, omega: f64, u: &[C64]) -> C64 {
+        if let ([sum], [u0]) = (self.sums.as_slice(), u) {
+            return sum.eval(omega) * u0;
+        }
         self.sums.iter().zip(u).map(|(sum, uj)| sum.eval(omega) * uj).sum()
     }
 }

@@ -207,8 +207,8 @@ pub fn peak(
             (pr.combine(&part(false)), Some(pr.combine(&part(true))))
         }
     });
-    let mut h = Harmonic::new(&sys);
-    let mut out = vec![C64::new(0.0, 0.0); sys.physical_dofs()];
+    // the direct solve's buffers, made only if a frequency needs them
+    let mut direct: Option<(Harmonic<'_>, Vec<C64>)> = None;
     let one = [C64::new(1.0, 0.0)];
     let mut mag = |f: f64| -> Result<f64> {
         let w = 2.0 * PI * f;
@@ -221,7 +221,10 @@ pub fn peak(
                 return Ok(ride_solver::modulus(x));
             }
         }
-        pattern_response(&mut h, w, input, &mut out)?;
+        let (h, out) = direct.get_or_insert_with(|| {
+            (Harmonic::new(&sys), vec![C64::default(); sys.physical_dofs()])
+        });
+        pattern_response(h, w, input, out)?;
         Ok(ride_solver::modulus(out[i]))
     };
     let freqs = grid.freqs();
