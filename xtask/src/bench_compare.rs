@@ -42,20 +42,7 @@ const CASES: [Case; 2] = [
 const GRID: [&str; 6] = ["--f-min", "0.5", "--f-max", "30", "--points", "2000"];
 
 pub fn run(root: &Path, args: &[String]) -> Result<(), String> {
-    let mut runs = 5usize;
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--runs" => {
-                runs = it
-                    .next()
-                    .and_then(|n| n.parse().ok())
-                    .filter(|&n| n >= 1)
-                    .ok_or("--runs needs a whole number ≥ 1")?
-            }
-            other => return Err(format!("bench-compare: unknown argument `{other}`")),
-        }
-    }
+    let runs = parse_runs(args)?;
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
@@ -70,74 +57,24 @@ pub fn run(root: &Path, args: &[String]) -> Result<(), String> {
         ]),
         "cargo build --release -p ride-cli",
     )?;
-    let ride = target.join("release/ride");
-    let python = venv(&target.join("bench-venv"))?;
-    let script = root.join("bench/numpy/sweep.py");
-    let scratch = target.join("bench-compare");
-    std::fs::create_dir_all(&scratch).map_err(|e| format!("{}: {e}", scratch.display()))?;
-
+    let tools = Tools {
+        root: root.to_path_buf(),
+        ride: target.join("release/ride"),
+        python: venv(&target.join("bench-venv"))?,
+        script: root.join("bench/numpy/sweep.py"),
+        scratch: target.join("bench-compare"),
+    };
+    std::fs::create_dir_all(&tools.scratch)
+        .map_err(|e| format!("{}: {e}", tools.scratch.display()))?;
     println!(
         "| sweep (551 variants × 2000 frequencies, peak refined) | ride, 2 threads | ride, 1 thread | numpy | numpy ÷ ride (2 threads) | 2 threads ÷ 1 |"
     );
     println!("|---|---|---|---|---|---|");
     for case in &CASES {
-        let ride_args: Vec<String> =
-            ["sweep", case.model, "--param", case.param, "--input", "heave"]
-                .into_iter()
-                .chain(["--output", case.output, "--reduce", "peak"])
-                .chain(GRID)
-                .map(String::from)
-                .collect();
-        let numpy_args: Vec<String> = [script.display().to_string(), case.model.into()]
-            .into_iter()
-            .chain(["--param", case.param, "--output", case.output].map(String::from))
-            .chain(GRID.map(String::from))
-            .collect();
-        // agreement first: ride's CSV, checked by the numpy script against its own result
-        let csv = scratch.join(format!("{}.csv", case.output));
-        let out = Command::new(&ride)
-            .current_dir(root)
-            .args(&ride_args)
-            .args(["--out", &csv.display().to_string()])
-            .output()
-            .map_err(|e| format!("cannot run {}: {e}", ride.display()))?;
-        if !out.status.success() {
-            return Err(format!("ride sweep failed: {}", String::from_utf8_lossy(&out.stderr)));
-        }
-        let check = Command::new(&python)
-            .current_dir(root)
-            .args(&numpy_args)
-            .args(["--check-against", &csv.display().to_string()])
-            .stdout(Stdio::null())
-            .output()
-            .map_err(|e| format!("cannot run {}: {e}", python.display()))?;
-        let said = String::from_utf8_lossy(&check.stderr);
-        eprintln!(
-            "{}: {}",
-            case.name,
-            said.lines().find(|l| l.starts_with("agreement")).unwrap_or(&said)
-        );
-        if !check.status.success() {
-            return Err(format!("{}: ride and numpy disagree", case.name));
-        }
-        let (mut two, mut one, mut np) = (Vec::new(), Vec::new(), Vec::new());
-        for _ in 0..runs {
-            two.push(time(Command::new(&ride).current_dir(root).args(&ride_args))?);
-            one.push(time(
-                Command::new(&ride)
-                    .current_dir(root)
-                    .args(&ride_args)
-                    .env("RAYON_NUM_THREADS", "1"),
-            )?);
-            np.push(time(Command::new(&python).current_dir(root).args(&numpy_args))?);
-        }
-        let (two, one, np) = (median(two), median(one), median(np));
+        let (two, one, np) = compare(&tools, case, runs)?;
         println!(
-            "| {} | {:.3} s | {:.3} s | {:.3} s | {:.1}× | {:.2}× |",
+            "| {} | {two:.3} s | {one:.3} s | {np:.3} s | {:.1}× | {:.2}× |",
             case.name,
-            two,
-            one,
-            np,
             np / two,
             one / two
         );
@@ -146,6 +83,89 @@ pub fn run(root: &Path, args: &[String]) -> Result<(), String> {
         "\nMedians of {runs} runs each, whole processes (start-up, file reading and output included)."
     );
     Ok(())
+}
+
+/// `--runs N`, default 5.
+fn parse_runs(args: &[String]) -> Result<usize, String> {
+    let mut runs = 5usize;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--runs" => {
+                runs = it
+                    .next()
+                    .and_then(|n| n.parse().ok())
+                    .filter(|&n| n >= 1)
+                    .ok_or("--runs needs a whole number ≥ 1")?
+            }
+            other => return Err(format!("bench-compare: unknown argument `{other}`")),
+        }
+    }
+    Ok(runs)
+}
+
+/// The programs and folders of one comparison.
+struct Tools {
+    root: PathBuf,
+    ride: PathBuf,
+    python: PathBuf,
+    script: PathBuf,
+    scratch: PathBuf,
+}
+
+/// Checks that the two programs agree on `case`, then times them: the medians (ride on two
+/// threads, ride on one, numpy), seconds.
+fn compare(t: &Tools, case: &Case, runs: usize) -> Result<(f64, f64, f64), String> {
+    let ride_args: Vec<String> = ["sweep", case.model, "--param", case.param, "--input", "heave"]
+        .into_iter()
+        .chain(["--output", case.output, "--reduce", "peak"])
+        .chain(GRID)
+        .map(String::from)
+        .collect();
+    let numpy_args: Vec<String> = [t.script.display().to_string(), case.model.into()]
+        .into_iter()
+        .chain(["--param", case.param, "--output", case.output].map(String::from))
+        .chain(GRID.map(String::from))
+        .collect();
+    // agreement first: ride's CSV, checked by the numpy script against its own result
+    let csv = t.scratch.join(format!("{}.csv", case.output));
+    let out = Command::new(&t.ride)
+        .current_dir(&t.root)
+        .args(&ride_args)
+        .args(["--out", &csv.display().to_string()])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", t.ride.display()))?;
+    if !out.status.success() {
+        return Err(format!("ride sweep failed: {}", String::from_utf8_lossy(&out.stderr)));
+    }
+    let check = Command::new(&t.python)
+        .current_dir(&t.root)
+        .args(&numpy_args)
+        .args(["--check-against", &csv.display().to_string()])
+        .stdout(Stdio::null())
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", t.python.display()))?;
+    let said = String::from_utf8_lossy(&check.stderr);
+    eprintln!(
+        "{}: {}",
+        case.name,
+        said.lines().find(|l| l.starts_with("agreement")).unwrap_or(&said)
+    );
+    if !check.status.success() {
+        return Err(format!("{}: ride and numpy disagree", case.name));
+    }
+    let (mut two, mut one, mut np) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..runs {
+        two.push(time(Command::new(&t.ride).current_dir(&t.root).args(&ride_args))?);
+        one.push(time(
+            Command::new(&t.ride)
+                .current_dir(&t.root)
+                .args(&ride_args)
+                .env("RAYON_NUM_THREADS", "1"),
+        )?);
+        np.push(time(Command::new(&t.python).current_dir(&t.root).args(&numpy_args))?);
+    }
+    Ok((median(two), median(one), median(np)))
 }
 
 /// The virtual environment's python, with numpy installed in it (once).

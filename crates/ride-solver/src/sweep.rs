@@ -123,9 +123,15 @@ impl SweepSolver {
         }
         check_finite_c("matrix", d)?;
         check_finite_c("right-hand side", f)?;
-        if self.backend == Backend::Auto {
-            return self.solve_small(d, f, x);
+        match self.backend {
+            Backend::Auto => self.solve_small(d, f, x),
+            Backend::Faer => self.solve_faer(d, f, x),
         }
+    }
+
+    /// faer's LU in place on column-major copies, then its triangular solves.
+    fn solve_faer(&mut self, d: &Matrix<C64>, f: &Matrix<C64>, x: &mut Matrix<C64>) -> Result<()> {
+        let (n, nrhs) = (self.n, self.nrhs);
         // copy into faer's column-major storage through column slices (no per-entry bounds checks)
         let dd = d.data();
         let mut dmax = 0.0_f64;
