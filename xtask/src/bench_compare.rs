@@ -3,7 +3,7 @@
 //!
 //! It builds `ride` in release mode, makes a Python virtual environment with numpy in
 //! `target/bench-venv` (once), checks that the two programs give the same peaks (the numpy
-//! script compares them), then times each case `--runs` times (default 5), alternating the
+//! script compares them), then times each case `--runs` times (default 15), alternating the
 //! programs, and prints the medians and their ratios as a Markdown table.
 //!
 //! Timing is this driver's only job: the numbers, and their agreement, come from the two
@@ -67,27 +67,32 @@ pub fn run(root: &Path, args: &[String]) -> Result<(), String> {
     std::fs::create_dir_all(&tools.scratch)
         .map_err(|e| format!("{}: {e}", tools.scratch.display()))?;
     println!(
-        "| sweep (551 variants × 2000 frequencies, peak refined) | ride, 2 threads | ride, 1 thread | numpy | numpy ÷ ride (2 threads) | 2 threads ÷ 1 |"
+        "| sweep (551 variants × 2000 frequencies, peak refined) | ride, 2 threads | ride, 1 thread | numpy | numpy, compute only | numpy ÷ ride (2 threads) | 2 threads ÷ 1 |"
     );
-    println!("|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|");
     for case in &CASES {
-        let (two, one, np) = compare(&tools, case, runs)?;
+        let m = compare(&tools, case, runs)?;
         println!(
-            "| {} | {two:.3} s | {one:.3} s | {np:.3} s | {:.1}× | {:.2}× |",
+            "| {} | {:.3} s | {:.3} s | {:.3} s | {:.3} s | {:.1}× | {:.2}× |",
             case.name,
-            np / two,
-            one / two
+            m.two,
+            m.one,
+            m.numpy,
+            m.numpy_compute,
+            m.numpy / m.two,
+            m.one / m.two
         );
     }
     println!(
-        "\nMedians of {runs} runs each, whole processes (start-up, file reading and output included)."
+        "\nMedians of {runs} runs each, whole processes (start-up, file reading and output included); \
+         numpy's compute-only time is the script's own, after its imports and the file reading."
     );
     Ok(())
 }
 
-/// `--runs N`, default 5.
+/// `--runs N`, default 15 (medians of fewer runs move by ±15 % on this shared machine).
 fn parse_runs(args: &[String]) -> Result<usize, String> {
-    let mut runs = 5usize;
+    let mut runs = 15usize;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -113,9 +118,16 @@ struct Tools {
     scratch: PathBuf,
 }
 
-/// Checks that the two programs agree on `case`, then times them: the medians (ride on two
-/// threads, ride on one, numpy), seconds.
-fn compare(t: &Tools, case: &Case, runs: usize) -> Result<(f64, f64, f64), String> {
+/// Median times of one case, seconds.
+struct Medians {
+    two: f64,
+    one: f64,
+    numpy: f64,
+    numpy_compute: f64,
+}
+
+/// Checks that the two programs agree on `case`, then times them.
+fn compare(t: &Tools, case: &Case, runs: usize) -> Result<Medians, String> {
     let ride_args: Vec<String> = ["sweep", case.model, "--param", case.param, "--input", "heave"]
         .into_iter()
         .chain(["--output", case.output, "--reduce", "peak"])
@@ -154,18 +166,33 @@ fn compare(t: &Tools, case: &Case, runs: usize) -> Result<(f64, f64, f64), Strin
     if !check.status.success() {
         return Err(format!("{}: ride and numpy disagree", case.name));
     }
-    let (mut two, mut one, mut np) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut two, mut one, mut np, mut np_compute) = (vec![], vec![], vec![], vec![]);
     for _ in 0..runs {
-        two.push(time(Command::new(&t.ride).current_dir(&t.root).args(&ride_args))?);
-        one.push(time(
-            Command::new(&t.ride)
-                .current_dir(&t.root)
-                .args(&ride_args)
-                .env("RAYON_NUM_THREADS", "1"),
-        )?);
-        np.push(time(Command::new(&t.python).current_dir(&t.root).args(&numpy_args))?);
+        two.push(time(Command::new(&t.ride).current_dir(&t.root).args(&ride_args))?.0);
+        one.push(
+            time(
+                Command::new(&t.ride)
+                    .current_dir(&t.root)
+                    .args(&ride_args)
+                    .env("RAYON_NUM_THREADS", "1"),
+            )?
+            .0,
+        );
+        let (wall, stderr) = time(Command::new(&t.python).current_dir(&t.root).args(&numpy_args))?;
+        np.push(wall);
+        // the script reports its own compute time as `compute_s=<seconds>`
+        let compute = stderr
+            .lines()
+            .find_map(|l| l.strip_prefix("compute_s=")?.trim().parse::<f64>().ok())
+            .ok_or("the numpy script did not report compute_s")?;
+        np_compute.push(compute);
     }
-    Ok((median(two), median(one), median(np)))
+    Ok(Medians {
+        two: median(two),
+        one: median(one),
+        numpy: median(np),
+        numpy_compute: median(np_compute),
+    })
 }
 
 /// The virtual environment's python, with numpy installed in it (once).
@@ -174,8 +201,13 @@ fn venv(dir: &Path) -> Result<PathBuf, String> {
     if !python.exists() {
         status(Command::new("python3").args(["-m", "venv"]).arg(dir), "python3 -m venv")?;
     }
+    // the pinned version, not whatever an older venv holds
+    let pinned = format!(
+        "import numpy, sys; sys.exit(numpy.__version__ != '{}')",
+        NUMPY.trim_start_matches("numpy==")
+    );
     let has_numpy = Command::new(&python)
-        .args(["-c", "import numpy"])
+        .args(["-c", &pinned])
         .stderr(Stdio::null())
         .status()
         .is_ok_and(|s| s.success());
@@ -196,14 +228,14 @@ fn status(cmd: &mut Command, what: &str) -> Result<(), String> {
     }
 }
 
-/// Wall time of one whole run, seconds, its output discarded.
-fn time(cmd: &mut Command) -> Result<f64, String> {
+/// Wall time of one whole run, seconds, and what it wrote on stderr; stdout is discarded.
+fn time(cmd: &mut Command) -> Result<(f64, String), String> {
     let start = Instant::now();
-    let s = cmd.stdout(Stdio::null()).stderr(Stdio::null()).status();
+    let out = cmd.stdout(Stdio::null()).stderr(Stdio::piped()).output();
     let elapsed = start.elapsed().as_secs_f64();
-    match s {
-        Ok(s) if s.success() => Ok(elapsed),
-        Ok(s) => Err(format!("{cmd:?} failed ({s})")),
+    match out {
+        Ok(o) if o.status.success() => Ok((elapsed, String::from_utf8_lossy(&o.stderr).into())),
+        Ok(o) => Err(format!("{cmd:?} failed ({})", o.status)),
         Err(e) => Err(format!("cannot run {cmd:?}: {e}")),
     }
 }
