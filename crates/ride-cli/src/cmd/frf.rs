@@ -142,6 +142,18 @@ pub fn run(a: Args) -> Result<()> {
     if a.format == Format::Csv && a.out.plot.is_none() {
         return stream(&a, &v, &input);
     }
+    if a.grid.freqs.is_none() && a.grid.points > ride::grid::MAX_POINTS {
+        return Err(usage(
+            "--points",
+            format!(
+                "{} points: JSON, the table view and --plot hold the whole result, at most {}; \
+                 CSV without --plot streams up to {}",
+                a.grid.points,
+                ride::grid::MAX_POINTS,
+                ride::grid::MAX_STREAMED_POINTS
+            ),
+        ));
+    }
     let report = report(&a, &v, &input, &a.grid.grid()?)?;
     a.out.write(a.format, &report)
 }
