@@ -183,13 +183,12 @@ pub fn peak(
     dof: &str,
     grid: &FrequencyGrid,
 ) -> Result<Peak> {
-    let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let i = physical_dof(&sys, dof)?;
     // the design's pole–residue form, O(states) a frequency (issue 11); the direct solve where
     // its eigenvectors are too ill-conditioned to trust
     // the inputs are combined per pole: the front wheels' part, and the rear wheels' part that
     // lags them by the rear delay, each one division per pole and frequency
-    let modal = pole_residue(vehicle, dof).map(|pr| {
+    let explicit = vehicle.system(MaxwellForm::Explicit).ok();
+    let modal = explicit.as_ref().and_then(|sys| pole_residue(sys, dof)).map(|pr| {
         let n = input.weights.len();
         let part = |rear: bool| -> Vec<C64> {
             (0..n)
@@ -207,8 +206,19 @@ pub fn peak(
             (pr.combine(&part(false)), Some(pr.combine(&part(true))))
         }
     });
-    // the direct solve's buffers, made only if a frequency needs them
-    let mut direct: Option<(Harmonic<'_>, Vec<C64>)> = None;
+    // the condensed system for the direct solve, assembled only without a modal form; the
+    // physical DOFs come first in both forms, in the same order, so `i` indexes either
+    let condensed = match (&modal, &explicit) {
+        (Some(_), Some(_)) => None,
+        _ => Some(vehicle.system(MaxwellForm::Condensed)?),
+    };
+    let i = match (&condensed, &explicit) {
+        (Some(sys), _) | (None, Some(sys)) => physical_dof(sys, dof)?,
+        (None, None) => return Err(Error::Settings("the model has no assembled form".into())),
+    };
+    let mut direct = condensed
+        .as_ref()
+        .map(|sys| (Harmonic::new(sys), vec![C64::default(); sys.physical_dofs()]));
     let one = [C64::new(1.0, 0.0)];
     let mut mag = |f: f64| -> Result<f64> {
         let w = 2.0 * PI * f;
@@ -221,10 +231,14 @@ pub fn peak(
                 return Ok(ride_solver::modulus(x));
             }
         }
-        let (h, out) = direct.get_or_insert_with(|| {
-            (Harmonic::new(&sys), vec![C64::default(); sys.physical_dofs()])
-        });
-        pattern_response(h, w, input, out)?;
+        if let Some((h, out)) = direct.as_mut() {
+            pattern_response(h, w, input, out)?;
+            return Ok(ride_solver::modulus(out[i]));
+        }
+        // the modal form hit a pole exactly (ω on an undamped root): this one frequency directly
+        let sys = vehicle.system(MaxwellForm::Condensed)?;
+        let mut out = vec![C64::default(); sys.physical_dofs()];
+        pattern_response(&mut Harmonic::new(&sys), w, input, &mut out)?;
         Ok(ride_solver::modulus(out[i]))
     };
     let freqs = grid.freqs();
@@ -249,10 +263,8 @@ pub fn peak(
 
 /// The pole–residue form of DOF `dof`'s response, or `None` when it cannot be trusted (or the
 /// model has no first-order form): the caller then solves directly.
-fn pole_residue(vehicle: &Vehicle, dof: &str) -> Option<ride_model::PoleResidue> {
-    let sys = vehicle.system(MaxwellForm::Explicit).ok()?;
-    let i = sys.dof_index(dof)?;
-    ride_model::PoleResidue::new(&sys, i).ok().flatten()
+fn pole_residue(sys: &System, dof: &str) -> Option<ride_model::PoleResidue> {
+    ride_model::PoleResidue::new(sys, sys.dof_index(dof)?).ok().flatten()
 }
 
 /// Golden-section search for the maximum of a unimodal `g` on [a, b], to `rtol` relative in x:
