@@ -406,7 +406,8 @@ pub fn least_squares(a: &Matrix<f64>, b: &[f64]) -> Result<LeastSquares> {
     Ok(LeastSquares { x, r, rss })
 }
 
-/// Inverse of a real square matrix, through the checked complex LU.
+/// Inverse of a real square matrix, through the checked complex LU; a diagonal matrix (a lumped
+/// mass matrix) is inverted entry by entry, with the LU's pivot check on its diagonal.
 ///
 /// # Errors
 /// As [`solve`]: non-finite input or a singular matrix.
@@ -418,6 +419,17 @@ pub fn inverse(a: &Matrix<f64>) -> Result<Matrix<f64>> {
             n,
             a.ncols()
         )));
+    }
+    if (0..n).all(|i| (0..n).all(|j| i == j || a[(i, j)] == 0.0)) {
+        check_finite_r("matrix", a)?;
+        // the LU of a diagonal matrix pivots on its diagonal: the same tolerance as `solve`
+        let dmax = (0..n).map(|i| a[(i, i)].abs()).fold(0.0_f64, f64::max);
+        let tolerance = PIVOT_FACTOR * (n as f64) * f64::EPSILON * dmax;
+        let min_pivot = (0..n).map(|i| a[(i, i)].abs()).fold(f64::INFINITY, f64::min);
+        if n > 0 && min_pivot <= tolerance {
+            return Err(SolveError::Singular { n, min_pivot, tolerance });
+        }
+        return Ok(Matrix::from_fn(n, n, |i, j| if i == j { 1.0 / a[(i, i)] } else { 0.0 }));
     }
     let d = Matrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.0));
     let eye = Matrix::from_fn(n, n, |i, j| C64::new(if i == j { 1.0 } else { 0.0 }, 0.0));

@@ -275,3 +275,16 @@ fn eigenvalues_of_a_badly_scaled_matrix_are_accurate() {
         assert!((got - C64::new(want, 0.0)).norm() < 1e-14, "{got} vs {want}");
     }
 }
+
+#[test]
+fn a_diagonal_inverse_is_exact_and_a_zero_on_it_is_singular() {
+    // 1/4, 1/8 and 1/2 are exact in binary: the diagonal path must return them exactly
+    let d = Matrix::from_fn(3, 3, |i, j| if i == j { [4.0, 8.0, 2.0][i] } else { 0.0 });
+    let inv = ride_solver::inverse(&d).unwrap();
+    assert_eq!(inv.data(), &[0.25, 0.0, 0.0, 0.0, 0.125, 0.0, 0.0, 0.0, 0.5]);
+    // the same pivot tolerance as the LU: a diagonal entry of 1e-20 beside 1 is singular
+    let s = Matrix::from_fn(2, 2, |i, j| if i == j { [1.0, 1e-20][i] } else { 0.0 });
+    assert!(matches!(ride_solver::inverse(&s), Err(SolveError::Singular { .. })));
+    let nan = Matrix::from_fn(2, 2, |i, j| if i == j { f64::NAN } else { 0.0 });
+    assert!(matches!(ride_solver::inverse(&nan), Err(SolveError::NonFinite { .. })));
+}
