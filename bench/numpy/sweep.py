@@ -255,7 +255,11 @@ def set_key(doc, key, value):
     node = doc
     parts = key.split(".")
     for p in parts[:-1]:
+        if not isinstance(node.get(p), dict):
+            sys.exit(f"--param {key}: the model file has no table `{p}`")
         node = node[p]
+    if parts[-1] not in node:
+        sys.exit(f"--param {key}: the model file has no key `{parts[-1]}`")
     node[parts[-1]] = value
 
 
@@ -283,13 +287,13 @@ def main():
     freqs = np.linspace(args.f_min, args.f_max, args.points)
     w = 2.0 * np.pi * freqs
     designs, best_k, best_m = [], [], []
-    dof = None
+    names = (full_vehicle if doc["kind"] == "full_vehicle" else quarter_car)(doc).names
+    if args.output not in names:
+        sys.exit(f"--output {args.output}: expected one of {', '.join(names)}")
+    dof = names.index(args.output)
     for v in values:
         set_key(doc, key, float(v))
         design = Design(doc)
-        if dof is None:
-            dof = (full_vehicle if doc["kind"] == "full_vehicle" else quarter_car)(doc).names.index(
-                args.output)
         mag = design.response(w, dof)
         k = int(np.argmax(mag))
         designs.append(design)
