@@ -12,8 +12,9 @@ const LANES: usize = 8;
 ///
 /// The poles and residues are stored as blocks of separate real and imaginary parts, padded to a
 /// multiple of the lane count with terms that contribute exactly zero. Evaluation allocates
-/// nothing and dispatches once per call to the widest SIMD instruction set the processor has
-/// ([`pulp::Arch`]); the plain-Rust fallback gives the same bits.
+/// nothing and dispatches once per call, through [`pulp::Arch`], to AVX2 where the processor has
+/// it (pulp is built with its x86-v3 level only) and to plain Rust elsewhere; both give the same
+/// bits.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoleSum {
     blocks: Vec<Block>,
