@@ -188,24 +188,8 @@ pub fn peak(
     // the inputs are combined per pole: the front wheels' part, and the rear wheels' part that
     // lags them by the rear delay, each one division per pole and frequency
     let explicit = vehicle.system(MaxwellForm::Explicit).ok();
-    let modal = explicit.as_ref().and_then(|sys| pole_residue(sys, dof)).map(|pr| {
-        let n = input.weights.len();
-        let part = |rear: bool| -> Vec<C64> {
-            (0..n)
-                .map(|j| {
-                    let is_rear = n == 4 && (j == 1 || j == 2);
-                    C64::new(if is_rear == rear { input.weights[j] } else { 0.0 }, 0.0)
-                })
-                .collect()
-        };
-        if input.rear_delay_s == 0.0 || n != 4 {
-            // in phase (or one wheel): every input in one combined form
-            let all: Vec<C64> = input.weights.iter().map(|w| C64::new(*w, 0.0)).collect();
-            (pr.combine(&all), None)
-        } else {
-            (pr.combine(&part(false)), Some(pr.combine(&part(true))))
-        }
-    });
+    let modal =
+        explicit.as_ref().and_then(|sys| pole_residue(sys, dof)).map(|pr| combined(&pr, input));
     // the condensed system for the direct solve, assembled only without a modal form; the
     // physical DOFs come first in both forms, in the same order, so `i` indexes either
     let condensed = match (&modal, &explicit) {
@@ -259,6 +243,31 @@ pub fn peak(
     } else {
         Peak { magnitude: best.1, freq_hz: freqs[k], at_band_edge: false }
     })
+}
+
+/// `pr` with the pattern's road inputs combined per pole: every wheel in one form when they move
+/// in phase (or there is one wheel), else the front wheels' form and the rear wheels' form, which
+/// the caller delays by the pattern's rear delay.
+fn combined(
+    pr: &ride_model::PoleResidue,
+    input: &InputPattern,
+) -> (ride_model::PoleResidue, Option<ride_model::PoleResidue>) {
+    let n = input.weights.len();
+    let part = |rear: bool| -> Vec<C64> {
+        (0..n)
+            .map(|j| {
+                let is_rear = n == 4 && (j == 1 || j == 2);
+                C64::new(if is_rear == rear { input.weights[j] } else { 0.0 }, 0.0)
+            })
+            .collect()
+    };
+    if input.rear_delay_s == 0.0 || n != 4 {
+        // in phase (or one wheel): every input in one combined form
+        let all: Vec<C64> = input.weights.iter().map(|w| C64::new(*w, 0.0)).collect();
+        (pr.combine(&all), None)
+    } else {
+        (pr.combine(&part(false)), Some(pr.combine(&part(true))))
+    }
 }
 
 /// The pole–residue form of DOF `dof`'s response, or `None` when it cannot be trusted (or the
