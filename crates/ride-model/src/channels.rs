@@ -58,10 +58,9 @@ impl Channel {
             .sum()
     }
 
-    /// The channel's receptance to road input `w` alone (unit displacement there).
-    /// The channel's receptance to each road input alone, into `out` (one per input, at most
-    /// `x.ncols()`): [`Channel::per_input`] for every input at once, each term's polynomial
-    /// evaluated once. Allocates nothing.
+    /// The channel's receptance to each road input alone (a unit displacement there), into `out`
+    /// (one per input, at most `x.ncols()`), each term's polynomial evaluated once. Allocates
+    /// nothing: it is evaluated per frequency and channel.
     pub fn per_inputs(&self, omega: f64, x: &Matrix<C64>, out: &mut [C64]) {
         let s = C64::new(0.0, omega);
         out.fill(C64::new(0.0, 0.0));
@@ -80,22 +79,6 @@ impl Channel {
                 }
             }
         }
-    }
-
-    /// Allocates nothing: it is evaluated per frequency, channel and wheel.
-    pub fn per_input(&self, omega: f64, x: &Matrix<C64>, w: usize) -> C64 {
-        let s = C64::new(0.0, omega);
-        self.terms
-            .iter()
-            .map(|(t, c)| {
-                let coeff = c[0] + s * c[1] + s * s * c[2];
-                match *t {
-                    Term::Dof(i) => coeff * x[(i, w)],
-                    Term::Road(r) if r == w => coeff,
-                    Term::Road(_) => C64::new(0.0, 0.0),
-                }
-            })
-            .sum()
     }
 }
 
@@ -139,7 +122,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn per_inputs_is_per_input_for_every_input() {
+    fn per_inputs_is_the_response_to_each_unit_input() {
         // a tyre force (DOF and road terms, all three polynomial orders) and a travel channel
         let mut force = tyre_force("tyre_force_fl", 1, 0, 1.6e5, 300.0, 4000.0);
         force.terms.push((Term::Dof(0), [0.0, 0.0, 2.0]));
@@ -150,7 +133,10 @@ mod tests {
                 let mut all = [C64::new(9.0, 9.0); 4];
                 c.per_inputs(w, &x, &mut all);
                 for (k, v) in all.iter().enumerate() {
-                    assert_eq!(*v, c.per_input(w, &x, k), "{} input {k} at ω = {w}", c.name);
+                    // reference: the general response to a unit displacement of input k alone
+                    let mut u = [C64::new(0.0, 0.0); 4];
+                    u[k] = C64::new(1.0, 0.0);
+                    assert_eq!(*v, c.response(w, &x, &u), "{} input {k} at ω = {w}", c.name);
                 }
             }
         }
