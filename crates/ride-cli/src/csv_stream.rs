@@ -1,6 +1,6 @@
 //! CSV results written as they are computed ([`CsvStream`]).
 
-use crate::output::{Cell, Rows, non_finite};
+use crate::output::{Rows, csv_bytes, non_finite};
 use anyhow::Result;
 use std::io::Write;
 
@@ -32,22 +32,12 @@ impl<W: Write> CsvStream<W> {
         if let Some((row, col)) = rows.first_non_finite() {
             return Err(non_finite(self.rows + row, col));
         }
-        let text = |header: Option<&[String]>, rows: &[Vec<Cell>]| -> Result<Vec<u8>> {
-            let mut c = csv::Writer::from_writer(Vec::new());
-            if let Some(h) = header {
-                c.write_record(h)?;
-            }
-            for row in rows {
-                c.write_record(row.iter().map(Cell::text))?;
-            }
-            c.into_inner().map_err(|e| anyhow::anyhow!("CSV output: {}", e.error()))
-        };
         if !self.header {
-            self.w.write_all(&text(Some(&rows.header), &[])?)?;
+            self.w.write_all(&csv_bytes(Some(&rows.header), &[])?)?;
             self.header = true;
         }
         let parts: Vec<Result<Vec<u8>>> =
-            rows.rows.par_chunks(CSV_CHUNK).map(|c| text(None, c)).collect();
+            rows.rows.par_chunks(CSV_CHUNK).map(|c| csv_bytes(None, c)).collect();
         for part in parts {
             self.w.write_all(&part?)?;
         }

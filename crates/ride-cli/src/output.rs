@@ -5,7 +5,7 @@
 //! output.
 
 use crate::cli::Format;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use ride::table::{Figure, Table, format_number};
 use serde::Serialize;
 use std::io::Write;
@@ -134,12 +134,9 @@ pub fn render_into(format: Format, r: &impl Report, w: &mut impl Write) -> Resul
     }
     match format {
         Format::Csv => {
-            let mut c = csv::Writer::from_writer(w);
-            c.write_record(&rows.header)?;
-            for row in &rows.rows {
-                c.write_record(row.iter().map(Cell::text))?;
-            }
-            c.flush()?;
+            let mut c = crate::csv_stream::CsvStream::new(&mut *w);
+            c.block(&rows)?;
+            c.finish()?;
         }
         Format::Json => {
             serde_json::to_writer_pretty(&mut *w, r).map_err(json_error)?;
@@ -178,12 +175,19 @@ fn json_error(e: serde_json::Error) -> anyhow::Error {
 
 /// CSV text, quoted where a cell needs it.
 pub fn csv_text(rows: &Rows) -> Result<String> {
-    let mut w = csv::Writer::from_writer(vec![]);
-    w.write_record(&rows.header)?;
-    for r in &rows.rows {
-        w.write_record(r.iter().map(Cell::text))?;
+    Ok(String::from_utf8(csv_bytes(Some(&rows.header), &rows.rows)?)?)
+}
+
+/// The CSV text of `rows`, after `header` if given: the one place cells become CSV.
+pub(crate) fn csv_bytes(header: Option<&[String]>, rows: &[Vec<Cell>]) -> Result<Vec<u8>> {
+    let mut c = csv::Writer::from_writer(Vec::new());
+    if let Some(h) = header {
+        c.write_record(h)?;
     }
-    Ok(String::from_utf8(w.into_inner().context("CSV output")?)?)
+    for row in rows {
+        c.write_record(row.iter().map(Cell::text))?;
+    }
+    c.into_inner().map_err(|e| anyhow::anyhow!("CSV output: {}", e.error()))
 }
 
 /// Pretty JSON with a final newline.
