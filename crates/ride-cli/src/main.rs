@@ -8,6 +8,7 @@
 mod cli;
 mod cmd;
 mod csv_stream;
+mod errors;
 mod output;
 mod outputs;
 mod plot;

@@ -93,17 +93,8 @@ pub fn units(pairs: &[(&str, &str)]) -> Units {
     pairs.iter().map(|(k, u)| (k.to_string(), u.to_string())).collect()
 }
 
-/// The unit of an objective, constraint or study metric: a random-road metric's unit, or the
-/// DCI's scale.
-pub fn metric_unit(name: &str) -> String {
-    match name {
-        "dci_mean" | "peak_dci" | "mean_dci" => DCI_SCALE.into(),
-        other => ride::random_road::metric_unit(other).unwrap_or("see docs/model.md").into(),
-    }
-}
-
 /// The unit of a discomfort index.
-pub const DCI_SCALE: &str = "1 (the paper's Table 5 rating scale)";
+pub const DCI_SCALE: &str = ride::metrics::DCI_SCALE;
 
 /// The unit of a vehicle-file key.
 pub const KEY_UNIT: &str = "SI, the vehicle file's unit (docs/model.md)";

@@ -188,11 +188,11 @@ fn road_holding_channels_metrics_and_optimisation() {
         "suspension.damping=300:6000",
         "--objectives",
         "seat_accel_rms,tyre_load_ratio",
-        "--points",
+        "--designs",
         "5",
         "--speed",
         "20",
-        "--road-points",
+        "--points",
         "200",
     ]);
     assert!(p.starts_with("suspension.damping,seat_accel_rms,tyre_load_ratio\n"), "{p}");
@@ -452,7 +452,7 @@ fn bad_input_is_a_clear_error() {
     fails(&["frf", MX, "--set", "novalue"], &["KEY=VALUE"]);
     fails(
         &["frf", MX, "--f-min", "5", "--f-max", "1"],
-        &["--f-min, --f-max, --points: f_min = 5 Hz must be below f_max = 1 Hz"],
+        &["band = 5–1 Hz: expected f_min below f_max"],
     );
     fails(&["frf", MX, "--points", "0"], &["--points", "points = 0"]);
     fails(&["frf", MX, "--points", "100000000000"], &["--points", "points = 100000000000"]);
@@ -575,7 +575,10 @@ fn iso2631_weighting_table() {
     assert_eq!(head, ["freq_hz", "magnitude", "phase_deg"]);
     // ISO 8041-1 Annex B: Wk(1 Hz) = 0.4825
     assert!((rows[0][1] - 0.4825).abs() < 1e-3 * 0.4825);
-    fails(&["iso2631", "weighting", "--curve", "Wz", "--freqs", "1"], &["--curve Wz"]);
+    fails(
+        &["iso2631", "weighting", "--curve", "Wz", "--freqs", "1"],
+        &["--curve: curve `Wz`: expected one of Wk"],
+    );
     fails(&["iso2631", "weighting", "--curve", "Wd", "--freqs", "0"], &["--freqs"]);
 }
 
@@ -615,11 +618,14 @@ fn decompose_and_random_road() {
     ]);
     assert!(csv.starts_with("freq_hz,road_psd,seat_accel_psd,body_accel_psd,"), "{}", &csv[..80]);
     fails(&["decompose", "--track", "0", "--wheelbase", "2.6", "0", "0", "0", "0"], &["track = 0"]);
-    fails(&["random-road", FV, "--class", "Q", "--speed", "20"], &["road class `Q`"]);
+    fails(
+        &["random-road", FV, "--class", "Q", "--speed", "20"],
+        &["--class: class `Q`: expected one of A, B"],
+    );
     fails(&["random-road", FV, "--speed=-3"], &["--speed", "speed = -3"]);
     fails(
         &["random-road", FV, "--speed", "20", "--f-min", "60", "--f-max", "40"],
-        &["--f-min", "f_min = 60"],
+        &["--f-min, --f-max", "band = 60–40 Hz"],
     );
     fails(&["random-road", FV, "--speed", "nan"], &["--speed"]);
     // correlated tracks lie between the two bounds
@@ -641,7 +647,7 @@ fn decompose_and_random_road() {
     assert!(lo.min(hi) <= mid && mid <= lo.max(hi), "{lo} {mid} {hi}");
     fails(
         &["random-road", FV, "--speed", "20", "--tracks", "correlated=2"],
-        &["--tracks correlated=2"],
+        &["--tracks: tracks `correlated=2`"],
     );
 }
 
@@ -740,7 +746,10 @@ fn predict_and_study_errors_leave_no_output() {
         &["predict", FV, "--stevens", sp, "--velocity", "0", "--out", o],
         &["--velocity", "0: expected a finite velocity amplitude > 0"],
     );
-    fails(&["predict", FV, "--stevens", sp, "--input", "yaw", "--out", o], &["--input yaw"]);
+    fails(
+        &["predict", FV, "--stevens", sp, "--input", "yaw", "--out", o],
+        &["--input: motion `yaw`: expected one of heave, pitch, roll, or all"],
+    );
     // a rotation cannot be rated with a law fitted on m/s²; a wrong name lists the choices
     fails(
         &["predict", FV, "--stevens", sp, "--stimulus", "seat_pitch", "--out", o],

@@ -144,16 +144,23 @@ impl RigidBody {
     }
 }
 
+/// What an element is, with its linear coefficients.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Kind {
+pub enum ElementKind {
+    /// A spring, N/m (or N·m/rad).
     Spring(f64),
+    /// A viscous damper, N·s/m (or N·m·s/rad).
     Damper(f64),
-    /// Damper `c` (at end a) in series with spring `k` (at end b).
+    /// Damper `c` (N·s/m, at end a) in series with spring `k` (N/m, at end b).
     Maxwell {
+        /// Damping, N·s/m.
         c: f64,
+        /// Series stiffness, N/m.
         k: f64,
     },
 }
+
+use ElementKind as Kind;
 
 #[derive(Debug, Clone)]
 struct Element {
@@ -161,6 +168,41 @@ struct Element {
     kind: Kind,
     a: Lin,
     b: Lin,
+}
+
+/// An element as it was stamped into a [`System`]: its name, its kind and coefficients, and its
+/// deflection `a − b` as dense coefficients over the system's DOFs and road inputs, so that a
+/// force law (a damper curve, a stop) can be evaluated on one element after assembly.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AssembledElement {
+    /// The element's name (`damper_fl`, `tyre`, …).
+    pub name: String,
+    /// What it is, with its linear coefficients.
+    pub kind: ElementKind,
+    /// Deflection coefficients over the system's DOFs (m per unit DOF).
+    pub g: Vec<f64>,
+    /// Deflection coefficients over the road inputs (m per m).
+    pub gr: Vec<f64>,
+    /// The massless node between damper and spring of a Maxwell element in
+    /// [`MaxwellForm::Explicit`] (its DOF index); `None` otherwise.
+    pub node: Option<usize>,
+}
+
+impl AssembledElement {
+    /// The deflection `a − b` of the element for DOF displacements `x` and road inputs `u`, m.
+    pub fn deflection(&self, x: &[f64], u: &[f64]) -> f64 {
+        dot(&self.g, x) + dot(&self.gr, u)
+    }
+
+    /// The deflection of the damper part, `a − node`, of an explicit Maxwell element (the
+    /// whole deflection for any other element), m.
+    pub fn damper_deflection(&self, x: &[f64], u: &[f64]) -> f64 {
+        self.deflection(x, u) - self.node.map_or(0.0, |r| x[r])
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
 /// How Maxwell elements enter the assembled system.
@@ -228,6 +270,26 @@ impl ModelBuilder {
         self.elements.push(Element { name: name.into(), kind: Kind::Damper(c), a, b });
     }
 
+    /// A suspension corner's damper between `top` (the body point) and `hub`, and the one rule
+    /// for where it sits: with a finite `top_mount` stiffness (N/m) a Maxwell element `name`
+    /// (the damper at the hub, the top mount at the body; left out when `c` is 0, as it then
+    /// carries no force), otherwise a Kelvin-Voigt damper `kv_name` straight on the body.
+    pub fn corner_damper(
+        &mut self,
+        name: &str,
+        kv_name: &str,
+        c: f64,
+        top_mount: Option<f64>,
+        top: Lin,
+        hub: Lin,
+    ) {
+        match top_mount {
+            Some(_) if c == 0.0 => {}
+            Some(kd) if kd.is_finite() => self.maxwell(name, c, kd, hub, top),
+            _ => self.damper(kv_name, c, top, hub),
+        }
+    }
+
     /// A Maxwell element: damper `c` (N·s/m) attached at `a`, in series with spring `k` (N/m)
     /// attached at `b`. In [`MaxwellForm::Explicit`] the node between them is a massless DOF
     /// named `node_<name>`.
@@ -241,25 +303,29 @@ impl ModelBuilder {
     /// c > 0 and k > 0 (a zero would leave their node without a path).
     ///
     /// # Errors
-    /// [`ModelError::Assembly`] naming the first offending DOF, input or element.
+    /// [`ModelError::DuplicateName`], [`ModelError::IndexOutOfRange`] or
+    /// [`ModelError::InvalidElement`] naming the first offending DOF, input or element.
     pub fn validate(&self) -> Result<()> {
-        let bad = |m: String| Err(ModelError::Assembly(m));
+        let dup = |kind, name: &str| Err(ModelError::DuplicateName { kind, name: name.into() });
         let mut names = std::collections::BTreeSet::new();
         for d in &self.dofs {
             if d.name.is_empty() || !names.insert(d.name.as_str()) {
-                return bad(format!("DOF name `{}` is empty or used twice", d.name));
+                return dup("DOF", &d.name);
             }
             if !(d.inertia.is_finite() && d.inertia >= 0.0) {
-                return bad(format!(
-                    "DOF `{}`: inertia {} is not finite and ≥ 0",
-                    d.name, d.inertia
-                ));
+                return Err(ModelError::InvalidElement {
+                    item: "DOF",
+                    name: d.name.clone(),
+                    field: "inertia",
+                    value: d.inertia,
+                    expected: "a finite value ≥ 0 (kg or kg·m²)",
+                });
             }
         }
         let mut inputs = std::collections::BTreeSet::new();
         for r in &self.road {
             if r.is_empty() || !inputs.insert(r.as_str()) {
-                return bad(format!("road input name `{r}` is empty or used twice"));
+                return dup("road input", r);
             }
         }
         for e in &self.elements {
@@ -269,25 +335,39 @@ impl ModelBuilder {
     }
 
     fn validate_element(&self, e: &Element) -> Result<()> {
-        let bad = |m: String| Err(ModelError::Assembly(format!("element `{}`: {m}", e.name)));
+        let bad = |field, value, expected| {
+            Err(ModelError::InvalidElement {
+                item: "element",
+                name: e.name.clone(),
+                field,
+                value,
+                expected,
+            })
+        };
+        let range = |kind, index, len| {
+            Err(ModelError::IndexOutOfRange { element: e.name.clone(), kind, index, len })
+        };
         let (n, nr) = (self.dofs.len(), self.road.len());
         for l in [&e.a, &e.b] {
             if let Some((i, _)) = l.dofs.iter().find(|(i, _)| *i >= n) {
-                return bad(format!("DOF index {i} out of range ({n} DOFs)"));
+                return range("DOF", *i, n);
             }
             if let Some((w, _)) = l.road.iter().find(|(w, _)| *w >= nr) {
-                return bad(format!("road input index {w} out of range ({nr} inputs)"));
+                return range("road input", *w, nr);
             }
-            if l.dofs.iter().chain(&l.road).any(|(_, v)| !v.is_finite()) {
-                return bad("a point has a non-finite coefficient".into());
+            if let Some((_, v)) = l.dofs.iter().chain(&l.road).find(|(_, v)| !v.is_finite()) {
+                return bad("coefficient", *v, "a finite point coefficient");
             }
         }
         let ok = |v: f64| v.is_finite() && v >= 0.0;
         match e.kind {
-            Kind::Spring(k) if !ok(k) => bad(format!("stiffness {k} is not finite and ≥ 0")),
-            Kind::Damper(c) if !ok(c) => bad(format!("damping {c} is not finite and ≥ 0")),
-            Kind::Maxwell { c, k } if !(ok(c) && ok(k) && c > 0.0 && k > 0.0) => {
-                bad(format!("Maxwell c = {c}, k = {k}: expected both finite and > 0"))
+            Kind::Spring(k) if !ok(k) => bad("stiffness", k, "a finite value ≥ 0"),
+            Kind::Damper(c) if !ok(c) => bad("damping", c, "a finite value ≥ 0"),
+            Kind::Maxwell { c, .. } if !(ok(c) && c > 0.0) => {
+                bad("damping", c, "a finite value > 0 (a Maxwell element's damper)")
+            }
+            Kind::Maxwell { k, .. } if !(ok(k) && k > 0.0) => {
+                bad("stiffness", k, "a finite value > 0 (a Maxwell element's spring)")
             }
             _ => Ok(()),
         }
@@ -297,7 +377,7 @@ impl ModelBuilder {
     /// M, C, K and the road-input matrices.
     ///
     /// # Errors
-    /// [`ModelError::Assembly`] for an element list that does not validate.
+    /// As [`ModelBuilder::validate`].
     pub fn assemble(&self, form: MaxwellForm) -> Result<System> {
         self.validate()?;
         let mut dofs = self.dofs.clone();
@@ -321,6 +401,7 @@ impl ModelBuilder {
             kr: Matrix::zeros(n, nr),
             cr: Matrix::zeros(n, nr),
             maxwell: vec![],
+            elements: Vec::with_capacity(self.elements.len()),
             physical: self.dofs.len(),
             dofs,
             road: self.road.clone(),
@@ -328,6 +409,8 @@ impl ModelBuilder {
         let mut node = self.dofs.len();
         for e in &self.elements {
             let delta = e.a.clone() - e.b.clone();
+            let (g, gr) = delta.dense(n, nr);
+            let mut at_node = None;
             match e.kind {
                 Kind::Spring(k) => stamp(&mut s.k, &mut s.kr, k, &delta, n, nr),
                 Kind::Damper(c) => stamp(&mut s.c, &mut s.cr, c, &delta, n, nr),
@@ -338,12 +421,20 @@ impl ModelBuilder {
                     }
                     MaxwellForm::Explicit => {
                         let r = Lin::dof(node);
+                        at_node = Some(node);
                         node += 1;
                         stamp(&mut s.c, &mut s.cr, c, &(e.a.clone() - r.clone()), n, nr);
                         stamp(&mut s.k, &mut s.kr, k, &(r - e.b.clone()), n, nr);
                     }
                 },
             }
+            s.elements.push(AssembledElement {
+                name: e.name.clone(),
+                kind: e.kind,
+                g,
+                gr,
+                node: at_node,
+            });
         }
         Ok(s)
     }
@@ -399,9 +490,19 @@ pub struct System {
     kr: Matrix<f64>,
     cr: Matrix<f64>,
     maxwell: Vec<MaxwellTerm>,
+    elements: Vec<AssembledElement>,
 }
 
 impl System {
+    /// Every element as it was stamped, in the builder's order, with its deflection over this
+    /// system's DOFs ([`AssembledElement`]).
+    pub fn elements(&self) -> &[AssembledElement] {
+        &self.elements
+    }
+    /// The element called `name`.
+    pub fn element(&self, name: &str) -> Option<&AssembledElement> {
+        self.elements.iter().find(|e| e.name == name)
+    }
     /// All DOFs, the physical ones first, then the massless Maxwell nodes (explicit form only).
     pub fn dofs(&self) -> &[Dof] {
         &self.dofs

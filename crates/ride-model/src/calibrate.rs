@@ -81,9 +81,10 @@ fn line_search(
 /// Finds x > 0 with `eval(x) ≈ targets` to within `tolerance` (in the units of the targets).
 ///
 /// # Errors
-/// [`ModelError::Calibration`] when the start is not positive and finite, when `eval` fails at
-/// the start, or when the targets are not reached within 100 iterations (the message gives the
-/// best values and what they achieve). Errors of `eval` during the line search shorten the step.
+/// [`ModelError::CalibrationStart`] when the start is not positive and finite,
+/// [`ModelError::Underdetermined`] for fewer targets than parameters, `eval`'s error at the start,
+/// [`ModelError::Insensitive`] or [`ModelError::NotReached`] when the targets are not reached
+/// within 100 iterations (with the best values and what they achieve). Errors of `eval` during the line search shorten the step.
 pub fn calibrate(
     mut eval: impl FnMut(&[f64]) -> Result<Vec<f64>>,
     start: &[f64],
@@ -91,38 +92,23 @@ pub fn calibrate(
     tolerance: f64,
 ) -> Result<CalibrationReport> {
     if start.is_empty() || start.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
-        return Err(ModelError::Calibration(format!(
-            "start values must be finite and > 0, got {start:?}"
-        )));
+        return Err(ModelError::CalibrationStart { start: start.to_vec() });
     }
     if targets.len() < start.len() {
-        return Err(ModelError::Calibration(format!(
-            "{} targets cannot determine {} free parameters",
-            targets.len(),
-            start.len()
-        )));
+        return Err(ModelError::Underdetermined { targets: targets.len(), free: start.len() });
     }
     let mut u: Vec<f64> = start.iter().map(|x| x.ln()).collect();
     let mut g = eval(&to_x(&u))?;
     if g.len() != targets.len() {
-        return Err(ModelError::Calibration(format!(
-            "{} quantities for {} targets",
-            g.len(),
-            targets.len()
-        )));
+        return Err(ModelError::Underdetermined { targets: g.len(), free: targets.len() });
     }
     let mut r = resid(&g, targets);
     let mut iterations = 0;
     while iterations < 100 && maxabs(&r) > tolerance {
         let jac = jacobian(&mut eval, &u, &g)?;
         let neg: Vec<f64> = r.iter().map(|v| -v).collect();
-        let step = least_squares(&jac, &neg)
-            .map_err(|e| {
-                ModelError::Calibration(format!(
-                    "the targets do not depend on the free parameters: {e}"
-                ))
-            })?
-            .x;
+        let step =
+            least_squares(&jac, &neg).map_err(|reason| ModelError::Insensitive { reason })?.x;
         match line_search(&mut eval, &u, &step, &r, targets) {
             Some((ut, gt, rt)) => (u, g, r) = (ut, gt, rt),
             None => break,
@@ -137,12 +123,13 @@ pub fn calibrate(
             iterations,
         });
     }
-    Err(ModelError::Calibration(format!(
-        "targets {targets:?} not reached: best values {:?} give {g:?} (largest error {:.4}); {}",
-        to_x(&u),
-        maxabs(&r),
-        diagnose(&mut eval, &u, &g, &r)
-    )))
+    Err(ModelError::NotReached(Box::new(crate::Shortfall {
+        targets: targets.to_vec(),
+        best: to_x(&u),
+        max_error: maxabs(&r),
+        diagnosis: diagnose(&mut eval, &u, &g, &r),
+        achieved: g,
+    })))
 }
 
 /// Why Gauss-Newton stopped short: a turning point (the residual's gradient Jᵀr all but vanishes,

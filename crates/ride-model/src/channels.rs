@@ -26,11 +26,41 @@ pub enum Term {
     Road(usize),
 }
 
+/// What a channel measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Quantity {
+    /// The occupant's vertical acceleration, m/s².
+    SeatAccel,
+    /// The body's vertical acceleration at the centre of gravity, m/s².
+    BodyAccel,
+    /// Suspension travel of a corner, m.
+    SuspensionTravel,
+    /// Dynamic tyre force of a corner, N.
+    TyreForce,
+}
+
+impl Quantity {
+    /// The channel name's stem: `seat_accel`, `body_accel`, `suspension_travel`, `tyre_force`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::SeatAccel => "seat_accel",
+            Quantity::BodyAccel => "body_accel",
+            Quantity::SuspensionTravel => "suspension_travel",
+            Quantity::TyreForce => "tyre_force",
+        }
+    }
+}
+
 /// An output channel (module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Channel {
-    /// Its name, for example `tyre_force_fl`.
+    /// Its name, for example `tyre_force_fl`: the quantity's stem and `_` and the corner.
     pub name: String,
+    /// What it measures.
+    pub quantity: Quantity,
+    /// The corner (`fl`, `rl`, `rr`, `fr`) of a per-corner channel of the full vehicle; `None`
+    /// for the seat and body, and for the quarter car's one corner.
+    pub corner: Option<&'static str>,
     /// Its SI unit.
     pub unit: &'static str,
     /// The terms: what each acts on and its polynomial [c₀, c₁, c₂] in jω.
@@ -82,10 +112,20 @@ impl Channel {
     }
 }
 
+/// The name of `quantity` at `corner`.
+fn name(quantity: Quantity, corner: Option<&str>) -> String {
+    match corner {
+        Some(c) => format!("{}_{c}", quantity.name()),
+        None => quantity.name().into(),
+    }
+}
+
 /// An acceleration channel of one DOF.
-pub(crate) fn accel(name: &str, dof: usize) -> Channel {
+pub(crate) fn accel(quantity: Quantity, dof: usize) -> Channel {
     Channel {
-        name: name.into(),
+        name: quantity.name().into(),
+        quantity,
+        corner: None,
         unit: "m/s²",
         terms: vec![(Term::Dof(dof), [0.0, 0.0, 1.0])],
         static_value: None,
@@ -93,16 +133,17 @@ pub(crate) fn accel(name: &str, dof: usize) -> Channel {
 }
 
 /// A travel channel: `top` (point coefficients over DOFs) minus the hub DOF.
-pub(crate) fn travel(name: &str, top: &[(usize, f64)], hub: usize) -> Channel {
+pub(crate) fn travel(corner: Option<&'static str>, top: &[(usize, f64)], hub: usize) -> Channel {
     let mut terms: Vec<(Term, [f64; 3])> =
         top.iter().map(|&(i, c)| (Term::Dof(i), [c, 0.0, 0.0])).collect();
     terms.push((Term::Dof(hub), [-1.0, 0.0, 0.0]));
-    Channel { name: name.into(), unit: "m", terms, static_value: None }
+    let quantity = Quantity::SuspensionTravel;
+    Channel { name: name(quantity, corner), quantity, corner, unit: "m", terms, static_value: None }
 }
 
 /// A dynamic tyre force channel, k_t(u − z_w) + c_t·s·(u − z_w), compression positive.
 pub(crate) fn tyre_force(
-    name: &str,
+    corner: Option<&'static str>,
     hub: usize,
     road: usize,
     k: f64,
@@ -110,7 +151,9 @@ pub(crate) fn tyre_force(
     load: f64,
 ) -> Channel {
     Channel {
-        name: name.into(),
+        name: name(Quantity::TyreForce, corner),
+        quantity: Quantity::TyreForce,
+        corner,
         unit: "N",
         terms: vec![(Term::Road(road), [k, c, 0.0]), (Term::Dof(hub), [-k, -c, 0.0])],
         static_value: Some(load),
@@ -124,9 +167,10 @@ mod tests {
     #[test]
     fn per_inputs_is_the_response_to_each_unit_input() {
         // a tyre force (DOF and road terms, all three polynomial orders) and a travel channel
-        let mut force = tyre_force("tyre_force_fl", 1, 0, 1.6e5, 300.0, 4000.0);
+        let mut force = tyre_force(Some("fl"), 1, 0, 1.6e5, 300.0, 4000.0);
+        assert_eq!(force.name, "tyre_force_fl");
         force.terms.push((Term::Dof(0), [0.0, 0.0, 2.0]));
-        let chans = [force, travel("travel", &[(0, 1.0), (2, -0.4)], 1)];
+        let chans = [force, travel(None, &[(0, 1.0), (2, -0.4)], 1)];
         let x = Matrix::from_fn(3, 4, |i, j| C64::new(1.0 + i as f64, 0.5 * j as f64 - 0.2));
         for c in &chans {
             for w in [0.0, 3.0, 70.0] {

@@ -36,6 +36,18 @@ pub struct Geometry {
     pub cg_to_right_wheels: f64,
 }
 
+impl Geometry {
+    /// The wheelbase l₁ + l₂, m.
+    pub fn wheelbase(&self) -> f64 {
+        self.cg_to_front_axle + self.cg_to_rear_axle
+    }
+
+    /// The track b₁ + b₂, m.
+    pub fn track(&self) -> f64 {
+        self.cg_to_left_wheels + self.cg_to_right_wheels
+    }
+}
+
 /// One axle's corners (`[front]`, `[rear]`); both wheels of an axle are alike.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -333,13 +345,8 @@ impl FullVehicle {
                 b.damper(&format!("tyre_{name}"), axle.tyre_damping, hub.clone(), road);
             }
             b.spring(&format!("spring_{name}"), axle.spring_stiffness, top.clone(), hub.clone());
-            match axle.top_mount_stiffness {
-                // a Maxwell element without damping carries no force: leave it out
-                Some(_) if axle.damping == 0.0 => {}
-                Some(kd) if kd.is_finite() => b.maxwell(name, axle.damping, kd, hub, top),
-                // absent or infinite: the damper acts straight on the body (Kelvin-Voigt)
-                _ => b.damper(&format!("damper_{name}"), axle.damping, top, hub),
-            }
+            let kv = format!("damper_{name}");
+            b.corner_damper(name, &kv, axle.damping, axle.top_mount_stiffness, top, hub);
         }
         // roll bar on the chosen axle: left corner index, right corner index
         let (left, right) = match p.roll_bar.axle {
@@ -347,8 +354,8 @@ impl FullVehicle {
             crate::full_vehicle::AxleId::Rear => (1, 2),
         };
         let lever = match p.roll_bar.lever {
-            RollBarLever::Track => g.cg_to_left_wheels + g.cg_to_right_wheels,
-            RollBarLever::Wheelbase => g.cg_to_front_axle + g.cg_to_rear_axle,
+            RollBarLever::Track => g.track(),
+            RollBarLever::Wheelbase => g.wheelbase(),
         };
         let k_bar = p.roll_bar.stiffness / (lever * lever);
         let (hl, tl) = hubs[left].clone();
@@ -367,7 +374,7 @@ impl FullVehicle {
     /// Maxwell corners carry no static load (a damper in series), their springs do.
     ///
     /// # Errors
-    /// [`crate::ModelError::Modal`] if the static stiffness is singular.
+    /// [`crate::ModelError::Linear`] if the static stiffness is singular.
     pub fn static_tyre_loads(&self) -> Result<[f64; 4]> {
         let sys = self.assemble(MaxwellForm::Condensed)?;
         let n = sys.dofs().len();
@@ -377,7 +384,7 @@ impl FullVehicle {
             .map(|d| if d.unit == Unit::Metre { -crate::GRAVITY * d.inertia } else { 0.0 })
             .collect();
         let kinv = ride_solver::inverse(sys.stiffness())
-            .map_err(|e| crate::ModelError::Modal(format!("static equilibrium: {e}")))?;
+            .map_err(|reason| crate::ModelError::Linear { stage: "static equilibrium", reason })?;
         let x: Vec<f64> = (0..n).map(|i| (0..n).map(|j| kinv[(i, j)] * f[j]).sum()).collect();
         let p = &self.0;
         let kt = [
@@ -398,7 +405,7 @@ impl FullVehicle {
     /// # Errors
     /// As [`FullVehicle::static_tyre_loads`].
     pub fn channels(&self) -> Result<Vec<crate::Channel>> {
-        use crate::channels::{accel, travel, tyre_force};
+        use crate::channels::{Quantity, accel, travel, tyre_force};
         let p = &self.0;
         let g = &p.geometry;
         let loads = self.static_tyre_loads()?;
@@ -409,18 +416,14 @@ impl FullVehicle {
             ("rr", -g.cg_to_rear_axle, -g.cg_to_right_wheels, &p.rear),
             ("fr", g.cg_to_front_axle, -g.cg_to_right_wheels, &p.front),
         ];
-        let mut out = vec![accel("seat_accel", 0), accel("body_accel", 3)];
+        let mut out = vec![accel(Quantity::SeatAccel, 0), accel(Quantity::BodyAccel, 3)];
         for (w, (name, x, y, _)) in corners.iter().enumerate() {
             // ISO 8855: the body point at (x, y) moves by heave − x·pitch + y·roll
-            out.push(travel(
-                &format!("suspension_travel_{name}"),
-                &[(3, 1.0), (4, -x), (5, *y)],
-                6 + w,
-            ));
+            out.push(travel(Some(name), &[(3, 1.0), (4, -x), (5, *y)], 6 + w));
         }
         for (w, (name, _, _, axle)) in corners.iter().enumerate() {
             out.push(tyre_force(
-                &format!("tyre_force_{name}"),
+                Some(name),
                 6 + w,
                 w,
                 axle.tyre_stiffness,

@@ -47,9 +47,12 @@ pub mod modal;
 pub mod pole_residue;
 mod quarter_car;
 
-pub use assembly::{Dof, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
+pub use assembly::{
+    AssembledElement, Dof, ElementKind, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody,
+    System, Unit,
+};
 pub use calibrate::{CalibrationReport, calibrate};
-pub use channels::{Channel, Term};
+pub use channels::{Channel, Quantity, Term};
 pub use full_vehicle::{
     Axle, AxleId, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, RollBarLever,
     Seat, SprungBody,
@@ -81,16 +84,124 @@ pub enum ModelError {
         /// The solver's reason (printed in the message, so not also a `source()`).
         reason: ride_solver::SolveError,
     },
-    /// An element list that cannot be assembled: a DOF or road index out of range, a duplicate
-    /// name, or a non-finite or negative coefficient.
-    #[error("assembly: {0}")]
-    Assembly(String),
-    /// Modal analysis failed.
-    #[error("modal analysis: {0}")]
-    Modal(String),
-    /// A calibration did not reach its targets.
+    /// Two DOFs or two road inputs share a name, or one has none.
+    #[error("assembly: {kind} name `{name}` is empty or used twice")]
+    DuplicateName {
+        /// `DOF` or `road input`.
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
+    /// An element's point refers to a DOF or road input that was never declared.
+    #[error("assembly: element `{element}`: {kind} index {index} out of range ({len} declared)")]
+    IndexOutOfRange {
+        /// The element.
+        element: String,
+        /// `DOF` or `road input`.
+        kind: &'static str,
+        /// The index given.
+        index: usize,
+        /// How many there are.
+        len: usize,
+    },
+    /// A DOF's inertia or an element's coefficient is not of the form assembly needs.
+    #[error("assembly: {item} `{name}`: {field} = {}: expected {expected}", ride_solver::display_number(*.value))]
+    InvalidElement {
+        /// `DOF` or `element`.
+        item: &'static str,
+        /// Its name.
+        name: String,
+        /// The offending field (`inertia`, `stiffness`, `damping`, `coefficient`, …).
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// What was expected, with the unit.
+        expected: &'static str,
+    },
+    /// A linear-algebra step of modal analysis, the first-order form or the static equilibrium
+    /// failed (a singular mass matrix, a massless node without a damper, an eigen-solve).
+    #[error("modal analysis: {stage}: {reason}")]
+    Linear {
+        /// The step that failed (`mass matrix`, `static equilibrium`, …).
+        stage: &'static str,
+        /// The solver's reason (printed in the message, so not also a `source()`).
+        reason: ride_solver::SolveError,
+    },
+    /// Modal analysis found a root that a passive system cannot have: the numbers, not the car,
+    /// are wrong.
+    #[error(
+        "modal analysis: a root λ = {re:.6e}{im:+.6e}i has a positive real part, impossible for a passive system: \
+         the parameters span too many orders of magnitude for the eigen-solver"
+    )]
+    GrowingRoot {
+        /// Real part of the root, 1/s.
+        re: f64,
+        /// Imaginary part of the root, rad/s.
+        im: f64,
+    },
+    /// The first-order form was asked of a system that still holds condensed (frequency
+    /// dependent) Maxwell terms.
+    #[error(
+        "modal analysis: condensed Maxwell terms are frequency dependent: assemble with MaxwellForm::Explicit"
+    )]
+    CondensedForm,
+    /// A DOF index that is not a massed DOF of the first-order form.
+    #[error("modal analysis: DOF {dof} is not a massed DOF of the first-order form")]
+    NotMassed {
+        /// The DOF's index in the system.
+        dof: usize,
+    },
+    /// A calibration was given start values that are not finite and > 0.
+    #[error("calibration failed: start values must be finite and > 0, got {start:?}")]
+    CalibrationStart {
+        /// The start values.
+        start: Vec<f64>,
+    },
+    /// A calibration has fewer targets than free parameters, or its quantities do not match
+    /// its targets in number.
+    #[error("calibration failed: {targets} targets cannot determine {free} free parameters")]
+    Underdetermined {
+        /// The number of targets (or of quantities evaluated).
+        targets: usize,
+        /// The number of free parameters (or of targets).
+        free: usize,
+    },
+    /// The calibrated quantities do not depend on the free parameters.
+    #[error("calibration failed: the targets do not depend on the free parameters: {reason}")]
+    Insensitive {
+        /// The least-squares solver's reason.
+        reason: ride_solver::SolveError,
+    },
+    /// A calibration stopped short of its targets.
     #[error("calibration failed: {0}")]
-    Calibration(String),
+    NotReached(Box<Shortfall>),
+    /// A calibration's evaluation refused the parameter values it was given.
+    #[error("calibration failed: the values {values:?} are refused: {reason}")]
+    Refused {
+        /// The parameter values.
+        values: Vec<f64>,
+        /// The evaluation's reason.
+        reason: String,
+    },
+}
+
+/// How close a calibration came to its targets ([`ModelError::NotReached`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "targets {targets:?} not reached: best values {best:?} give {achieved:?} (largest error {max_error:.4}); {diagnosis}"
+)]
+pub struct Shortfall {
+    /// The targets, in the targets' units.
+    pub targets: Vec<f64>,
+    /// The best parameter values found.
+    pub best: Vec<f64>,
+    /// What they achieve.
+    pub achieved: Vec<f64>,
+    /// The largest |achieved − target|.
+    pub max_error: f64,
+    /// Why the search stopped: a turning point or a search that ran out, with the change of
+    /// each quantity per +1 % of each parameter.
+    pub diagnosis: String,
 }
 
 /// Standard gravity, m/s² (static wheel loads).

@@ -74,20 +74,18 @@ impl ModalAnalysis {
 /// Modal analysis of an assembled system in [`crate::MaxwellForm::Explicit`] form.
 ///
 /// # Errors
-/// [`ModelError::Modal`] if the system still holds condensed Maxwell terms, if a massless node
-/// has no damper, or if the eigen-decomposition fails.
+/// [`ModelError::CondensedForm`] if the system still holds condensed Maxwell terms,
+/// [`ModelError::Linear`] if a massless node has no damper or the eigen-decomposition fails,
+/// [`ModelError::GrowingRoot`] for a root a passive system cannot have.
 pub fn modes(sys: &System) -> Result<ModalAnalysis> {
     let fo = first_order(sys)?;
-    let evd = eigen(&fo.a).map_err(|e| ModelError::Modal(e.to_string()))?;
+    let evd = eigen(&fo.a)
+        .map_err(|reason| ModelError::Linear { stage: "eigen-decomposition", reason })?;
     // a passive system (M > 0, C ≥ 0, K ≥ 0) cannot have a growing mode: a root with Re λ > 0
     // beyond rounding means the numbers are wrong, not the car unstable
     let scale = evd.values().iter().fold(0.0_f64, |s, l| s.max(l.norm()));
     if let Some(l) = evd.values().iter().find(|l| l.re > 1e-9 * scale) {
-        return Err(ModelError::Modal(format!(
-            "a root λ = {:.6e}{:+.6e}i has a positive real part, impossible for a passive system: \
-             the parameters span too many orders of magnitude for the eigen-solver",
-            l.re, l.im
-        )));
+        return Err(ModelError::GrowingRoot { re: l.re, im: l.im });
     }
     Ok(classify(sys, &fo.q, &fo.r, &evd))
 }
@@ -114,10 +112,7 @@ pub struct FirstOrder {
 /// As [`modes`].
 pub fn first_order(sys: &System) -> Result<FirstOrder> {
     if !sys.maxwell_terms().is_empty() {
-        return Err(ModelError::Modal(
-            "condensed Maxwell terms are frequency dependent: assemble with MaxwellForm::Explicit"
-                .into(),
-        ));
+        return Err(ModelError::CondensedForm);
     }
     let dofs = sys.dofs();
     let q: Vec<usize> = (0..dofs.len()).filter(|&i| !dofs[i].is_massless()).collect();
@@ -127,11 +122,14 @@ pub fn first_order(sys: &System) -> Result<FirstOrder> {
     let all: Vec<usize> = (0..nr_in).collect();
     let (minv, crr_inv) = (
         inverse(&sub(sys.mass(), &q, &q))
-            .map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?,
+            .map_err(|reason| ModelError::Linear { stage: "mass matrix", reason })?,
         if r.is_empty() {
             Matrix::zeros(0, 0)
         } else {
-            inverse(&sub(sys.damping(), &r, &r)).map_err(|e| ModelError::Modal(e.to_string()))?
+            inverse(&sub(sys.damping(), &r, &r)).map_err(|reason| ModelError::Linear {
+                stage: "the massless nodes' damping",
+                reason,
+            })?
         },
     );
     let cqr = sub(sys.damping(), &q, &r);
@@ -167,10 +165,9 @@ fn node_rates(sys: &System, q: &[usize], r: &[usize]) -> Result<[Matrix<f64>; 3]
     if r.is_empty() {
         return Ok([Matrix::zeros(0, q.len()), Matrix::zeros(0, q.len()), Matrix::zeros(0, 0)]);
     }
-    let crr_inv = inverse(&sub(c, r, r)).map_err(|e| {
-        ModelError::Modal(format!(
-            "a massless node has no damper, the first-order form does not exist: {e}"
-        ))
+    let crr_inv = inverse(&sub(c, r, r)).map_err(|reason| ModelError::Linear {
+        stage: "a massless node has no damper, the first-order form does not exist",
+        reason,
     })?;
     let neg = |a: Matrix<f64>| Matrix::from_fn(a.nrows(), a.ncols(), |i, j| -a[(i, j)]);
     Ok([
@@ -184,8 +181,8 @@ fn node_rates(sys: &System, q: &[usize], r: &[usize]) -> Result<[Matrix<f64>; 3]
 fn state_matrix(sys: &System, q: &[usize], r: &[usize]) -> Result<Matrix<f64>> {
     let (nq, nr) = (q.len(), r.len());
     let (m, c, k) = (sys.mass(), sys.damping(), sys.stiffness());
-    let minv =
-        inverse(&sub(m, q, q)).map_err(|e| ModelError::Modal(format!("mass matrix: {e}")))?;
+    let minv = inverse(&sub(m, q, q))
+        .map_err(|reason| ModelError::Linear { stage: "mass matrix", reason })?;
     let [rq, rv, rr] = node_rates(sys, q, r)?;
     let (kqq, cqq, kqr, cqr) = (sub(k, q, q), sub(c, q, q), sub(k, q, r), sub(c, q, r));
     // v̇ = M⁻¹(−Kqq q − Cqq v − Kqr r − Cqr ṙ)

@@ -105,9 +105,7 @@ impl Decomposition {
 
     /// The state of massed DOF `dof`.
     fn state(&self, dof: usize) -> Result<usize> {
-        self.q.iter().position(|&d| d == dof).ok_or_else(|| {
-            ModelError::Modal(format!("DOF {dof} is not a massed DOF of the first-order form"))
-        })
+        self.q.iter().position(|&d| d == dof).ok_or(ModelError::NotMassed { dof })
     }
 
     /// The residues of `state`: `(r, s)` with `r[k * inputs + j] = V_state,k·(W·B_u)_kj`.
@@ -131,13 +129,15 @@ impl PoleResidue {
     /// (the module docs), so that the caller uses the direct solve.
     ///
     /// # Errors
-    /// [`ModelError::Modal`] as [`crate::modes`], or for a DOF that is not massed.
+    /// As [`crate::modes`], and [`ModelError::NotMassed`] for a DOF that is not massed.
     pub fn new(sys: &System, dof: usize) -> Result<Option<Self>> {
         let Some(d) = Decomposition::new(sys)? else {
             // the DOF must still be a massed one, decomposition or not
-            first_order(sys)?.q.iter().position(|&q| q == dof).ok_or_else(|| {
-                ModelError::Modal(format!("DOF {dof} is not a massed DOF of the first-order form"))
-            })?;
+            first_order(sys)?
+                .q
+                .iter()
+                .position(|&q| q == dof)
+                .ok_or(ModelError::NotMassed { dof })?;
             return Ok(None);
         };
         let (r, s) = d.residues(d.state(dof)?);

@@ -146,15 +146,8 @@ impl QuarterCar {
             b.damper("tyre", p.tyre.damping, wheel.clone(), road);
         }
         b.spring("suspension", p.suspension.stiffness, body.clone(), wheel.clone());
-        match p.suspension.top_mount_stiffness {
-            // a Maxwell element without damping carries no force: leave it out
-            Some(_) if p.suspension.damping == 0.0 => {}
-            Some(kd) if kd.is_finite() => {
-                b.maxwell("damper", p.suspension.damping, kd, wheel, body.clone())
-            }
-            // absent or infinite: the damper acts straight on the body (Kelvin-Voigt)
-            _ => b.damper("damper", p.suspension.damping, body.clone(), wheel),
-        }
+        let (c, kd) = (p.suspension.damping, p.suspension.top_mount_stiffness);
+        b.corner_damper("damper", "damper", c, kd, body.clone(), wheel);
         b.spring("seat", p.seat.stiffness, seat.clone(), body.clone());
         b.damper("seat", p.seat.damping, seat, body);
         b
@@ -164,15 +157,15 @@ impl QuarterCar {
     /// `suspension_travel` (body minus wheel) and `tyre_force`, whose static value is the whole
     /// corner's weight (m_w + m_b + m_s)·g.
     pub fn channels(&self) -> Vec<crate::Channel> {
-        use crate::channels::{accel, travel, tyre_force};
+        use crate::channels::{Quantity, accel, travel, tyre_force};
         let p = &self.0;
         // DOF order of `builder`: wheel 0, body 1, seat 2; one road input
         let load = (p.wheel.mass + p.body.mass + p.seat.mass) * crate::GRAVITY;
         vec![
-            accel("seat_accel", 2),
-            accel("body_accel", 1),
-            travel("suspension_travel", &[(1, 1.0)], 0),
-            tyre_force("tyre_force", 0, 0, p.tyre.stiffness, p.tyre.damping, load),
+            accel(Quantity::SeatAccel, 2),
+            accel(Quantity::BodyAccel, 1),
+            travel(None, &[(1, 1.0)], 0),
+            tyre_force(None, 0, 0, p.tyre.stiffness, p.tyre.damping, load),
         ]
     }
 

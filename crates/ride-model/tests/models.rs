@@ -266,7 +266,7 @@ fn calibration_hits_occupant_pitch_and_roll_targets() {
         let m = modes(&p.check()?.assemble(MaxwellForm::Explicit).unwrap())?;
         Ok(vec![m.mode_of("seat_roll").unwrap().natural_freq_hz])
     };
-    assert!(matches!(calibrate(eval2, &[0.2], &[500.0], 1e-3), Err(ModelError::Calibration(_))));
+    assert!(matches!(calibrate(eval2, &[0.2], &[500.0], 1e-3), Err(ModelError::NotReached(_))));
 }
 
 #[test]

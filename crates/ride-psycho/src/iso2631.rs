@@ -77,6 +77,20 @@ pub struct Parameters {
 
 const INF: f64 = f64::INFINITY;
 
+impl std::str::FromStr for Weighting {
+    type Err = crate::PsychoError;
+    /// Parses `Wk`, `wk`, …; the error lists every curve.
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL.into_iter().find(|w| w.name().eq_ignore_ascii_case(s)).ok_or_else(|| {
+            crate::PsychoError::UnknownName {
+                kind: "curve",
+                name: s.into(),
+                known: Self::ALL.iter().map(|w| w.name().to_string()).collect(),
+            }
+        })
+    }
+}
+
 impl Weighting {
     /// All seven.
     pub const ALL: [Weighting; 7] = [
@@ -88,11 +102,6 @@ impl Weighting {
         Weighting::Wj,
         Weighting::Wb,
     ];
-
-    /// Parses `Wk`, `wk`, …
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|w| w.name().eq_ignore_ascii_case(s))
-    }
 
     /// `Wk`, `Wd`, …
     pub fn name(self) -> &'static str {

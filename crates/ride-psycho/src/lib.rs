@@ -68,6 +68,30 @@ pub enum PsychoError {
     /// The file as a whole is unusable (empty, a missing column).
     #[error("{0}")]
     File(String),
+    /// A name that is not one of the valid ones (a weighting curve, a motion).
+    #[error("{kind} `{name}`: expected one of {}", known.join(", "))]
+    UnknownName {
+        /// What kind of name (`curve`, `motion`).
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The valid names.
+        known: Vec<String>,
+    },
+    /// A prediction at a frequency outside the fitted ones, without extrapolation asked for.
+    #[error(
+        "{freq_hz} Hz is outside the fitted {motion} frequencies {lo}–{hi} Hz; extrapolation must be asked for explicitly"
+    )]
+    Extrapolation {
+        /// The motion.
+        motion: String,
+        /// The frequency asked, Hz.
+        freq_hz: f64,
+        /// The lowest fitted frequency, Hz.
+        lo: f64,
+        /// The highest fitted frequency, Hz.
+        hi: f64,
+    },
     /// A prediction was asked outside what the model covers.
     #[error("{0}")]
     OutOfRange(String),

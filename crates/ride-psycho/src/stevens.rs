@@ -73,10 +73,17 @@ impl Motion {
             Motion::Roll => "roll",
         }
     }
+}
 
-    /// Parses `heave`, `pitch` or `roll`.
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|m| m.name() == s)
+impl std::str::FromStr for Motion {
+    type Err = PsychoError;
+    /// Parses `heave`, `pitch` or `roll`; the error lists them.
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| PsychoError::UnknownName {
+            kind: "motion",
+            name: s.into(),
+            known: Self::ALL.iter().map(|m| m.name().to_string()).collect(),
+        })
     }
 }
 
@@ -264,7 +271,7 @@ fn cell_number(rec: &csv::StringRecord, c: usize, name: &str, row: usize) -> Res
 /// The motion in column `c` of a CSV record, or an error naming the row.
 fn cell_motion(rec: &csv::StringRecord, c: usize, row: usize) -> Result<Motion> {
     let m = rec.get(c).unwrap_or("");
-    Motion::parse(m).ok_or_else(|| PsychoError::Row {
+    m.parse::<Motion>().map_err(|_| PsychoError::Row {
         row,
         message: format!("motion = `{m}`: expected heave, pitch or roll"),
     })
@@ -1062,9 +1069,7 @@ impl StevensModel {
         let (lo, hi) = (mm.freqs[0], mm.freqs[mm.freqs.len() - 1]);
         let outside = freq_hz < lo * (1.0 - 1e-12) || freq_hz > hi * (1.0 + 1e-12);
         if outside && !extrapolate {
-            return Err(PsychoError::OutOfRange(format!(
-                "{freq_hz} Hz is outside the fitted {m} frequencies {lo}–{hi} Hz; extrapolation must be asked for explicitly"
-            )));
+            return Err(PsychoError::Extrapolation { motion: m.to_string(), freq_hz, lo, hi });
         }
         // beyond the fitted frequencies p is held at the end value, like χ
         let p = self.p_smooth(m, freq_hz.clamp(lo, hi)).unwrap_or(f64::NAN);

@@ -135,7 +135,10 @@ fn prediction_rounds_flags_and_refuses_silent_extrapolation() {
     );
     let p = m.predict(Motion::Heave, 3.0, 16.0, false).unwrap();
     assert!(p.flags.above_scale && (p.rounded - 8.0).abs() < 1e-15, "not clipped to 5");
-    assert!(matches!(m.predict(Motion::Heave, 20.0, 1.0, false), Err(PsychoError::OutOfRange(_))));
+    assert!(matches!(
+        m.predict(Motion::Heave, 20.0, 1.0, false),
+        Err(PsychoError::Extrapolation { .. })
+    ));
     let e = m.predict(Motion::Heave, 20.0, 1.0, true).unwrap();
     assert!(e.flags.freq_outside_fit);
     assert!(m.predict(Motion::Roll, 3.0, 1.0, false).is_err(), "no roll parameters");

@@ -33,7 +33,7 @@ pub mod profile;
 pub mod spectrum;
 pub mod wheel_map;
 
-pub use pattern::Pattern;
+pub use pattern::{Pattern, Side, Wheel};
 
 /// What can go wrong with road inputs.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -48,6 +48,16 @@ pub enum RoadError {
         value: f64,
         /// What was expected, with the unit.
         expected: String,
+    },
+    /// A name that is not one of the valid ones (a track model, an input pattern, a wheel).
+    #[error("{kind} `{name}`: expected {}", known.join(", "))]
+    UnknownName {
+        /// What kind of name (`tracks`, `input`, `wheel`).
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The valid names, or forms (`correlated=RHO with 0 ≤ RHO ≤ 1`).
+        known: Vec<String>,
     },
     /// An unknown road class.
     #[error("road class `{0}`: expected one of A, B, C, D, E, F, G, H")]

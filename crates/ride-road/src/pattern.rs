@@ -6,7 +6,83 @@
 //! [`crate::wheel_map::WheelMap`] builds A from these patterns, and a pattern decomposes into
 //! itself.
 
+use crate::RoadError;
 use std::fmt;
+use std::str::FromStr;
+
+/// A wheel, in eq. (10)'s order FL, RL, RR, FR (ISO 8855: x forward, y left).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Wheel {
+    /// Front left.
+    Fl,
+    /// Rear left.
+    Rl,
+    /// Rear right.
+    Rr,
+    /// Front right.
+    Fr,
+}
+
+/// The side of the car a wheel is on, and so the road track it runs in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Side {
+    /// The left track (y > 0).
+    Left,
+    /// The right track (y < 0).
+    Right,
+}
+
+impl Wheel {
+    /// The four wheels in eq. (10)'s order, the order of every four-wheel array of the toolkit.
+    pub const ALL: [Wheel; 4] = [Wheel::Fl, Wheel::Rl, Wheel::Rr, Wheel::Fr];
+
+    /// `fl`, `rl`, `rr` or `fr`: the suffix of the per-corner channels and metrics.
+    pub fn name(self) -> &'static str {
+        match self {
+            Wheel::Fl => "fl",
+            Wheel::Rl => "rl",
+            Wheel::Rr => "rr",
+            Wheel::Fr => "fr",
+        }
+    }
+
+    /// Whether the wheel is on the rear axle (it follows the front one by the wheelbase).
+    pub fn is_rear(self) -> bool {
+        matches!(self, Wheel::Rl | Wheel::Rr)
+    }
+
+    /// The track the wheel runs in.
+    pub fn side(self) -> Side {
+        match self {
+            Wheel::Fl | Wheel::Rl => Side::Left,
+            Wheel::Rr | Wheel::Fr => Side::Right,
+        }
+    }
+
+    /// The wheel's position in [`Wheel::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+impl fmt::Display for Wheel {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Wheel {
+    type Err = RoadError;
+    fn from_str(s: &str) -> Result<Self, RoadError> {
+        Self::ALL.into_iter().find(|w| w.name() == s).ok_or_else(|| RoadError::UnknownName {
+            kind: "wheel",
+            name: s.into(),
+            known: Self::ALL.iter().map(|w| w.name().to_string()).collect(),
+        })
+    }
+}
 
 /// A named input pattern: a rigid-body motion of the road plane under the four wheels, or one
 /// wheel alone.
@@ -58,11 +134,6 @@ impl Pattern {
         }
     }
 
-    /// The pattern called `name`, if any.
-    pub fn parse(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|p| p.name() == name)
-    }
-
     /// Unit displacement (m) at each wheel, FL, RL, RR, FR: ±1 at every wheel a motion moves,
     /// 1 at the one wheel of a single-wheel pattern.
     pub fn wheels(self) -> [f64; 4] {
@@ -83,6 +154,18 @@ impl Pattern {
     }
 }
 
+impl FromStr for Pattern {
+    type Err = RoadError;
+    /// The pattern called `s`; the error lists every pattern.
+    fn from_str(s: &str) -> Result<Self, RoadError> {
+        Self::ALL.into_iter().find(|p| p.name() == s).ok_or_else(|| RoadError::UnknownName {
+            kind: "input",
+            name: s.into(),
+            known: Self::ALL.iter().map(|p| p.name().to_string()).collect(),
+        })
+    }
+}
+
 impl fmt::Display for Pattern {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
@@ -96,9 +179,31 @@ mod tests {
     #[test]
     fn names_round_trip() {
         for p in Pattern::ALL {
-            assert_eq!(Pattern::parse(p.name()), Some(p));
+            assert_eq!(p.name().parse::<Pattern>(), Ok(p));
         }
-        assert_eq!(Pattern::parse("warp"), None);
+        let e = "warp".parse::<Pattern>().unwrap_err().to_string();
+        assert!(e.contains("warp") && e.contains("wheel_fr"), "{e}");
+        for w in Wheel::ALL {
+            assert_eq!(w.name().parse::<Wheel>(), Ok(w));
+            assert_eq!(Wheel::ALL[w.index()], w);
+        }
+        assert!("xx".parse::<Wheel>().unwrap_err().to_string().contains("fl, rl, rr, fr"));
+    }
+
+    #[test]
+    fn the_single_wheel_patterns_follow_the_wheel_order_and_sides() {
+        // the one-wheel patterns put their unit at the wheel's own index
+        for (w, p) in Wheel::ALL.iter().zip(&Pattern::ALL[3..]) {
+            assert!((p.wheels()[w.index()] - 1.0).abs() < 1e-15);
+            assert_eq!(p.name(), format!("wheel_{w}"));
+        }
+        // roll raises the left wheels (ISO 8855 y left)
+        for w in Wheel::ALL {
+            let up = Pattern::Roll.wheels()[w.index()] > 0.0;
+            assert_eq!(up, w.side() == Side::Left, "{w}");
+            let rear = Pattern::Pitch.wheels()[w.index()] > 0.0;
+            assert_eq!(rear, w.is_rear(), "{w}");
+        }
     }
 
     #[test]

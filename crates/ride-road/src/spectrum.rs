@@ -190,16 +190,36 @@ pub enum Tracks {
     Correlated(f64),
 }
 
-impl Tracks {
-    /// Parses `identical`, `independent` or `correlated=RHO` with 0 ≤ RHO ≤ 1.
-    pub fn parse(s: &str) -> Option<Self> {
+impl std::str::FromStr for Tracks {
+    type Err = RoadError;
+    /// Parses `identical`, `independent` or `correlated=RHO` with 0 ≤ RHO ≤ 1; the error lists
+    /// the three forms.
+    fn from_str(s: &str) -> Result<Self> {
+        let rho = || -> Option<f64> {
+            let rho: f64 = s.strip_prefix("correlated=")?.parse().ok()?;
+            (0.0..=1.0).contains(&rho).then_some(rho)
+        };
         match s {
-            "identical" => Some(Self::Identical),
-            "independent" => Some(Self::Independent),
-            _ => {
-                let rho: f64 = s.strip_prefix("correlated=")?.parse().ok()?;
-                (0.0..=1.0).contains(&rho).then_some(Self::Correlated(rho))
-            }
+            "identical" => Ok(Self::Identical),
+            "independent" => Ok(Self::Independent),
+            _ => rho().map(Self::Correlated).ok_or_else(|| RoadError::UnknownName {
+                kind: "tracks",
+                name: s.into(),
+                known: ["independent", "identical", "correlated=RHO with 0 ≤ RHO ≤ 1"]
+                    .map(String::from)
+                    .to_vec(),
+            }),
+        }
+    }
+}
+
+impl Tracks {
+    /// The track model's name as [`std::str::FromStr`] reads it.
+    pub fn name(self) -> String {
+        match self {
+            Self::Identical => "identical".into(),
+            Self::Independent => "independent".into(),
+            Self::Correlated(r) => format!("correlated={r}"),
         }
     }
 
@@ -256,10 +276,15 @@ mod tests {
         let (l, r) = (C64::new(0.3, -0.2), C64::new(-0.1, 0.4));
         assert!((Tracks::Identical.gain(l, r) - (l + r).norm_sqr()).abs() < 1e-15);
         assert!((Tracks::Independent.gain(l, r) - (l.norm_sqr() + r.norm_sqr())).abs() < 1e-15);
-        let half = Tracks::parse("correlated=0.5").unwrap().gain(l, r);
+        let half = "correlated=0.5".parse::<Tracks>().unwrap().gain(l, r);
         let (a, b) = (Tracks::Identical.gain(l, r), Tracks::Independent.gain(l, r));
         assert!((half - 0.5 * (a + b)).abs() < 1e-15, "linear in ρ");
-        assert!(Tracks::parse("correlated=1.5").is_none() && Tracks::parse("sideways").is_none());
+        assert!("correlated=1.5".parse::<Tracks>().is_err());
+        let e = "sideways".parse::<Tracks>().unwrap_err().to_string();
+        assert!(e.contains("sideways") && e.contains("identical"), "{e}");
+        for t in [Tracks::Identical, Tracks::Independent, Tracks::Correlated(0.25)] {
+            assert_eq!(t.name().parse::<Tracks>(), Ok(t));
+        }
     }
 
     #[test]

@@ -28,20 +28,16 @@ pub const MAX_WORK: f64 = 2e8;
 /// Checks that `variants × points` solves stay within `max`.
 ///
 /// # Errors
-/// [`Error::Settings`] naming the product and the limit; `how_to_raise` says how to allow more.
+/// [`Error::TooMuchWork`] naming the product and the limit; `how_to_raise` says how to allow more.
 pub fn check_work(
     what: &str,
     variants: usize,
     points: usize,
     max: f64,
-    how_to_raise: &str,
+    how_to_raise: &'static str,
 ) -> Result<()> {
-    let work = variants as f64 * points as f64;
-    if work > max {
-        return Err(Error::Settings(format!(
-            "{what}: {variants} variants × {points} frequencies = {work:.3e} solves, over the limit \
-             of {max:.3e} ({how_to_raise})"
-        )));
+    if variants as f64 * points as f64 > max {
+        return Err(Error::TooMuchWork { what: what.into(), variants, points, max, how_to_raise });
     }
     Ok(())
 }
@@ -59,18 +55,17 @@ impl Spacing {
 
 /// 0 < f_min < f_max, both finite, and 2 ≤ points ≤ `max`.
 fn check_limits(f_min: f64, f_max: f64, points: usize, max: usize) -> Result<()> {
-    if !(f_min.is_finite() && f_max.is_finite() && f_min > 0.0) {
-        return Err(Error::Settings(format!(
-            "f_min = {f_min}, f_max = {f_max}: expected finite frequencies > 0 Hz"
-        )));
+    if !(f_min.is_finite() && f_min > 0.0) {
+        return Err(Error::setting("f_min", f_min, "a finite frequency > 0 Hz"));
     }
-    if f_min >= f_max {
-        return Err(Error::Settings(format!(
-            "f_min = {f_min} Hz must be below f_max = {f_max} Hz"
-        )));
+    if !f_max.is_finite() {
+        return Err(Error::setting("f_max", f_max, "a finite frequency > 0 Hz"));
+    }
+    if f_max <= f_min {
+        return Err(Error::setting("band", format!("{f_min}–{f_max} Hz"), "f_min below f_max"));
     }
     if !(2..=max).contains(&points) {
-        return Err(Error::Settings(format!("points = {points}: expected 2 to {max} points")));
+        return Err(Error::setting("points", points, format!("2 to {max} points")));
     }
     Ok(())
 }
@@ -83,7 +78,7 @@ impl FrequencyGrid {
     /// `points` frequencies from `f_min` to `f_max` inclusive.
     ///
     /// # Errors
-    /// [`Error::Settings`] unless 0 < f_min < f_max (both finite) and points ≥ 2.
+    /// [`Error::InvalidSetting`] unless 0 < f_min < f_max (both finite) and points ≥ 2.
     pub fn new(f_min: f64, f_max: f64, points: usize, spacing: Spacing) -> Result<Self> {
         check_limits(f_min, f_max, points, MAX_POINTS)?;
         Ok(Self((0..points).map(|i| spacing.at(f_min, f_max, points, i)).collect()))
@@ -104,7 +99,7 @@ impl FrequencyGrid {
     ) -> Result<impl Iterator<Item = FrequencyGrid>> {
         check_limits(f_min, f_max, points, MAX_STREAMED_POINTS)?;
         if block == 0 {
-            return Err(Error::Settings("block = 0: expected at least one frequency".into()));
+            return Err(Error::setting("block", 0, "at least one frequency"));
         }
         Ok((0..points).step_by(block).map(move |start| {
             let end = (start + block).min(points);
@@ -115,20 +110,20 @@ impl FrequencyGrid {
     /// An explicit list of frequencies.
     ///
     /// # Errors
-    /// [`Error::Settings`] if the list is empty, or holds a frequency that is not finite and
+    /// [`Error::InvalidSetting`] if the list is empty, or holds a frequency that is not finite and
     /// positive, or is not strictly increasing.
     pub fn from_list(freqs: Vec<f64>) -> Result<Self> {
         if freqs.is_empty() {
-            return Err(Error::Settings("frequency list: expected at least one frequency".into()));
+            return Err(Error::setting("frequencies", "[]", "at least one frequency"));
         }
         if let Some(f) = freqs.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
-            return Err(Error::Settings(format!(
-                "frequency list: {f} is not a finite frequency > 0 Hz"
-            )));
+            return Err(Error::setting("frequencies", f, "finite frequencies > 0 Hz"));
         }
-        if freqs.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(Error::Settings(
-                "frequency list: frequencies must be strictly increasing".into(),
+        if let Some(pair) = freqs.windows(2).find(|w| w[1] <= w[0]) {
+            return Err(Error::setting(
+                "frequencies",
+                format!("{}, {}", pair[0], pair[1]),
+                "strictly increasing frequencies",
             ));
         }
         Ok(Self(freqs))

@@ -15,8 +15,9 @@
 //! | [`sweep`] | one-factor parameter sweeps in parallel over values |
 //! | [`modes`] | modal analysis and calibration of vehicle files |
 //! | [`pipeline`] | seat accelerations and the predicted DCI per frequency (section 3.4) |
-//! | [`random_road`] | PSD and r.m.s. of every output channel on ISO 8608 random roads, metrics |
-//! | [`simulate`] | the time domain: a vehicle over a road profile, exactly discretised |
+//! | [`random_road`] | PSD and r.m.s. of every output channel on ISO 8608 random roads; [`random_road::RoadSpec`] |
+//! | [`metrics`] | the metric vocabulary: names, units, corner selectors, evaluation |
+//! | [`simulate`] | the time domain: profiles, integrators ([`simulate::Integrator`]), the run summary |
 //! | [`optimize`] | constrained design optimisation and comfort–road-holding fronts |
 //! | [`table`] | tables and plot descriptions |
 //! | [`timeseries`] | measured time histories (CSV with `time_s`) |
@@ -52,8 +53,10 @@
 
 mod error;
 pub mod grid;
+pub mod metrics;
 pub mod modes;
 pub mod optimize;
+mod parallel;
 pub mod perception;
 pub mod pipeline;
 pub mod random_road;

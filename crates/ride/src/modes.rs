@@ -25,11 +25,9 @@ impl Target {
     /// Parses `DOF=HZ`.
     ///
     /// # Errors
-    /// [`Error::Settings`] for a malformed target.
+    /// [`Error::InvalidSetting`] for a malformed target.
     pub fn parse(s: &str) -> Result<Self> {
-        let bad = || {
-            Error::Settings(format!("target `{s}`: expected DOF=HZ, for example seat_pitch=6.5"))
-        };
+        let bad = || Error::setting("target", s, "DOF=HZ, for example seat_pitch=6.5");
         let (d, f) = s.split_once('=').ok_or_else(bad)?;
         let f: f64 = f.trim().parse().map_err(|_| bad())?;
         if !(f.is_finite() && f > 0.0) {
@@ -48,12 +46,13 @@ fn target_freqs(v: &Vehicle, targets: &[Target]) -> ride_model::Result<Vec<f64>>
     targets
         .iter()
         .map(|t| {
-            m.mode_of(&t.dof).map(|md| md.natural_freq_hz).ok_or_else(|| {
-                ModelError::Calibration(format!(
+            m.mode_of(&t.dof).map(|md| md.natural_freq_hz).ok_or_else(|| ModelError::Refused {
+                values: vec![],
+                reason: format!(
                     "no mode is dominated by `{}`; DOFs are {}",
                     t.dof,
                     m.massed_dofs.join(", ")
-                ))
+                ),
             })
         })
         .collect()
@@ -80,28 +79,28 @@ pub fn calibrate_doc(
             })
         })
         .collect::<Result<_>>()?;
-    target_freqs(&doc.build()?, targets)?;
+    // every target must name a mode of the file's own design
+    let base = vehicle_modes(&doc.build()?)?;
+    if let Some(t) = targets.iter().find(|t| base.mode_of(&t.dof).is_none()) {
+        return Err(Error::unknown("target DOF", &t.dof, &base.massed_dofs));
+    }
     let eval = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
         let mut d = doc.clone();
         for (k, v) in free.iter().zip(x) {
-            d.set(&Override::number(k, *v)).map_err(|e| ModelError::Calibration(e.to_string()))?;
+            d.set(&Override::number(k, *v))
+                .map_err(|e| ModelError::Refused { values: x.to_vec(), reason: e.to_string() })?;
         }
-        let v = d.build().map_err(|e| ModelError::Calibration(e.to_string()))?;
+        let v = d
+            .build()
+            .map_err(|e| ModelError::Refused { values: x.to_vec(), reason: e.to_string() })?;
         target_freqs(&v, targets)
     };
     let t: Vec<f64> = targets.iter().map(|t| t.freq_hz).collect();
     // the solver's message gives values in the order of `free` and `targets`: name them
-    calibrate(eval, &start, &t, tolerance_hz).map_err(|e| match e {
-        ModelError::Calibration(m) => {
-            let named: Vec<String> =
-                targets.iter().map(|t| format!("{} = {} Hz", t.dof, t.freq_hz)).collect();
-            Error::Model(ModelError::Calibration(format!(
-                "free {}, targets {}: {m}",
-                free.join(", "),
-                named.join(", ")
-            )))
-        }
-        other => other.into(),
+    calibrate(eval, &start, &t, tolerance_hz).map_err(|reason| Error::Calibration {
+        free: free.to_vec(),
+        targets: targets.iter().map(|t| format!("{} = {} Hz", t.dof, t.freq_hz)).collect(),
+        reason: Box::new(reason),
     })
 }
 

@@ -1,9 +1,9 @@
 //! Constrained design optimisation and trade-off fronts on any numeric vehicle keys.
 //!
 //! A design is a value for each free key within its bounds. Its metrics come from a
-//! [`Evaluator`]: every random-road metric of [`crate::random_road::METRICS`] (full-vehicle
-//! corners as `NAME.fl` … or `NAME.max`), and `dci_mean`, the frequency-averaged predicted DCI
-//! of heave input (with Stevens parameters).
+//! [`Evaluator`]: any [`Metric`] of [`crate::metrics`], the random-road metrics (full-vehicle
+//! corners as `NAME.fl` … or `NAME.max`) and `mean_dci`, the frequency-averaged predicted DCI of
+//! heave input (with Stevens parameters).
 //!
 //! ## Method
 //! The free keys are mapped to the unit box. A coarse sample of the box (64 designs; 64 per key
@@ -19,6 +19,7 @@
 //! first subject to the second ≤ ε for ε spread evenly between the second's own optimum and its
 //! value at the first's optimum, each solve started from the previous one.
 
+use crate::metrics::{Metric, Quantity};
 use crate::pipeline::{Settings, predict_patterns};
 use crate::random_road::{RoadSettings, road_metrics};
 use crate::vehicle::{Override, Vehicle, VehicleDoc};
@@ -65,7 +66,7 @@ impl FreeKey {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Constraint {
     /// The metric.
-    pub metric: String,
+    pub metric: Metric,
     /// Its upper limit, in the metric's unit.
     pub limit: f64,
 }
@@ -74,19 +75,22 @@ impl Constraint {
     /// Parses `METRIC<=LIMIT`.
     ///
     /// # Errors
-    /// [`Error::Settings`] unless the form is right and LIMIT is a finite number > 0.
+    /// [`Error::InvalidSetting`] (`constraint`) unless the form is right and LIMIT is a finite
+    /// number > 0; [`Error::UnknownName`] for a METRIC that is no metric.
     pub fn parse(spec: &str) -> Result<Self> {
         let bad = || {
-            Error::Settings(format!(
-                "constraint `{spec}`: expected METRIC<=LIMIT with a finite LIMIT > 0, for example suspension_travel_rms<=0.01"
-            ))
+            Error::setting(
+                "constraint",
+                spec,
+                "METRIC<=LIMIT with a finite LIMIT > 0, for example suspension_travel_rms<=0.01",
+            )
         };
         let (m, l) = spec.split_once("<=").ok_or_else(bad)?;
         let limit: f64 = l.trim().parse().map_err(|_| bad())?;
         if !(limit.is_finite() && limit > 0.0) || m.trim().is_empty() {
             return Err(bad());
         }
-        Ok(Self { metric: m.trim().into(), limit })
+        Ok(Self { metric: m.trim().parse()?, limit })
     }
 }
 
@@ -95,7 +99,7 @@ impl Constraint {
 pub struct Evaluator {
     /// The random road of the road metrics.
     pub road: RoadSettings,
-    /// Stevens parameters and prediction settings for `dci_mean`, if given.
+    /// Stevens parameters and prediction settings for `mean_dci`, if given.
     pub stevens: Option<(StevensModel, Settings)>,
 }
 
@@ -103,33 +107,36 @@ impl Evaluator {
     /// Checks that every name is a metric this evaluator can compute for `v`.
     ///
     /// # Errors
-    /// [`Error::Settings`] naming the first unknown metric.
-    pub fn check(&self, v: &Vehicle, names: &[&str]) -> Result<()> {
-        self.evaluate(v, names).map(|_| ())
+    /// As [`Evaluator::evaluate`].
+    pub fn check(&self, v: &Vehicle, metrics: &[Metric]) -> Result<()> {
+        self.evaluate(v, metrics).map(|_| ())
     }
 
     /// The metrics `names` of vehicle `v`.
     ///
     /// # Errors
-    /// [`Error::Settings`] for an unknown metric, or `dci_mean` without Stevens parameters;
-    /// any error of the road response or the prediction.
-    pub fn evaluate(&self, v: &Vehicle, names: &[&str]) -> Result<Vec<f64>> {
-        let road = if names.iter().any(|n| *n != "dci_mean") {
+    /// [`Error::Unsupported`] for `mean_dci` without Stevens parameters;
+    /// [`Error::UnknownName`] for a corner the model does not have; any error of the road
+    /// response or the prediction.
+    pub fn evaluate(&self, v: &Vehicle, metrics: &[Metric]) -> Result<Vec<f64>> {
+        let road = if metrics.iter().any(|m| m.quantity.is_road()) {
             Some(road_metrics(v, &self.road)?)
         } else {
             None
         };
-        names
+        metrics
             .iter()
-            .map(|n| match (*n, &road) {
-                ("dci_mean", _) => {
-                    let (model, s) = self.stevens.as_ref().ok_or_else(|| {
-                        Error::Settings("metric `dci_mean` needs Stevens parameters".into())
+            .map(|m| match (m.quantity, &road) {
+                (Quantity::MeanDci, _) => {
+                    let (model, s) = self.stevens.as_ref().ok_or_else(|| Error::Unsupported {
+                        what: format!("metric `{m}`"),
+                        needs: "Stevens parameters",
+                        key: "metric",
                     })?;
                     Ok(predict_patterns(v, &[Motion::Heave], model, s)?.remove(0).mean_dci())
                 }
-                (n, Some(r)) => r.metric(n),
-                (n, None) => Err(Error::Settings(format!("metric `{n}` has no road"))),
+                (_, Some(r)) => m.of_road(r),
+                (_, None) => Err(Error::unknown("metric", &m.to_string(), Vec::<String>::new())),
             })
             .collect()
     }
@@ -143,7 +150,7 @@ pub struct Problem {
     /// The free keys.
     pub free: Vec<FreeKey>,
     /// The metric to minimise.
-    pub objective: String,
+    pub objective: Metric,
     /// The constraints.
     pub constraints: Vec<Constraint>,
     /// How metrics are computed.
@@ -193,7 +200,7 @@ const FEASIBLE_RTOL: f64 = 1e-6;
 /// Everything evaluated, shared by the sampling and the Nelder–Mead runs.
 struct Search<'a> {
     p: &'a Problem,
-    names: Vec<&'a str>,
+    names: Vec<Metric>,
     evaluations: AtomicUsize,
     skipped: Mutex<Vec<String>>,
     /// (box point, metrics) of every design that evaluated.
@@ -202,8 +209,8 @@ struct Search<'a> {
 
 impl<'a> Search<'a> {
     fn new(p: &'a Problem) -> Self {
-        let mut names = vec![p.objective.as_str()];
-        names.extend(p.constraints.iter().map(|c| c.metric.as_str()));
+        let mut names = vec![p.objective];
+        names.extend(p.constraints.iter().map(|c| c.metric));
         Self {
             p,
             names,
@@ -231,7 +238,7 @@ impl<'a> Search<'a> {
             if m.iter().all(|v| v.is_finite()) {
                 Ok(m)
             } else {
-                Err(Error::Settings("a metric is not finite".into()))
+                Err(Error::NotFinite { what: "a metric".into() })
             }
         };
         match run() {
@@ -334,9 +341,9 @@ fn nelder_mead(search: &Search<'_>, start: &[f64], mu: f64, scale: f64, size: f6
 /// Minimises the objective subject to the constraints (module docs, "Method").
 ///
 /// # Errors
-/// [`Error::Settings`] for an unknown metric or free key (checked on the base design), when no
-/// design could be evaluated, or when no design satisfies the constraints, naming the smallest
-/// value each violated constraint reached.
+/// An error of [`Evaluator::evaluate`] or [`Error::Override`] for a free key (checked on the
+/// base design); [`Error::NoDesign`] when no design could be evaluated, or when no design
+/// satisfies the constraints, naming the smallest value each violated constraint reached.
 pub fn optimize(p: &Problem) -> Result<Optimum> {
     optimize_from(p, None)
 }
@@ -385,7 +392,7 @@ fn optimize_from(p: &Problem, start: Option<Vec<f64>>) -> Result<Optimum> {
 /// may be one the model refuses: those are skipped during the search, not errors).
 fn check(p: &Problem) -> Result<()> {
     if p.free.is_empty() {
-        return Err(Error::Settings("no free key: give at least one KEY=LO:HI".into()));
+        return Err(Error::setting("free", "none", "at least one KEY=LO:HI"));
     }
     for f in &p.free {
         if p.doc.number(&f.key).is_none() {
@@ -395,8 +402,8 @@ fn check(p: &Problem) -> Result<()> {
             });
         }
     }
-    let mut names = vec![p.objective.as_str()];
-    names.extend(p.constraints.iter().map(|c| c.metric.as_str()));
+    let mut names = vec![p.objective];
+    names.extend(p.constraints.iter().map(|c| c.metric));
     p.evaluator.check(&p.doc.build()?, &names)
 }
 
@@ -406,10 +413,10 @@ fn best(search: &Search<'_>) -> Result<Optimum> {
     let seen = search.seen.lock().map(|s| s.clone()).unwrap_or_default();
     let skipped = search.skipped.lock().map(|s| s.clone()).unwrap_or_default();
     if seen.is_empty() {
-        return Err(Error::Settings(format!(
-            "no design could be evaluated: {}",
-            skipped.first().map_or("", String::as_str)
-        )));
+        return Err(Error::NoDesign {
+            problem: "no design could be evaluated",
+            detail: skipped.first().cloned().unwrap_or_default(),
+        });
     }
     let Some((t, m)) =
         seen.iter().filter(|(_, m)| search.feasible(m)).min_by(|a, b| a.1[0].total_cmp(&b.1[0]))
@@ -423,21 +430,21 @@ fn best(search: &Search<'_>) -> Result<Optimum> {
                 format!("{} reached {lo} at best (limit {})", c.metric, c.limit)
             })
             .collect();
-        return Err(Error::Settings(format!(
-            "the constraints cannot be met within the bounds: {}",
-            reached.join("; ")
-        )));
+        return Err(Error::NoDesign {
+            problem: "the constraints cannot be met within the bounds",
+            detail: reached.join("; "),
+        });
     };
     let x = search.values(t);
     Ok(Optimum {
         values: p.free.iter().map(|f| f.key.clone()).zip(x).collect(),
-        objective: ObjectiveValue { name: p.objective.clone(), value: m[0] },
+        objective: ObjectiveValue { name: p.objective.to_string(), value: m[0] },
         constraints: p
             .constraints
             .iter()
             .zip(&m[1..])
             .map(|(c, v)| ConstraintValue {
-                name: c.metric.clone(),
+                name: c.metric.to_string(),
                 value: *v,
                 limit: c.limit,
                 satisfied: *v <= c.limit * (1.0 + FEASIBLE_RTOL),
@@ -462,16 +469,21 @@ pub struct FrontPoint {
 /// `b` (module docs).
 ///
 /// # Errors
-/// As [`optimize`]; [`Error::Settings`] for fewer than 2 points.
-pub fn pareto(p: &Problem, a: &str, b: &str, points: usize) -> Result<(Vec<FrontPoint>, usize)> {
+/// As [`optimize`]; [`Error::InvalidSetting`] (`designs`) for fewer than 2 designs.
+pub fn pareto(
+    p: &Problem,
+    a: Metric,
+    b: Metric,
+    points: usize,
+) -> Result<(Vec<FrontPoint>, usize)> {
     if points < 2 {
-        return Err(Error::Settings(format!("points = {points}: expected at least 2")));
+        return Err(Error::setting("designs", points, "at least 2 designs"));
     }
-    let with = |objective: &str, extra: Option<f64>| {
+    let with = |objective: Metric, extra: Option<f64>| {
         let mut q = p.clone();
-        q.objective = objective.into();
+        q.objective = objective;
         if let Some(e) = extra {
-            q.constraints.push(Constraint { metric: b.into(), limit: e });
+            q.constraints.push(Constraint { metric: b, limit: e });
         }
         q
     };
@@ -497,7 +509,7 @@ pub fn pareto(p: &Problem, a: &str, b: &str, points: usize) -> Result<(Vec<Front
 }
 
 /// The metrics `names` at the design `values`.
-fn metrics_at(p: &Problem, values: &[(String, f64)], names: &[&str]) -> Result<Vec<f64>> {
+fn metrics_at(p: &Problem, values: &[(String, f64)], names: &[Metric]) -> Result<Vec<f64>> {
     let mut d = p.doc.clone();
     for (k, v) in values {
         d.set(&Override::number(k, *v))?;

@@ -20,7 +20,8 @@
 //! at its one wheel; its stimulus is `seat` by default.
 
 use crate::grid::FrequencyGrid;
-use crate::response::{par_map_freqs, physical_dof};
+use crate::parallel::par_map_freqs;
+use crate::response::physical_dof;
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
 use ride_model::{C64, MaxwellForm, System};
@@ -72,7 +73,7 @@ impl ResolvedStimulus {
 /// Resolves `stimulus` on `vehicle` and checks that `model` rates its kind of acceleration.
 ///
 /// # Errors
-/// [`Error::Settings`] for a DOF the model does not have (the message lists its DOFs), or a
+/// [`Error::UnknownName`] for a DOF the model does not have (the message lists its DOFs), or a
 /// stimulus whose kind (translational or rotational) differs from the parameters'.
 pub fn resolve_stimulus(
     vehicle: &Vehicle,
@@ -89,7 +90,12 @@ fn resolve_on(sys: &System, stimulus: &Stimulus, model: &StevensModel) -> Result
         Stimulus::SeatVertical => "seat",
         Stimulus::Dof(d) => d,
     };
-    let index = physical_dof(sys, name).map_err(|e| Error::Settings(format!("stimulus: {e}")))?;
+    let index = physical_dof(sys, name).map_err(|e| match e {
+        Error::UnknownName { name, known, .. } => {
+            Error::UnknownName { kind: "stimulus", name, known }
+        }
+        other => other,
+    })?;
     let (unit, weighting) = match sys.dofs()[index].unit {
         ride_model::Unit::Radian => (StimulusUnit::Rotational, Weighting::We),
         ride_model::Unit::Metre => (StimulusUnit::Translational, Weighting::Wk),
@@ -106,16 +112,26 @@ fn resolve_on(sys: &System, stimulus: &Stimulus, model: &StevensModel) -> Result
             StimulusUnit::Rotational => "rotational",
             StimulusUnit::Translational => "translational",
         };
-        return Err(Error::Settings(format!(
-            "stimulus `{name}` is {} acceleration ({unit}), but the Stevens parameters rate {} \
-             acceleration (unit = {}; m/s2 is the default where a file has no `unit` column): \
-             rate one of {}, or give parameters fitted on {} ratings (unit = {unit})",
-            what(unit),
-            what(model.unit()),
-            model.unit(),
-            if kind.is_empty() { "none of this model's DOFs".to_string() } else { kind.join(", ") },
-            what(unit),
-        )));
+        return Err(Error::setting(
+            "stimulus",
+            name,
+            format!(
+                "a DOF of {} acceleration, which the Stevens parameters rate: `{name}` is {} \
+                 acceleration ({unit}), the parameters rate {} acceleration (unit = {}; m/s2 is \
+                 the default where a file has no `unit` column): rate one of {}, or give \
+                 parameters fitted on {} ratings (unit = {unit})",
+                what(model.unit()),
+                what(unit),
+                what(model.unit()),
+                model.unit(),
+                if kind.is_empty() {
+                    "none of this model's DOFs".to_string()
+                } else {
+                    kind.join(", ")
+                },
+                what(unit),
+            ),
+        ));
     }
     Ok(ResolvedStimulus { dof: name.to_string(), index, unit, weighting })
 }
@@ -198,9 +214,7 @@ fn check_velocity(v: f64) -> Result<()> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(Error::Settings(format!(
-            "velocity = {v}: expected a finite velocity amplitude > 0 m/s"
-        )))
+        Err(Error::setting("velocity", v, "a finite velocity amplitude > 0 m/s"))
     }
 }
 
@@ -216,11 +230,15 @@ fn stimulus_per_metre(
 ) -> Result<Vec<Vec<f64>>> {
     let n = sys.road_inputs().len();
     if n != 4 && inputs.iter().any(|m| *m != Motion::Heave) {
-        return Err(Error::Settings(
-            "a quarter car has one wheel: it takes heave input only (pitch and roll need a \
-             full_vehicle model)"
-                .into(),
-        ));
+        let m = inputs.iter().find(|m| **m != Motion::Heave).copied().unwrap_or(Motion::Heave);
+        return Err(Error::Unsupported {
+            what: format!(
+                "input {m}: a quarter car has one wheel and takes heave input only; {m} input"
+            ),
+            needs: "a full_vehicle model",
+            // the model file and the input together: an input error, not a flag's
+            key: "model",
+        });
     }
     let weights: Vec<[f64; 4]> = inputs.iter().map(|m| pattern(*m).wheels()).collect();
     let i = stim.index;
@@ -252,7 +270,7 @@ fn rate(
             // the model rates the stimulus in the measure its ratings declare
             let dci = model
                 .predict(m, f, model.stimulus().of_harmonic(a), extrapolate)
-                .map_err(|e| Error::Settings(format!("{m} input: {e}")))?;
+                .map_err(|reason| Error::Rating { motion: m, reason })?;
             let accel_rms = a / std::f64::consts::SQRT_2;
             Ok(Point {
                 freq_hz: f,
@@ -278,7 +296,7 @@ pub fn pattern(m: Motion) -> Pattern {
 /// Seat accelerations and DCI for pure heave, pitch or roll inputs at constant velocity amplitude.
 ///
 /// # Errors
-/// [`Error::Settings`] for pitch or roll input on a quarter car, a bad velocity, a stimulus the
+/// [`Error::Unsupported`] for pitch or roll input on a quarter car, [`Error::InvalidSetting`], a bad velocity, a stimulus the
 /// model lacks or the parameters do not rate ([`resolve_stimulus`]), or a frequency outside the
 /// fitted range without extrapolation; [`Error::Model`] for a singular system.
 pub fn predict_patterns(
@@ -321,7 +339,7 @@ pub struct Decomposed {
 /// frequency) with eq. (10) and rates each part.
 ///
 /// # Errors
-/// As [`predict_patterns`], and [`Error::Settings`] when the spectrum's length differs from the
+/// As [`predict_patterns`], and [`Error::InvalidSetting`] when the spectrum's length differs from the
 /// grid's.
 pub fn predict_spectrum(
     vehicle: &Vehicle,
@@ -331,18 +349,14 @@ pub fn predict_spectrum(
 ) -> Result<Decomposed> {
     let freqs = s.grid.freqs();
     if wheels.len() != freqs.len() {
-        return Err(Error::Settings(format!(
-            "{} wheel spectra for {} frequencies",
+        return Err(Error::setting(
+            "wheel spectra",
             wheels.len(),
-            freqs.len()
-        )));
+            format!("one per frequency ({} frequencies)", freqs.len()),
+        ));
     }
-    let fv = vehicle.as_full_vehicle("a four-wheel input")?;
-    let g = &fv.params().geometry;
-    let map = WheelMap::new(
-        g.cg_to_left_wheels + g.cg_to_right_wheels,
-        g.cg_to_front_axle + g.cg_to_rear_axle,
-    )?;
+    vehicle.as_full_vehicle("a four-wheel input", "input")?;
+    let map = WheelMap::new(vehicle.track(), vehicle.wheelbase())?;
     let sys = vehicle.system(MaxwellForm::Condensed)?;
     let stim = resolve_on(&sys, &s.stimulus, model)?;
     let i = stim.index;

@@ -2,9 +2,9 @@
 //! resonance peaks refined beyond the grid.
 
 use crate::grid::FrequencyGrid;
+use crate::parallel::par_map_freqs;
 use crate::vehicle::{InputPattern, Vehicle};
 use crate::{Error, Result};
-use rayon::prelude::*;
 use ride_model::{C64, Harmonic, MaxwellForm, System};
 use std::f64::consts::PI;
 
@@ -48,44 +48,12 @@ pub(crate) fn pattern_response(
     Ok(())
 }
 
-/// Evaluates `f(harmonic, freq)` over the grid in parallel, one [`Harmonic`] (and so one set of
-/// buffers) per chunk of frequencies: nothing is allocated per frequency inside the solve.
-pub(crate) fn par_map_freqs<T: Send>(
-    sys: &System,
-    freqs: &[f64],
-    f: impl Fn(&mut Harmonic<'_>, f64) -> Result<T> + Sync,
-) -> Result<Vec<T>> {
-    par_map_with(freqs, || Harmonic::new(sys), f)
-}
-
-/// Evaluates `f(state, freq)` over the grid in parallel, with one `state` (buffers, a solver) made
-/// by `init` per chunk of frequencies. The chunks depend on the thread count, the values do not.
-pub(crate) fn par_map_with<S, T: Send>(
-    freqs: &[f64],
-    init: impl Fn() -> S + Sync,
-    f: impl Fn(&mut S, f64) -> Result<T> + Sync,
-) -> Result<Vec<T>> {
-    let chunk = freqs.len().div_ceil(rayon::current_num_threads().max(1) * 4).max(16);
-    let parts: Vec<Result<Vec<T>>> = freqs
-        .par_chunks(chunk)
-        .map(|c| {
-            let mut state = init();
-            c.iter().map(|&fr| f(&mut state, fr)).collect()
-        })
-        .collect();
-    let mut out = Vec::with_capacity(freqs.len());
-    for p in parts {
-        out.extend(p?);
-    }
-    Ok(out)
-}
-
 /// The index of physical DOF `name`, or an error listing the DOFs.
 pub(crate) fn physical_dof(sys: &System, name: &str) -> Result<usize> {
     sys.dof_index(name).filter(|&i| i < sys.physical_dofs()).ok_or_else(|| {
         let names: Vec<&str> =
             sys.dofs()[..sys.physical_dofs()].iter().map(|d| d.name.as_str()).collect();
-        Error::Settings(format!("DOF `{name}`: expected one of {}", names.join(", ")))
+        Error::unknown("DOF", name, names)
     })
 }
 
@@ -124,7 +92,7 @@ pub struct ChannelFrf {
 /// displacement: m/s² per m for accelerations, m/m for travel, N/m for tyre forces.
 ///
 /// # Errors
-/// [`Error::Settings`] for a channel the model does not have, listing its channels;
+/// [`Error::UnknownName`] for a channel the model does not have, listing its channels;
 /// [`Error::Model`] for a singular system.
 pub fn channel_frf(
     vehicle: &Vehicle,
@@ -132,13 +100,13 @@ pub fn channel_frf(
     grid: &FrequencyGrid,
     names: &[String],
 ) -> Result<Vec<ChannelFrf>> {
-    let all = crate::random_road::channels(vehicle)?;
+    let all = vehicle.channels()?;
     let chosen: Vec<&ride_model::Channel> = names
         .iter()
         .map(|n| {
             all.iter().find(|c| &c.name == n).ok_or_else(|| {
                 let known: Vec<&str> = all.iter().map(|c| c.name.as_str()).collect();
-                Error::Settings(format!("channel `{n}`: expected one of {}", known.join(", ")))
+                Error::unknown("channel", n, known)
             })
         })
         .collect::<Result<_>>()?;
@@ -176,7 +144,7 @@ pub struct Peak {
 /// and refined by golden-section search between the neighbouring grid points.
 ///
 /// # Errors
-/// [`Error::Settings`] for an unknown DOF, [`Error::Model`] for a singular system.
+/// [`Error::InvalidSetting`] for an unknown DOF, [`Error::Model`] for a singular system.
 pub fn peak(
     vehicle: &Vehicle,
     input: &InputPattern,
@@ -198,7 +166,7 @@ pub fn peak(
     };
     let i = match (&condensed, &explicit) {
         (Some(sys), _) | (None, Some(sys)) => physical_dof(sys, dof)?,
-        (None, None) => return Err(Error::Settings("the model has no assembled form".into())),
+        (None, None) => return Err(Error::unknown("DOF", dof, Vec::<String>::new())),
     };
     let mut direct = condensed
         .as_ref()

@@ -36,8 +36,9 @@
 //! views matter: the paper's point is that the average hides resonances.
 
 use crate::grid::{FrequencyGrid, Spacing};
+use crate::metrics::Metric;
 use crate::pipeline::{Curve, Settings, predict_patterns};
-use crate::random_road::RoadSettings;
+use crate::random_road::{RoadSettings, RoadSpec};
 use crate::vehicle::{Override, VehicleDoc};
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -60,26 +61,12 @@ struct StudyHeader {
     points: usize,
     #[serde(default)]
     extrapolate: bool,
-    /// Random-road metrics to report per variant (`ride::random_road::METRICS`).
+    /// Random-road metrics to report per variant (`ride::metrics`).
     #[serde(default)]
     metrics: Vec<String>,
     /// The road of those metrics.
     #[serde(default)]
     road: Option<RoadSpec>,
-}
-
-/// `[study.road]`: an ISO 8608 class at a speed.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RoadSpec {
-    class: String,
-    speed: f64,
-    #[serde(default = "default_tracks")]
-    tracks: String,
-}
-
-fn default_tracks() -> String {
-    "independent".into()
 }
 
 fn default_input() -> String {
@@ -132,7 +119,7 @@ pub struct Study {
     /// (name, overrides), baseline first.
     pub variants: Vec<(String, Vec<Override>)>,
     /// Random-road metrics reported per variant, and the road they are computed on.
-    pub metrics: Option<(Vec<String>, RoadSettings)>,
+    pub metrics: Option<(Vec<Metric>, RoadSettings)>,
 }
 
 /// A variant's result.
@@ -171,12 +158,8 @@ impl Study {
         let vehicle = VehicleDoc::read(&dir.join(&f.study.vehicle))?;
         let stevens_path = dir.join(&f.study.stevens);
         let stevens = crate::perception::read_model(&stevens_path)?;
-        let input = Motion::parse(&f.study.input).ok_or_else(|| {
-            study_err(
-                path,
-                format!("study.input = \"{}\": expected heave, pitch or roll", f.study.input),
-            )
-        })?;
+        let input: Motion =
+            f.study.input.parse().map_err(|e| study_err(path, format!("study.input: {e}")))?;
         let grid =
             FrequencyGrid::new(f.study.f_min, f.study.f_max, f.study.points, Spacing::Linear)
                 .map_err(|e| study_err(path, format!("study: {e}")))?;
@@ -202,7 +185,7 @@ impl Study {
             let r = crate::random_road::road_metrics(&st.vehicle.build()?, road)
                 .map_err(|e| study_err(path, format!("study.road: {e}")))?;
             for n in names {
-                r.metric(n).map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
+                n.of_road(&r).map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
             }
         }
         Ok(st)
@@ -230,7 +213,7 @@ impl Study {
                 if let Some((names, road)) = &self.metrics {
                     let r = crate::random_road::road_metrics(&v, road)?;
                     for n in names {
-                        m.insert(n.clone(), r.metric(n)?);
+                        m.insert(n.to_string(), n.of_road(&r)?);
                     }
                 }
                 progress();
@@ -374,7 +357,7 @@ fn check_variants(
 }
 
 /// The metrics of `[study]` and their road, checked.
-fn road_metrics(path: &Path, h: &StudyHeader) -> Result<Option<(Vec<String>, RoadSettings)>> {
+fn road_metrics(path: &Path, h: &StudyHeader) -> Result<Option<(Vec<Metric>, RoadSettings)>> {
     match (&h.road, h.metrics.is_empty()) {
         (None, true) => Ok(None),
         (None, false) => {
@@ -384,16 +367,13 @@ fn road_metrics(path: &Path, h: &StudyHeader) -> Result<Option<(Vec<String>, Roa
             Err(study_err(path, "[study.road] without study.metrics: name the metrics to report"))
         }
         (Some(r), false) => {
-            let class = ride_road::spectrum::RoadClass::parse(&r.class)
-                .map_err(|e| study_err(path, format!("study.road.class: {e}")))?;
-            let tracks = ride_road::spectrum::Tracks::parse(&r.tracks).ok_or_else(|| {
-                study_err(path, format!("study.road.tracks = \"{}\": expected independent, identical or correlated=RHO", r.tracks))
-            })?;
-            let road = ride_road::spectrum::Iso8608::class(class);
-            Ok(Some((
-                h.metrics.clone(),
-                RoadSettings { tracks, ..RoadSettings::new(road, r.speed) },
-            )))
+            let road = r.check().map_err(|e| study_err(path, format!("study.road.{e}")))?;
+            let metrics = h
+                .metrics
+                .iter()
+                .map(|m| m.parse().map_err(|e| study_err(path, format!("study.metrics: {e}"))))
+                .collect::<Result<_>>()?;
+            Ok(Some((metrics, road)))
         }
     }
 }

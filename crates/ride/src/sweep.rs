@@ -116,7 +116,7 @@ pub fn sweep_peak_with_progress(
 }
 
 /// For each value of `range`, the metric `metric` of the design ([`crate::optimize::Evaluator`]:
-/// a random-road metric, or `dci_mean`). Runs in parallel over the values.
+/// a random-road metric, or `mean_dci`). Runs in parallel over the values.
 ///
 /// # Errors
 /// Any error of building a variant or computing the metric (an unknown metric is reported on
@@ -125,7 +125,7 @@ pub fn sweep_metric(
     doc: &VehicleDoc,
     range: &ParamRange,
     evaluator: &crate::optimize::Evaluator,
-    metric: &str,
+    metric: crate::metrics::Metric,
 ) -> Result<Vec<(f64, f64)>> {
     sweep_metric_with_progress(doc, range, evaluator, metric, &|| {})
 }
@@ -138,7 +138,7 @@ pub fn sweep_metric_with_progress(
     doc: &VehicleDoc,
     range: &ParamRange,
     evaluator: &crate::optimize::Evaluator,
-    metric: &str,
+    metric: crate::metrics::Metric,
     tick: &(dyn Fn() + Sync),
 ) -> Result<Vec<(f64, f64)>> {
     let design = |value: f64| -> Result<f64> {

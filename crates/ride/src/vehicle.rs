@@ -5,7 +5,7 @@ use crate::{Error, Result};
 use ride_model::{
     FullVehicle, FullVehicleParams, MaxwellForm, QuarterCar, QuarterCarParams, System,
 };
-use ride_road::Pattern;
+use ride_road::{Pattern, Side, Wheel};
 use std::path::{Path, PathBuf};
 
 /// One `KEY=VALUE` override. The value is read as a TOML value (a number, a string, a boolean).
@@ -73,9 +73,9 @@ impl InputPattern {
     /// RR: inputs 1 and 2 of four) delayed by `rear_delay_s`. Writes into `u` (one per input).
     pub fn at(&self, omega: f64, u: &mut [ride_model::C64]) {
         let lag = ride_model::C64::from_polar(1.0, -omega * self.rear_delay_s);
-        for (w, (o, p)) in u.iter_mut().zip(&self.weights).enumerate() {
-            let rear = self.weights.len() == 4 && (w == 1 || w == 2);
-            *o = if rear { lag * *p } else { ride_model::C64::new(*p, 0.0) };
+        let wheels: &[Wheel] = if self.weights.len() == 4 { &Wheel::ALL } else { &[Wheel::Fl] };
+        for ((o, p), w) in u.iter_mut().zip(&self.weights).zip(wheels) {
+            *o = if w.is_rear() { lag * *p } else { ride_model::C64::new(*p, 0.0) };
         }
     }
 
@@ -83,25 +83,101 @@ impl InputPattern {
     /// wheelbase/V (full vehicle; the quarter car has one input and no lag).
     ///
     /// # Errors
-    /// [`Error::Settings`] for a speed that is not finite and > 0.
+    /// [`Error::InvalidSetting`] for a speed that is not finite and > 0.
     pub fn at_speed(mut self, vehicle: &Vehicle, speed: f64) -> Result<Self> {
-        let wheelbase = match vehicle {
-            Vehicle::FullVehicle(f) => {
-                f.params().geometry.cg_to_front_axle + f.params().geometry.cg_to_rear_axle
-            }
-            Vehicle::QuarterCar(_) => 0.0,
-        };
-        if !(speed.is_finite() && speed > 0.0) {
-            return Err(Error::Settings(format!(
-                "speed = {speed}: expected a finite value > 0 m/s"
-            )));
-        }
-        self.rear_delay_s = wheelbase / speed;
+        self.rear_delay_s = vehicle.rear_delay(speed)?;
         Ok(self)
     }
 }
 
 impl Vehicle {
+    /// The wheelbase l₁ + l₂, m; 0 for the quarter car, whose one wheel has nothing to follow.
+    /// The one place the toolkit computes it.
+    pub fn wheelbase(&self) -> f64 {
+        match self {
+            Vehicle::FullVehicle(f) => f.params().geometry.wheelbase(),
+            Vehicle::QuarterCar(_) => 0.0,
+        }
+    }
+
+    /// The track b₁ + b₂ (distance between the left and right wheels), m; 0 for the quarter car.
+    pub fn track(&self) -> f64 {
+        match self {
+            Vehicle::FullVehicle(f) => f.params().geometry.track(),
+            Vehicle::QuarterCar(_) => 0.0,
+        }
+    }
+
+    /// The wheels, one per road input in the model's input order: FL, RL, RR, FR for the full
+    /// vehicle; the quarter car's one wheel runs in the left track as `Wheel::Fl`.
+    pub fn wheels(&self) -> &'static [Wheel] {
+        match self {
+            Vehicle::FullVehicle(_) => &Wheel::ALL,
+            Vehicle::QuarterCar(_) => &[Wheel::Fl],
+        }
+    }
+
+    /// How long the rear wheels lag the front ones at `speed` (m/s), wheelbase/V, s.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (`speed`) for a speed that is not finite and > 0.
+    pub fn rear_delay(&self, speed: f64) -> Result<f64> {
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(Error::setting("speed", speed, "a finite value > 0 m/s"));
+        }
+        Ok(self.wheelbase() / speed)
+    }
+
+    /// The road elevation under each wheel (m), in [`Vehicle::wheels`]' order, with the front
+    /// axle at distance `front_x` (m) along `profile`: the rear wheels a wheelbase behind, the
+    /// left wheels on the left track.
+    pub fn road_under_wheels(
+        &self,
+        profile: &crate::simulate::Profile,
+        front_x: f64,
+        out: &mut [f64],
+    ) {
+        let wheelbase = self.wheelbase();
+        for (o, w) in out.iter_mut().zip(self.wheels()) {
+            let x = if w.is_rear() { front_x - wheelbase } else { front_x };
+            *o = profile.at(w.side() == Side::Right, x);
+        }
+    }
+
+    /// The left- and right-track transfer functions of a response whose receptance to a unit
+    /// displacement at each wheel is `per_wheel` ([`Vehicle::wheels`]' order), at `omega`
+    /// (rad/s) with the rear wheels `rear_delay_s` behind: each track drives its front wheel
+    /// and, that much later, its rear one.
+    pub fn tracks_of(
+        &self,
+        per_wheel: &[ride_model::C64],
+        omega: f64,
+        rear_delay_s: f64,
+    ) -> (ride_model::C64, ride_model::C64) {
+        let d = ride_model::C64::from_polar(1.0, -omega * rear_delay_s);
+        let zero = ride_model::C64::new(0.0, 0.0);
+        let (mut left, mut right) = (zero, zero);
+        for (t, w) in per_wheel.iter().zip(self.wheels()) {
+            let term = if w.is_rear() { *t * d } else { *t };
+            match w.side() {
+                Side::Left => left += term,
+                Side::Right => right += term,
+            }
+        }
+        (left, right)
+    }
+
+    /// The vehicle's output channels (`ride_model::channels`): seat and body acceleration,
+    /// suspension travel and dynamic tyre force per corner.
+    ///
+    /// # Errors
+    /// [`Error::Model`] if the full vehicle's static equilibrium cannot be solved.
+    pub fn channels(&self) -> Result<Vec<ride_model::Channel>> {
+        Ok(match self {
+            Vehicle::QuarterCar(q) => q.channels(),
+            Vehicle::FullVehicle(f) => f.channels()?,
+        })
+    }
     /// Assembles the model.
     ///
     /// # Errors
@@ -135,14 +211,12 @@ impl Vehicle {
     /// signs for the full vehicle, and the one road input of the quarter car.
     ///
     /// # Errors
-    /// [`Error::Settings`] for a name the model does not take, listing the valid ones.
+    /// [`Error::InvalidSetting`] for a name the model does not take, listing the valid ones.
     pub fn input(&self, name: &str) -> Result<InputPattern> {
-        let pattern = Pattern::parse(name)
-            .filter(|p| self.input_patterns().contains(p))
-            .ok_or_else(|| {
-                let names: Vec<&str> = self.input_patterns().iter().map(|p| p.name()).collect();
-                Error::Settings(format!("input `{name}`: expected one of {}", names.join(", ")))
-            })?;
+        let pattern =
+            name.parse::<Pattern>().ok().filter(|p| self.input_patterns().contains(p)).ok_or_else(
+                || Error::unknown("input", name, self.input_patterns().iter().map(|p| p.name())),
+            )?;
         let weights = match self {
             Vehicle::QuarterCar(_) => vec![1.0],
             Vehicle::FullVehicle(_) => pattern.wheels().to_vec(),
@@ -153,13 +227,15 @@ impl Vehicle {
     /// The full-vehicle model, or an error naming the command that needs it.
     ///
     /// # Errors
-    /// [`Error::Settings`] for a quarter car.
-    pub fn as_full_vehicle(&self, what: &str) -> Result<&FullVehicle> {
+    /// [`Error::InvalidSetting`] for a quarter car.
+    pub fn as_full_vehicle(&self, what: &str, key: &'static str) -> Result<&FullVehicle> {
         match self {
             Vehicle::FullVehicle(v) => Ok(v),
-            Vehicle::QuarterCar(_) => Err(Error::Settings(format!(
-                "{what} needs a full_vehicle model, got a quarter_car"
-            ))),
+            Vehicle::QuarterCar(_) => Err(Error::Unsupported {
+                what: format!("{what} (this is a quarter_car)"),
+                needs: "a full_vehicle model",
+                key,
+            }),
         }
     }
 }

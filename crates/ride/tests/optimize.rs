@@ -27,7 +27,7 @@ fn problem(lo: f64, hi: f64, objective: &str, constraints: Vec<Constraint>) -> P
     Problem {
         doc: doc(),
         free: vec![FreeKey { key: "suspension.damping".into(), lo, hi }],
-        objective: objective.into(),
+        objective: objective.parse().unwrap(),
         constraints,
         evaluator: evaluator(),
     }
@@ -42,7 +42,10 @@ fn grid(lo: f64, hi: f64, n: usize) -> Vec<(f64, f64, f64)> {
             let mut d = doc();
             d.set(&Override::number("suspension.damping", c)).unwrap();
             let m = e
-                .evaluate(&d.build().unwrap(), &["seat_accel_rms", "suspension_travel_rms"])
+                .evaluate(
+                    &d.build().unwrap(),
+                    &["seat_accel_rms".parse().unwrap(), "suspension_travel_rms".parse().unwrap()],
+                )
                 .unwrap();
             (c, m[0], m[1])
         })
@@ -56,7 +59,7 @@ fn the_optimum_on_an_active_constraint_beats_the_best_feasible_grid_design() {
         300.0,
         6000.0,
         "seat_accel_rms",
-        vec![Constraint { metric: "suspension_travel_rms".into(), limit }],
+        vec![Constraint { metric: "suspension_travel_rms".parse().unwrap(), limit }],
     );
     let o = optimize(&p).unwrap();
     assert!(
@@ -95,7 +98,7 @@ fn infeasible_constraints_say_how_close_the_search_came() {
         300.0,
         6000.0,
         "seat_accel_rms",
-        vec![Constraint { metric: "suspension_travel_rms".into(), limit: 1e-4 }],
+        vec![Constraint { metric: "suspension_travel_rms".parse().unwrap(), limit: 1e-4 }],
     );
     let e = optimize(&p).unwrap_err().to_string();
     assert!(e.contains("cannot be met") && e.contains("suspension_travel_rms reached"), "{e}");
@@ -106,15 +109,21 @@ fn bad_keys_and_metrics_are_errors_naming_them() {
     let mut p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
     p.free[0].key = "suspension.dampng".into();
     assert!(optimize(&p).unwrap_err().to_string().contains("suspension.dampng"));
-    let p = problem(300.0, 6000.0, "comfort", vec![]);
-    assert!(optimize(&p).unwrap_err().to_string().contains("metric `comfort`"));
+    // an unknown metric is refused where it is named, listing the valid ones
+    let e = "comfort".parse::<ride::metrics::Metric>().unwrap_err().to_string();
+    assert!(e.contains("metric `comfort`") && e.contains("tyre_load_ratio"), "{e}");
+    // a corner selector on the quarter car's one corner is refused on the base design
+    let p = problem(300.0, 6000.0, "suspension_travel_rms.fl", vec![]);
+    assert!(optimize(&p).unwrap_err().to_string().contains("suspension_travel_rms.fl"));
     assert!(FreeKey::parse("a=2:1").is_err() && Constraint::parse("x<=nan").is_err());
 }
 
 #[test]
 fn the_front_is_dense_and_no_grid_design_dominates_it() {
     let p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
-    let (front, _) = pareto(&p, "seat_accel_rms", "suspension_travel_rms", 8).unwrap();
+    let (front, _) =
+        pareto(&p, "seat_accel_rms".parse().unwrap(), "suspension_travel_rms".parse().unwrap(), 8)
+            .unwrap();
     assert!(front.len() >= 7, "{} points", front.len());
     let g = grid(300.0, 6000.0, 120);
     for f in &front {
@@ -137,7 +146,7 @@ fn the_optimum_is_the_same_whatever_the_thread_count() {
         300.0,
         6000.0,
         "seat_accel_rms",
-        vec![Constraint { metric: "suspension_travel_rms".into(), limit: 0.01 }],
+        vec![Constraint { metric: "suspension_travel_rms".parse().unwrap(), limit: 0.01 }],
     );
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();

@@ -79,9 +79,7 @@ pub fn run(c: Command) -> Result<()> {
         Command::Weighting(a) => a,
         Command::Evaluate(a) => return super::iso2631_evaluate::run(a),
     };
-    let w = Weighting::parse(&a.curve).ok_or_else(|| {
-        usage(&format!("--curve {}", a.curve), "expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
-    })?;
+    let w: Weighting = a.curve.parse().map_err(|e| usage("--curve", e))?;
     let freqs = a.grid.grid()?.freqs().to_vec();
     let report = WeightingReport {
         curve: w.name(),

@@ -99,9 +99,7 @@ impl Report for EvaluateReport {
 /// (axis, column, weighting, k) for each axis of `--column`.
 fn axes(a: &Args) -> Result<Vec<(String, String, Weighting, f64)>> {
     if !a.column.contains('=') {
-        let w = Weighting::parse(&a.curve).ok_or_else(|| {
-            usage(&format!("--curve {}", a.curve), "expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
-        })?;
+        let w: Weighting = a.curve.parse().map_err(|e| usage("--curve", e))?;
         return Ok(vec![("-".into(), a.column.clone(), w, 1.0)]);
     }
     let mut out = vec![];

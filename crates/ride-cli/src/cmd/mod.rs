@@ -16,7 +16,6 @@ pub mod profile;
 pub mod random_road;
 pub mod road_args;
 pub mod simulate;
-mod simulate_summary;
 pub mod study;
 mod study_plot;
 pub mod sweep;
@@ -24,8 +23,36 @@ pub mod sweep;
 use crate::cli::{Cli, Command};
 use anyhow::Result;
 
-/// Runs one command.
+/// Runs one command; a library error about a setting becomes the usage error of its flag
+/// ([`crate::errors`]).
 pub fn run(cli: Cli) -> Result<()> {
+    let name = name(&cli.command);
+    dispatch(cli).map_err(|e| crate::errors::with_flag(name, e))
+}
+
+/// The command's name as typed.
+fn name(c: &Command) -> &'static str {
+    match c {
+        Command::Frf(_) => "frf",
+        Command::Sweep(_) => "sweep",
+        Command::Modes(_) => "modes",
+        Command::Calibrate(_) => "calibrate",
+        Command::Figures(_) => "figures",
+        Command::FitStevens(_) => "fit-stevens",
+        Command::Iso2631 { .. } => "iso2631",
+        Command::MakeFixtures(_) => "make-fixtures",
+        Command::Decompose(_) => "decompose",
+        Command::RandomRoad(_) => "random-road",
+        Command::Predict(_) => "predict",
+        Command::Study(_) => "study",
+        Command::Optimize(_) => "optimize",
+        Command::Pareto(_) => "pareto",
+        Command::Profile(_) => "profile",
+        Command::Simulate(_) => "simulate",
+    }
+}
+
+fn dispatch(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Frf(a) => frf::run(a),
         Command::Sweep(a) => sweep::run(a),

@@ -6,6 +6,7 @@ use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::grid::{FrequencyGrid, Spacing};
+use ride::metrics::Metric;
 use ride::optimize::{
     Constraint, Evaluator, FreeKey, FrontPoint, Optimum, Problem, optimize, pareto,
 };
@@ -28,7 +29,7 @@ pub struct Common {
     constraint: Vec<String>,
     #[command(flatten)]
     road: RoadArgs,
-    /// Fitted Stevens parameters, for the metric dci_mean (heave input, 1–15 Hz, 0.25 Hz steps).
+    /// Fitted Stevens parameters, for the metric mean_dci (heave input, 1–15 Hz, 0.25 Hz steps).
     #[arg(long)]
     stevens: Option<PathBuf>,
 }
@@ -40,7 +41,7 @@ pub struct Args {
     common: Common,
     /// The metric to minimise: a random-road metric (seat_accel_rms, seat_accel_rms_wk,
     /// body_accel_rms, suspension_travel_rms, tyre_force_rms, tyre_load_ratio; NAME.fl … or
-    /// NAME.max for a full-vehicle corner) or dci_mean.
+    /// NAME.max for a full-vehicle corner) or mean_dci.
     #[arg(long)]
     objective: String,
     /// Number of log-spaced frequencies of the road integration.
@@ -63,10 +64,10 @@ pub struct ParetoArgs {
     objectives: Vec<String>,
     /// Designs on the front.
     #[arg(long, default_value_t = 15)]
-    points: usize,
-    /// Number of log-spaced frequencies of the road integration.
+    designs: usize,
+    /// Number of log-spaced frequencies of the road integration (as for `optimize`).
     #[arg(long, default_value_t = 1000)]
-    road_points: usize,
+    points: usize,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
     format: Format,
@@ -75,7 +76,7 @@ pub struct ParetoArgs {
 }
 
 /// The problem of the flags (the objective is filled in by each command).
-fn problem(c: &Common, objective: &str, road_points: usize) -> Result<Problem> {
+fn problem(c: &Common, objective: Metric, road_points: usize) -> Result<Problem> {
     let free = c
         .free
         .iter()
@@ -94,18 +95,7 @@ fn problem(c: &Common, objective: &str, road_points: usize) -> Result<Problem> {
         None => None,
     };
     let evaluator = Evaluator { road: c.road.settings(road_points)?, stevens };
-    Ok(Problem { doc: c.model.doc()?, free, objective: objective.into(), constraints, evaluator })
-}
-
-/// Metric and key errors found on the base design are usage errors.
-fn usage_of(e: ride::Error) -> anyhow::Error {
-    match e {
-        ride::Error::Override { .. } => usage("--free", e),
-        ride::Error::Settings(ref m) if m.starts_with("metric") || m.starts_with("no free key") => {
-            usage("--objective, --constraint", e)
-        }
-        other => other.into(),
-    }
+    Ok(Problem { doc: c.model.doc()?, free, objective, constraints, evaluator })
 }
 
 /// The result of `ride optimize`.
@@ -150,17 +140,16 @@ impl Report for OptimizeReport {
 
 /// Runs `ride optimize`.
 pub fn run(a: Args) -> Result<()> {
-    let p = problem(&a.common, &a.objective, a.points)?;
-    let o: Optimum = optimize(&p).map_err(usage_of)?;
+    let objective: Metric = a.objective.parse()?;
+    let p = problem(&a.common, objective, a.points)?;
+    let o: Optimum = optimize(&p)?;
     for s in o.skipped.iter().take(5) {
         eprintln!("warning: skipped the design {s}");
     }
     let mut units: crate::output::Units =
         o.values.iter().map(|(k, _)| (k.clone(), crate::output::KEY_UNIT.into())).collect();
-    units.insert(a.objective.clone(), crate::output::metric_unit(&a.objective));
-    for c in &a.common.constraint {
-        let name = c.split(['<', '>', '=']).next().unwrap_or(c).trim();
-        units.insert(name.to_string(), crate::output::metric_unit(name));
+    for m in std::iter::once(p.objective).chain(p.constraints.iter().map(|c| c.metric)) {
+        units.insert(m.to_string(), m.unit().into());
     }
     let report = OptimizeReport {
         units,
@@ -177,7 +166,7 @@ pub fn run(a: Args) -> Result<()> {
 #[derive(Debug, Serialize)]
 struct ParetoReport {
     keys: Vec<String>,
-    objectives: [String; 2],
+    objectives: [Metric; 2],
     front: Vec<FrontPoint>,
     evaluations: usize,
     units: crate::output::Units,
@@ -185,8 +174,9 @@ struct ParetoReport {
 
 impl ParetoReport {
     fn table(&self) -> Table {
+        let names: Vec<String> = self.objectives.iter().map(Metric::to_string).collect();
         let mut cols: Vec<&str> = self.keys.iter().map(String::as_str).collect();
-        cols.extend(self.objectives.iter().map(String::as_str));
+        cols.extend(names.iter().map(String::as_str));
         let mut t = Table::new(&cols);
         for p in &self.front {
             let mut row: Vec<f64> = p.values.iter().map(|v| v.1).collect();
@@ -198,15 +188,11 @@ impl ParetoReport {
 }
 
 /// A metric's axis label with its unit.
-fn labelled(metric: &str) -> String {
-    let unit = match metric.split('.').next().unwrap_or("") {
-        "seat_accel_rms" | "seat_accel_rms_wk" | "body_accel_rms" => "m/s²",
-        "suspension_travel_rms" => "m",
-        "tyre_force_rms" => "N",
-        "dci_mean" => "Table 5 scale",
-        _ => "1",
-    };
-    format!("{metric} ({unit})")
+fn labelled(metric: Metric) -> String {
+    match metric.quantity {
+        ride::metrics::Quantity::MeanDci => format!("{metric} (Table 5 scale)"),
+        _ => format!("{metric} ({})", metric.unit()),
+    }
 }
 
 impl Report for ParetoReport {
@@ -214,14 +200,17 @@ impl Report for ParetoReport {
         Rows::from(&self.table())
     }
     fn figure(&self) -> Option<Figure> {
-        let [a, b] = &self.objectives;
+        let [a, b] = self.objectives;
         Some(Figure {
             id: "pareto".into(),
             title: format!("Trade-off front: {a} against {b} over {}", self.keys.join(", ")),
             table: self.table(),
             plot: Plot::lines(
-                b.clone(),
-                vec![Series { markers: true, ..Series::line(a, "non-dominated designs") }],
+                b.to_string(),
+                vec![Series {
+                    markers: true,
+                    ..Series::line(&a.to_string(), "non-dominated designs")
+                }],
                 labelled(b),
                 labelled(a),
                 Scale::Linear,
@@ -236,12 +225,13 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
     let [oa, ob] = <[String; 2]>::try_from(a.objectives.clone()).map_err(|v| {
         usage("--objectives", format!("{} metric(s) given: expected exactly two, A,B", v.len()))
     })?;
-    let p = problem(&a.common, &oa, a.road_points)?;
-    let (front, evaluations) = pareto(&p, &oa, &ob, a.points).map_err(usage_of)?;
+    let (oa, ob): (Metric, Metric) = (oa.parse()?, ob.parse()?);
+    let p = problem(&a.common, oa, a.points)?;
+    let (front, evaluations) = pareto(&p, oa, ob, a.designs)?;
     let mut units: crate::output::Units =
         p.free.iter().map(|f| (f.key.clone(), crate::output::KEY_UNIT.into())).collect();
-    for o in [&oa, &ob] {
-        units.insert(o.clone(), crate::output::metric_unit(o));
+    for o in [oa, ob] {
+        units.insert(o.to_string(), o.unit().into());
     }
     let report = ParetoReport {
         units,

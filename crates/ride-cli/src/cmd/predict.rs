@@ -196,15 +196,12 @@ pub fn run(a: Args) -> Result<()> {
     let v = &vm;
     let model = ride::perception::read_model(&a.stevens)?;
     let quarter = matches!(vm, ride::vehicle::Vehicle::QuarterCar(_));
-    let inputs: Vec<Motion> =
-        match a.input.as_str() {
-            // a quarter car's one wheel takes heave only
-            "all" if quarter => vec![Motion::Heave],
-            "all" => Motion::ALL.to_vec(),
-            s => vec![Motion::parse(s).ok_or_else(|| {
-                usage(&format!("--input {s}"), "expected heave, pitch, roll or all")
-            })?],
-        };
+    let inputs: Vec<Motion> = match a.input.as_str() {
+        // a quarter car's one wheel takes heave only
+        "all" if quarter => vec![Motion::Heave],
+        "all" => Motion::ALL.to_vec(),
+        s => vec![s.parse::<Motion>().map_err(|e| usage("--input", format!("{e}, or all")))?],
+    };
     if !(a.velocity.is_finite() && a.velocity > 0.0) {
         return Err(usage(
             "--velocity",
@@ -216,18 +213,18 @@ pub fn run(a: Args) -> Result<()> {
     let stim = resolve_stimulus(v, &stimulus, &model)?;
     let rear_delay_s = match a.speed {
         Some(v) => {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(usage("--speed", format!("{v}: expected a finite value > 0 m/s")));
-            }
-            let fv = ride::vehicle::Vehicle::as_full_vehicle(&vm, "--speed")?;
-            (fv.params().geometry.cg_to_front_axle + fv.params().geometry.cg_to_rear_axle) / v
+            vm.as_full_vehicle("a speed (the rear wheels' delay)", "speed")?;
+            vm.rear_delay(v)?
         }
         None => 0.0,
     };
     let s =
         Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate, rear_delay_s };
     let curves = predict_patterns(v, &inputs, &model, &s).map_err(|e| {
-        let hint = e.to_string().contains("extrapolation must be asked for");
+        let hint = matches!(
+            e,
+            ride::Error::Rating { reason: ride_psycho::PsychoError::Extrapolation { .. }, .. }
+        );
         let e = anyhow::Error::from(e);
         if hint { e.context("--extrapolate predicts there, flagged") } else { e }
     })?;

@@ -126,12 +126,7 @@ pub fn run(a: Args) -> Result<()> {
     let distance: Vec<f64> = (0..n).map(|i| i as f64 * a.dx).collect();
     let (left, right) = if a.kind == "iso8608" {
         let road = Iso8608::class(RoadClass::parse(&a.class).map_err(|e| usage("--class", e))?);
-        let tracks = Tracks::parse(&a.tracks).ok_or_else(|| {
-            usage(
-                &format!("--tracks {}", a.tracks),
-                "expected independent, identical or correlated=RHO",
-            )
-        })?;
+        let tracks: Tracks = a.tracks.parse().map_err(|e| usage("--tracks", e))?;
         let make = |seed| {
             ride_road::profile::generate(&road, a.length, a.dx, seed)
                 .map_err(|e| usage("--length, --dx", e))

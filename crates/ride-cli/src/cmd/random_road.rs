@@ -3,7 +3,8 @@
 use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats};
 use crate::output::{Report, Rows};
 use anyhow::Result;
-use ride::random_road::{BandRating, Metric, RandomRoad, road_response, third_octave_dci};
+use ride::metrics::MetricValue;
+use ride::random_road::{BandRating, RandomRoad, road_response, third_octave_dci};
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use ride_psycho::stevens::Motion;
 use serde::Serialize;
@@ -48,7 +49,7 @@ struct RoadReport {
     band_hz: [f64; 2],
     points: usize,
     #[serde(flatten)]
-    metrics: BTreeMap<&'static str, Metric>,
+    metrics: BTreeMap<&'static str, MetricValue>,
     units: BTreeMap<&'static str, &'static str>,
     #[serde(skip_serializing_if = "Option::is_none")]
     dci_third_octave_heave: Option<Vec<BandRating>>,
@@ -96,7 +97,7 @@ impl Report for RoadReport {
 pub fn run(a: Args) -> Result<()> {
     let v = a.model.doc()?.build()?;
     let rs = a.road.settings(a.points)?;
-    let r = road_response(&v, &rs).map_err(super::road_args::RoadArgs::band_error)?;
+    let r = road_response(&v, &rs)?;
     let dci = match &a.stevens {
         Some(p) => {
             Some(third_octave_dci(&r, &ride::perception::read_model(p)?, Motion::Heave, 1.0, 15.0))
@@ -115,7 +116,7 @@ pub fn run(a: Args) -> Result<()> {
         tracks: a.road.tracks.clone(),
         band_hz: [r.band_hz.0, r.band_hz.1],
         points: r.freq_hz.len(),
-        metrics: r.metrics(),
+        metrics: r.metrics()?,
         units: [
             ("seat_accel_rms", "m/s²"),
             ("seat_accel_rms_wk", "m/s²"),

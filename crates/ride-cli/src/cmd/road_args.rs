@@ -1,9 +1,7 @@
 //! The random-road flags shared by `random-road`, `optimize` and `pareto`.
 
-use crate::cli::usage;
 use anyhow::Result;
-use ride::random_road::RoadSettings;
-use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+use ride::random_road::{RoadSettings, RoadSpec};
 
 /// An ISO 8608 road at a speed, and the band to integrate over.
 #[derive(Debug, clap::Args)]
@@ -39,42 +37,24 @@ pub struct RoadArgs {
 }
 
 impl RoadArgs {
-    /// The road integrated on `points` log-spaced frequencies, or a usage error naming the
-    /// flags.
-    pub fn settings(&self, points: usize) -> Result<RoadSettings> {
-        let gd = match self.gd_n0 {
-            Some(g) => g,
-            None => RoadClass::parse(&self.class).map_err(|e| usage("--class", e))?.gd_n0(),
-        };
-        let road = Iso8608::new(gd, self.waviness, self.n_min, self.n_max)
-            .map_err(|e| usage("--gd-n0, --waviness, --n-min, --n-max", e))?;
-        let tracks = Tracks::parse(&self.tracks).ok_or_else(|| {
-            usage(
-                &format!("--tracks {}", self.tracks),
-                "expected independent, identical or correlated=RHO with 0 ≤ RHO ≤ 1",
-            )
-        })?;
-        if !(self.speed.is_finite() && self.speed > 0.0) {
-            return Err(usage(
-                "--speed",
-                format!("speed = {}: expected a finite value > 0 m/s", self.speed),
-            ));
-        }
-        Ok(RoadSettings {
-            road,
+    /// The flags as the library's road spec, integrated on `points` log-spaced frequencies.
+    pub fn spec(&self, points: usize) -> RoadSpec {
+        RoadSpec {
+            class: self.class.clone(),
+            gd_n0: self.gd_n0,
+            waviness: self.waviness,
+            n_min: self.n_min,
+            n_max: self.n_max,
             speed: self.speed,
-            tracks,
+            tracks: self.tracks.clone(),
             f_min: self.f_min,
             f_max: self.f_max,
             points,
-        })
+        }
     }
 
-    /// A band error of the library as a usage error naming the band flags.
-    pub fn band_error(e: ride::Error) -> anyhow::Error {
-        match e {
-            ride::Error::Settings(_) => usage("--f-min, --f-max, --points", e),
-            other => other.into(),
-        }
+    /// The checked road (an error names its flag through [`crate::errors`]).
+    pub fn settings(&self, points: usize) -> Result<RoadSettings> {
+        Ok(self.spec(points).check()?)
     }
 }

@@ -3,12 +3,12 @@
 //! is written sample by sample and the summary is accumulated, in constant memory (the Stevens
 //! bands of `--stevens` keep the seat acceleration alone, and the plot a decimated copy).
 
-use super::simulate_summary::{Lift, SimReport, Summary, band_dci};
-use crate::cli::{Format, ModelArgs, OutArgs, formats, usage};
+use crate::cli::{Format, ModelArgs, OutArgs, formats};
 use crate::outputs::{Outputs, StagedWriter};
 use anyhow::Result;
-use ride::simulate::{Profile, SimSettings, prepare, stream};
-use ride::table::{Figure, Plot, Scale, Series, format_number};
+use ride::simulate::{Profile, SimSettings, SimSummary, Summary, prepare, stream};
+use ride::table::{Figure, Plot, Scale, Series, Table, format_number};
+use ride_model::Quantity;
 use std::path::PathBuf;
 
 /// The flags of `ride simulate`.
@@ -64,23 +64,46 @@ pub fn run(a: Args) -> Result<()> {
     let v = a.model.doc()?.build()?;
     let profile = Profile::read(&a.profile)?;
     let s = SimSettings { speed: a.speed, dt: a.dt, duration: a.duration };
-    let run = prepare(&v, &profile, &s).map_err(|e| match e {
-        ride::Error::Settings(ref m)
-            if m.starts_with("speed") || m.starts_with("dt") || m.starts_with("duration") =>
-        {
-            usage("--speed, --dt, --duration", e)
-        }
-        other => other.into(),
-    })?;
-    let mut sum = Summary::new(&run, 1.0 / a.dt, a.stevens.is_some())?;
+    // every input is read before any work: a bad parameters file fails before a row is written
+    let stevens = a.stevens.as_deref().map(ride::perception::read_model).transpose()?;
+    let run = prepare(&v, &profile, &s)?;
+    let mut sum = Summary::new(run.channels(), run.dt(), stevens.is_some())?;
+    let mut plot = Decimated::new(&run);
     let mut sink = open_sink(&a)?;
     let mut header = vec!["time_s".to_string()];
     header.extend(run.dof_names());
-    header.extend(sum.names.iter().cloned());
+    header.extend(run.channels().iter().map(|c| c.name.clone()));
     sink.write(&header)?;
-    stream_samples(&run, &mut sum, &mut sink)?;
-    let report = summarise(&a, &mut sum)?;
-    commit(&a, &sum, sink, &report)
+    stream_samples(&run, &mut sum, &mut plot, &mut sink)?;
+    let report = sum.finish(stevens.as_ref())?;
+    commit(&a, plot.table, sink, &report)
+}
+
+/// A decimated copy of the seat and body accelerations for `--plot`: at most about 10 000 rows.
+struct Decimated {
+    table: Table,
+    every: usize,
+    seat: Option<usize>,
+    body: Option<usize>,
+}
+
+impl Decimated {
+    fn new(run: &ride::simulate::Run<'_>) -> Self {
+        let at = |q| run.channels().iter().position(|c| c.quantity == q);
+        Self {
+            table: Table::new(&["time_s", "seat_accel", "body_accel"]),
+            every: run.steps().div_ceil(10_000).max(1),
+            seat: at(Quantity::SeatAccel),
+            body: at(Quantity::BodyAccel),
+        }
+    }
+
+    fn push(&mut self, k: usize, t: f64, c: &[f64]) {
+        if k.is_multiple_of(self.every) {
+            let v = |i: Option<usize>| i.map_or(0.0, |i| c[i]);
+            self.table.push(vec![t, v(self.seat), v(self.body)]);
+        }
+    }
 }
 
 impl Sink {
@@ -109,71 +132,53 @@ fn open_sink(a: &Args) -> Result<Sink> {
 
 /// Runs the simulation, writing each sample's row and feeding the summary, with a progress bar
 /// on a terminal.
-fn stream_samples(run: &ride::simulate::Run<'_>, sum: &mut Summary, sink: &mut Sink) -> Result<()> {
+fn stream_samples(
+    run: &ride::simulate::Run<'_>,
+    sum: &mut Summary,
+    plot: &mut Decimated,
+    sink: &mut Sink,
+) -> Result<()> {
     let (bar, start, tty) = progress(run.steps());
     let mut shown = false;
     let mut row: Vec<String> = Vec::new();
-    stream(run, &mut |t, q, c| {
+    // a write error stops the run; it is reported as itself, not as a library error
+    let mut failed: Option<anyhow::Error> = None;
+    let streamed = stream(run, &mut |t, q, c| {
+        plot.push(sum.samples(), t, c);
         sum.push(t, c);
         if !matches!(sink, Sink::None) {
             row.clear();
             row.push(format_number(t));
             row.extend(q.iter().chain(c).map(|v| format_number(*v)));
-            sink.write(&row).map_err(|e| ride::Error::Settings(e.to_string()))?;
+            if let Err(e) = sink.write(&row) {
+                failed = Some(e);
+                return Err(ride::Error::Interrupted);
+            }
         }
-        if sum.samples.is_multiple_of(4096) {
+        if sum.samples().is_multiple_of(4096) {
             if tty && !shown && start.elapsed().as_secs_f64() > 1.0 {
                 bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
                 shown = true;
             }
-            bar.set_position(sum.samples as u64);
+            bar.set_position(sum.samples() as u64);
         }
         Ok(())
-    })?;
+    });
     bar.finish_and_clear();
-    Ok(())
-}
-
-/// The summary of a finished run: extremes, wheel lift, ISO 2631-1 metrics, band DCI.
-fn summarise(a: &Args, sum: &mut Summary) -> Result<SimReport> {
-    let n = sum.samples;
-    Ok(SimReport {
-        duration_s: sum.last_t,
-        dt_s: a.dt,
-        suspension_travel_max_abs: sum.by_corner("suspension_travel"),
-        tyre_force_max_abs: sum.by_corner("tyre_force"),
-        wheel_lift: sum.lift.map(|(k, t)| {
-            let corner = sum.names[k].trim_start_matches("tyre_force").trim_start_matches('_');
-            Lift {
-                corner: if corner.is_empty() { "wheel".into() } else { corner.into() },
-                time_s: t,
-                note: "the tyre would leave the road: the linear model is not valid past this time",
-            }
-        }),
-        dci_third_octave_heave: match (&a.stevens, &sum.seat_record) {
-            (Some(p), Some(rec)) => Some(band_dci(rec, a.dt, p)?),
-            _ => None,
-        },
-        seat_accel: Summary::accel(sum.seat.take(), n, "seat_accel")?,
-        body_accel: Summary::accel(sum.body.take(), n, "body_accel")?,
-        units: [
-            ("accel", "m/s²"),
-            ("vdv", "m/s^1.75"),
-            ("suspension_travel", "m"),
-            ("tyre_force", "N"),
-        ]
-        .into(),
-    })
+    if let Some(e) = failed {
+        return Err(e);
+    }
+    Ok(streamed?)
 }
 
 /// Commits the plot and the CSV (or the JSON summary) together.
-fn commit(a: &Args, sum: &Summary, sink: Sink, report: &SimReport) -> Result<()> {
+fn commit(a: &Args, plot: Table, sink: Sink, report: &SimSummary) -> Result<()> {
     let mut o = Outputs::new();
     if let Some(p) = &a.out.plot {
         let f = Figure {
             id: "simulate".into(),
             title: "Seat and body vertical acceleration".into(),
-            table: sum.plot.clone(),
+            table: plot,
             plot: Plot::lines(
                 "time_s",
                 vec![Series::line("seat_accel", "seat"), Series::line("body_accel", "body")],

@@ -141,7 +141,8 @@ pub fn run(a: Args) -> Result<()> {
         ("overrides", crate::output::KEY_UNIT),
     ]);
     for m in results.iter().flat_map(|r| r.metrics.keys()) {
-        units.insert(format!("metrics.{m}"), crate::output::metric_unit(m));
+        let unit = ride::metrics::unit_of(m).unwrap_or("see docs/model.md");
+        units.insert(format!("metrics.{m}"), unit.into());
     }
     let summary = Summary {
         units,

@@ -133,28 +133,23 @@ impl Report for MetricSweep {
 
 /// `ride sweep --reduce METRIC`.
 fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> Result<()> {
-    use ride::random_road::RoadSettings;
     let speed = a.speed.ok_or_else(|| usage("--speed", "a road metric needs the speed, m/s"))?;
-    let class = ride_road::spectrum::RoadClass::parse(&a.class).map_err(|e| usage("--class", e))?;
-    let road = RoadSettings {
+    let metric: ride::metrics::Metric = a.reduce.parse()?;
+    let road = ride::random_road::RoadSpec {
         f_min: a.grid.f_min,
         f_max: a.grid.f_max,
         points: a.grid.points,
-        ..RoadSettings::new(ride_road::spectrum::Iso8608::class(class), speed)
-    };
+        ..ride::random_road::RoadSpec::new(&a.class, speed)
+    }
+    .check()?;
     let evaluator = ride::optimize::Evaluator { road, stevens: None };
     let bar = crate::progress::Progress::new("sweep", range.values.len(), "values");
     let points =
-        ride::sweep::sweep_metric_with_progress(doc, range, &evaluator, &a.reduce, &|| bar.tick())
-            .map_err(|e| match e {
-                ride::Error::Settings(ref m) if m.starts_with("metric") => usage("--reduce", e),
-                ride::Error::Override { .. } => usage("--param", e),
-                other => other.into(),
-            })?;
+        ride::sweep::sweep_metric_with_progress(doc, range, &evaluator, metric, &|| bar.tick())?;
     let report = MetricSweep {
         units: crate::output::units(&[
             ("points[0]", crate::output::KEY_UNIT),
-            ("points[1]", &crate::output::metric_unit(&a.reduce)),
+            ("points[1]", metric.unit()),
         ]),
         parameter: range.key.clone(),
         metric: a.reduce.clone(),

@@ -1,0 +1,104 @@
+//! The one table from a library error to the command-line flag it came from, and so to exit
+//! code 2. The library names the setting an error is about in its own vocabulary
+//! ([`ride::Error::setting_key`]: `speed`, `metric`, `override`, …); this module alone maps that
+//! key, per command, to a flag. No command inspects an error's message.
+
+use crate::cli::Usage;
+
+/// (command, library key, flag): an error about `key` while `command` runs is a usage error of
+/// `flag`. `*` is every command; the first row that matches wins. A key with no row stays an
+/// input error (exit 1): an error about a file, a numerical failure, the work cap, or a name
+/// whose valid set is the model's (a DOF, a stimulus, a calibration target's mode).
+pub const FLAGS: &[(&str, &str, &str)] = &[
+    ("sweep", "metric", "--reduce"),
+    ("optimize", "metric", "--objective, --constraint"),
+    ("pareto", "metric", "--objectives, --constraint"),
+    ("sweep", "override", "--param"),
+    ("optimize", "override", "--free"),
+    ("pareto", "override", "--free"),
+    ("calibrate", "override", "--free"),
+    ("*", "override", "--set"),
+    ("*", "speed", "--speed"),
+    ("*", "dt", "--dt"),
+    ("*", "duration", "--duration"),
+    ("*", "f_min", "--f-min"),
+    ("*", "f_max", "--f-max"),
+    ("*", "band", "--f-min, --f-max"),
+    ("*", "points", "--points"),
+    ("*", "frequencies", "--freqs"),
+    ("*", "velocity", "--velocity"),
+    ("*", "input", "--input"),
+    ("*", "motion", "--input"),
+    ("*", "channel", "--channels"),
+    ("*", "target", "--target"),
+    ("*", "free", "--free"),
+    ("*", "designs", "--designs"),
+    ("*", "constraint", "--constraint"),
+    ("*", "class", "--class"),
+    ("*", "gd_n0", "--gd-n0"),
+    ("*", "waviness", "--waviness"),
+    ("*", "n_min", "--n-min"),
+    ("*", "n_max", "--n-max"),
+    ("*", "tracks", "--tracks"),
+    ("*", "curve", "--curve"),
+];
+
+/// The flag an error of the library is about, while `command` runs.
+pub fn flag_of(command: &str, e: &ride::Error) -> Option<&'static str> {
+    let key = e.setting_key()?;
+    FLAGS.iter().find(|(c, k, _)| (*c == "*" || *c == command) && *k == key).map(|r| r.2)
+}
+
+/// `e` as a usage error of its flag where the table has one; unchanged otherwise (and when it
+/// already is a usage error).
+pub fn with_flag(command: &str, e: anyhow::Error) -> anyhow::Error {
+    if e.chain().any(|c| c.downcast_ref::<Usage>().is_some()) {
+        return e;
+    }
+    match e.downcast_ref::<ride::Error>().and_then(|l| flag_of(command, l)) {
+        Some(flag) => Usage(format!("{flag}: {e:#}")).into(),
+        None => e,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_flag_follows_the_key_and_never_the_message() {
+        // the same key with any message maps to the same flag; a message that mentions a
+        // flag's setting but carries no key maps to none
+        for expected in ["anything", "speed", "metric `x`"] {
+            let e = ride::Error::setting("speed", -1, expected);
+            assert_eq!(flag_of("simulate", &e), Some("--speed"));
+        }
+        let e = ride::Error::NotFinite { what: "speed = -1".into() };
+        assert_eq!(flag_of("simulate", &e), None);
+        // per-command rows come before the general ones
+        let metric = ride::Error::unknown("metric", "x", ["a"]);
+        assert_eq!(flag_of("sweep", &metric), Some("--reduce"));
+        assert_eq!(flag_of("optimize", &metric), Some("--objective, --constraint"));
+        let o = ride::Error::Override { spec: "a=1".into(), message: "m".into() };
+        assert_eq!(flag_of("sweep", &o), Some("--param"));
+        assert_eq!(flag_of("frf", &o), Some("--set"));
+    }
+
+    #[test]
+    fn every_row_is_reachable() {
+        // a row behind an earlier `*` row with the same key would never match
+        for (i, (c, k, _)) in FLAGS.iter().enumerate() {
+            let shadowed = FLAGS[..i].iter().any(|(c0, k0, _)| *c0 == "*" && k0 == k);
+            assert!(!shadowed, "row {i} ({c}, {k}) is shadowed by an earlier `*` row");
+        }
+    }
+
+    #[test]
+    fn a_mapped_error_is_a_usage_error_naming_its_flag() {
+        let e = with_flag("frf", ride::Error::setting("f_min", -1, "> 0 Hz").into());
+        assert!(e.downcast_ref::<Usage>().is_some());
+        assert!(e.to_string().starts_with("--f-min: f_min = -1"), "{e}");
+        let file = ride::Error::File { path: "v.toml".into(), message: "speed".into() };
+        assert!(with_flag("frf", file.into()).downcast_ref::<Usage>().is_none());
+    }
+}

@@ -1,0 +1,278 @@
+//! The metric vocabulary: every number a design is reduced to, by `random-road`, `sweep
+//! --reduce`, `optimize`, `pareto`, studies, the CLI's renderer and Python. A [`Metric`] owns its
+//! name, its parsing (an unknown name lists the valid ones), its unit, its corner selector and
+//! its evaluation.
+//!
+//! | name | unit | what |
+//! |---|---|---|
+//! | `seat_accel_rms` | m/s² | seat vertical acceleration r.m.s. on the road |
+//! | `seat_accel_rms_wk` | m/s² | the same, ISO 2631-1 Wk-weighted |
+//! | `body_accel_rms` | m/s² | body vertical acceleration r.m.s. at the CG |
+//! | `suspension_travel_rms` | m | suspension travel r.m.s., per corner |
+//! | `tyre_force_rms` | N | dynamic tyre force r.m.s., per corner |
+//! | `tyre_load_ratio` | 1 | dynamic tyre force r.m.s. over the static wheel load, per corner |
+//! | `mean_dci` | Table 5 scale | predicted DCI of heave input averaged over 1–15 Hz (Stevens parameters) |
+//!
+//! A per-corner metric of the full vehicle is read as `NAME.fl` (`.rl`, `.rr`, `.fr`) or
+//! `NAME.max`, the worst corner; the quarter car's one corner is `NAME`.
+
+use crate::random_road::{ChannelPsd, RandomRoad};
+use crate::{Error, Result};
+use ride_road::Wheel;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::str::FromStr;
+
+/// What a metric measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Quantity {
+    /// Seat vertical acceleration r.m.s., m/s².
+    SeatAccelRms,
+    /// Seat vertical acceleration r.m.s., Wk-weighted, m/s².
+    SeatAccelRmsWk,
+    /// Body vertical acceleration r.m.s., m/s².
+    BodyAccelRms,
+    /// Suspension travel r.m.s. per corner, m.
+    SuspensionTravelRms,
+    /// Dynamic tyre force r.m.s. per corner, N.
+    TyreForceRms,
+    /// Dynamic tyre force r.m.s. over the static load, per corner.
+    TyreLoadRatio,
+    /// The mean predicted DCI of heave input over 1–15 Hz.
+    MeanDci,
+}
+
+impl Quantity {
+    /// Every quantity, road metrics first.
+    pub const ALL: [Quantity; 7] = [
+        Quantity::SeatAccelRms,
+        Quantity::SeatAccelRmsWk,
+        Quantity::BodyAccelRms,
+        Quantity::SuspensionTravelRms,
+        Quantity::TyreForceRms,
+        Quantity::TyreLoadRatio,
+        Quantity::MeanDci,
+    ];
+
+    /// The name, as in the table of the module docs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::SeatAccelRms => "seat_accel_rms",
+            Quantity::SeatAccelRmsWk => "seat_accel_rms_wk",
+            Quantity::BodyAccelRms => "body_accel_rms",
+            Quantity::SuspensionTravelRms => "suspension_travel_rms",
+            Quantity::TyreForceRms => "tyre_force_rms",
+            Quantity::TyreLoadRatio => "tyre_load_ratio",
+            Quantity::MeanDci => "mean_dci",
+        }
+    }
+
+    /// The SI unit (`1` for a ratio), or the DCI's scale.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::SeatAccelRms | Quantity::SeatAccelRmsWk | Quantity::BodyAccelRms => "m/s²",
+            Quantity::SuspensionTravelRms => "m",
+            Quantity::TyreForceRms => "N",
+            Quantity::TyreLoadRatio => "1",
+            Quantity::MeanDci => DCI_SCALE,
+        }
+    }
+
+    /// Whether the full vehicle has one value per corner.
+    pub fn per_corner(self) -> bool {
+        matches!(
+            self,
+            Quantity::SuspensionTravelRms | Quantity::TyreForceRms | Quantity::TyreLoadRatio
+        )
+    }
+
+    /// Whether it is computed from a random-road response (all but `mean_dci`).
+    pub fn is_road(self) -> bool {
+        self != Quantity::MeanDci
+    }
+}
+
+/// The unit of a discomfort index.
+pub const DCI_SCALE: &str = "1 (the paper's Table 5 rating scale)";
+
+/// Which corner of a per-corner metric.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Corner {
+    /// One wheel.
+    Wheel(Wheel),
+    /// The worst corner.
+    Max,
+}
+
+/// A metric: a quantity, and for a per-corner one of the full vehicle the corner (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Metric {
+    /// What it measures.
+    pub quantity: Quantity,
+    /// The corner selector, for a per-corner quantity of the full vehicle.
+    pub corner: Option<Corner>,
+}
+
+/// The error for a name that is no metric: every valid form.
+fn unknown(name: &str) -> Error {
+    let mut known: Vec<String> = Quantity::ALL.iter().map(|q| q.name().to_string()).collect();
+    known.push("NAME.fl, .rl, .rr, .fr or .max for a corner metric of the full vehicle".into());
+    Error::UnknownName { kind: "metric", name: name.into(), known }
+}
+
+impl FromStr for Metric {
+    type Err = Error;
+    /// `NAME` or `NAME.CORNER` (module docs); the error lists the valid names.
+    fn from_str(name: &str) -> Result<Self> {
+        let (base, corner) = name.split_once('.').map_or((name, None), |(b, c)| (b, Some(c)));
+        let quantity =
+            Quantity::ALL.into_iter().find(|q| q.name() == base).ok_or_else(|| unknown(name))?;
+        let corner = match corner {
+            None => None,
+            Some(_) if !quantity.per_corner() => return Err(unknown(name)),
+            Some("max") => Some(Corner::Max),
+            Some(c) => Some(Corner::Wheel(c.parse::<Wheel>().map_err(|_| unknown(name))?)),
+        };
+        Ok(Self { quantity, corner })
+    }
+}
+
+impl fmt::Display for Metric {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.quantity.name())?;
+        match self.corner {
+            Some(Corner::Wheel(w)) => write!(f, ".{w}"),
+            Some(Corner::Max) => f.write_str(".max"),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Serialize for Metric {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl Metric {
+    /// The unit of the metric's value.
+    pub fn unit(&self) -> &'static str {
+        self.quantity.unit()
+    }
+
+    /// The metric's value on a random-road response.
+    ///
+    /// # Errors
+    /// [`Error::Unsupported`] for `mean_dci` (not a road metric); [`Error::UnknownName`] for a
+    /// corner selector on the quarter car, or a per-corner metric of the full vehicle without
+    /// one.
+    pub fn of_road(&self, r: &RandomRoad) -> Result<f64> {
+        match (value(self.quantity, r)?, self.corner) {
+            (MetricValue::Value(v), None) => Ok(v),
+            (MetricValue::Corners(c), Some(Corner::Max)) => {
+                Ok(c.values().copied().fold(f64::NEG_INFINITY, f64::max))
+            }
+            (MetricValue::Corners(c), Some(Corner::Wheel(w))) => {
+                c.get(w.name()).copied().ok_or_else(|| unknown(&self.to_string()))
+            }
+            _ => Err(unknown(&self.to_string())),
+        }
+    }
+}
+
+/// A metric's value: one number, or one per corner of the full vehicle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum MetricValue {
+    /// One value.
+    Value(f64),
+    /// One value per corner (`fl`, `rl`, `rr`, `fr`).
+    Corners(BTreeMap<String, f64>),
+}
+
+/// The value of a road quantity on `r`, per corner where the full vehicle has corners.
+fn value(q: Quantity, r: &RandomRoad) -> Result<MetricValue> {
+    let rms = |c: &ChannelPsd| c.rms;
+    let ratio = |c: &ChannelPsd| c.static_value.map_or(f64::NAN, |s| c.rms / s);
+    let one = |n: &str, f: &dyn Fn(&ChannelPsd) -> f64| -> Result<MetricValue> {
+        r.channel(n)
+            .map(|c| MetricValue::Value(f(c)))
+            .ok_or_else(|| Error::unknown("channel", n, r.channels.iter().map(|c| &c.name)))
+    };
+    let corners = |stem: &str, f: &dyn Fn(&ChannelPsd) -> f64| -> Result<MetricValue> {
+        if r.channel(stem).is_some() {
+            return one(stem, f);
+        }
+        Ok(MetricValue::Corners(
+            Wheel::ALL
+                .iter()
+                .filter_map(|w| r.channel(&format!("{stem}_{w}")).map(|c| (w.to_string(), f(c))))
+                .collect(),
+        ))
+    };
+    match q {
+        Quantity::SeatAccelRms => Ok(MetricValue::Value(r.seat_accel_rms)),
+        Quantity::SeatAccelRmsWk => Ok(MetricValue::Value(r.seat_accel_rms_wk)),
+        Quantity::BodyAccelRms => one("body_accel", &rms),
+        Quantity::SuspensionTravelRms => corners("suspension_travel", &rms),
+        Quantity::TyreForceRms => corners("tyre_force", &rms),
+        Quantity::TyreLoadRatio => corners("tyre_force", &ratio),
+        Quantity::MeanDci => Err(Error::Unsupported {
+            what: "metric `mean_dci`".into(),
+            needs: "Stevens parameters and a prediction, not a road response",
+            key: "metric",
+        }),
+    }
+}
+
+/// Every road metric of `r`, by name: one value, or one per corner of the full vehicle.
+///
+/// # Errors
+/// [`Error::UnknownName`] if `r` lacks a channel a metric needs.
+pub fn road_metrics(r: &RandomRoad) -> Result<BTreeMap<&'static str, MetricValue>> {
+    Quantity::ALL.iter().filter(|q| q.is_road()).map(|q| Ok((q.name(), value(*q, r)?))).collect()
+}
+
+/// The unit of a metric or of another reported quantity by name (`peak_dci` and `mean_dci` are
+/// on the DCI scale), for labelling outputs.
+pub fn unit_of(name: &str) -> Option<&'static str> {
+    match name {
+        "peak_dci" => Some(DCI_SCALE),
+        _ => name.parse::<Metric>().ok().map(|m| m.unit()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip_and_carry_units() {
+        for q in Quantity::ALL {
+            let m: Metric = q.name().parse().unwrap();
+            assert_eq!(m.to_string(), q.name());
+            assert!(!m.unit().is_empty());
+            if q.per_corner() {
+                for c in ["fl", "rl", "rr", "fr", "max"] {
+                    let name = format!("{}.{c}", q.name());
+                    assert_eq!(name.parse::<Metric>().unwrap().to_string(), name);
+                }
+            }
+        }
+        assert_eq!(unit_of("suspension_travel_rms.max"), Some("m"));
+        assert_eq!(unit_of("tyre_force_rms.fl"), Some("N"));
+        assert_eq!(unit_of("nope"), None);
+    }
+
+    #[test]
+    fn an_unknown_name_lists_the_valid_ones() {
+        for bad in ["nope", "seat_accel_rms.fl", "tyre_force_rms.xx", "dci_mean"] {
+            let e = bad.parse::<Metric>().unwrap_err();
+            let Error::UnknownName { kind, known, .. } = &e else { panic!("{e:?}") };
+            assert_eq!(*kind, "metric");
+            assert!(known.iter().any(|k| k == "tyre_load_ratio"), "{e}");
+            assert!(e.to_string().contains(bad), "{e}");
+        }
+    }
+}

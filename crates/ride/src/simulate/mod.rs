@@ -1,0 +1,249 @@
+//! The time domain: a vehicle driven over a road profile at constant speed.
+//!
+//! | Module | What it does |
+//! |---|---|
+//! | [`profile`] | road profiles (CSV), elevations along each track |
+//! | [`integrator`] | the [`Integrator`] a run steps through; [`ExactHold`], the exact linear first-order hold |
+//! | [`summary`] | what a run accumulates sample by sample: r.m.s., peaks, ISO 2631-1 values, wheel lift, band DCI |
+//!
+//! The model is integrated in its first-order form ṡ = A·s + B_u·u + B_v·u̇
+//! (`ride_model::first_order`, the form `modes` uses) with the road input held piecewise linear
+//! over each step ([`integrator`]).
+//!
+//! Geometry: the front axle is at the profile's first distance at t = 0 and the rear axle
+//! follows the wheelbase behind (the profile's first value is held before it starts); the left
+//! track drives FL and RL, the right track RR and FR; the quarter car runs on the left track
+//! ([`Vehicle::road_under_wheels`]). Everything starts at rest.
+
+pub mod integrator;
+pub mod profile;
+pub mod summary;
+
+pub use integrator::{ExactHold, Integrator};
+pub use profile::Profile;
+pub use summary::{SimSummary, Summary};
+
+use crate::vehicle::Vehicle;
+use crate::{Error, Result};
+use ride_model::{Channel, MaxwellForm, Term};
+
+/// How to simulate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimSettings {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Time step, s.
+    pub dt: f64,
+    /// Duration, s; `None`: until the rear axle leaves the profile.
+    pub duration: Option<f64>,
+}
+
+/// The most samples a simulation keeps in memory.
+pub const MAX_SAMPLES: usize = 5_000_000;
+
+/// A simulated run: DOF displacements and channels per sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// Time step, s.
+    pub dt: f64,
+    /// Times, s.
+    pub time: Vec<f64>,
+    /// Each physical DOF's displacement (m or rad).
+    pub dofs: Vec<(String, Vec<f64>)>,
+    /// Each output channel: name, unit, values, static value (a tyre's static load, N).
+    pub channels: Vec<(String, &'static str, Vec<f64>, Option<f64>)>,
+}
+
+/// A prepared run: the model's first-order form, its integrator, its channels and the road
+/// under its wheels.
+pub struct Run<'a> {
+    sys: ride_model::System,
+    fo: ride_model::FirstOrder,
+    integrator: Box<dyn Integrator>,
+    chans: Vec<Channel>,
+    steps: usize,
+    vehicle: Vehicle,
+    profile: &'a Profile,
+    speed: f64,
+}
+
+impl std::fmt::Debug for Run<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Run")
+            .field("steps", &self.steps)
+            .field("dt", &self.integrator.dt())
+            .finish_non_exhaustive()
+    }
+}
+
+impl Run<'_> {
+    /// Number of samples the run produces.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+    /// The time step, s.
+    pub fn dt(&self) -> f64 {
+        self.integrator.dt()
+    }
+    /// Names of the physical DOFs, in the order of a sample's `dofs`.
+    pub fn dof_names(&self) -> Vec<String> {
+        self.sys.dofs()[..self.sys.physical_dofs()].iter().map(|d| d.name.clone()).collect()
+    }
+    /// The channels, in the order of a sample's `channels`.
+    pub fn channels(&self) -> &[Channel] {
+        &self.chans
+    }
+    /// The road under each wheel at time `t` (s), into `u`.
+    fn road(&self, t: f64, u: &mut [f64]) {
+        let front_x = self.profile.distance[0] + self.speed * t;
+        self.vehicle.road_under_wheels(self.profile, front_x, u);
+    }
+}
+
+/// The largest number of samples a run may have (streamed or not).
+pub const MAX_STEPS: f64 = 1e9;
+
+/// Prepares `vehicle` over `profile` (module docs), for [`stream`] or [`simulate`].
+///
+/// # Errors
+/// [`Error::InvalidSetting`] (`speed`, `dt`, `duration`) for a speed or step not > 0, a step
+/// giving less than 200 Hz, or more than [`MAX_STEPS`] samples; [`Error::Solve`] for a failed
+/// discretisation; [`Error::Model`] if the model cannot be assembled.
+pub fn prepare<'a>(vehicle: &Vehicle, profile: &'a Profile, s: &SimSettings) -> Result<Run<'a>> {
+    if !(s.speed.is_finite() && s.speed > 0.0) {
+        return Err(Error::setting("speed", s.speed, "a finite value > 0 m/s"));
+    }
+    if !(s.dt.is_finite() && s.dt > 0.0 && s.dt <= 1.0 / 200.0) {
+        return Err(Error::setting(
+            "dt",
+            format!("{} s", s.dt),
+            "0 < dt ≤ 0.005 s (at least 200 Hz, for the ISO 2631-1 weightings)",
+        ));
+    }
+    let x0 = profile.distance[0];
+    let length = profile.distance[profile.distance.len() - 1] - x0;
+    let duration = match s.duration {
+        Some(d) if d.is_finite() && d > 0.0 => d,
+        Some(d) => return Err(Error::setting("duration", d, "a finite value > 0 s")),
+        None => (length + vehicle.wheelbase()) / s.speed,
+    };
+    let steps = (duration / s.dt).floor() + 1.0;
+    if steps > MAX_STEPS {
+        return Err(Error::setting(
+            "dt",
+            format!("{} s for {duration} s ({steps:.0} samples)", s.dt),
+            "at most 1e9 samples: a longer dt or a shorter run",
+        ));
+    }
+    let sys = vehicle.system(MaxwellForm::Explicit)?;
+    let fo = ride_model::first_order(&sys)?;
+    let integrator = Box::new(ExactHold::new(&fo, s.dt)?);
+    let chans = vehicle.channels()?;
+    Ok(Run {
+        sys,
+        fo,
+        integrator,
+        chans,
+        steps: steps as usize,
+        vehicle: vehicle.clone(),
+        profile,
+        speed: s.speed,
+    })
+}
+
+/// Simulates `vehicle` over `profile` and keeps every sample (at most [`MAX_SAMPLES`]).
+///
+/// # Errors
+/// As [`prepare`], and [`Error::InvalidSetting`] for more than [`MAX_SAMPLES`] samples (use
+/// [`stream`] for longer runs).
+pub fn simulate(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result<Simulation> {
+    let run = prepare(vehicle, profile, s)?;
+    if run.steps > MAX_SAMPLES {
+        return Err(Error::setting(
+            "duration",
+            format!("{} samples", run.steps),
+            format!("at most {MAX_SAMPLES} samples kept in memory; stream longer runs"),
+        ));
+    }
+    let np = run.sys.physical_dofs();
+    let mut time = Vec::with_capacity(run.steps);
+    let mut dofs: Vec<Vec<f64>> = vec![Vec::with_capacity(run.steps); np];
+    let mut ch: Vec<Vec<f64>> = vec![Vec::with_capacity(run.steps); run.chans.len()];
+    stream(&run, &mut |t, q, c| {
+        time.push(t);
+        for (col, v) in dofs.iter_mut().zip(q) {
+            col.push(*v);
+        }
+        for (col, v) in ch.iter_mut().zip(c) {
+            col.push(*v);
+        }
+        Ok(())
+    })?;
+    Ok(Simulation {
+        dt: run.dt(),
+        time,
+        dofs: run.dof_names().into_iter().zip(dofs).collect(),
+        channels: run
+            .chans
+            .iter()
+            .zip(ch)
+            .map(|(c, v)| (c.name.clone(), c.unit, v, c.static_value))
+            .collect(),
+    })
+}
+
+/// Receives each sample of [`stream`]: time (s), the physical DOFs, the channels.
+pub type SampleSink<'s> = dyn FnMut(f64, &[f64], &[f64]) -> Result<()> + 's;
+
+/// Runs a prepared simulation, handing each sample (time s, physical DOFs, channels) to
+/// `sink` as it is computed: constant memory, whatever the length.
+///
+/// # Errors
+/// The first error of `sink`; [`Error::Integration`] if the integration produces a non-finite
+/// value.
+pub fn stream(run: &Run<'_>, sink: &mut SampleSink<'_>) -> Result<()> {
+    let (fo, dt) = (&run.fo, run.dt());
+    let (ns, nq, nu) = (fo.a.nrows(), fo.q.len(), fo.b_u.ncols());
+    let np = run.sys.physical_dofs();
+    let mut x = vec![0.0; ns];
+    let mut next = vec![0.0; ns];
+    let mut xdot = vec![0.0; ns];
+    let mut values = vec![0.0; run.chans.len()];
+    let (mut u, mut un, mut du) = (vec![0.0; nu], vec![0.0; nu], vec![0.0; nu]);
+    run.road(0.0, &mut u);
+    for k in 0..run.steps {
+        let t = k as f64 * dt;
+        run.road(t + dt, &mut un);
+        for ((d, a), b) in du.iter_mut().zip(&un).zip(&u) {
+            *d = (a - b) / dt;
+        }
+        // the state derivative at this sample, for accelerations
+        for (i, xd) in xdot.iter_mut().enumerate() {
+            *xd = (0..ns).map(|j| fo.a[(i, j)] * x[j]).sum::<f64>()
+                + (0..nu).map(|w| fo.b_u[(i, w)] * u[w] + fo.b_v[(i, w)] * du[w]).sum::<f64>();
+        }
+        for (c, v) in run.chans.iter().zip(values.iter_mut()) {
+            *v = channel_value(c, &x, &xdot, &u, &du, nq);
+        }
+        if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+            return Err(Error::Integration { time_s: t, value: *v });
+        }
+        sink(t, &x[..np], &values)?;
+        run.integrator.step(&x, &u, &un, &mut next)?;
+        std::mem::swap(&mut x, &mut next);
+        std::mem::swap(&mut u, &mut un);
+    }
+    Ok(())
+}
+
+/// A channel's value from the state (DOF i of the physical DOFs is state i, its velocity
+/// state nq + i) and the road input and its rate.
+fn channel_value(c: &Channel, x: &[f64], xdot: &[f64], u: &[f64], du: &[f64], nq: usize) -> f64 {
+    c.terms
+        .iter()
+        .map(|(t, k)| match *t {
+            Term::Dof(i) => k[0] * x[i] + k[1] * x[nq + i] + k[2] * xdot[nq + i],
+            Term::Road(w) => k[0] * u[w] + k[1] * du[w],
+        })
+        .sum()
+}
