@@ -137,3 +137,85 @@ fn no_file_of_the_cli_is_over_300_lines() {
         assert!(n <= 300, "{} has {n} lines", p.display());
     }
 }
+
+/// The sources of every crate that is not the model crate: the library layers above it, the
+/// CLI and the Python face.
+fn above_the_model() -> Vec<(PathBuf, String)> {
+    ["ride-solver", "ride-psycho", "ride-road", "ride", "ride-paper", "ride-cli", "ride-py"]
+        .iter()
+        .flat_map(|k| sources(&root().join("crates").join(k).join("src")))
+        .collect()
+}
+
+#[test]
+fn only_vehicle_computes_a_wheelbase() {
+    // the model's own geometry (`Geometry::wheelbase`, `track`) is read above the model crate
+    // only through `ride::vehicle::Vehicle`: nobody else adds l1 + l2 or b1 + b2
+    for (p, code) in above_the_model() {
+        for field in
+            ["cg_to_front_axle", "cg_to_rear_axle", "cg_to_left_wheels", "cg_to_right_wheels"]
+        {
+            assert!(!code.contains(field), "{} reads geometry.{field}", p.display());
+        }
+        if !p.ends_with("ride/src/vehicle.rs") {
+            assert!(!code.contains("geometry.wheelbase()"), "{} computes a wheelbase", p.display());
+            assert!(!code.contains("geometry.track()"), "{} computes a track", p.display());
+        }
+    }
+}
+
+#[test]
+fn the_wheel_order_and_rear_rule_have_one_owner() {
+    // which road input is a rear wheel, and which track a wheel runs in, is `ride_road::Wheel`'s
+    // to say: no index arithmetic on wheel numbers elsewhere
+    for (p, code) in above_the_model() {
+        let flat: String = code.split_whitespace().collect();
+        for rule in ["w==1||w==2", "t[0]+t[1]*", "t[3]+t[2]*", "profile.at(true,xr)"] {
+            assert!(!flat.contains(rule), "{} spells the wheel rule `{rule}`", p.display());
+        }
+    }
+}
+
+#[test]
+fn no_cli_module_matches_on_error_text() {
+    // the CLI maps a library error to a flag by its typed key, in `errors.rs` alone; nothing in
+    // the CLI reads an error's message to decide what it means
+    for (p, code) in sources(&root().join("crates/ride-cli/src")) {
+        let flat: String = code.split_whitespace().collect();
+        for text_match in
+            ["to_string().contains(", "to_string().starts_with(", "Error::Settings", "refm)ifm."]
+        {
+            assert!(
+                !flat.contains(text_match),
+                "{} inspects error text ({text_match})",
+                p.display()
+            );
+        }
+        if !p.ends_with("ride-cli/src/errors.rs") {
+            // constructing the sink's stop signal is the one library error a command names
+            let named = flat.matches("ride::Error::").count();
+            let allowed = flat.matches("ride::Error::Interrupted").count();
+            assert_eq!(
+                named,
+                allowed,
+                "{} matches on library errors outside errors.rs",
+                p.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn no_library_file_is_over_600_lines() {
+    // one job per module; the one file still over the cap is listed, and the test fails once it
+    // is split, so that the list cannot go stale
+    const NOT_YET_SPLIT: [&str; 1] = ["ride-psycho/src/stevens.rs"];
+    for krate in LAYERS {
+        for (p, code) in sources(&root().join("crates").join(krate).join("src")) {
+            let n = code.lines().count();
+            let listed = NOT_YET_SPLIT.iter().any(|f| p.ends_with(f));
+            assert!(n <= 600 || listed, "{} has {n} lines outside its tests", p.display());
+            assert!(!listed || n > 600, "{} is split: take it off NOT_YET_SPLIT", p.display());
+        }
+    }
+}

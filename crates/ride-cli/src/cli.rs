@@ -129,10 +129,8 @@ impl ModelArgs {
     pub fn doc(&self) -> Result<VehicleDoc> {
         let mut doc = VehicleDoc::read(&self.model)?;
         for o in self.overrides()? {
-            doc.set(&o).map_err(|e| match e {
-                ride::Error::Override { .. } => usage("--set", e),
-                other => other.into(),
-            })?;
+            // `set` fails only on the override itself
+            doc.set(&o).map_err(|e| usage("--set", e))?;
         }
         Ok(doc)
     }

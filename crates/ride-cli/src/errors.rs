@@ -61,6 +61,12 @@ pub fn with_flag(command: &str, e: anyhow::Error) -> anyhow::Error {
     }
 }
 
+/// Whether `e` is a Stevens prediction refused outside the fitted frequencies, where the
+/// `--extrapolate` flag would predict (flagged).
+pub fn needs_extrapolation(e: &ride::Error) -> bool {
+    matches!(e, ride::Error::Rating { reason: ride_psycho::PsychoError::Extrapolation { .. }, .. })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -42,10 +42,11 @@ fn main() {
     outputs::install_signal_cleanup();
     if let Err(e) = cmd::run(cli) {
         // a closed pipe (`ride frf … | head -1`) is the reader's choice, not an error
+        let pipe = |io: &std::io::Error| io.kind() == std::io::ErrorKind::BrokenPipe;
         let broken_pipe = e.chain().any(|c| {
-            c.downcast_ref::<std::io::Error>()
-                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
-                || c.to_string().contains("Broken pipe")
+            c.downcast_ref::<std::io::Error>().is_some_and(pipe)
+                || c.downcast_ref::<csv::Error>()
+                    .is_some_and(|x| matches!(x.kind(), csv::ErrorKind::Io(io) if pipe(io)))
         });
         if broken_pipe {
             std::process::exit(0);

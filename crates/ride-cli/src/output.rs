@@ -154,7 +154,8 @@ pub(crate) fn non_finite(row: usize, col: &str) -> anyhow::Error {
 
 /// A serialisation error, explained where a file name is not UTF-8.
 fn json_error(e: serde_json::Error) -> anyhow::Error {
-    if e.to_string().contains("invalid UTF-8") {
+    // serialising our own reports fails on data only where a path is not UTF-8
+    if e.is_data() {
         anyhow::anyhow!(
             "a file name in the result is not valid UTF-8, which JSON cannot hold: rename the \
              file, or use --format csv"

@@ -46,6 +46,7 @@ mod full_vehicle;
 pub mod modal;
 pub mod pole_residue;
 mod quarter_car;
+mod system;
 
 pub use assembly::{
     AssembledElement, Dof, ElementKind, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody,

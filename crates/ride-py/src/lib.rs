@@ -196,26 +196,24 @@ impl Vehicle {
     ) -> PyResult<Bound<'py, PyDict>> {
         let r = py.allow_threads(|| {
             guard(|| {
-                use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
-                let class = RoadClass::parse(road_class).map_err(|e| e.to_string())?;
-                let tracks = Tracks::parse(tracks).ok_or_else(|| {
-                    format!("tracks `{tracks}`: expected independent, identical or correlated=RHO")
-                })?;
-                let s = ride::random_road::RoadSettings {
-                    tracks,
+                let s = ride::random_road::RoadSpec {
+                    tracks: tracks.into(),
                     f_min,
                     f_max,
                     points,
-                    ..ride::random_road::RoadSettings::new(Iso8608::class(class), speed)
-                };
+                    ..ride::random_road::RoadSpec::new(road_class, speed)
+                }
+                .check()
+                .map_err(|e| e.to_string())?;
                 ride::random_road::road_response(&self.model, &s).map_err(|e| e.to_string())
             })
         })?;
         let d = PyDict::new(py);
-        for (k, m) in r.metrics() {
+        let metrics = guard(|| r.metrics().map_err(|e| e.to_string()))?;
+        for (k, m) in metrics {
             match m {
-                ride::random_road::Metric::Value(v) => d.set_item(k, v)?,
-                ride::random_road::Metric::Corners(c) => d.set_item(k, c)?,
+                ride::metrics::MetricValue::Value(v) => d.set_item(k, v)?,
+                ride::metrics::MetricValue::Corners(c) => d.set_item(k, c)?,
             }
         }
         d.set_item("band_hz", (r.band_hz.0, r.band_hz.1))?;
@@ -233,8 +231,10 @@ impl Vehicle {
     /// (a CSV path with distance_m and left_m,right_m or elevation_m, m), every `dt` s for
     /// `duration` s (default: until the rear axle leaves the profile). A dict of arrays:
     /// `time_s`, every DOF, and every channel (seat_accel, body_accel, suspension_travel…,
-    /// tyre_force…).
-    #[pyo3(signature = (profile, speed, dt = 0.001, duration = None))]
+    /// tyre_force…), and under `summary` the run's summary (`ride::simulate::Summary`: the
+    /// keys and values of `ride simulate --format json`), with the band DCI when `stevens`
+    /// names a fitted-parameters CSV.
+    #[pyo3(signature = (profile, speed, dt = 0.001, duration = None, stevens = None))]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
@@ -242,12 +242,21 @@ impl Vehicle {
         speed: f64,
         dt: f64,
         duration: Option<f64>,
+        stevens: Option<PathBuf>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let sim = py.allow_threads(|| {
+        let (sim, summary) = py.allow_threads(|| {
             guard(|| {
+                let model = stevens
+                    .as_deref()
+                    .map(ride::perception::read_model)
+                    .transpose()
+                    .map_err(|e| e.to_string())?;
                 let p = ride::simulate::Profile::read(&profile).map_err(|e| e.to_string())?;
                 let s = ride::simulate::SimSettings { speed, dt, duration };
-                ride::simulate::simulate(&self.model, &p, &s).map_err(|e| e.to_string())
+                let sim =
+                    ride::simulate::simulate(&self.model, &p, &s).map_err(|e| e.to_string())?;
+                let summary = summarise(&self.model, &sim, model.as_ref())?;
+                Ok((sim, summary))
             })
         })?;
         let d = PyDict::new(py);
@@ -258,12 +267,35 @@ impl Vehicle {
         for (name, _, v, _) in sim.channels {
             d.set_item(name, PyArray1::from_vec(py, v))?;
         }
+        let json = py.import("json")?;
+        d.set_item("summary", json.call_method1("loads", (summary,))?)?;
         Ok(d)
     }
 
     fn __repr__(&self) -> String {
         format!("Vehicle.load({:?})  # {}", self.doc.path(), self.kind())
     }
+}
+
+/// The summary of a kept simulation as JSON text, from the library's accumulator: the same
+/// keys and values as `ride simulate --format json`.
+fn summarise(
+    model: &Model,
+    sim: &ride::simulate::Simulation,
+    stevens: Option<&ride_psycho::stevens::StevensModel>,
+) -> Result<String, String> {
+    let channels = model.channels().map_err(|e| e.to_string())?;
+    let mut sum = ride::simulate::Summary::new(&channels, sim.dt, stevens.is_some())
+        .map_err(|e| e.to_string())?;
+    let mut row = vec![0.0; sim.channels.len()];
+    for (k, t) in sim.time.iter().enumerate() {
+        for (r, c) in row.iter_mut().zip(&sim.channels) {
+            *r = c.2[k];
+        }
+        sum.push(*t, &row);
+    }
+    let s = sum.finish(stevens).map_err(|e| e.to_string())?;
+    serde_json::to_string(&s).map_err(|e| e.to_string())
 }
 
 /// The DOF and channel responses of `frf`, on one core.
@@ -313,10 +345,7 @@ fn predict_rows(
     let m = ride::perception::read_model(stevens).map_err(|e| e.to_string())?;
     let inputs = match input {
         "all" => Motion::ALL.to_vec(),
-        s => vec![
-            Motion::parse(s)
-                .ok_or_else(|| format!("input `{s}`: expected heave, pitch, roll or all"))?,
-        ],
+        s => vec![s.parse::<Motion>().map_err(|e| format!("input: {e}, or all"))?],
     };
     let grid = match freqs {
         Some(f) => ride::grid::FrequencyGrid::from_list(f),
@@ -377,7 +406,7 @@ fn fit_stevens<'py>(
             }
             let ratings = (0..n)
                 .map(|i| {
-                    let motion = Motion::parse(&m[i]).ok_or_else(|| format!("row {i}: motion = `{}`: expected heave, pitch or roll", m[i]))?;
+                    let motion = m[i].parse::<Motion>().map_err(|e| format!("row {i}: {e}"))?;
                     let mut r = Rating::new(i, motion, f[i], a[i], d[i]);
                     r.subject = s.as_ref().map(|s| s[i].clone());
                     Ok(r)
@@ -406,9 +435,7 @@ fn iso2631_weighting<'py>(
 ) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
     let f = floats("freqs", freqs)?;
     let w = guard(|| {
-        let w = ride_psycho::iso2631::Weighting::parse(curve).ok_or_else(|| {
-            format!("curve `{curve}`: expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
-        })?;
+        let w: ride_psycho::iso2631::Weighting = curve.parse().map_err(|e| format!("{e}"))?;
         if let Some(x) = f.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
             return Err(format!("freqs: {x} is not a finite frequency > 0 Hz"));
         }
@@ -433,9 +460,7 @@ fn iso2631_evaluate<'py>(
     let (t, a) = (floats("t", t)?, floats("a", a)?);
     let e = py.allow_threads(|| {
         guard(|| {
-            let w = Weighting::parse(curve).ok_or_else(|| {
-                format!("curve `{curve}`: expected one of Wk, Wd, Wf, Wc, We, Wj, Wb")
-            })?;
+            let w: Weighting = curve.parse().map_err(|e| format!("{e}"))?;
             if t.len() != a.len() || t.len() < 2 {
                 return Err(format!(
                     "t and a: expected one length of at least 2, got {} and {}",

@@ -139,6 +139,35 @@ def test_simulate_agrees_with_the_cli(tmp_path):
         ride.Vehicle.load(QC).simulate(bump, speed=10.0, dt=0.01)
 
 
+@pytest.mark.parametrize("model", [QC, FV])
+def test_simulate_summary_is_the_clis(tmp_path, model):
+    # the same library accumulator behind both faces: the same keys, the same values
+    bump = tmp_path / "bump.csv"
+    run("profile", "--kind", "bump", "--height", "0.05", "--width", "1", "--at", "5", "--length", "20", "--dx", "0.01", "--out", str(bump))
+    stevens = PARAMS
+    sim = ride.Vehicle.load(model).simulate(bump, speed=10.0, stevens=stevens)
+    cli = json.loads(run("simulate", model, "--profile", str(bump), "--speed", "10", "--stevens", stevens))
+    py = sim["summary"]
+    assert py.keys() == cli.keys()
+
+    def same(a, b, where):
+        if isinstance(a, dict):
+            assert a.keys() == b.keys(), where
+            for k in a:
+                same(a[k], b[k], f"{where}.{k}")
+        elif isinstance(a, list):
+            assert len(a) == len(b), where
+            for i, (x, y) in enumerate(zip(a, b)):
+                same(x, y, f"{where}[{i}]")
+        elif isinstance(a, float):
+            assert a == pytest.approx(b, rel=1e-12, abs=1e-300), where
+        else:
+            assert a == b, where
+
+    same(py, cli, "summary")
+    assert py["seat_accel"]["a_w"] > 0 and py["dci_third_octave_heave"]
+
+
 def test_evaluate_agrees_with_the_cli(tmp_path):
     t = np.arange(20000) / 1000.0
     a = 1.5 * np.sin(2 * np.pi * 4 * t)

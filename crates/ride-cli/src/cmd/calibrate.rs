@@ -102,10 +102,7 @@ pub fn run(a: Args) -> Result<()> {
             format!("{}: expected a finite value > 0 Hz", a.tolerance),
         ));
     }
-    let r = calibrate_doc(&doc, &a.free, &targets, a.tolerance).map_err(|e| match e {
-        ride::Error::Override { .. } => usage("--free", e),
-        other => other.into(),
-    })?;
+    let r = calibrate_doc(&doc, &a.free, &targets, a.tolerance)?;
     let report = CalibrationOut {
         values: a.free.iter().cloned().zip(r.values.iter().copied()).collect(),
         achieved_hz: targets
@@ -125,7 +122,7 @@ pub fn run(a: Args) -> Result<()> {
     let mut o = Outputs::new();
     if let Some(out) = &a.write {
         let text = std::fs::read_to_string(&a.model.model)
-            .map_err(|reason| ride::Error::Io { path: a.model.model.clone(), reason })?;
+            .map_err(|e| anyhow::anyhow!("{}: {e}", a.model.model.display()))?;
         let edited =
             calibrated_text(&text, &a.model.model, &a.model.overrides()?, &a.free, &targets, &r)?;
         o.add(out, edited.as_bytes())?;

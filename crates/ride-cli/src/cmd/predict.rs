@@ -221,10 +221,7 @@ pub fn run(a: Args) -> Result<()> {
     let s =
         Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate, rear_delay_s };
     let curves = predict_patterns(v, &inputs, &model, &s).map_err(|e| {
-        let hint = matches!(
-            e,
-            ride::Error::Rating { reason: ride_psycho::PsychoError::Extrapolation { .. }, .. }
-        );
+        let hint = crate::errors::needs_extrapolation(&e);
         let e = anyhow::Error::from(e);
         if hint { e.context("--extrapolate predicts there, flagged") } else { e }
     })?;

@@ -178,11 +178,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let bar = crate::progress::Progress::new("sweep", range.values.len(), "values");
     let pts: Vec<SweepPoint> =
-        sweep_peak_with_progress(&doc, &range, &a.input, &output_dof, &grid, &|| bar.tick())
-            .map_err(|e| match e {
-                ride::Error::Override { .. } => usage("--param", e),
-                other => other.into(),
-            })?;
+        sweep_peak_with_progress(&doc, &range, &a.input, &output_dof, &grid, &|| bar.tick())?;
     bar.finish();
     let edge: Vec<f64> = pts.iter().filter(|p| p.peak.at_band_edge).map(|p| p.value).collect();
     if !edge.is_empty() {

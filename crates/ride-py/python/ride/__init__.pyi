@@ -47,7 +47,8 @@ class Vehicle:
         speed: float,
         dt: float = 0.001,
         duration: Union[float, None] = None,
-    ) -> dict[str, npt.NDArray[np.float64]]: ...
+        stevens: Union[str, PathLike[str], None] = None,
+    ) -> dict[str, object]: ...
 
 def fit_stevens(
     motion: Sequence[str],
