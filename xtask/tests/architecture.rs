@@ -207,15 +207,94 @@ fn no_cli_module_matches_on_error_text() {
 
 #[test]
 fn no_library_file_is_over_600_lines() {
-    // one job per module; the one file still over the cap is listed, and the test fails once it
-    // is split, so that the list cannot go stale
-    const NOT_YET_SPLIT: [&str; 1] = ["ride-psycho/src/stevens.rs"];
+    // one job per module
     for krate in LAYERS {
         for (p, code) in sources(&root().join("crates").join(krate).join("src")) {
             let n = code.lines().count();
-            let listed = NOT_YET_SPLIT.iter().any(|f| p.ends_with(f));
-            assert!(n <= 600 || listed, "{} has {n} lines outside its tests", p.display());
-            assert!(!listed || n > 600, "{} is split: take it off NOT_YET_SPLIT", p.display());
+            assert!(n <= 600, "{} has {n} lines outside its tests", p.display());
+        }
+    }
+}
+
+/// The line without its string and character literals, so that their braces are not counted.
+fn without_literals(line: &str) -> String {
+    let mut out = String::new();
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' => {
+                while let Some(d) = chars.next() {
+                    match d {
+                        '\\' => {
+                            chars.next();
+                        }
+                        '"' => break,
+                        _ => {}
+                    }
+                }
+            }
+            '\'' if chars.clone().nth(1) == Some('\'') => {
+                chars.next();
+                chars.next();
+            }
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// Each function of `code` (outside tests) as (first line, length in lines).
+fn functions(code: &str) -> Vec<(usize, usize)> {
+    let lines: Vec<&str> = code.lines().collect();
+    let mut out = vec![];
+    for (i, l) in lines.iter().enumerate() {
+        let t = l.trim_start();
+        let t = t.strip_prefix("pub ").or_else(|| t.strip_prefix("pub(crate) ")).unwrap_or(t);
+        let t = t.strip_prefix("pub(super) ").unwrap_or(t);
+        let t = t.strip_prefix("const ").unwrap_or(t);
+        if !t.starts_with("fn ") {
+            continue;
+        }
+        // from the signature to the brace that closes the body
+        let (mut depth, mut opened) = (0i64, false);
+        for (j, m) in lines[i..].iter().enumerate() {
+            let m = without_literals(m);
+            if !opened && m.contains(';') && !m.contains('{') {
+                break; // a declaration without a body
+            }
+            for c in m.chars() {
+                match c {
+                    '{' => {
+                        depth += 1;
+                        opened = true;
+                    }
+                    '}' => depth -= 1,
+                    _ => {}
+                }
+            }
+            if opened && depth == 0 {
+                out.push((i + 1, j + 1));
+                break;
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_function_length_counter_counts() {
+    let code = "fn a() {\n    let s = \"{\";\n    if x { y }\n}\nfn b();\nfn c() { '}' }\n";
+    assert_eq!(functions(code), vec![(1, 4), (6, 1)]);
+}
+
+#[test]
+fn no_function_is_over_80_lines() {
+    let crates = LAYERS.iter().chain(&["ride-cli", "ride-py"]);
+    for krate in crates {
+        for (p, code) in sources(&root().join("crates").join(krate).join("src")) {
+            for (line, n) in functions(&code) {
+                assert!(n <= 80, "{}:{line}: a function of {n} lines", p.display());
+            }
         }
     }
 }

@@ -194,7 +194,7 @@ def test_evaluate_agrees_with_the_cli(tmp_path):
         (lambda: ride.Vehicle.load(QC).frf(np.array([1.0]), channels=["grip"]), "channel `grip`"),
         (lambda: ride.Vehicle.load(QC).with_params({"suspension.dampng": 1.0}), "dampng"),
         (lambda: ride.Vehicle.load(QC).with_params({"seat.mass": -1.0}), "seat.mass = -1"),
-        (lambda: ride.Vehicle.load(FV).random_road(road_class="Q"), "road class `Q`"),
+        (lambda: ride.Vehicle.load(FV).random_road(road_class="Q"), "class `Q`: expected one of A, B"),
         (lambda: ride.Vehicle.load(FV).predict("nowhere.csv"), "nowhere.csv"),
         (lambda: ride.iso2631.weighting("Wz", np.array([1.0])), "curve `Wz`"),
         (lambda: ride.decompose(0.0, 2.6, np.zeros(4)), "track = 0"),
