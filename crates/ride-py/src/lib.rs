@@ -468,11 +468,8 @@ fn iso2631_evaluate<'py>(
                     a.len()
                 ));
             }
-            let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
-            let tol = ride::timeseries::UNIFORM_RTOL * dt;
-            if dt.is_nan() || dt <= 0.0 || t.windows(2).any(|w| ((w[1] - w[0]) - dt).abs() > tol) {
-                return Err("t: expected uniformly sampled, increasing times".into());
-            }
+            let dt = ride::timeseries::sampling_interval(&t)
+                .map_err(|_| "t: expected uniformly sampled, increasing times".to_string())?;
             if 1.0 / dt < 200.0 {
                 return Err(format!(
                     "t: sampled at {} Hz: at least 200 Hz is needed for the weightings",

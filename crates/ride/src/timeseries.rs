@@ -53,19 +53,50 @@ pub fn read(path: &Path, names: &[String]) -> Result<TimeSeries> {
             cols[k].push(num(c, &names[k])?);
         }
     }
+    let dt = sampling_interval(&t).map_err(|e| match e {
+        Sampling::TooShort(n) => err(format!("{n} row(s): expected at least two samples")),
+        Sampling::NotIncreasing => err("time_s does not increase".into()),
+        Sampling::Uneven { index, step, dt } => err(format!(
+            "line {}: time_s steps by {step} s where the mean step is {dt} s: expected uniform sampling",
+            index + 2
+        )),
+    })?;
+    Ok(TimeSeries { fs_hz: 1.0 / dt, columns: names.iter().cloned().zip(cols).collect() })
+}
+
+/// Why times are not uniformly sampled ([`sampling_interval`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sampling {
+    /// Fewer than two samples (how many there are).
+    TooShort(usize),
+    /// The last time is not after the first.
+    NotIncreasing,
+    /// The step into sample `index` differs from the mean step by more than [`UNIFORM_RTOL`].
+    Uneven {
+        /// The sample's index.
+        index: usize,
+        /// Its step, s.
+        step: f64,
+        /// The mean step, s.
+        dt: f64,
+    },
+}
+
+/// The sampling interval (s) of increasing times `t` sampled uniformly to [`UNIFORM_RTOL`]: the
+/// one check of uniform sampling, for files and for arrays from Python alike.
+///
+/// # Errors
+/// The [`Sampling`] fault.
+pub fn sampling_interval(t: &[f64]) -> std::result::Result<f64, Sampling> {
     if t.len() < 2 {
-        return Err(err(format!("{} row(s): expected at least two samples", t.len())));
+        return Err(Sampling::TooShort(t.len()));
     }
     let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
     if dt.is_nan() || dt <= 0.0 {
-        return Err(err("time_s does not increase".into()));
+        return Err(Sampling::NotIncreasing);
     }
-    if let Some(k) = (1..t.len()).find(|&k| ((t[k] - t[k - 1]) - dt).abs() > UNIFORM_RTOL * dt) {
-        return Err(err(format!(
-            "line {}: time_s steps by {} s where the mean step is {dt} s: expected uniform sampling",
-            k + 2,
-            t[k] - t[k - 1]
-        )));
+    match (1..t.len()).find(|&k| ((t[k] - t[k - 1]) - dt).abs() > UNIFORM_RTOL * dt) {
+        Some(index) => Err(Sampling::Uneven { index, step: t[index] - t[index - 1], dt }),
+        None => Ok(dt),
     }
-    Ok(TimeSeries { fs_hz: 1.0 / dt, columns: names.iter().cloned().zip(cols).collect() })
 }
