@@ -102,15 +102,25 @@ impl Integrator for ExactHold {
     }
 
     fn step(&self, x: &[f64], u: &[f64], un: &[f64], next: &mut [f64]) -> Result<()> {
-        let ns = x.len();
-        for (i, n) in next.iter_mut().enumerate() {
-            *n = (0..ns).map(|j| self.phi[(i, j)] * x[j]).sum::<f64>()
-                + (0..u.len())
-                    .map(|w| self.p[(i, w)] * u[w] + self.q[(i, w)] * (un[w] - u[w]))
+        // row by row over the row-major data: the same sums in the same order as indexing
+        // (i, j), without a bounds check per entry
+        let (ns, nu) = (x.len(), u.len());
+        let rows = self.phi.data().chunks_exact(ns).zip(self.p.data().chunks_exact(nu));
+        for ((n, (phi, p)), q) in next.iter_mut().zip(rows).zip(self.q.data().chunks_exact(nu)) {
+            *n = dot(phi, x)
+                + p.iter()
+                    .zip(q)
+                    .zip(u.iter().zip(un))
+                    .map(|((p, q), (u, un))| p * u + q * (un - u))
                     .sum::<f64>();
         }
         Ok(())
     }
+}
+
+/// Σ a_j·b_j in index order.
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
 #[cfg(test)]

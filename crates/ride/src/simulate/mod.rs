@@ -217,10 +217,16 @@ pub fn stream(run: &Run<'_>, sink: &mut SampleSink<'_>) -> Result<()> {
         for ((d, a), b) in du.iter_mut().zip(&un).zip(&u) {
             *d = (a - b) / dt;
         }
-        // the state derivative at this sample, for accelerations
-        for (i, xd) in xdot.iter_mut().enumerate() {
-            *xd = (0..ns).map(|j| fo.a[(i, j)] * x[j]).sum::<f64>()
-                + (0..nu).map(|w| fo.b_u[(i, w)] * u[w] + fo.b_v[(i, w)] * du[w]).sum::<f64>();
+        // the state derivative at this sample, for accelerations (row by row, as indexing
+        // (i, j) would sum, without a bounds check per entry)
+        let inputs = fo.b_u.data().chunks_exact(nu).zip(fo.b_v.data().chunks_exact(nu));
+        for ((xd, a), (bu, bv)) in xdot.iter_mut().zip(fo.a.data().chunks_exact(ns)).zip(inputs) {
+            *xd = integrator::dot(a, &x)
+                + bu.iter()
+                    .zip(bv)
+                    .zip(u.iter().zip(&du))
+                    .map(|((bu, bv), (u, du))| bu * u + bv * du)
+                    .sum::<f64>();
         }
         for (c, v) in run.chans.iter().zip(values.iter_mut()) {
             *v = channel_value(c, &x, &xdot, &u, &du, nq);

@@ -1,0 +1,43 @@
+//! The time domain: the full vehicle over a synthetic class C profile (seeded, `ride_road`'s
+//! generator) for 10 s at dt = 1 ms, with the run summary accumulated as `ride simulate` does.
+//! Real time is 10 s: a run of t seconds is 10/t times faster than real time.
+#![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use ride::simulate::{Profile, SimSettings, Summary, prepare, stream};
+use ride::vehicle::VehicleDoc;
+use ride_road::spectrum::{Iso8608, RoadClass};
+use std::hint::black_box;
+use std::path::Path;
+
+fn bench(c: &mut Criterion) {
+    let fx = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
+    let v = VehicleDoc::read(&fx.join("vehicles/full-vehicle.toml")).expect("fixture");
+    let v = v.build().expect("valid");
+    // synthetic: ISO 8608 class C, 220 m at 5 cm, seeds 7 and 8 for the two tracks
+    let road = Iso8608::class(RoadClass::C);
+    let left = ride_road::profile::generate(&road, 220.0, 0.05, 7).expect("profile");
+    let right = ride_road::profile::generate(&road, 220.0, 0.05, 8).expect("profile");
+    let distance = (0..left.len()).map(|i| i as f64 * 0.05).collect();
+    let profile = Profile { distance, left, right };
+    let s = SimSettings { speed: 20.0, dt: 0.001, duration: Some(10.0) };
+    let mut g = c.benchmark_group("time domain");
+    g.sample_size(10);
+    g.bench_function("full vehicle, 10 s at 1 kHz, with the summary", |b| {
+        b.iter(|| {
+            let run = prepare(black_box(&v), &profile, &s).expect("prepare");
+            let mut sum = Summary::new(run.channels(), run.dt(), false).expect("summary");
+            stream(&run, &mut |t, _, c| {
+                sum.push(t, c);
+                Ok(())
+            })
+            .expect("run");
+            sum.finish(None).expect("finish")
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
