@@ -39,6 +39,7 @@ pub const FLAGS: &[(&str, &str, &str)] = &[
     ("*", "waviness", "--waviness"),
     ("*", "n_min", "--n-min"),
     ("*", "n_max", "--n-max"),
+    ("*", "spatial_band", "--n-min, --n-max"),
     ("*", "tracks", "--tracks"),
     ("*", "curve", "--curve"),
 ];

@@ -93,7 +93,8 @@ impl RoadSpec {
     ///
     /// # Errors
     /// [`Error::UnknownName`] for the class (`class`) or the tracks (`tracks`);
-    /// [`Error::InvalidSetting`] naming `gd_n0`, `waviness`, `n_min`, `n_max` or `speed`.
+    /// [`Error::InvalidSetting`] naming `gd_n0`, `waviness`, `n_min`, `n_max`, `spatial_band` or
+    /// `speed`.
     pub fn check(&self) -> Result<RoadSettings> {
         let gd = match self.gd_n0 {
             Some(g) => g,
@@ -106,16 +107,19 @@ impl RoadSpec {
         let road =
             Iso8608::new(gd, self.waviness, self.n_min, self.n_max).map_err(|e| match e {
                 RoadError::Invalid { name, value, expected } => {
-                    let key = ["gd_n0", "waviness", "n_min", "n_max"]
-                        .into_iter()
-                        .find(|k| *k == name)
-                        .unwrap_or("n_min");
-                    Error::setting(key, ride_solver::display_number(value), expected)
+                    let key =
+                        ["gd_n0", "waviness", "n_min", "n_max"].into_iter().find(|k| *k == name);
+                    match key {
+                        Some(key) => {
+                            Error::setting(key, ride_solver::display_number(value), expected)
+                        }
+                        None => RoadError::Invalid { name, value, expected }.into(),
+                    }
                 }
-                RoadError::Band(m) => Error::setting(
-                    "n_min",
-                    format!("{} (with n_max = {})", self.n_min, self.n_max),
-                    m,
+                RoadError::Band(_) => Error::setting(
+                    "spatial_band",
+                    format!("{}–{} cycles/m", self.n_min, self.n_max),
+                    "n_min below n_max",
                 ),
                 other => other.into(),
             })?;
@@ -152,6 +156,8 @@ mod tests {
             key(RoadSpec { waviness: f64::NAN, ..RoadSpec::new("C", 20.0) }),
             Some("waviness")
         );
+        let band = RoadSpec { n_min: 3.0, ..RoadSpec::new("C", 20.0) };
+        assert_eq!(key(band), Some("spatial_band"));
         let ok = RoadSpec::new("c", 20.0).check().unwrap();
         // class C's geometric mean, ISO 8608 Table 1: 256e-6 m³
         assert!((ok.road.gd_n0 - 256e-6).abs() < 1e-18, "{}", ok.road.gd_n0);
