@@ -298,3 +298,19 @@ fn no_function_is_over_80_lines() {
         }
     }
 }
+
+#[test]
+fn the_corner_damper_rule_has_one_owner() {
+    // where a corner damper sits (Maxwell with a finite top mount, Kelvin-Voigt otherwise, none
+    // without damping) is `ModelBuilder::corner_damper`'s: no builder adds a Maxwell element
+    // itself
+    for krate in LAYERS.iter().chain(&["ride-cli", "ride-py"]) {
+        for (p, code) in sources(&root().join("crates").join(krate).join("src")) {
+            if p.ends_with("ride-model/src/assembly.rs") {
+                continue;
+            }
+            let flat: String = code.split_whitespace().collect();
+            assert!(!flat.contains(".maxwell("), "{} adds a Maxwell element", p.display());
+        }
+    }
+}

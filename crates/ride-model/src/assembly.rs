@@ -184,6 +184,9 @@ pub struct AssembledElement {
     pub g: Vec<f64>,
     /// Deflection coefficients over the road inputs (m per m).
     pub gr: Vec<f64>,
+    /// The displacement of end `a` alone over the DOFs and the road inputs (where a Maxwell
+    /// element's damper is attached).
+    pub a: (Vec<f64>, Vec<f64>),
     /// The massless node between damper and spring of a Maxwell element in
     /// [`MaxwellForm::Explicit`] (its DOF index); `None` otherwise.
     pub node: Option<usize>,
@@ -198,7 +201,20 @@ impl AssembledElement {
     /// The deflection of the damper part, `a − node`, of an explicit Maxwell element (the
     /// whole deflection for any other element), m.
     pub fn damper_deflection(&self, x: &[f64], u: &[f64]) -> f64 {
-        self.deflection(x, u) - self.node.map_or(0.0, |r| x[r])
+        match self.node {
+            Some(r) => dot(&self.a.0, x) + dot(&self.a.1, u) - x[r],
+            None => self.deflection(x, u),
+        }
+    }
+
+    /// The deflection of the series spring, `node − b`, of an explicit Maxwell element (the
+    /// whole deflection for any other element), m.
+    pub fn spring_deflection(&self, x: &[f64], u: &[f64]) -> f64 {
+        match self.node {
+            // node − b = node − a + (a − b)
+            Some(r) => x[r] - (dot(&self.a.0, x) + dot(&self.a.1, u)) + self.deflection(x, u),
+            None => self.deflection(x, u),
+        }
     }
 }
 
@@ -434,6 +450,7 @@ impl ModelBuilder {
                 kind: e.kind,
                 g,
                 gr,
+                a: e.a.dense(n, nr),
                 node: at_node,
             });
         }

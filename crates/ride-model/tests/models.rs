@@ -557,3 +557,69 @@ fn the_modal_receptance_is_the_direct_one_on_table_4() {
         }
     }
 }
+
+/// K and C rebuilt from `System::elements` alone: Σ k·g·gᵀ over the springs (and the explicit
+/// Maxwell springs, on the node-to-b part), Σ c·g·gᵀ over the dampers (and the Maxwell dampers,
+/// on the a-to-node part). Equal to the assembled matrices, the elements carry everything a force
+/// law attached to one of them needs.
+fn rebuilt(sys: &System) -> (Matrix<f64>, Matrix<f64>) {
+    let n = sys.dofs().len();
+    let (mut k, mut c) = (Matrix::zeros(n, n), Matrix::zeros(n, n));
+    let add = |m: &mut Matrix<f64>, v: f64, g: &[f64]| {
+        for i in 0..n {
+            for j in 0..n {
+                m[(i, j)] += v * g[i] * g[j];
+            }
+        }
+    };
+    for e in sys.elements() {
+        let (mut node, mut damper) = (vec![0.0; n], e.g.clone());
+        if let Some(r) = e.node {
+            // damper: a − node; spring: node − b = node − a + (a − b)
+            node = e.g.iter().zip(&e.a.0).map(|(g, a)| g - a).collect();
+            node[r] += 1.0;
+            damper = e.a.0.clone();
+            damper[r] -= 1.0;
+        }
+        match e.kind {
+            ElementKind::Spring(s) => add(&mut k, s, &e.g),
+            ElementKind::Damper(d) => add(&mut c, d, &e.g),
+            ElementKind::Maxwell { c: d, k: s } => {
+                assert!(e.node.is_some(), "{}: an explicit Maxwell element has its node", e.name);
+                add(&mut c, d, &damper);
+                add(&mut k, s, &node);
+            }
+        }
+    }
+    (k, c)
+}
+
+#[test]
+fn the_elements_survive_assembly_with_their_deflections() {
+    let systems = [
+        QuarterCarParams::table2(2000.0).check().unwrap().assemble(MaxwellForm::Explicit).unwrap(),
+        FullVehicleParams::table4(0.2, 0.4)
+            .check()
+            .unwrap()
+            .assemble(MaxwellForm::Explicit)
+            .unwrap(),
+    ];
+    for sys in &systems {
+        let (k, c) = rebuilt(sys);
+        let scale = sys.stiffness().max_abs();
+        for i in 0..k.nrows() {
+            for j in 0..k.ncols() {
+                assert!((k[(i, j)] - sys.stiffness()[(i, j)]).abs() <= 1e-12 * scale, "K[{i},{j}]");
+                assert!((c[(i, j)] - sys.damping()[(i, j)]).abs() <= 1e-9, "C[{i},{j}]");
+            }
+        }
+        // a deflection evaluated from the states: the top mount's series spring sees node − body
+        let e = sys.elements().iter().find(|e| e.node.is_some()).unwrap();
+        let x: Vec<f64> = (0..sys.dofs().len()).map(|i| 0.01 * (i as f64 + 1.0)).collect();
+        let u = vec![0.0; sys.road_inputs().len()];
+        // damper and series spring deflections add up to the element's
+        let (d, sp) = (e.damper_deflection(&x, &u), e.spring_deflection(&x, &u));
+        assert!((d + sp - e.deflection(&x, &u)).abs() < 1e-15, "{d} + {sp}");
+        assert!(d.abs() > 1e-6 && sp.abs() > 1e-6, "both parts move: {d}, {sp}");
+    }
+}

@@ -103,7 +103,32 @@ pub struct Evaluator {
     pub stevens: Option<(StevensModel, Settings)>,
 }
 
+/// The grid `mean_dci` averages the predicted DCI over: 1–15 Hz in 0.25 Hz steps (57
+/// frequencies), heave input, at the pipeline's default velocity.
+pub const MEAN_DCI_GRID: (f64, f64, usize) = (1.0, 15.0, 57);
+
 impl Evaluator {
+    /// Road metrics on `road`, and `mean_dci` with `stevens` on [`MEAN_DCI_GRID`].
+    ///
+    /// # Errors
+    /// None for the fixed grid; the grid's check is kept as a guard.
+    pub fn new(road: RoadSettings, stevens: Option<StevensModel>) -> Result<Self> {
+        let (lo, hi, n) = MEAN_DCI_GRID;
+        let settings = || -> Result<Settings> {
+            Ok(Settings::new(crate::grid::FrequencyGrid::new(
+                lo,
+                hi,
+                n,
+                crate::grid::Spacing::Linear,
+            )?))
+        };
+        let stevens = match stevens {
+            Some(m) => Some((m, settings()?)),
+            None => None,
+        };
+        Ok(Self { road, stevens })
+    }
+
     /// Checks that every name is a metric this evaluator can compute for `v`.
     ///
     /// # Errors

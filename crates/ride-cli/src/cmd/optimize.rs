@@ -5,12 +5,10 @@ use super::road_args::RoadArgs;
 use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
-use ride::grid::{FrequencyGrid, Spacing};
 use ride::metrics::Metric;
 use ride::optimize::{
     Constraint, Evaluator, FreeKey, FrontPoint, Optimum, Problem, optimize, pareto,
 };
-use ride::pipeline::Settings;
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -87,14 +85,8 @@ fn problem(c: &Common, objective: Metric, road_points: usize) -> Result<Problem>
         .iter()
         .map(|s| Constraint::parse(s).map_err(|e| usage("--constraint", e)))
         .collect::<Result<_>>()?;
-    let stevens = match &c.stevens {
-        Some(p) => {
-            let grid = FrequencyGrid::new(1.0, 15.0, 57, Spacing::Linear)?;
-            Some((ride::perception::read_model(p)?, Settings::new(grid)))
-        }
-        None => None,
-    };
-    let evaluator = Evaluator { road: c.road.settings(road_points)?, stevens };
+    let stevens = c.stevens.as_deref().map(ride::perception::read_model).transpose()?;
+    let evaluator = Evaluator::new(c.road.settings(road_points)?, stevens)?;
     Ok(Problem { doc: c.model.doc()?, free, objective, constraints, evaluator })
 }
 

@@ -136,7 +136,7 @@ pub fn running_rms(x: &[f64], fs: f64, tau: f64, how: Integration) -> Result<Vec
 /// and the 6.3.3 flags.
 ///
 /// # Errors
-/// As [`weight_time_series`] and [`running_rms`]; an all-zero signal.
+/// As [`weight_time_series`](super::weight_time_series) and [`running_rms`]; an all-zero signal.
 pub fn evaluate(
     w: Weighting,
     samples: &[f64],
