@@ -56,7 +56,15 @@ pub fn with_flag(command: &str, e: anyhow::Error) -> anyhow::Error {
     if e.chain().any(|c| c.downcast_ref::<Usage>().is_some()) {
         return e;
     }
-    match e.downcast_ref::<ride::Error>().and_then(|l| flag_of(command, l)) {
+    // the perception layer's one setting error the CLI passes straight through
+    let window = e.chain().any(|c| {
+        matches!(
+            c.downcast_ref::<ride_psycho::PsychoError>(),
+            Some(ride_psycho::PsychoError::Window { .. })
+        )
+    });
+    let flag = if window { Some("--tau") } else { None };
+    match flag.or_else(|| e.downcast_ref::<ride::Error>().and_then(|l| flag_of(command, l))) {
         Some(flag) => Usage(format!("{flag}: {e:#}")).into(),
         None => e,
     }

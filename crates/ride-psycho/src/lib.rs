@@ -92,6 +92,20 @@ pub enum PsychoError {
         /// The highest fitted frequency, Hz.
         hi: f64,
     },
+    /// A running r.m.s. window τ·fs too long to hold ([`iso2631::MAX_WINDOW_SAMPLES`]).
+    #[error(
+        "tau = {tau_s} s at {fs_hz} Hz is a running r.m.s. window of {samples:e} samples: at most {max:e} (a shorter tau, or a record sampled less finely)"
+    )]
+    Window {
+        /// The integration time τ, s.
+        tau_s: f64,
+        /// The sampling rate, Hz.
+        fs_hz: f64,
+        /// τ·fs.
+        samples: f64,
+        /// The cap.
+        max: f64,
+    },
     /// A prediction was asked outside what the model covers.
     #[error("{0}")]
     OutOfRange(String),

@@ -468,8 +468,7 @@ fn iso2631_evaluate<'py>(
                     a.len()
                 ));
             }
-            let dt = ride::timeseries::sampling_interval(&t)
-                .map_err(|_| "t: expected uniformly sampled, increasing times".to_string())?;
+            let dt = ride::timeseries::sampling_interval(&t).map_err(|e| format!("t: {e}"))?;
             if 1.0 / dt < 200.0 {
                 return Err(format!(
                     "t: sampled at {} Hz: at least 200 Hz is needed for the weightings",

@@ -180,6 +180,13 @@ def test_evaluate_agrees_with_the_cli(tmp_path):
     assert e["flags"] == []
     with pytest.raises(ride.RideError, match="uniformly"):
         ride.iso2631.evaluate(np.array([0.0, 0.001, 0.003]), np.zeros(3))
+    # sizes are checked before anything is allocated: a window of 1e14 samples is an error, not
+    # an aborted interpreter; so are times in another unit than seconds
+    t = np.arange(2000) / 1000.0
+    with pytest.raises(ride.RideError, match="at most 1e8"):
+        ride.iso2631.evaluate(t, np.sin(t), tau=1e11)
+    with pytest.raises(ride.RideError, match="at most 1e6 Hz"):
+        ride.iso2631.evaluate(t * 1e-11, np.sin(t))
 
 
 @pytest.mark.parametrize(

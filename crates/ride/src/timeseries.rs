@@ -17,6 +17,10 @@ pub struct TimeSeries {
 /// step, which times printed to a few decimals meet and a dropped sample does not.
 pub const UNIFORM_RTOL: f64 = 1e-3;
 
+/// The highest sampling rate a record may have, Hz: vibration is measured at a few kHz at most,
+/// and a rate far above is a `time_s` in another unit than seconds.
+pub const MAX_RATE_HZ: f64 = 1e6;
+
 /// Reads the columns `names` and `time_s` of the CSV file at `path`.
 ///
 /// # Errors
@@ -56,6 +60,10 @@ pub fn read(path: &Path, names: &[String]) -> Result<TimeSeries> {
     let dt = sampling_interval(&t).map_err(|e| match e {
         Sampling::TooShort(n) => err(format!("{n} row(s): expected at least two samples")),
         Sampling::NotIncreasing => err("time_s does not increase".into()),
+        Sampling::TooFast(fs) => err(format!(
+            "time_s steps by {} s, a rate of {fs:e} Hz: expected at most {MAX_RATE_HZ:e} Hz (is time_s in seconds?)",
+            1.0 / fs
+        )),
         Sampling::Uneven { index, step, dt } => err(format!(
             "line {}: time_s steps by {step} s where the mean step is {dt} s: expected uniform sampling",
             index + 2
@@ -71,6 +79,8 @@ pub enum Sampling {
     TooShort(usize),
     /// The last time is not after the first.
     NotIncreasing,
+    /// A sampling rate (Hz) above [`MAX_RATE_HZ`]: times in another unit than seconds.
+    TooFast(f64),
     /// The step into sample `index` differs from the mean step by more than [`UNIFORM_RTOL`].
     Uneven {
         /// The sample's index.
@@ -80,6 +90,22 @@ pub enum Sampling {
         /// The mean step, s.
         dt: f64,
     },
+}
+
+impl std::fmt::Display for Sampling {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Sampling::TooShort(n) => write!(f, "{n} sample(s): expected at least two"),
+            Sampling::NotIncreasing => f.write_str("expected increasing times"),
+            Sampling::TooFast(fs) => {
+                write!(f, "a rate of {fs:e} Hz: expected at most {MAX_RATE_HZ:e} Hz (times in s)")
+            }
+            Sampling::Uneven { index, step, dt } => write!(
+                f,
+                "step {index} is {step} s where the mean step is {dt} s: expected uniformly sampled times"
+            ),
+        }
+    }
 }
 
 /// The sampling interval (s) of increasing times `t` sampled uniformly to [`UNIFORM_RTOL`]: the
@@ -94,6 +120,9 @@ pub fn sampling_interval(t: &[f64]) -> std::result::Result<f64, Sampling> {
     let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
     if dt.is_nan() || dt <= 0.0 {
         return Err(Sampling::NotIncreasing);
+    }
+    if 1.0 / dt > MAX_RATE_HZ {
+        return Err(Sampling::TooFast(1.0 / dt));
     }
     match (1..t.len()).find(|&k| ((t[k] - t[k - 1]) - dt).abs() > UNIFORM_RTOL * dt) {
         Some(index) => Err(Sampling::Uneven { index, step: t[index] - t[index - 1], dt }),

@@ -136,8 +136,9 @@ pub fn run(a: Args) -> Result<()> {
         if a.integration == "exponential" { Integration::Exponential } else { Integration::Linear };
     let mut out = vec![];
     for ((axis, column, w, k), (_, x)) in axes.iter().zip(&ts.columns) {
-        let e = evaluate(*w, x, ts.fs_hz, a.tau, how)
-            .map_err(|e| anyhow::anyhow!("{}: column `{column}`: {e}", a.file.display()))?;
+        let e = evaluate(*w, x, ts.fs_hz, a.tau, how).map_err(|e| {
+            anyhow::Error::new(e).context(format!("{}: column `{column}`", a.file.display()))
+        })?;
         out.push(Axis {
             axis: axis.clone(),
             column: column.clone(),

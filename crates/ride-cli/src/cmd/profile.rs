@@ -107,6 +107,9 @@ fn event(a: &Args, x: f64) -> f64 {
     }
 }
 
+/// The most points a profile may have.
+const MAX_POINTS: f64 = 1e7;
+
 /// Runs `ride profile`.
 pub fn run(a: Args) -> Result<()> {
     for (flag, v) in [
@@ -119,10 +122,20 @@ pub fn run(a: Args) -> Result<()> {
             return Err(usage(flag, format!("{v}: expected a finite value > 0 m")));
         }
     }
-    let n = (a.length / a.dx).round() as usize + 1;
-    if n > 10_000_000 {
-        return Err(usage("--length, --dx", format!("{n} points: at most 10000000")));
+    // counted in floating point before anything is sized by it: 1e20 / 1 would overflow
+    let count = (a.length / a.dx).round() + 1.0;
+    if !(2.0..=MAX_POINTS).contains(&count) {
+        return Err(usage(
+            "--length, --dx",
+            format!(
+                "{} / {} gives {} points: expected 2 to {MAX_POINTS:.0} (a length of at least one step)",
+                a.length,
+                a.dx,
+                if count < 1e9 { format!("{count}") } else { format!("{count:e}") }
+            ),
+        ));
     }
+    let n = count as usize;
     let distance: Vec<f64> = (0..n).map(|i| i as f64 * a.dx).collect();
     let (left, right) = if a.kind == "iso8608" {
         let road = Iso8608::class(RoadClass::parse(&a.class).map_err(|e| usage("--class", e))?);
@@ -133,6 +146,12 @@ pub fn run(a: Args) -> Result<()> {
         };
         let l = make(a.seed)?;
         let other = make(a.seed.wrapping_add(1))?;
+        if l.is_empty() || other.len() != l.len() {
+            return Err(usage(
+                "--length, --dx",
+                format!("{} m at {} m: too short for a random road", a.length, a.dx),
+            ));
+        }
         // right = ρ·left + √(1 − ρ²)·independent: cross-spectrum ρ·G, same PSD
         let rho = tracks.rho();
         let r: Vec<f64> =

@@ -103,8 +103,8 @@ pub fn running_rms(x: &[f64], fs: f64, tau: f64, how: Integration) -> Result<Vec
     }
     match how {
         Integration::Linear => {
-            let n = (tau * fs).round() as usize;
-            if n == 0 || n > x.len() {
+            let n = window_samples(tau, fs)?;
+            if n > x.len() {
                 return Err(PsychoError::Invalid(format!(
                     "the signal lasts {} s, shorter than the running r.m.s. window τ = {tau} s",
                     x.len() as f64 / fs
@@ -173,6 +173,24 @@ pub struct StreamingEvaluation {
     non_finite: bool,
 }
 
+/// The most samples a running r.m.s. window may hold: 1e8 (800 MB), 28 hours at 1 kHz.
+pub const MAX_WINDOW_SAMPLES: f64 = 1e8;
+
+/// The window τ·fs in samples (at least 1), checked in floating point against
+/// [`MAX_WINDOW_SAMPLES`] before anything is sized by it.
+fn window_samples(tau: f64, fs: f64) -> Result<usize> {
+    let samples = (tau * fs).round();
+    if samples > MAX_WINDOW_SAMPLES {
+        return Err(PsychoError::Window {
+            tau_s: tau,
+            fs_hz: fs,
+            samples,
+            max: MAX_WINDOW_SAMPLES,
+        });
+    }
+    Ok((samples as usize).max(1))
+}
+
 impl StreamingEvaluation {
     /// An empty evaluation of weighting `w` at `fs` Hz with running r.m.s. time `tau` s.
     ///
@@ -183,13 +201,14 @@ impl StreamingEvaluation {
             return Err(PsychoError::Invalid(format!("tau = {tau} s: expected > 0")));
         }
         let filter = WeightingFilter::new(w, fs)?;
-        let n_window = ((tau * fs).round() as usize).max(1);
+        let n_window = window_samples(tau, fs)?;
         Ok(Self {
             filter,
             fs,
             tau,
             how,
-            window: std::collections::VecDeque::with_capacity(n_window + 1),
+            // the window grows with the record: a long τ over a short record holds the record only
+            window: std::collections::VecDeque::with_capacity(n_window.min(1 << 16) + 1),
             n_window,
             window_sum: 0.0,
             exp_a: (-1.0 / (tau * fs)).exp(),

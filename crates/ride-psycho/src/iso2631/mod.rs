@@ -31,8 +31,8 @@ mod evaluation;
 
 use evaluation::check_series;
 pub use evaluation::{
-    Evaluation, Integration, ShockFlags, StreamingEvaluation, crest_factor, evaluate, running_rms,
-    vdv,
+    Evaluation, Integration, MAX_WINDOW_SAMPLES, ShockFlags, StreamingEvaluation, crest_factor,
+    evaluate, running_rms, vdv,
 };
 
 use crate::{PsychoError, Result};
