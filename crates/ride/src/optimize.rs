@@ -319,6 +319,28 @@ impl CostFunction for Stage<'_, '_> {
     }
 }
 
+/// A bound on the designs one [`optimize`] evaluates with `n_free` keys: the first sample, then
+/// three starts × three penalty stages × 150 Nelder–Mead iterations of up to n + 2 evaluations
+/// each. A front of [`pareto`] runs one optimisation per design. For the work cap: designs ×
+/// frequencies.
+pub fn max_evaluations(n_free: usize) -> usize {
+    sample_size(n_free) + 3 * 3 * 150 * (n_free + 2)
+}
+
+/// The size of [`sample`]`(n)`.
+fn sample_size(n: usize) -> usize {
+    match n {
+        1 => 64,
+        2 => 64,
+        3 => 64,
+        _ => 1usize.checked_shl(n as u32).unwrap_or(usize::MAX),
+    }
+}
+
+/// The most free keys of a problem: its first sample has 2^n designs above three keys, 4096 at
+/// twelve.
+pub const MAX_FREE_KEYS: usize = 12;
+
 /// A coarse sample of the unit box: 64 points for one key, 8 × 8 for two, 4³ for three, 2ⁿ above.
 fn sample(n: usize) -> Vec<Vec<f64>> {
     let per = match n {
@@ -416,9 +438,7 @@ fn optimize_from(p: &Problem, start: Option<Vec<f64>>) -> Result<Optimum> {
 /// Checks the free keys, and the metrics on the file's own design (a design inside the bounds
 /// may be one the model refuses: those are skipped during the search, not errors).
 fn check(p: &Problem) -> Result<()> {
-    if p.free.is_empty() {
-        return Err(Error::setting("free", "none", "at least one KEY=LO:HI"));
-    }
+    check_free(&p.free)?;
     for f in &p.free {
         if p.doc.number(&f.key).is_none() {
             return Err(Error::Override {
@@ -430,6 +450,35 @@ fn check(p: &Problem) -> Result<()> {
     let mut names = vec![p.objective];
     names.extend(p.constraints.iter().map(|c| c.metric));
     p.evaluator.check(&p.doc.build()?, &names)
+}
+
+/// Checks a problem's free keys: at least one, at most [`MAX_FREE_KEYS`], each key once.
+///
+/// # Errors
+/// [`Error::InvalidSetting`] (`free`) naming the count or the repeated key.
+pub fn check_free(free: &[FreeKey]) -> Result<()> {
+    if free.is_empty() {
+        return Err(Error::setting("free", "none", "at least one KEY=LO:HI"));
+    }
+    if free.len() > MAX_FREE_KEYS {
+        return Err(Error::setting(
+            "free",
+            format!("{} keys", free.len()),
+            format!(
+                "at most {MAX_FREE_KEYS} free keys: the first sample of the box has 2^n designs"
+            ),
+        ));
+    }
+    if let Some((i, f)) =
+        free.iter().enumerate().find(|(i, f)| free[..*i].iter().any(|g| g.key == f.key))
+    {
+        return Err(Error::setting(
+            "free",
+            &f.key,
+            format!("each key once (it is given again as free key {})", i + 1),
+        ));
+    }
+    Ok(())
 }
 
 /// The best feasible design seen, or the error that says how close the search came.

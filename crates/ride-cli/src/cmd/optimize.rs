@@ -134,6 +134,9 @@ impl Report for OptimizeReport {
 pub fn run(a: Args) -> Result<()> {
     let objective: Metric = a.objective.parse()?;
     let p = problem(&a.common, objective, a.points)?;
+    ride::optimize::check_free(&p.free)?;
+    let designs = ride::optimize::max_evaluations(p.free.len());
+    crate::cli::check_work("optimize (designs at most)", designs, a.points)?;
     let o: Optimum = optimize(&p)?;
     for s in o.skipped.iter().take(5) {
         eprintln!("warning: skipped the design {s}");
@@ -219,6 +222,9 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
     })?;
     let (oa, ob): (Metric, Metric) = (oa.parse()?, ob.parse()?);
     let p = problem(&a.common, oa, a.points)?;
+    ride::optimize::check_free(&p.free)?;
+    let designs = ride::optimize::max_evaluations(p.free.len()).saturating_mul(a.designs);
+    crate::cli::check_work("pareto (designs at most)", designs, a.points)?;
     let (front, evaluations) = pareto(&p, oa, ob, a.designs)?;
     let mut units: crate::output::Units =
         p.free.iter().map(|f| (f.key.clone(), crate::output::KEY_UNIT.into())).collect();
