@@ -327,14 +327,19 @@ pub fn max_evaluations(n_free: usize) -> usize {
     sample_size(n_free) + 3 * 3 * 150 * (n_free + 2)
 }
 
-/// The size of [`sample`]`(n)`.
-fn sample_size(n: usize) -> usize {
+/// Points per key of [`sample`]`(n)`: 64 for one key, 8 × 8 for two, 4³ for three, 2ⁿ above.
+fn per_key(n: usize) -> usize {
     match n {
         1 => 64,
-        2 => 64,
-        3 => 64,
-        _ => 1usize.checked_shl(n as u32).unwrap_or(usize::MAX),
+        2 => 8,
+        3 => 4,
+        _ => 2,
     }
+}
+
+/// The size of [`sample`]`(n)`, per_key(n)ⁿ (saturating).
+fn sample_size(n: usize) -> usize {
+    u32::try_from(n).ok().and_then(|e| per_key(n).checked_pow(e)).unwrap_or(usize::MAX)
 }
 
 /// The most free keys of a problem: its first sample has 2^n designs above three keys, 4096 at
@@ -343,12 +348,7 @@ pub const MAX_FREE_KEYS: usize = 12;
 
 /// A coarse sample of the unit box: 64 points for one key, 8 × 8 for two, 4³ for three, 2ⁿ above.
 fn sample(n: usize) -> Vec<Vec<f64>> {
-    let per = match n {
-        1 => 64,
-        2 => 8,
-        3 => 4,
-        _ => 2,
-    };
+    let per = per_key(n);
     let mut pts: Vec<Vec<f64>> = vec![vec![]];
     for _ in 0..n {
         pts = pts
@@ -608,4 +608,14 @@ pub fn non_dominated(mut pts: Vec<FrontPoint>) -> Vec<FrontPoint> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_sample_size_is_the_samples() {
+        for n in 1..=6 {
+            assert_eq!(super::sample_size(n), super::sample(n).len(), "{n} keys");
+        }
+    }
 }
