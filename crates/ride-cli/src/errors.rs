@@ -42,11 +42,16 @@ pub const FLAGS: &[(&str, &str, &str)] = &[
     ("*", "spatial_band", "--n-min, --n-max"),
     ("*", "tracks", "--tracks"),
     ("*", "curve", "--curve"),
+    ("*", "tau", "--tau"),
 ];
 
 /// The flag an error of the library is about, while `command` runs.
 pub fn flag_of(command: &str, e: &ride::Error) -> Option<&'static str> {
-    let key = e.setting_key()?;
+    flag_of_key(command, e.setting_key()?)
+}
+
+/// The flag of the library key `key`, while `command` runs.
+fn flag_of_key(command: &str, key: &str) -> Option<&'static str> {
     FLAGS.iter().find(|(c, k, _)| (*c == "*" || *c == command) && *k == key).map(|r| r.2)
 }
 
@@ -56,15 +61,14 @@ pub fn with_flag(command: &str, e: anyhow::Error) -> anyhow::Error {
     if e.chain().any(|c| c.downcast_ref::<Usage>().is_some()) {
         return e;
     }
-    // the perception layer's one setting error the CLI passes straight through
-    let window = e.chain().any(|c| {
-        matches!(
-            c.downcast_ref::<ride_psycho::PsychoError>(),
-            Some(ride_psycho::PsychoError::Window { .. })
-        )
-    });
-    let flag = if window { Some("--tau") } else { None };
-    match flag.or_else(|| e.downcast_ref::<ride::Error>().and_then(|l| flag_of(command, l))) {
+    // a library error, or a perception-layer one the CLI passes straight through (with context)
+    let flag = match e.downcast_ref::<ride::Error>() {
+        Some(l) => flag_of(command, l),
+        None => e
+            .downcast_ref::<ride_psycho::PsychoError>()
+            .and_then(|p| flag_of_key(command, p.setting_key()?)),
+    };
+    match flag {
         Some(flag) => Usage(format!("{flag}: {e:#}")).into(),
         None => e,
     }

@@ -114,5 +114,18 @@ pub enum PsychoError {
     Invalid(String),
 }
 
+impl PsychoError {
+    /// The setting an error is about, in the toolkit's vocabulary (`tau`, `curve`, `motion`),
+    /// where it is about one the caller gave directly; `None` for an error about a file's rows
+    /// or a prediction.
+    pub fn setting_key(&self) -> Option<&'static str> {
+        match self {
+            Self::Window { .. } => Some("tau"),
+            Self::UnknownName { kind, .. } => Some(kind),
+            _ => None,
+        }
+    }
+}
+
 /// Result type of this crate.
 pub type Result<T> = std::result::Result<T, PsychoError>;

@@ -192,8 +192,8 @@ impl Error {
             Self::UnknownName { kind, .. } => Some(kind),
             Self::Override { .. } => Some("override"),
             Self::TooMuchWork { .. } => Some("work"),
-            Self::Road(ride_road::RoadError::UnknownName { kind, .. })
-            | Self::Psycho(ride_psycho::PsychoError::UnknownName { kind, .. }) => Some(kind),
+            Self::Road(ride_road::RoadError::UnknownName { kind, .. }) => Some(kind),
+            Self::Psycho(p) => p.setting_key(),
             _ => None,
         }
     }
