@@ -93,11 +93,8 @@ pub fn units(pairs: &[(&str, &str)]) -> Units {
     pairs.iter().map(|(k, u)| (k.to_string(), u.to_string())).collect()
 }
 
-/// The unit of a discomfort index.
-pub const DCI_SCALE: &str = ride::metrics::DCI_SCALE;
-
 /// The unit of a vehicle-file key.
-pub const KEY_UNIT: &str = "SI, the vehicle file's unit (docs/model.md)";
+pub const KEY_UNIT: &str = ride::study::KEY_UNIT;
 
 /// A command's result.
 pub trait Report: Serialize {

@@ -167,7 +167,7 @@ impl Settings {
 }
 
 /// One predicted point.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Point {
     /// Frequency, Hz.
     pub freq_hz: f64,
@@ -183,7 +183,7 @@ pub struct Point {
 }
 
 /// The prediction for one input pattern (or one part of a decomposed input).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Curve {
     /// `heave`, `pitch` or `roll`.
     pub input: Motion,

@@ -151,7 +151,7 @@ fn frequency_outside_the_fit_needs_extrapolate() {
 #[test]
 fn study_runs_variants_and_rejects_unknown_keys() {
     let st = Study::read(&fixtures().join("studies/seat-variants.toml")).unwrap();
-    let r = st.run(&|| {}).unwrap();
+    let r = st.run(ride::study::Shard::WHOLE, &|| {}).unwrap().variants;
     assert_eq!(r.len(), 3);
     assert!(r[0].better_than_baseline_hz.is_empty(), "the baseline never beats itself");
     // softening the seat lowers the DCI above the seat resonance (paper: after ~6 Hz)

@@ -20,6 +20,7 @@ pub mod simulate;
 pub mod statics;
 pub mod study;
 mod study_plot;
+mod study_samples;
 pub mod sweep;
 
 use crate::cli::{Cli, Command};

@@ -57,7 +57,7 @@ pub use vocabulary::*;
 use crate::stats::t_quantile;
 use crate::{PsychoError, Result};
 use ride_solver::{Matrix, least_squares};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;
 

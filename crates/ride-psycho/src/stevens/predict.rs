@@ -3,7 +3,7 @@
 use super::*;
 
 /// Flags of a prediction. Each says why the value needs care; none changes it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct Flags {
     /// The raw DCI is below 1, the bottom of Table 5's scale.
     pub below_scale: bool,
@@ -36,7 +36,7 @@ impl Flags {
 }
 
 /// A predicted discomfort index.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Prediction {
     /// p(f)·a^χ(f).
     pub raw: f64,

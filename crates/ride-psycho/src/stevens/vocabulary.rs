@@ -4,7 +4,7 @@
 use super::*;
 
 /// The input pattern a rating belongs to (docs/model.md reading R11).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Motion {
     /// All wheels in phase.
