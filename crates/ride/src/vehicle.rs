@@ -46,6 +46,15 @@ impl Override {
     }
 }
 
+/// A TOML integer or float as f64.
+fn as_number(v: &toml::Value) -> Option<f64> {
+    match v {
+        toml::Value::Float(f) => Some(*f),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
 fn parse_value(s: &str) -> Option<toml::Value> {
     let t: toml::Table = toml::from_str(&format!("v = {s}"))
         .ok()
@@ -401,18 +410,25 @@ impl VehicleDoc {
         &self.path
     }
 
-    /// The numeric value at a dotted key path, if there is one.
-    pub fn number(&self, key: &str) -> Option<f64> {
+    /// The value at a dotted key path, if there is one.
+    fn value(&self, key: &str) -> Option<&toml::Value> {
         let mut t = &self.table;
         let parts: Vec<&str> = key.split('.').collect();
         for p in &parts[..parts.len() - 1] {
             t = t.get(*p)?.as_table()?;
         }
-        match t.get(parts[parts.len() - 1])? {
-            toml::Value::Float(f) => Some(*f),
-            toml::Value::Integer(i) => Some(*i as f64),
-            _ => None,
-        }
+        t.get(parts[parts.len() - 1])
+    }
+
+    /// The numeric value at a dotted key path, if there is one.
+    pub fn number(&self, key: &str) -> Option<f64> {
+        as_number(self.value(key)?)
+    }
+
+    /// The numbers of the array at a dotted key path (a table's points, such as
+    /// `front.damper.force`), if there is one and every element is a number.
+    pub fn number_list(&self, key: &str) -> Option<Vec<f64>> {
+        self.value(key)?.as_array()?.iter().map(as_number).collect()
     }
 
     /// Every numeric value of the file, by dotted key path, in key order (`kind` and `meta`

@@ -209,3 +209,35 @@ fn time_domain_metrics_of_a_sample_equal_its_own_simulation() {
     let e = Study::read(&p).unwrap_err().to_string();
     assert!(e.contains("`seat_accel.aw` is not a number") && e.contains("seat_accel,"), "{e}");
 }
+
+#[test]
+fn a_damper_curve_is_toleranced_by_one_factor_on_its_forces() {
+    let dir = std::env::temp_dir().join(format!("ride-mc-{}-curve", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = fixtures();
+    let text = format!(
+        "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\nf_min = 2.0\nf_max = 8.0\npoints = 4\n\
+         [study.monte_carlo]\nsamples = 4\nseed = 9\n\
+         [[study.tolerance]]\nkey = \"suspension.damper.force\"\ndistribution = \"uniform\"\nrange = 0.15\n",
+        f.join("vehicles/quarter-car-nonlinear.toml").display(),
+        f.join("stevens/synthetic-params.csv").display(),
+    );
+    let p = dir.join("curve.toml");
+    std::fs::write(&p, &text).unwrap();
+    let st = Study::read(&p).unwrap();
+    let t = &st.monte_carlo.as_ref().unwrap().tolerances[0];
+    assert_eq!(t.nominal, 1.0);
+    assert_eq!(t.points, st.vehicle.number_list("suspension.damper.force"));
+    let o = t.set(1.1);
+    let want: Vec<toml::Value> =
+        t.points.as_ref().unwrap().iter().map(|x| toml::Value::Float(x * 1.1)).collect();
+    assert_eq!(o.value, toml::Value::Array(want));
+    let out = run(&st, Shard::WHOLE);
+    assert!(out.samples.iter().all(|s| (0.85..=1.15).contains(&s.values[0])));
+    // the damper's secant, and so the DCI, moves with the factor
+    let dci: Vec<f64> = out.samples.iter().map(|s| s.metrics["mean_dci"]).collect();
+    assert!(dci.windows(2).any(|w| w[0] != w[1]));
+    std::fs::write(&p, text.replace("range = 0.15", "range = 100.0\nrelative = false")).unwrap();
+    let e = Study::read(&p).unwrap_err().to_string();
+    assert!(e.contains("scaled by one factor"), "{e}");
+}

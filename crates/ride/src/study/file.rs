@@ -158,23 +158,47 @@ pub(super) fn monte_carlo_plan(
         if h.tolerance[..i].iter().any(|u| u.key == t.key) {
             return Err(study_err(path, format!("{at}: the key is toleranced twice")));
         }
-        let set = base.iter().rev().find(|o| o.key == t.key).and_then(|o| match o.value {
-            toml::Value::Float(v) => Some(v),
-            toml::Value::Integer(v) => Some(v as f64),
-            _ => None,
-        });
-        let nominal = set.or_else(|| vehicle.number(&t.key)).ok_or_else(|| {
-            study_err(path, format!("{at}: {} holds no number there", vehicle.path().display()))
-        })?;
         let d: Distribution = t
             .distribution
             .parse()
             .map_err(|e| study_err(path, format!("{at}: distribution {e}")))?;
-        let tol = Tolerance::new(&t.key, nominal, d, t.sd, t.range, t.relative)
-            .map_err(|e| study_err(path, format!("{at}: {e}")))?;
+        let tol =
+            tolerance(t, d, vehicle, base).map_err(|e| study_err(path, format!("{at}: {e}")))?;
         tolerances.push(tol);
     }
     Ok(Some(MonteCarlo { samples: spec.samples, seed: spec.seed, tolerances }))
+}
+
+/// One tolerance, its nominal value the baseline's: a number, or a table's points scaled by
+/// one factor.
+fn tolerance(
+    t: &ToleranceSpec,
+    d: Distribution,
+    vehicle: &VehicleDoc,
+    base: &[Override],
+) -> std::result::Result<Tolerance, String> {
+    let set = base.iter().rev().find(|o| o.key == t.key).map(|o| &o.value);
+    let number = match set {
+        Some(toml::Value::Float(v)) => Some(*v),
+        Some(toml::Value::Integer(v)) => Some(*v as f64),
+        _ => vehicle.number(&t.key),
+    };
+    if let Some(nominal) = number {
+        return Tolerance::new(&t.key, nominal, d, t.sd, t.range, t.relative);
+    }
+    let Some(points) = vehicle.number_list(&t.key) else {
+        return Err(format!(
+            "{} holds no number (or table of numbers) there",
+            vehicle.path().display()
+        ));
+    };
+    if !t.relative {
+        return Err(
+            "a table's points are scaled by one factor: give a relative tolerance (relative = true)"
+                .into(),
+        );
+    }
+    Tolerance::scaling(&t.key, points, d, t.sd, t.range)
 }
 
 /// Reads and deserialises a study file, naming the key of any error.

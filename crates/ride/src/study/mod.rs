@@ -302,7 +302,7 @@ impl Study {
         let mut o = self.variants[0].1.clone();
         for (t, v) in mc.tolerances.iter().zip(&values) {
             o.retain(|x| x.key != t.key);
-            o.push(Override::number(&t.key, *v));
+            o.push(t.set(*v));
         }
         let (curve, mut metrics) = self.evaluate(&o).map_err(|e| {
             let vals: Vec<String> = o.iter().map(|x| format!("{}={}", x.key, x.value)).collect();

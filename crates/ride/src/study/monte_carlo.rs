@@ -54,6 +54,10 @@ pub struct Tolerance {
     /// The absolute spread in the key's unit: the standard deviation (normal, lognormal) or the
     /// half-width (uniform).
     pub spread: f64,
+    /// For a key holding a table's points (`front.damper.force`): their nominal values, each
+    /// multiplied by the sampled value, a factor of nominal 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<Vec<f64>>,
 }
 
 impl Tolerance {
@@ -95,7 +99,34 @@ impl Tolerance {
             ));
         }
         let spread = if relative { value * nominal.abs() } else { value };
-        Ok(Self { key: key.into(), nominal, distribution, spread })
+        Ok(Self { key: key.into(), nominal, distribution, spread, points: None })
+    }
+
+    /// A tolerance of a key holding a table's points (`front.damper.force`): one factor of
+    /// nominal 1, drawn as [`Tolerance::new`] draws a relative tolerance, scales every point.
+    ///
+    /// # Errors
+    /// As [`Tolerance::new`].
+    pub fn scaling(
+        key: &str,
+        points: Vec<f64>,
+        distribution: Distribution,
+        sd: Option<f64>,
+        range: Option<f64>,
+    ) -> Result<Self, String> {
+        let t = Self::new(key, 1.0, distribution, sd, range, true)?;
+        Ok(Self { points: Some(points), ..t })
+    }
+
+    /// The override that sets sample value `v` of this key.
+    pub fn set(&self, v: f64) -> crate::vehicle::Override {
+        match &self.points {
+            Some(p) => crate::vehicle::Override::numbers(
+                &self.key,
+                &p.iter().map(|x| x * v).collect::<Vec<_>>(),
+            ),
+            None => crate::vehicle::Override::number(&self.key, v),
+        }
     }
 
     /// The value for the uniforms `u1` in (0, 1] and `u2` in [0, 1).
