@@ -12,8 +12,10 @@ use ride::vehicle::{Override, Vehicle as Model, VehicleDoc};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
+mod chunks;
 mod iso2631;
 mod profile;
+mod study;
 
 create_exception!(
     ride,
@@ -302,20 +304,16 @@ impl Vehicle {
         };
         let (sim, summary) = py.allow_threads(|| {
             guard(|| {
-                let model = stevens_model(stevens.as_deref(), stevens_csv.as_deref())?;
-                if let Some(m) = &model {
-                    ride::random_road::check_rates_seat(m).map_err(|e| e.to_string())?;
-                }
-                let p = match (profile, columns) {
-                    (Some(path), None) => ride::simulate::Profile::read(&path),
-                    (None, Some((d, l, r))) => ride::simulate::Profile::from_columns(d, l, r),
-                    _ => return Err("profile: expected a path or the profile's columns".into()),
-                }
-                .map_err(|e| e.to_string())?;
-                let s = ride::simulate::SimSettings {
-                    linear_tyre,
-                    ..ride::simulate::SimSettings::new(speed, dt, duration)
-                };
+                let (p, s, model) = sim_inputs(
+                    profile,
+                    columns,
+                    stevens.as_deref(),
+                    stevens_csv.as_deref(),
+                    ride::simulate::SimSettings {
+                        linear_tyre,
+                        ..ride::simulate::SimSettings::new(speed, dt, duration)
+                    },
+                )?;
                 let sim =
                     ride::simulate::simulate(&self.model, &p, &s).map_err(|e| e.to_string())?;
                 let summary = summarise(&sim, model.as_ref())?;
@@ -335,9 +333,73 @@ impl Vehicle {
         Ok(d)
     }
 
+    /// The time domain as `simulate`, streamed: an iterator of chunks of at most `chunk`
+    /// samples each (a dict of arrays), computed ahead by one worker thread, so that a run of
+    /// any length stays in constant memory; its summary is read after the last chunk.
+    #[pyo3(signature = (chunk, profile = None, speed = 20.0, dt = 0.001, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None))]
+    #[allow(clippy::too_many_arguments)] // Python keyword arguments, each documented
+    fn simulate_chunks<'py>(
+        &self,
+        py: Python<'py>,
+        chunk: usize,
+        profile: Option<PathBuf>,
+        speed: f64,
+        dt: f64,
+        duration: Option<f64>,
+        stevens: Option<PathBuf>,
+        linear_tyre: bool,
+        columns: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)>,
+        stevens_csv: Option<String>,
+    ) -> PyResult<chunks::SimChunks> {
+        let columns = match columns {
+            Some((d, l, r)) => {
+                Some((floats("distance_m", &d)?, floats("left_m", &l)?, floats("right_m", &r)?))
+            }
+            None => None,
+        };
+        let settings = ride::simulate::SimSettings {
+            linear_tyre,
+            ..ride::simulate::SimSettings::new(speed, dt, duration)
+        };
+        let (p, s, model) = py.allow_threads(|| {
+            guard(|| {
+                sim_inputs(profile, columns, stevens.as_deref(), stevens_csv.as_deref(), settings)
+            })
+        })?;
+        chunks::SimChunks::start(py, self.model.clone(), p, s, model, chunk)
+    }
+
     fn __repr__(&self) -> String {
         format!("Vehicle.load({:?})  # {}", self.doc.path(), self.kind())
     }
+}
+
+/// A simulation's road profile (a path or the profile's columns), its settings and its Stevens
+/// model, checked.
+type SimInputs = (
+    ride::simulate::Profile,
+    ride::simulate::SimSettings,
+    Option<ride_psycho::stevens::StevensModel>,
+);
+
+fn sim_inputs(
+    profile: Option<PathBuf>,
+    columns: Option<(Vec<f64>, Vec<f64>, Vec<f64>)>,
+    stevens: Option<&std::path::Path>,
+    stevens_csv: Option<&str>,
+    settings: ride::simulate::SimSettings,
+) -> Result<SimInputs, String> {
+    let model = stevens_model(stevens, stevens_csv)?;
+    if let Some(m) = &model {
+        ride::random_road::check_rates_seat(m).map_err(|e| e.to_string())?;
+    }
+    let p = match (profile, columns) {
+        (Some(path), None) => ride::simulate::Profile::read(&path),
+        (None, Some((d, l, r))) => ride::simulate::Profile::from_columns(d, l, r),
+        _ => return Err("profile: expected a path or the profile's columns".into()),
+    }
+    .map_err(|e| e.to_string())?;
+    Ok((p, settings, model))
 }
 
 /// The summary of a kept simulation as JSON text, from the library's accumulator: the same
@@ -536,6 +598,7 @@ fn _ride(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit_stevens, m)?)?;
     iso2631::register(m)?;
     profile::register(m)?;
+    study::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(decompose, m)?)?;
     m.add("RideError", m.py().get_type::<RideError>())?;

@@ -20,13 +20,17 @@ from ._ride import RideError, __version__, decompose, fit_stevens
 from ._vehicle import Vehicle
 from . import examples, iso2631, profile
 from .profile import Profile
-from .results import FrequencyResponse, RoadResult
+from .results import FrequencyResponse, RoadResult, SimulationChunks, to_frame
+from .study import Study, StudyResult
 
 __all__ = [
     "FrequencyResponse",
     "Profile",
     "RideError",
     "RoadResult",
+    "SimulationChunks",
+    "Study",
+    "StudyResult",
     "Vehicle",
     "__version__",
     "decompose",
@@ -34,4 +38,5 @@ __all__ = [
     "fit_stevens",
     "iso2631",
     "profile",
+    "to_frame",
 ]

@@ -8,13 +8,13 @@ import io
 import math
 import os
 from collections.abc import Mapping, Sequence
-from typing import Any, Optional, Union
+from typing import Any, Optional, Union, overload
 
 import numpy as np
 
 from . import _ride
 from .profile import Profile
-from .results import FrequencyResponse, RoadResult, _Columns
+from .results import FrequencyResponse, RoadResult, SimulationChunks, _Columns
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -187,6 +187,31 @@ class Vehicle:
         d = self._native.random_road(road_class, speed, tracks, f_min, f_max, points)
         return RoadResult._from_native(dict(d), self.kind)
 
+    @overload
+    def simulate(
+        self,
+        profile: Any,
+        speed: float,
+        dt: float = ...,
+        duration: Optional[float] = ...,
+        stevens: Any = ...,
+        linear_tyre: bool = ...,
+        chunk: None = ...,
+    ) -> dict[str, Any]: ...
+
+    @overload
+    def simulate(
+        self,
+        profile: Any,
+        speed: float,
+        dt: float = ...,
+        duration: Optional[float] = ...,
+        stevens: Any = ...,
+        linear_tyre: bool = ...,
+        *,
+        chunk: int,
+    ) -> SimulationChunks: ...
+
     def simulate(
         self,
         profile: Any,
@@ -195,25 +220,33 @@ class Vehicle:
         duration: Optional[float] = None,
         stevens: Any = None,
         linear_tyre: bool = False,
-    ) -> dict[str, Any]:
+        chunk: Optional[int] = None,
+    ) -> Union[dict[str, Any], SimulationChunks]:
         """The time domain: the vehicle driven at `speed` (m/s) over `profile` (a CSV path, a
         `ride.profile.Profile`, or a DataFrame or mapping with distance_m and left_m, right_m
         or elevation_m), every `dt` s for `duration` s (default: until the rear axle leaves
         the profile). A dict of arrays (time_s, every DOF and channel) and the run's `summary`,
         the keys and values of `ride simulate --format json`, with the band DCI when `stevens`
-        is given. The tyre leaves the road unless `linear_tyre`."""
+        is given. The tyre leaves the road unless `linear_tyre`.
+
+        With `chunk=N` it returns an iterator of dicts of at most N samples each instead, in
+        constant memory whatever the run's length; its `summary` is there once the last chunk
+        has been read."""
         path, text = _stevens(stevens)
-        return dict(
-            self._native.simulate(
-                speed=speed,
-                dt=dt,
-                duration=duration,
-                stevens=path,
-                linear_tyre=linear_tyre,
-                stevens_csv=text,
-                **_profile(profile),
-            )
+        kwargs = dict(
+            speed=speed,
+            dt=dt,
+            duration=duration,
+            stevens=path,
+            linear_tyre=linear_tyre,
+            stevens_csv=text,
+            **_profile(profile),
         )
+        if chunk is not None:
+            if isinstance(chunk, bool) or not isinstance(chunk, int):
+                raise TypeError(f"chunk: expected an int (samples per chunk), got {_type_name(chunk)}")
+            return SimulationChunks(self._native.simulate_chunks(chunk, **kwargs))
+        return dict(self._native.simulate(**kwargs))
 
     def __repr__(self) -> str:
         return repr(self._native)

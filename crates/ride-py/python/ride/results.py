@@ -5,12 +5,13 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+import json
+from typing import Any, Optional
 
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["FrequencyResponse", "RoadResult"]
+__all__ = ["FrequencyResponse", "RoadResult", "SimulationChunks", "to_frame"]
 
 
 class _Columns(dict):  # type: ignore[type-arg]
@@ -120,3 +121,57 @@ class RoadResult(Mapping[str, Any]):
         import pandas as pd
 
         return pd.DataFrame(self.psd, index=pd.Index(self.freq_hz, name="freq_hz"))
+
+
+class SimulationChunks(Iterator[dict[str, "npt.NDArray[np.float64]"]]):
+    """A streamed simulation (`Vehicle.simulate(..., chunk=N)`): each item is a dict of arrays
+    (time_s, every DOF and channel) of at most N samples, computed one chunk ahead by a worker
+    thread; `summary` is the run's summary once the last chunk has been read (`None` before).
+    `to_pandas()` on a chunk's dict is `ride.to_frame(chunk)`."""
+
+    def __init__(self, native: Any) -> None:
+        self._native = native
+
+    def __iter__(self) -> SimulationChunks:
+        return self
+
+    def __next__(self) -> dict[str, npt.NDArray[np.float64]]:
+        return dict(next(self._native))
+
+    @property
+    def names(self) -> list[str]:
+        """The arrays of every chunk: time_s, every DOF, every channel."""
+        n: list[str] = self._native.names
+        return n
+
+    @property
+    def summary(self) -> Optional[dict[str, Any]]:
+        """The run's summary (the keys of `ride simulate --format json`), after the last
+        chunk."""
+        text = self._native.summary
+        if text is None:
+            return None
+        out: dict[str, Any] = json.loads(text)
+        return out
+
+
+def to_frame(result: Any) -> Any:
+    """Any result of `ride` as a pandas DataFrame (pandas needed): a `FrequencyResponse`,
+    `RoadResult`, `Profile` or `StudyResult` (their `to_pandas()`), the dict of
+    `Vehicle.simulate` or one of its chunks (the arrays, indexed by time_s; the summary left
+    out), or the list of dicts of `Vehicle.modes()`."""
+    import pandas as pd
+
+    if hasattr(result, "to_pandas"):
+        return result.to_pandas()
+    if isinstance(result, Mapping) and "time_s" in result:
+        cols = {k: v for k, v in result.items() if k not in ("time_s", "summary")}
+        return pd.DataFrame(cols, index=pd.Index(result["time_s"], name="time_s"))
+    if isinstance(result, list) and all(isinstance(r, Mapping) for r in result):
+        return pd.DataFrame(
+            [{k: v for k, v in r.items() if not isinstance(v, (list, dict, np.ndarray))} for r in result]
+        )
+    raise TypeError(
+        "result: expected a result of ride (FrequencyResponse, RoadResult, Profile, StudyResult, "
+        f"a simulate dict or chunk, or Vehicle.modes()), got {type(result).__name__}"
+    )
