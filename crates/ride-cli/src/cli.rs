@@ -57,6 +57,8 @@ pub enum Command {
     Simulate(cmd::simulate::Args),
     /// The vehicle at rest: wheel load, sag, wheel rate, ride frequency and stop clearances per corner.
     Static(cmd::statics::Args),
+    /// A road profile's roughness per track: IRI (ASTM E1926) and ISO 8608 PSD, fit and class.
+    Roughness(cmd::roughness::Args),
 }
 
 /// A flag whose value cannot be used: printed like any error, but exit code 2.

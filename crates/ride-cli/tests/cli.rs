@@ -1390,3 +1390,38 @@ fn seat_of_measured_records_is_the_ratio_of_the_two_a_w() {
     assert_eq!(j["axes"][0]["axis"], "seat");
     fails(&["iso2631", "evaluate", p.to_str().unwrap(), "--seat", "seat"], &["--floor"]);
 }
+
+#[test]
+fn roughness_classifies_a_generated_road_and_plots_its_psd() {
+    let dir = std::env::temp_dir().join(format!("ride-cli-rough-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let road = dir.join("d.csv");
+    let r = road.to_str().unwrap();
+    ok(&["profile", "--kind", "iso8608", "--class", "D", "--length", "1000", "--out", r]);
+    let svg = dir.join("psd.svg");
+    let j: serde_json::Value = serde_json::from_str(&ok(&[
+        "roughness",
+        r,
+        "--format",
+        "json",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]))
+    .unwrap();
+    for side in ["left", "right"] {
+        let p = &j[side]["psd"];
+        assert_eq!(p["class"], "D", "{side}: {j}");
+        // class D: G_d(n0) = 1024e-6 m³ (ISO 8608 geometric mean), within 15 % on 1 km
+        let gd = p["gd_n0_w2"].as_f64().unwrap();
+        assert!((gd / 1024e-6 - 1.0).abs() < 0.15, "{side}: {gd}");
+        assert!(j[side]["iri_m_per_km"].as_f64().unwrap() > 0.0);
+    }
+    assert_eq!(j["units"]["iri_m_per_km"], "m/km (ASTM E1926, 80 km/h)");
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("class D"));
+    let table = ok(&["roughness", r]);
+    assert!(table.starts_with("track") && table.lines().count() == 3, "{table}");
+    // too short for the IRI: the error names the length and what is needed
+    let short = dir.join("short.csv");
+    std::fs::write(&short, "distance_m,elevation_m\n0,0\n1,0.01\n2,0\n").unwrap();
+    fails(&["roughness", short.to_str().unwrap()], &["short.csv: profile length = 2", "11 m"]);
+}

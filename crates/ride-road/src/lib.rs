@@ -12,6 +12,8 @@
 //!   the wheelbase delay.
 //! - [`profile`]: a seeded time-domain profile generator (sum of harmonics with uniform random
 //!   phases) and a Welch PSD estimator to check it, or to analyse a measured profile.
+//! - [`roughness`]: a profile's International Roughness Index (the Golden Car, ASTM E1926) and
+//!   its ISO 8608 displacement PSD, fitted G_d(n₀), waviness and class.
 //!
 //! Wheel order is eq. (10)'s: 1 front-left, 2 rear-left, 3 rear-right, 4 front-right. Signs are
 //! ISO 8855, as eq. (10)'s: positive pitch lowers the front wheels, positive roll raises the left
@@ -30,6 +32,7 @@
 
 pub mod pattern;
 pub mod profile;
+pub mod roughness;
 pub mod spectrum;
 pub mod wheel_map;
 

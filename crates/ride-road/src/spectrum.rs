@@ -51,6 +51,11 @@ impl RoadClass {
         })
     }
 
+    /// The class's letter, `A` … `H`.
+    pub fn name(self) -> String {
+        ["A", "B", "C", "D", "E", "F", "G", "H"][self as usize].into()
+    }
+
     /// The geometric-mean G_d(n₀) of the class, m³ (ISO 8608 table; 16e-6·4^k for class k).
     pub fn gd_n0(self) -> f64 {
         16e-6 * 4f64.powi(self as i32)

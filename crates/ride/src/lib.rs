@@ -61,6 +61,7 @@ pub mod perception;
 pub mod pipeline;
 pub mod random_road;
 pub mod response;
+pub mod roughness;
 pub mod simulate;
 pub mod statics;
 pub mod study;

@@ -16,6 +16,7 @@ pub mod predict;
 pub mod profile;
 pub mod random_road;
 pub mod road_args;
+pub mod roughness;
 pub mod simulate;
 pub mod statics;
 pub mod study;
@@ -53,6 +54,7 @@ fn name(c: &Command) -> &'static str {
         Command::Profile(_) => "profile",
         Command::Simulate(_) => "simulate",
         Command::Static(_) => "static",
+        Command::Roughness(_) => "roughness",
     }
 }
 
@@ -75,5 +77,6 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Profile(a) => profile::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Static(a) => statics::run(a),
+        Command::Roughness(a) => roughness::run(a),
     }
 }
