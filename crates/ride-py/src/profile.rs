@@ -49,7 +49,44 @@ fn generate_profile<'py>(
     Ok(d)
 }
 
+/// The roughness (JSON text, `ride roughness --format json` without its `profile` and
+/// `units`) of a profile file or of its columns (distance_m, left_m, right_m).
+#[pyfunction]
+#[pyo3(signature = (profile = None, columns = None))]
+fn roughness(
+    py: Python<'_>,
+    profile: Option<std::path::PathBuf>,
+    columns: Option<(Bound<'_, PyAny>, Bound<'_, PyAny>, Bound<'_, PyAny>)>,
+) -> PyResult<String> {
+    let columns = match columns {
+        Some((d, l, r)) => Some((
+            crate::floats("distance_m", &d)?,
+            crate::floats("left_m", &l)?,
+            crate::floats("right_m", &r)?,
+        )),
+        None => None,
+    };
+    py.allow_threads(|| {
+        guard(|| {
+            let (p, name) = match (profile, columns) {
+                (Some(path), None) => {
+                    let name = path.display().to_string();
+                    (ride::simulate::Profile::read(&path), name)
+                }
+                (None, Some((d, l, r))) => {
+                    (ride::simulate::Profile::from_columns(d, l, r), "profile".into())
+                }
+                _ => return Err("profile: expected a path or the profile's columns".into()),
+            };
+            let p = p.map_err(|e| e.to_string())?;
+            let r = ride::roughness::roughness(&p).map_err(|e| format!("{name}: {e}"))?;
+            serde_json::to_string(&r).map_err(|e| e.to_string())
+        })
+    })
+}
+
 /// Adds the profile functions to the native module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(generate_profile, m)?)
+    m.add_function(wrap_pyfunction!(generate_profile, m)?)?;
+    m.add_function(wrap_pyfunction!(roughness, m)?)
 }

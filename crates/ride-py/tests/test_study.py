@@ -140,3 +140,16 @@ def test_the_dask_example_merges_its_shards_into_the_unsharded_run(tmp_path):
     assert out.returncode == 0, out.stderr
     assert "merged == unsharded: True" in out.stdout, out.stdout
     assert (tmp_path / "summary.json").exists()
+
+
+def test_roughness_is_the_clis(tmp_path):
+    road = ride.profile.iso8608(800.0, road_class="C", seed=11)
+    path = tmp_path / "c.csv"
+    road.to_csv(path)
+    cli = json.loads(run("roughness", str(path), "--format", "json"))
+    for got in (ride.roughness(road), ride.roughness(path), ride.roughness(road.to_pandas())):
+        for side in ("left", "right"):
+            assert got[side]["iri_m_per_km"] == pytest.approx(cli[side]["iri_m_per_km"], rel=1e-12)
+            assert got[side]["psd"]["class"] == cli[side]["psd"]["class"] == "C"
+    with pytest.raises(ride.RideError, match="11 m"):
+        ride.roughness(ride.profile.bump(5.0, at=1.0))

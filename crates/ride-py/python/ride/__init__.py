@@ -17,7 +17,7 @@ argument of the wrong type a `TypeError` naming it.
 """
 
 from ._ride import RideError, __version__, decompose, fit_stevens
-from ._vehicle import Vehicle
+from ._vehicle import Vehicle, roughness
 from . import examples, iso2631, profile
 from .profile import Profile
 from .results import FrequencyResponse, RoadResult, SimulationChunks, to_frame
@@ -38,5 +38,6 @@ __all__ = [
     "fit_stevens",
     "iso2631",
     "profile",
+    "roughness",
     "to_frame",
 ]

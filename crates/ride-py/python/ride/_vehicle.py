@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 import math
 import os
 from collections.abc import Mapping, Sequence
@@ -93,6 +94,16 @@ def _profile(obj: Any) -> dict[str, Any]:
         "profile: expected a path, a ride.profile.Profile, or a DataFrame or mapping with "
         f"distance_m and left_m, right_m or elevation_m; got {_type_name(obj)}"
     )
+
+
+def roughness(profile: Any) -> dict[str, Any]:
+    """A road profile's roughness per track, as `ride roughness --format json` gives it: the
+    IRI in m/km (the Golden Car at 80 km/h, ASTM E1926) and the ISO 8608 displacement PSD in
+    one-third-octave bands with its fits (G_d(n0) in m³ and the waviness, and with w = 2) and
+    class. `profile` is a CSV path, a `ride.profile.Profile`, or a DataFrame or mapping with
+    distance_m and left_m, right_m or elevation_m (m)."""
+    out: dict[str, Any] = json.loads(_ride.roughness(**_profile(profile)))
+    return out
 
 
 class Vehicle:
