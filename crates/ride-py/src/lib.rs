@@ -282,7 +282,7 @@ impl Vehicle {
     /// (`stevens`, a path, or `stevens_csv`, their CSV text). The tyre leaves the road (with
     /// `contact…` channels) unless `linear_tyre`; damper curves and stops act as the vehicle
     /// file gives them (`damper_force…`, `bump_stop_force…`, `rebound_stop_force…`).
-    #[pyo3(signature = (profile = None, speed = 20.0, dt = 0.001, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None))]
+    #[pyo3(signature = (profile = None, speed = 20.0, dt = 0.001, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None, speed_profile = None))]
     #[allow(clippy::too_many_arguments)] // Python keyword arguments, each documented
     fn simulate<'py>(
         &self,
@@ -295,7 +295,9 @@ impl Vehicle {
         linear_tyre: bool,
         columns: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)>,
         stevens_csv: Option<String>,
+        speed_profile: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>)>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let speed_profile = speed_columns(speed_profile)?;
         let columns = match columns {
             Some((d, l, r)) => {
                 Some((floats("distance_m", &d)?, floats("left_m", &l)?, floats("right_m", &r)?))
@@ -311,6 +313,7 @@ impl Vehicle {
                     stevens_csv.as_deref(),
                     ride::simulate::SimSettings {
                         linear_tyre,
+                        speed_profile,
                         ..ride::simulate::SimSettings::new(speed, dt, duration)
                     },
                 )?;
@@ -336,7 +339,7 @@ impl Vehicle {
     /// The time domain as `simulate`, streamed: an iterator of chunks of at most `chunk`
     /// samples each (a dict of arrays), computed ahead by one worker thread, so that a run of
     /// any length stays in constant memory; its summary is read after the last chunk.
-    #[pyo3(signature = (chunk, profile = None, speed = 20.0, dt = 0.001, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None))]
+    #[pyo3(signature = (chunk, profile = None, speed = 20.0, dt = 0.001, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None, speed_profile = None))]
     #[allow(clippy::too_many_arguments)] // Python keyword arguments, each documented
     fn simulate_chunks<'py>(
         &self,
@@ -350,7 +353,9 @@ impl Vehicle {
         linear_tyre: bool,
         columns: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)>,
         stevens_csv: Option<String>,
+        speed_profile: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>)>,
     ) -> PyResult<chunks::SimChunks> {
+        let speed_profile = speed_columns(speed_profile)?;
         let columns = match columns {
             Some((d, l, r)) => {
                 Some((floats("distance_m", &d)?, floats("left_m", &l)?, floats("right_m", &r)?))
@@ -359,6 +364,7 @@ impl Vehicle {
         };
         let settings = ride::simulate::SimSettings {
             linear_tyre,
+            speed_profile,
             ..ride::simulate::SimSettings::new(speed, dt, duration)
         };
         let (p, s, model) = py.allow_threads(|| {
@@ -372,6 +378,16 @@ impl Vehicle {
     fn __repr__(&self) -> String {
         format!("Vehicle.load({:?})  # {}", self.doc.path(), self.kind())
     }
+}
+
+/// A speed profile from its columns (distance_m, speed_mps), checked.
+fn speed_columns(
+    cols: Option<(Bound<'_, PyAny>, Bound<'_, PyAny>)>,
+) -> PyResult<Option<std::sync::Arc<ride::simulate::SpeedProfile>>> {
+    let Some((d, v)) = cols else { return Ok(None) };
+    let p = ride::simulate::SpeedProfile::new(floats("distance_m", &d)?, floats("speed_mps", &v)?)
+        .map_err(|e| RideError::new_err(format!("speed_profile: {e}")))?;
+    Ok(Some(std::sync::Arc::new(p)))
 }
 
 /// A simulation's road profile (a path or the profile's columns), its settings and its Stevens

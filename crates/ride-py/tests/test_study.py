@@ -153,3 +153,18 @@ def test_roughness_is_the_clis(tmp_path):
             assert got[side]["psd"]["class"] == cli[side]["psd"]["class"] == "C"
     with pytest.raises(ride.RideError, match="11 m"):
         ride.roughness(ride.profile.bump(5.0, at=1.0))
+
+
+def test_a_speed_profile_is_the_clis(tmp_path):
+    bump = tmp_path / "bump.csv"
+    ride.profile.bump(40.0, height=0.04, width=0.5, at=20.0).to_csv(bump)
+    sp = tmp_path / "speed.csv"
+    sp.write_text("distance_m,speed_mps\n0,15\n25,5\n")
+    car = ride.Vehicle.load(FV_NL)
+    cli = json.loads(run("simulate", FV_NL, "--profile", str(bump), "--speed-profile", str(sp)))
+    for given in (sp, {"distance_m": [0.0, 25.0], "speed_mps": [15.0, 5.0]}):
+        got = car.simulate(bump, speed=99.0, speed_profile=given)["summary"]
+        assert got["duration_s"] == cli["duration_s"]
+        assert got["seat_accel"]["a_w"] == pytest.approx(cli["seat_accel"]["a_w"], rel=1e-12)
+    with pytest.raises(ride.RideError, match="speed_mps 0"):
+        car.simulate(bump, speed=10.0, speed_profile={"distance_m": [0.0, 1.0], "speed_mps": [1.0, 0.0]})

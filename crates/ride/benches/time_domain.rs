@@ -33,7 +33,7 @@ fn bench(c: &mut Criterion) {
             "full vehicle, linear, class C, 10 s at 1 kHz, with the summary",
             vehicle("full-vehicle.toml"),
             road(RoadClass::C),
-            SimSettings { linear_tyre: true, ..s },
+            SimSettings { linear_tyre: true, ..s.clone() },
         ),
         (
             "full vehicle, curves, stops and lift-off, class D, 10 s at 1 kHz, with the summary",

@@ -123,3 +123,51 @@ fn a_raised_road_moves_the_car_not_the_ride() {
         seat.iter().fold(0.0_f64, |m, a| m.max(a.abs()))
     );
 }
+
+/// The sample of the largest jump of channel `name` between consecutive samples: a wheel
+/// striking a 2 cm step.
+fn largest_jump(sim: &ride::simulate::Simulation, name: &str) -> f64 {
+    let c = &sim.channels.iter().find(|c| c.0 == name).unwrap().2;
+    let k = (1..c.len())
+        .max_by(|a, b| (c[*a] - c[*a - 1]).abs().total_cmp(&(c[*b] - c[*b - 1]).abs()))
+        .unwrap();
+    sim.time[k]
+}
+
+#[test]
+fn along_a_speed_profile_the_rear_wheels_follow_by_the_wheelbase_in_distance() {
+    use ride::simulate::SpeedProfile;
+    use std::sync::Arc;
+    let doc = VehicleDoc::read(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/full-vehicle.toml"),
+    )
+    .unwrap();
+    let b = doc.number("geometry.cg_to_front_axle").unwrap()
+        + doc.number("geometry.cg_to_rear_axle").unwrap();
+    let v = doc.build().unwrap();
+    // a 2 cm step at 10 m (over 1 cm), braking from 20 m/s at 0 m to 5 m/s at 15 m
+    let p = profile(30.0, 0.005, |x| 0.02 * ((x - 10.0) / 0.01).clamp(0.0, 1.0));
+    let braking = SpeedProfile::new(vec![0.0, 15.0], vec![20.0, 5.0]).unwrap();
+    let dt = 2e-4;
+    let s = SimSettings {
+        speed_profile: Some(Arc::new(braking)),
+        ..SimSettings::new(f64::NAN, dt, Some(2.5))
+    };
+    let sim = simulate(&v, &p, &s).unwrap();
+    // v(x) = 20 − x, so dx/dt = 20 − x and t(x) = ln(20/(20 − x)), written here independently
+    let t = |x: f64| (20.0 / (20.0 - x)).ln();
+    let front = largest_jump(&sim, "tyre_force_fl");
+    let rear = largest_jump(&sim, "tyre_force_rl");
+    assert!((front - t(10.005)).abs() < 3.0 * dt, "front at {front} s, not {}", t(10.005));
+    assert!((rear - t(10.005 + b)).abs() < 3.0 * dt, "rear at {rear} s, not {}", t(10.005 + b));
+    // a delay in time (the wheelbase over the front axle's 10 m/s at the step) would be
+    // 0.04 s, 200 samples, earlier
+    assert!((rear - front) - b / 10.0 > 100.0 * dt, "{front} {rear}");
+    // a constant speed profile is the constant speed, sample for sample
+    let flat = SpeedProfile::new(vec![0.0, 30.0], vec![12.0, 12.0]).unwrap();
+    let a = simulate(&v, &p, &SimSettings::new(12.0, 1e-3, None)).unwrap();
+    let s =
+        SimSettings { speed_profile: Some(Arc::new(flat)), ..SimSettings::new(0.0, 1e-3, None) };
+    let c = simulate(&v, &p, &s).unwrap();
+    assert_eq!(a, c);
+}

@@ -20,8 +20,13 @@ pub struct Args {
     #[arg(long)]
     profile: PathBuf,
     /// Speed, m/s.
-    #[arg(long, allow_negative_numbers = true)]
-    speed: f64,
+    #[arg(long, allow_negative_numbers = true, required_unless_present = "speed_profile")]
+    speed: Option<f64>,
+    /// A speed that changes along the road instead of --speed: CSV distance_m,speed_mps (the
+    /// front axle's distance on the profile, m; m/s > 0), linear between points and held beyond
+    /// them. The step stays fixed; the rear wheels follow by the wheelbase in distance.
+    #[arg(long, value_name = "FILE.csv", conflicts_with = "speed")]
+    speed_profile: Option<PathBuf>,
     /// Time step, s (at most 0.005: 200 Hz for the ISO 2631-1 weightings).
     #[arg(long, default_value_t = 0.001)]
     dt: f64,
@@ -68,8 +73,17 @@ pub fn run(a: Args) -> Result<()> {
     a.out.check_plot_name()?;
     let v = a.model.doc()?.build()?;
     let profile = Profile::read(&a.profile)?;
-    let s =
-        SimSettings { linear_tyre: a.linear_tyre, ..SimSettings::new(a.speed, a.dt, a.duration) };
+    let speed_profile = a
+        .speed_profile
+        .as_deref()
+        .map(ride::simulate::SpeedProfile::read)
+        .transpose()?
+        .map(std::sync::Arc::new);
+    let s = SimSettings {
+        linear_tyre: a.linear_tyre,
+        speed_profile,
+        ..SimSettings::new(a.speed.unwrap_or(f64::NAN), a.dt, a.duration)
+    };
     // every input is read before any work: a bad parameters file fails before a row is written
     let stevens = a.stevens.as_deref().map(ride::perception::read_model).transpose()?;
     if let Some(m) = &stevens {

@@ -50,6 +50,7 @@ class Vehicle:
         linear_tyre: bool = False,
         columns: Optional[tuple[Any, Any, Any]] = None,
         stevens_csv: Optional[str] = None,
+        speed_profile: Optional[tuple[Any, Any]] = None,
     ) -> dict[str, Any]: ...
     def simulate_chunks(
         self,
@@ -62,6 +63,7 @@ class Vehicle:
         linear_tyre: bool = False,
         columns: Optional[tuple[Any, Any, Any]] = None,
         stevens_csv: Optional[str] = None,
+        speed_profile: Optional[tuple[Any, Any]] = None,
     ) -> SimChunks: ...
 
 class SimChunks:

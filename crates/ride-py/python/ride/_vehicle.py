@@ -96,6 +96,29 @@ def _profile(obj: Any) -> dict[str, Any]:
     )
 
 
+def _speed_profile(obj: Any) -> Optional[tuple[Any, Any]]:
+    """The (distance_m, speed_mps) columns of a speed profile: a CSV path, a DataFrame or a
+    mapping."""
+    if obj is None:
+        return None
+    if isinstance(obj, (str, os.PathLike)):
+        with open(obj, encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        if not rows or "distance_m" not in rows[0] or "speed_mps" not in rows[0]:
+            raise _ride.RideError(f"{os.fspath(obj)}: expected the columns distance_m,speed_mps")
+        try:
+            return ([float(r["distance_m"]) for r in rows], [float(r["speed_mps"]) for r in rows])
+        except ValueError as e:
+            raise _ride.RideError(f"{os.fspath(obj)}: {e}") from None
+    if isinstance(obj, Mapping) or hasattr(obj, "columns"):
+        cols = _columns(obj)
+        missing = [c for c in ("distance_m", "speed_mps") if c not in cols]
+        if missing:
+            raise _ride.RideError(f"speed_profile: no column {', '.join(missing)} (it has: {', '.join(cols)})")
+        return (cols["distance_m"], cols["speed_mps"])
+    raise TypeError(f"speed_profile: expected a path, a DataFrame or a mapping, got {_type_name(obj)}")
+
+
 def roughness(profile: Any) -> dict[str, Any]:
     """A road profile's roughness per track, as `ride roughness --format json` gives it: the
     IRI in m/km (the Golden Car at 80 km/h, ASTM E1926) and the ISO 8608 displacement PSD in
@@ -208,6 +231,7 @@ class Vehicle:
         stevens: Any = ...,
         linear_tyre: bool = ...,
         chunk: None = ...,
+        speed_profile: Any = ...,
     ) -> dict[str, Any]: ...
 
     @overload
@@ -221,6 +245,7 @@ class Vehicle:
         linear_tyre: bool = ...,
         *,
         chunk: int,
+        speed_profile: Any = ...,
     ) -> SimulationChunks: ...
 
     def simulate(
@@ -232,6 +257,7 @@ class Vehicle:
         stevens: Any = None,
         linear_tyre: bool = False,
         chunk: Optional[int] = None,
+        speed_profile: Any = None,
     ) -> Union[dict[str, Any], SimulationChunks]:
         """The time domain: the vehicle driven at `speed` (m/s) over `profile` (a CSV path, a
         `ride.profile.Profile`, or a DataFrame or mapping with distance_m and left_m, right_m
@@ -239,6 +265,11 @@ class Vehicle:
         the profile). A dict of arrays (time_s, every DOF and channel) and the run's `summary`,
         the keys and values of `ride simulate --format json`, with the band DCI when `stevens`
         is given. The tyre leaves the road unless `linear_tyre`.
+
+        `speed_profile` (a CSV path, or a DataFrame or mapping with distance_m and speed_mps)
+        gives a speed that changes along the road instead of `speed`: linear between its points,
+        held beyond them; the step stays `dt` and the rear wheels follow by the wheelbase in
+        distance.
 
         With `chunk=N` it returns an iterator of dicts of at most N samples each instead, in
         constant memory whatever the run's length; its `summary` is there once the last chunk
@@ -251,6 +282,7 @@ class Vehicle:
             stevens=path,
             linear_tyre=linear_tyre,
             stevens_csv=text,
+            speed_profile=_speed_profile(speed_profile),
             **_profile(profile),
         )
         if chunk is not None:

@@ -1,9 +1,11 @@
-//! The time domain: a vehicle driven over a road profile at constant speed.
+//! The time domain: a vehicle driven over a road profile at a constant speed or along a speed
+//! profile ([`speed`]).
 //!
 //! | Module | What it does |
 //! |---|---|
 //! | [`profile`] | road profiles (CSV), elevations along each track |
 //! | [`generate`] | generated profiles: ISO 8608 random roads and events (bumps, potholes, steps, ramps, sines) |
+//! | [`speed`] | speed profiles: a speed that changes along the road, integrated exactly |
 //! | [`integrator`] | the [`Integrator`] a run steps through; [`ExactHold`], the exact linear first-order hold |
 //! | [`summary`] | what a run accumulates sample by sample: r.m.s., peaks, ISO 2631-1 values, wheel lift, band DCI |
 //!
@@ -22,11 +24,13 @@ pub mod generate;
 pub mod integrator;
 pub mod nonlinear;
 pub mod profile;
+pub mod speed;
 pub mod summary;
 
 pub use integrator::{ExactHold, Integrator};
 pub use nonlinear::NonlinearHold;
 pub use profile::Profile;
+pub use speed::SpeedProfile;
 pub use summary::{SimSummary, Summary};
 
 use crate::vehicle::Vehicle;
@@ -34,10 +38,12 @@ use crate::{Error, Result};
 use ride_model::{Channel, MaxwellForm, Term};
 
 /// How to simulate.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SimSettings {
-    /// Speed, m/s.
+    /// Speed, m/s (unused with a speed profile).
     pub speed: f64,
+    /// A speed that changes along the road ([`speed`]), instead of `speed`.
+    pub speed_profile: Option<std::sync::Arc<SpeedProfile>>,
     /// Time step, s.
     pub dt: f64,
     /// Duration, s; `None`: until the rear axle leaves the profile.
@@ -51,7 +57,7 @@ impl SimSettings {
     /// At `speed` (m/s) with step `dt` (s) for `duration` (s; `None`: the whole profile), with
     /// the unilateral tyre.
     pub fn new(speed: f64, dt: f64, duration: Option<f64>) -> Self {
-        Self { speed, dt, duration, linear_tyre: false }
+        Self { speed, speed_profile: None, dt, duration, linear_tyre: false }
     }
 }
 
@@ -111,6 +117,8 @@ pub struct Run<'a> {
     vehicle: Vehicle,
     profile: &'a Profile,
     speed: f64,
+    /// The front axle's distance against time, for a speed profile.
+    travel: Option<speed::Travel>,
     /// The first-order state at rest on the road's first elevations (module docs).
     start: Vec<f64>,
 }
@@ -148,7 +156,10 @@ impl Run<'_> {
     }
     /// The road under each wheel at time `t` (s), into `u`.
     fn road(&self, t: f64, u: &mut [f64]) {
-        let front_x = self.profile.distance[0] + self.speed * t;
+        let front_x = match &self.travel {
+            Some(tr) => tr.distance_at(t),
+            None => self.profile.distance[0] + self.speed * t,
+        };
         self.vehicle.road_under_wheels(self.profile, front_x, u);
     }
 }
@@ -158,7 +169,7 @@ pub const MAX_STEPS: f64 = 1e9;
 
 /// The number of samples of a run, with its settings checked (as [`prepare`] documents).
 fn sample_count(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result<usize> {
-    if !(s.speed.is_finite() && s.speed > 0.0) {
+    if s.speed_profile.is_none() && !(s.speed.is_finite() && s.speed > 0.0) {
         return Err(Error::setting("speed", s.speed, "a finite value > 0 m/s"));
     }
     if !(s.dt.is_finite() && s.dt > 0.0 && s.dt <= 1.0 / 200.0) {
@@ -173,7 +184,10 @@ fn sample_count(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result
     let duration = match s.duration {
         Some(d) if d.is_finite() && d > 0.0 => d,
         Some(d) => return Err(Error::setting("duration", d, "a finite value > 0 s")),
-        None => (length + vehicle.wheelbase()) / s.speed,
+        None => match &s.speed_profile {
+            Some(p) => speed::Travel::new(p, x0).time_at(x0 + length + vehicle.wheelbase()),
+            None => (length + vehicle.wheelbase()) / s.speed,
+        },
     };
     let steps = (duration / s.dt).floor() + 1.0;
     if steps > MAX_STEPS {
@@ -249,6 +263,7 @@ pub fn prepare<'a>(vehicle: &Vehicle, profile: &'a Profile, s: &SimSettings) -> 
         vehicle: vehicle.clone(),
         profile,
         speed: s.speed,
+        travel: s.speed_profile.as_ref().map(|p| speed::Travel::new(p, profile.distance[0])),
         start: vec![],
     };
     let mut u0 = vec![0.0; run.sys.road_inputs().len()];
