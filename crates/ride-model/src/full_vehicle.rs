@@ -190,6 +190,9 @@ pub struct FullVehicleParams {
     /// Response points (`[[point]]`): where else the body's vertical acceleration is reported.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub point: Vec<crate::points::ResponsePoint>,
+    /// How all four tyres meet the road (`[tyre]`).
+    #[serde(default)]
+    pub tyre: crate::TyreContact,
 }
 
 impl FullVehicleParams {
@@ -239,6 +242,7 @@ impl FullVehicleParams {
                 roll_damping: 125.0,
             },
             point: vec![],
+            tyre: crate::TyreContact::default(),
         }
     }
 
@@ -256,6 +260,7 @@ impl FullVehicleParams {
         positive("geometry.cg_to_rear_axle", g.cg_to_rear_axle, "m")?;
         positive("geometry.cg_to_left_wheels", g.cg_to_left_wheels, "m")?;
         positive("geometry.cg_to_right_wheels", g.cg_to_right_wheels, "m")?;
+        crate::contact::footprint("tyre", self.tyre.envelope, self.tyre.footprint_length)?;
         let mut laws = [CornerLaws::default(), CornerLaws::default()];
         for ((name, a), l) in
             [("front", &self.front), ("rear", &self.rear)].into_iter().zip(&mut laws)
@@ -541,7 +546,6 @@ impl FullVehicle {
         let mut out = vec![accel(Quantity::SeatAccel, 0), accel(Quantity::BodyAccel, 3), floor];
         out.extend(crate::points::channels(&p.point, 3));
         for (w, (name, x, y, _)) in corners.iter().enumerate() {
-            // ISO 8855: the body point at (x, y) moves by heave − x·pitch + y·roll
             out.push(travel(Some(name), &[(3, 1.0), (4, -x), (5, *y)], 6 + w));
         }
         for (w, (name, _, _, axle)) in corners.iter().enumerate() {

@@ -42,6 +42,7 @@
 pub mod assembly;
 pub mod calibrate;
 pub mod channels;
+pub mod contact;
 mod full_vehicle;
 pub mod laws;
 pub mod modal;
@@ -56,6 +57,7 @@ pub use assembly::{
 };
 pub use calibrate::{CalibrationReport, calibrate};
 pub use channels::{Channel, Quantity, Term};
+pub use contact::{Envelope, TyreContact};
 pub use full_vehicle::{
     Axle, AxleId, FullVehicle, FullVehicleParams, Geometry, RollBar, RollBarKind, RollBarLever,
     Seat, SprungBody,

@@ -15,6 +15,12 @@ pub struct Tyre {
     /// default is 0.
     #[serde(default)]
     pub damping: f64,
+    /// Where the tyre meets the road: `point` (default) or `footprint` ([`crate::contact`]).
+    #[serde(default)]
+    pub envelope: crate::Envelope,
+    /// The footprint's length along the road, m, for `envelope = "footprint"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub footprint_length: Option<f64>,
 }
 
 /// A mass table (`[wheel]`, `[body]`).
@@ -110,7 +116,12 @@ impl QuarterCarParams {
     /// Table 1 of the paper (Kelvin-Voigt corner, hub 32 kg) with damping `c`, N·s/m.
     pub fn table1(c: f64) -> Self {
         Self {
-            tyre: Tyre { stiffness: 1.6e5, damping: 0.0 },
+            tyre: Tyre {
+                stiffness: 1.6e5,
+                damping: 0.0,
+                envelope: crate::Envelope::Point,
+                footprint_length: None,
+            },
             wheel: Mass { mass: 32.0 },
             body: Mass { mass: 225.0 },
             suspension: Suspension::linear(4.8e4, c, None),
@@ -133,6 +144,7 @@ impl QuarterCarParams {
     pub fn check(&self) -> Result<QuarterCar> {
         positive("tyre.stiffness", self.tyre.stiffness, "N/m")?;
         non_negative("tyre.damping", self.tyre.damping, "N·s/m")?;
+        crate::contact::footprint("tyre", self.tyre.envelope, self.tyre.footprint_length)?;
         positive("wheel.mass", self.wheel.mass, "kg")?;
         positive("body.mass", self.body.mass, "kg")?;
         positive("suspension.stiffness", self.suspension.stiffness, "N/m")?;

@@ -376,7 +376,7 @@ proptest! {
         kd in prop::option::of(3e4..1e6f64), mo in 10.0..120.0f64, ks in 1e4..1e5f64, cs in 0.0..1000.0f64,
     ) {
         let p = QuarterCarParams {
-            tyre: Tyre { stiffness: kt, damping: 0.0 },
+            tyre: Tyre { stiffness: kt, ..QuarterCarParams::table1(2000.0).tyre },
             wheel: Mass { mass: mu },
             body: Mass { mass: mv },
             suspension: Suspension::linear(k1, c, kd),

@@ -117,6 +117,15 @@ impl Vehicle {
         }
     }
 
+    /// The tyres' footprint length, m, for `envelope = "footprint"` (`ride_model::contact`);
+    /// `None` for point contact.
+    pub fn footprint_length(&self) -> Option<f64> {
+        match self {
+            Vehicle::FullVehicle(f) => f.params().tyre.footprint_length,
+            Vehicle::QuarterCar(q) => q.params().tyre.footprint_length,
+        }
+    }
+
     /// The track b₁ + b₂ (distance between the left and right wheels), m; 0 for the quarter car.
     pub fn track(&self) -> f64 {
         match self {

@@ -261,3 +261,26 @@ fn road_metrics_in_pole_residue_form_agree_with_the_direct_solve() {
         }
     }
 }
+
+#[test]
+fn a_footprint_tyre_sees_the_road_psd_times_the_squared_moving_average_gain() {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/vehicles/quarter-car-kelvin-voigt.toml");
+    let doc = ride::vehicle::VehicleDoc::read(&p).unwrap();
+    let point = doc.build().unwrap();
+    let mut d = doc.clone();
+    let footprint = toml::Value::String("footprint".into());
+    d.set(&ride::vehicle::Override { key: "tyre.envelope".into(), value: footprint }).unwrap();
+    d.set(&ride::vehicle::Override::number("tyre.footprint_length", 0.2)).unwrap();
+    let foot = d.build().unwrap();
+    let s = RoadSettings { points: 400, ..RoadSettings::new(Iso8608::class(RoadClass::C), 20.0) };
+    let (a, b) = (road_response(&point, &s).unwrap(), road_response(&foot, &s).unwrap());
+    for (k, f) in a.freq_hz.iter().enumerate() {
+        // sin(πnl)/(πnl) at n = f/V, written here
+        let x = std::f64::consts::PI * f / 20.0 * 0.2;
+        let gain2 = (x.sin() / x).powi(2);
+        let (pa, pb) = (a.seat_accel_psd[k], b.seat_accel_psd[k]);
+        assert!((pb - pa * gain2).abs() <= 1e-12 * pa, "{f} Hz: {pb} against {}", pa * gain2);
+    }
+    assert!(b.seat_accel_rms < a.seat_accel_rms);
+}

@@ -171,3 +171,57 @@ fn along_a_speed_profile_the_rear_wheels_follow_by_the_wheelbase_in_distance() {
     let c = simulate(&v, &p, &s).unwrap();
     assert_eq!(a, c);
 }
+
+/// The quarter car of Table 1 with a footprint tyre of length `l` (m), or point contact.
+fn with_footprint(l: Option<f64>) -> Vehicle {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/vehicles/quarter-car-kelvin-voigt.toml");
+    let mut d = VehicleDoc::read(&p).unwrap();
+    if let Some(l) = l {
+        let envelope = toml::Value::String("footprint".into());
+        d.set(&ride::vehicle::Override { key: "tyre.envelope".into(), value: envelope }).unwrap();
+        d.set(&ride::vehicle::Override::number("tyre.footprint_length", l)).unwrap();
+    }
+    d.build().unwrap()
+}
+
+#[test]
+fn a_footprint_filters_a_sine_as_its_moving_average() {
+    // a 0.3 m wavelength under a 0.15 m footprint: gain sin(π/2)/(π/2) = 2/π, in steady state
+    // the wheel's amplitude is 2/π of the point-contact one (linear tyre: no lift-off)
+    let (amp, lambda, speed, dt) = (0.002, 0.3, 3.0, 5e-4);
+    let p = profile(60.0, 0.003, |x| amp * (2.0 * PI * x / lambda).sin());
+    let s = SimSettings { linear_tyre: true, ..SimSettings::new(speed, dt, Some(15.0)) };
+    let steady = |v: &Vehicle| {
+        let sim = simulate(v, &p, &s).unwrap();
+        let w = &sim.dofs.iter().find(|d| d.0 == "wheel").unwrap().1;
+        let tail = &w[w.len() - 4000..];
+        let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+        (2.0 * tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt()
+    };
+    let (point, foot) = (steady(&with_footprint(None)), steady(&with_footprint(Some(0.15))));
+    assert!((foot / point - 2.0 / PI).abs() < 0.01 * 2.0 / PI, "{foot} / {point}");
+}
+
+#[test]
+fn over_a_pothole_a_footprint_tyre_stops_short_of_the_bottom() {
+    // a 40 mm × 0.6 m half-sine pothole at walking pace: the point tyre's wheel goes to the
+    // bottom and past it (the body's inertia presses it into the tyre); under a 0.15 m
+    // footprint the road the tyre sees is h·(2w/(πl))·sin(πl/(2w)) = 38.97 mm deep, and the
+    // wheel's lowest point rises by about the 1.03 mm the footprint shaves off
+    let (h, w) = (0.04, 0.6);
+    let p = profile(12.0, 0.002, |x| {
+        if (5.0..=5.0 + w).contains(&x) { -h * (PI * (x - 5.0) / w).sin() } else { 0.0 }
+    });
+    let s = SimSettings::new(1.0, 1e-3, None);
+    let lowest = |v: &Vehicle| {
+        let sim = simulate(v, &p, &s).unwrap();
+        let wheel = &sim.dofs.iter().find(|d| d.0 == "wheel").unwrap().1;
+        wheel.iter().copied().fold(f64::INFINITY, f64::min)
+    };
+    let l = 0.15;
+    let (point, foot) = (lowest(&with_footprint(None)), lowest(&with_footprint(Some(l))));
+    let shaved = h - h * (2.0 * w / (PI * l)) * (PI * l / (2.0 * w)).sin();
+    assert!(point < -h, "the point tyre's wheel reaches {point} m");
+    assert!(foot - point > 0.9 * shaved, "{foot} against {point} m");
+}

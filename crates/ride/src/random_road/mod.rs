@@ -189,9 +189,12 @@ fn road_response_in(vehicle: &Vehicle, s: &RoadSettings, form: Form) -> Result<R
     let sys = vehicle.system(MaxwellForm::Condensed)?;
     let modal = if form == Form::Modal { modal_receptance(vehicle, &sys) } else { None };
     let nw = vehicle.wheels().len();
+    // a footprint tyre sees the road averaged over its contact patch (ride_model::contact)
+    let footprint = vehicle.footprint_length();
     let row = |x: &ride_model::Matrix<C64>, f: f64| -> Vec<f64> {
         let w = 2.0 * PI * f;
-        let g = s.road.temporal_psd(f, s.speed);
+        let gain = footprint.map_or(1.0, |l| ride_model::contact::footprint_gain(f / s.speed, l));
+        let g = s.road.temporal_psd(f, s.speed) * gain * gain;
         chans
             .iter()
             .map(|c| {

@@ -115,7 +115,8 @@ pub struct Run<'a> {
     rate_rows: Vec<usize>,
     steps: usize,
     vehicle: Vehicle,
-    profile: &'a Profile,
+    /// The road the tyres see: the profile, or its footprint average.
+    profile: std::borrow::Cow<'a, Profile>,
     speed: f64,
     /// The front axle's distance against time, for a speed profile.
     travel: Option<speed::Travel>,
@@ -160,7 +161,7 @@ impl Run<'_> {
             Some(tr) => tr.distance_at(t),
             None => self.profile.distance[0] + self.speed * t,
         };
-        self.vehicle.road_under_wheels(self.profile, front_x, u);
+        self.vehicle.road_under_wheels(&self.profile, front_x, u);
     }
 }
 
@@ -261,7 +262,10 @@ pub fn prepare<'a>(vehicle: &Vehicle, profile: &'a Profile, s: &SimSettings) -> 
         rate_rows,
         steps,
         vehicle: vehicle.clone(),
-        profile,
+        profile: match vehicle.footprint_length() {
+            Some(l) => std::borrow::Cow::Owned(profile.enveloped(l)),
+            None => std::borrow::Cow::Borrowed(profile),
+        },
         speed: s.speed,
         travel: s.speed_profile.as_ref().map(|p| speed::Travel::new(p, profile.distance[0])),
         start: vec![],
