@@ -16,6 +16,14 @@ use std::f64::consts::PI;
 /// [`RoadError::Invalid`] for a non-positive length or step, or a step above the band's Nyquist
 /// spacing 1/(2·n_max).
 pub fn generate(road: &Iso8608, length: f64, dx: f64, seed: u64) -> Result<Vec<f64>> {
+    check_grid(road, length, dx)?;
+    let (mut spec, _) = harmonics(road, length, dx, seed);
+    FftPlanner::new().plan_fft_inverse(spec.len()).process(&mut spec);
+    Ok(spec.iter().map(|z| z.re).collect())
+}
+
+/// Checks the length and step of a generated profile.
+fn check_grid(road: &Iso8608, length: f64, dx: f64) -> Result<()> {
     positive("length", length, "m")?;
     positive("dx", dx, "m")?;
     if dx > 0.5 / road.n_max {
@@ -28,6 +36,11 @@ pub fn generate(road: &Iso8608, length: f64, dx: f64, seed: u64) -> Result<Vec<f
             ),
         });
     }
+    Ok(())
+}
+
+/// The harmonics of [`generate`] (the spectrum its inverse FFT takes) and their spacing Δn.
+fn harmonics(road: &Iso8608, length: f64, dx: f64, seed: u64) -> (Vec<C64>, f64) {
     let n = (length / dx).round() as usize;
     let dn = 1.0 / (n as f64 * dx);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -38,8 +51,41 @@ pub fn generate(road: &Iso8608, length: f64, dx: f64, seed: u64) -> Result<Vec<f
         let amp = (2.0 * road.spatial_psd(nk) * dn).sqrt();
         *s = C64::from_polar(amp, phase);
     }
-    FftPlanner::new().plan_fft_inverse(n).process(&mut spec);
-    Ok(spec.iter().map(|z| z.re).collect())
+    (spec, dn)
+}
+
+/// Two tracks of a random road whose correlation coefficient at spatial frequency n is
+/// `rho(n)` (in [0, 1]): the left track is [`generate`] with `seed`, and each harmonic of the
+/// right one is ρ·(the left's) + √(1 − ρ²)·(that of `generate` with `seed + 1`), so both have the
+/// road's PSD and their cross-spectrum is ρ(n)·G_d(n).
+///
+/// # Errors
+/// As [`generate`].
+pub fn generate_pair(
+    road: &Iso8608,
+    length: f64,
+    dx: f64,
+    seed: u64,
+    rho: impl Fn(f64) -> f64,
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    check_grid(road, length, dx)?;
+    let (mut left, dn) = harmonics(road, length, dx, seed);
+    let (other, _) = harmonics(road, length, dx, seed.wrapping_add(1));
+    let mut right: Vec<C64> = left
+        .iter()
+        .zip(&other)
+        .enumerate()
+        .map(|(k, (l, o))| {
+            // a model's ρ lies in [0, 1]; the clamp only keeps its rounding from making
+            // √(1 − ρ²) NaN
+            let r = rho(k as f64 * dn).clamp(0.0, 1.0);
+            l * r + o * (1.0 - r * r).sqrt()
+        })
+        .collect();
+    let fft = FftPlanner::new().plan_fft_inverse(left.len());
+    fft.process(&mut left);
+    fft.process(&mut right);
+    Ok((left.iter().map(|z| z.re).collect(), right.iter().map(|z| z.re).collect()))
 }
 
 /// One-sided PSD of a sampled signal by Welch's method: Hann windows of `segment` samples with

@@ -181,8 +181,9 @@ impl Iso8608 {
 ///
 /// The two tracks have the same PSD G(f). Their cross-spectrum is G_LR(f) = ρ·G(f) with a real
 /// correlation coefficient ρ ∈ [0, 1] (coherence ρ²): ρ = 1 is `Identical`, ρ = 0 `Independent`,
-/// and `Correlated(ρ)` anything between, constant over frequency. (Measured roads show a coherence
-/// that falls with the spatial frequency times the track; a constant ρ brackets such a model.)
+/// and `Correlated(ρ)` anything between, constant over frequency. Measured roads are coherent at
+/// long wavelengths and incoherent at short ones: `Coherent` is the isotropic model's ρ(n)
+/// ([`crate::coherence`]) for tracks `width` m apart (the vehicle's track when not given).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Tracks {
@@ -193,6 +194,12 @@ pub enum Tracks {
     Independent,
     /// Same PSD, correlation coefficient ρ between 0 and 1.
     Correlated(f64),
+    /// Same PSD, the isotropic coherence ρ(n) of tracks `width` m apart (`None`: the
+    /// vehicle's track, set by [`Tracks::with_width`]).
+    Coherent {
+        /// The tracks' separation, m.
+        width: Option<f64>,
+    },
 }
 
 impl std::str::FromStr for Tracks {
@@ -204,15 +211,30 @@ impl std::str::FromStr for Tracks {
             let rho: f64 = s.strip_prefix("correlated=")?.parse().ok()?;
             (0.0..=1.0).contains(&rho).then_some(rho)
         };
+        let coherent = || -> Option<Self> {
+            let rest = s.strip_prefix("coherent=isotropic")?;
+            if rest.is_empty() {
+                return Some(Self::Coherent { width: None });
+            }
+            let w: f64 = rest.strip_prefix(':')?.parse().ok()?;
+            (w.is_finite() && w > 0.0 && w <= 10.0).then_some(Self::Coherent { width: Some(w) })
+        };
         match s {
             "identical" => Ok(Self::Identical),
             "independent" => Ok(Self::Independent),
-            _ => rho().map(Self::Correlated).ok_or_else(|| RoadError::UnknownName {
-                kind: "tracks",
-                name: s.into(),
-                known: ["independent", "identical", "correlated=RHO with 0 ≤ RHO ≤ 1"]
+            _ => rho().map(Self::Correlated).or_else(coherent).ok_or_else(|| {
+                RoadError::UnknownName {
+                    kind: "tracks",
+                    name: s.into(),
+                    known: [
+                        "independent",
+                        "identical",
+                        "correlated=RHO with 0 ≤ RHO ≤ 1",
+                        "coherent=isotropic (the vehicle's track) or coherent=isotropic:WIDTH (m, up to 10)",
+                    ]
                     .map(String::from)
                     .to_vec(),
+                }
             }),
         }
     }
@@ -225,22 +247,49 @@ impl Tracks {
             Self::Identical => "identical".into(),
             Self::Independent => "independent".into(),
             Self::Correlated(r) => format!("correlated={r}"),
+            Self::Coherent { width: None } => "coherent=isotropic".into(),
+            Self::Coherent { width: Some(w) } => format!("coherent=isotropic:{w}"),
         }
     }
 
-    /// The correlation coefficient ρ of the two tracks.
-    pub fn rho(self) -> f64 {
+    /// The same model with tracks `width` m apart where it has no width of its own.
+    pub fn with_width(self, width: f64) -> Self {
+        match self {
+            Self::Coherent { width: None } => Self::Coherent { width: Some(width) },
+            t => t,
+        }
+    }
+
+    /// The correlation coefficient ρ of the two tracks at spatial frequency `n` (cycles/m); a
+    /// coherent model without a width is taken as independent (give it one with
+    /// [`Tracks::with_width`] first).
+    pub fn rho_at(self, n: f64) -> f64 {
         match self {
             Self::Identical => 1.0,
-            Self::Independent => 0.0,
+            Self::Independent | Self::Coherent { width: None } => 0.0,
             Self::Correlated(r) => r,
+            Self::Coherent { width: Some(w) } => crate::coherence::isotropic(n, w),
         }
     }
 
-    /// The PSD gain |H_L|² + |H_R|² + 2ρ·Re(H_L·H_R*) of a response driven by the left and right
-    /// tracks through the transfer functions `h_left` and `h_right`.
+    /// The correlation coefficient ρ of a model constant over frequency (the coherent model's
+    /// at n = 0, 1).
+    pub fn rho(self) -> f64 {
+        match self {
+            Self::Coherent { .. } => 1.0,
+            t => t.rho_at(0.0),
+        }
+    }
+
+    /// The PSD gain |H_L|² + |H_R|² + 2ρ(n)·Re(H_L·H_R*) at spatial frequency `n` (cycles/m) of a
+    /// response driven by the left and right tracks through `h_left` and `h_right`.
+    pub fn gain_at(self, n: f64, h_left: C64, h_right: C64) -> f64 {
+        h_left.norm_sqr() + h_right.norm_sqr() + 2.0 * self.rho_at(n) * (h_left * h_right.conj()).re
+    }
+
+    /// [`Tracks::gain_at`] for a model constant over frequency.
     pub fn gain(self, h_left: C64, h_right: C64) -> f64 {
-        h_left.norm_sqr() + h_right.norm_sqr() + 2.0 * self.rho() * (h_left * h_right.conj()).re
+        self.gain_at(0.0, h_left, h_right)
     }
 }
 

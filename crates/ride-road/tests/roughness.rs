@@ -84,3 +84,34 @@ fn the_iri_of_a_random_road_is_its_spectral_expectation() {
         assert!((iri(&d, 0.05).unwrap() / got - 2.0).abs() < 1e-9);
     }
 }
+
+#[test]
+fn a_coherent_pair_has_the_isotropic_coherence() {
+    use ride_road::coherence::{isotropic, welch_coherence};
+    use ride_road::profile::generate_pair;
+    // 30 km of class C every 5 cm, tracks 1.5 m apart; Welch over 4096 samples (292
+    // averages), then averaged in one-third-octave bands of 0.02–2.5 cycles/m, as is the model
+    let road = Iso8608::class(RoadClass::C);
+    let (l, r) = generate_pair(&road, 30_000.0, 0.05, 5, |n| isotropic(n, 1.5)).unwrap();
+    let (n, c) = welch_coherence(&l, &r, 0.05, 4096).unwrap();
+    let mut checked = 0;
+    for k in -17..=3 {
+        let centre = 2f64.powf(k as f64 / 3.0);
+        let (lo, hi) = (centre * 2f64.powf(-1.0 / 6.0), centre * 2f64.powf(1.0 / 6.0));
+        let bins: Vec<(f64, f64)> = n
+            .iter()
+            .zip(&c)
+            .filter(|(n, _)| **n >= lo && **n < hi)
+            .map(|(n, c)| (*n, *c))
+            .collect();
+        let m = bins.len() as f64;
+        let got = bins.iter().map(|b| b.1).sum::<f64>() / m;
+        let want = bins.iter().map(|b| isotropic(b.0, 1.5).powi(2)).sum::<f64>() / m;
+        assert!((got - want).abs() < 0.05, "{centre} cycles/m: {got} against {want}");
+        checked += 1;
+    }
+    assert_eq!(checked, 21);
+    // both tracks keep the road's PSD: the same class
+    let (fl, fr) = (psd_fit(&l, 0.05).unwrap(), psd_fit(&r, 0.05).unwrap());
+    assert!(fl.class == "C" && fr.class == "C", "{fl:?} {fr:?}");
+}

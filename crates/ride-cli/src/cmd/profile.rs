@@ -27,7 +27,8 @@ pub struct Args {
     /// Seed of the random phases (iso8608).
     #[arg(long, default_value_t = 7)]
     seed: u64,
-    /// Left and right tracks (iso8608): independent, identical or correlated=RHO.
+    /// Left and right tracks (iso8608): independent, identical, correlated=RHO, or
+    /// coherent=isotropic:WIDTH (the isotropic coherence of tracks WIDTH m apart, docs/model.md).
     #[arg(long, default_value = "independent")]
     tracks: String,
     /// Height of a bump, pothole (depth), step or ramp, m.

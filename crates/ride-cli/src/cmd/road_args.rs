@@ -24,8 +24,9 @@ pub struct RoadArgs {
     /// Speed, m/s.
     #[arg(long, allow_negative_numbers = true)]
     pub speed: f64,
-    /// Left and right tracks: independent (same PSD, uncorrelated), identical, or correlated=RHO
-    /// (cross-spectrum RHO·G, 0 ≤ RHO ≤ 1).
+    /// Left and right tracks: independent (same PSD, uncorrelated), identical, correlated=RHO
+    /// (cross-spectrum RHO·G, 0 ≤ RHO ≤ 1), or coherent=isotropic[:WIDTH] (the isotropic
+    /// coherence x·K₁(x), x = 2π·n·WIDTH, WIDTH the vehicle's track unless given; docs/model.md).
     #[arg(long, default_value = "independent")]
     pub tracks: String,
     /// Lowest frequency, Hz (the band is also limited to the road's band at this speed).

@@ -72,7 +72,8 @@ def iso8608(
     dx: float = 0.05,
 ) -> Profile:
     """An ISO 8608 random road of class `road_class` (A–H), `length` m every `dx` m, from the
-    random phases of `seed`. `tracks`: independent, identical or correlated=RHO."""
+    random phases of `seed`. `tracks`: independent, identical, correlated=RHO or
+    coherent=isotropic:WIDTH (tracks WIDTH m apart, the isotropic coherence)."""
     return Profile._of(
         _generate("iso8608", length, dx, road_class=road_class, seed=seed, tracks=tracks)
     )

@@ -191,6 +191,8 @@ fn road_response_in(vehicle: &Vehicle, s: &RoadSettings, form: Form) -> Result<R
     let nw = vehicle.wheels().len();
     // a footprint tyre sees the road averaged over its contact patch (ride_model::contact)
     let footprint = vehicle.footprint_length();
+    // the coherent tracks are the vehicle's track apart unless the model gives a width
+    let tracks = s.tracks.with_width(vehicle.track());
     let row = |x: &ride_model::Matrix<C64>, f: f64| -> Vec<f64> {
         let w = 2.0 * PI * f;
         let gain = footprint.map_or(1.0, |l| ride_model::contact::footprint_gain(f / s.speed, l));
@@ -202,7 +204,7 @@ fn road_response_in(vehicle: &Vehicle, s: &RoadSettings, form: Form) -> Result<R
                 c.per_inputs(w, x, &mut t);
                 // each track drives its front wheel and, τ later, its rear one
                 let (left, right) = vehicle.tracks_of(&t[..nw], w, tau);
-                g * s.tracks.gain(left, right)
+                g * tracks.gain_at(f / s.speed, left, right)
             })
             .collect()
     };

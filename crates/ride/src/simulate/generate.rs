@@ -3,7 +3,8 @@
 //!
 //! A random road's left track is [`ride_road::profile::generate`] with `seed`, and its right
 //! track ρ·left + √(1 − ρ²)·(the same generator with `seed + 1`), so that both tracks have the
-//! class's PSD and their cross-spectrum is ρ·G ([`Tracks::rho`]). The generator is periodic over
+//! class's PSD and their cross-spectrum is ρ·G ([`Tracks::rho`]); with the coherent tracks the
+//! mix is made per harmonic with the isotropic ρ(n) ([`ride_road::profile::generate_pair`]). The generator is periodic over
 //! the length, and the profile closes on its first point.
 
 use super::Profile;
@@ -278,20 +279,41 @@ impl ProfileSpec {
                 ),
             ));
         }
-        let make = |seed| ride_road::profile::generate(&road, self.length, self.dx, seed);
-        let l = make(seed)?;
-        let other = make(seed.wrapping_add(1))?;
-        if l.is_empty() || other.len() != l.len() {
+        let (l, r) = match tracks {
+            Tracks::Coherent { width: None } => {
+                return Err(Error::setting(
+                    "tracks",
+                    tracks.name(),
+                    "coherent=isotropic:WIDTH for a generated road: the tracks' separation in m",
+                ));
+            }
+            // per harmonic, right = ρ(n)·left + √(1 − ρ(n)²)·independent
+            Tracks::Coherent { .. } => {
+                ride_road::profile::generate_pair(&road, self.length, self.dx, seed, |n| {
+                    tracks.rho_at(n)
+                })?
+            }
+            _ => {
+                let make = |seed| ride_road::profile::generate(&road, self.length, self.dx, seed);
+                let l = make(seed)?;
+                let other = make(seed.wrapping_add(1))?;
+                // right = ρ·left + √(1 − ρ²)·independent: cross-spectrum ρ·G, same PSD
+                let rho = tracks.rho();
+                let r = l
+                    .iter()
+                    .zip(&other)
+                    .map(|(x, y)| rho * x + (1.0 - rho * rho).sqrt() * y)
+                    .collect();
+                (l, r)
+            }
+        };
+        if l.is_empty() || r.len() != l.len() {
             return Err(Error::setting(
                 "length/dx",
                 format!("{}/{} m", self.length, self.dx),
                 "a length of several steps for a random road",
             ));
         }
-        // right = ρ·left + √(1 − ρ²)·independent: cross-spectrum ρ·G, same PSD
-        let rho = tracks.rho();
-        let r: Vec<f64> =
-            l.iter().zip(&other).map(|(x, y)| rho * x + (1.0 - rho * rho).sqrt() * y).collect();
         // the generator is periodic over the length; close the profile with its first point
         let close = |v: &[f64]| -> Vec<f64> { (0..n).map(|i| v[i % v.len()]).collect() };
         Ok((close(&l), close(&r)))
