@@ -12,6 +12,8 @@
 //!   the wheelbase delay.
 //! - [`profile`]: a seeded time-domain profile generator (sum of harmonics with uniform random
 //!   phases) and a Welch PSD estimator to check it, or to analyse a measured profile.
+//! - [`crg`]: ASAM OpenCRG road files (text and binary), their long sections and the tracks
+//!   along them.
 //! - [`coherence`]: the isotropic coherence of the left and right tracks (Dodds and Robson)
 //!   and a Welch estimate of a measured pair's.
 //! - [`roughness`]: a profile's International Roughness Index (the Golden Car, ASTM E1926) and
@@ -33,6 +35,7 @@
 #![warn(rustdoc::broken_intra_doc_links)]
 
 pub mod coherence;
+pub mod crg;
 pub mod pattern;
 pub mod profile;
 pub mod roughness;
