@@ -1425,3 +1425,33 @@ fn roughness_classifies_a_generated_road_and_plots_its_psd() {
     std::fs::write(&short, "distance_m,elevation_m\n0,0\n1,0.01\n2,0\n").unwrap();
     fails(&["roughness", short.to_str().unwrap()], &["short.csv: profile length = 2", "11 m"]);
 }
+
+#[test]
+fn an_opencrg_road_is_read_as_a_profile_and_driven() {
+    let crg = "fixtures/roads/asam/handmade_straight.crg";
+    let csv =
+        ok(&["profile", "--from", crg, "--lateral-offsets", "0.5,1.0", "--track-offset", "0.25"]);
+    let rows: Vec<Vec<f64>> =
+        csv.lines().skip(1).map(|l| l.split(',').map(|c| c.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 23);
+    // row 2 of the file: 0.0111111 at v = 0 only; the left track at v = 0.75 (halfway between
+    // 0.5 and 1.0: 0), the right at v = −0.75 (0)
+    assert_eq!(rows[1], vec![1.0, 0.0, 0.0]);
+    // row 4: 0.0111111 from v = −1 to 1: both tracks on it
+    assert_eq!(rows[3], vec![3.0, 0.0111111, 0.0111111]);
+    let j: serde_json::Value = serde_json::from_str(&ok(&[
+        "simulate",
+        "fixtures/vehicles/quarter-car-kelvin-voigt.toml",
+        "--road",
+        crg,
+        "--speed",
+        "5",
+    ]))
+    .unwrap();
+    assert!(j["seat_accel"]["a_w"].as_f64().unwrap() > 0.0);
+    fails(
+        &["profile", "--from", crg, "--lateral-offsets", "2,2"],
+        &["handmade_straight.crg", "lateral offset = 2", "-1.5 to 1.5 m"],
+    );
+    fails(&["profile", "--from", "fixtures/vehicles/full-vehicle.toml"], &["not an OpenCRG file"]);
+}

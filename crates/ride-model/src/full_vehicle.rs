@@ -47,6 +47,11 @@ impl Geometry {
     pub fn track(&self) -> f64 {
         self.cg_to_left_wheels + self.cg_to_right_wheels
     }
+
+    /// The left and right wheels' distances from the centre of gravity, (b₂, b₁), m.
+    pub fn track_offsets(&self) -> (f64, f64) {
+        (self.cg_to_left_wheels, self.cg_to_right_wheels)
+    }
 }
 
 /// One axle's corners (`[front]`, `[rear]`); both wheels of an axle are alike.

@@ -85,8 +85,32 @@ fn roughness(
     })
 }
 
+/// The wheel tracks of an OpenCRG file: a dict of `distance_m`, `left_m`, `right_m` arrays (m)
+/// and `filled`, the count of missing values that took their nearest neighbour's.
+#[pyfunction]
+#[pyo3(signature = (path, track_offset = 0.0, left = 0.75, right = 0.75))]
+fn read_crg<'py>(
+    py: Python<'py>,
+    path: std::path::PathBuf,
+    track_offset: f64,
+    left: f64,
+    right: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let t = ride::simulate::CrgTracks { centre: track_offset, left, right };
+    let (p, filled) = py.allow_threads(|| {
+        guard(|| ride::simulate::Profile::from_crg(&path, t).map_err(|e| e.to_string()))
+    })?;
+    let d = PyDict::new(py);
+    d.set_item("distance_m", PyArray1::from_vec(py, p.distance))?;
+    d.set_item("left_m", PyArray1::from_vec(py, p.left))?;
+    d.set_item("right_m", PyArray1::from_vec(py, p.right))?;
+    d.set_item("filled", filled)?;
+    Ok(d)
+}
+
 /// Adds the profile functions to the native module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(generate_profile, m)?)?;
-    m.add_function(wrap_pyfunction!(roughness, m)?)
+    m.add_function(wrap_pyfunction!(roughness, m)?)?;
+    m.add_function(wrap_pyfunction!(read_crg, m)?)
 }

@@ -168,3 +168,17 @@ def test_a_speed_profile_is_the_clis(tmp_path):
         assert got["seat_accel"]["a_w"] == pytest.approx(cli["seat_accel"]["a_w"], rel=1e-12)
     with pytest.raises(ride.RideError, match="speed_mps 0"):
         car.simulate(bump, speed=10.0, speed_profile={"distance_m": [0.0, 1.0], "speed_mps": [1.0, 0.0]})
+
+
+def test_read_crg_is_the_clis_profile_and_simulates():
+    crg = ROOT / "fixtures/roads/asam/handmade_curved.crg"
+    p = ride.read_crg(crg, track_offset=0.2, lateral_offsets=(0.6, 0.9))
+    cli = np.loadtxt(
+        run("profile", "--from", str(crg), "--track-offset", "0.2", "--lateral-offsets", "0.6,0.9").splitlines()[1:],
+        delimiter=",",
+    )
+    assert np.array_equal(np.column_stack([p.distance_m, p.left_m, p.right_m]), cli)
+    run_ = ride.Vehicle.load(QC).simulate(p, speed=5.0)
+    assert run_["summary"]["seat_accel"]["a_w"] > 0
+    with pytest.raises(ride.RideError, match="not an OpenCRG file"):
+        ride.read_crg(QC)

@@ -31,6 +31,8 @@ pub struct Crg {
     pub format: String,
     /// The reference line's u at each row, m.
     pub u: Vec<f64>,
+    /// The step of u, m.
+    pub increment: f64,
     /// Each long section's lateral position v, m (left positive), increasing.
     pub v: Vec<f64>,
     /// Elevations, m: one row per u, one value per long section, missing values filled.
@@ -261,7 +263,7 @@ impl Crg {
             z.push(row);
         }
         let u = (0..rows).map(|r| u0 + r as f64 * inc).collect();
-        Ok(Self { format: h.format, u, v, z, phi, line_z, banking, filled })
+        Ok(Self { format: h.format, u, increment: inc, v, z, phi, line_z, banking, filled })
     }
 
     /// The elevation (m) and distance along the track (m, from the first row) of a track at
@@ -287,12 +289,10 @@ impl Crg {
             .zip(self.line_z.iter().zip(&self.banking))
             .map(|(row, (lz, b))| row[k0] + w * (row[k1] - row[k0]) + lz + b * v)
             .collect();
-        let mut s = vec![0.0; self.u.len()];
-        for r in 1..self.u.len() {
-            let du = self.u[r] - self.u[r - 1];
-            let kappa = (self.phi[r] - self.phi[r - 1]) / du;
-            s[r] = s[r - 1] + (1.0 - kappa * v) * du;
-        }
+        // Σ (Δu − v·Δφ) telescopes: r·increment − v·(φ_r − φ_0)
+        let s = (0..self.u.len())
+            .map(|r| r as f64 * self.increment - v * (self.phi[r] - self.phi[0]))
+            .collect();
         Ok((s, z))
     }
 }

@@ -117,6 +117,15 @@ impl Vehicle {
         }
     }
 
+    /// The left and right wheel tracks' distances from the vehicle's centre line, m (b₂, b₁;
+    /// 0 and 0 for the quarter car, which runs on one track).
+    pub fn track_offsets(&self) -> (f64, f64) {
+        match self {
+            Vehicle::FullVehicle(f) => f.params().geometry.track_offsets(),
+            Vehicle::QuarterCar(_) => (0.0, 0.0),
+        }
+    }
+
     /// The tyres' footprint length, m, for `envelope = "footprint"` (`ride_model::contact`);
     /// `None` for point contact.
     pub fn footprint_length(&self) -> Option<f64> {

@@ -13,11 +13,17 @@ use serde::Serialize;
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// iso8608, bump (half-sine up), pothole (half-sine down), step, ramp or sine.
-    #[arg(long, value_parser = ["iso8608", "bump", "pothole", "step", "ramp", "sine"])]
-    kind: String,
+    #[arg(long, value_parser = ["iso8608", "bump", "pothole", "step", "ramp", "sine"], required_unless_present = "from")]
+    kind: Option<String>,
     /// The whole profile's length, m.
-    #[arg(long)]
-    length: f64,
+    #[arg(long, required_unless_present = "from", allow_negative_numbers = true)]
+    length: Option<f64>,
+    /// Read the left and right wheel tracks of an ASAM OpenCRG road file instead of generating
+    /// a profile (docs/model.md, "OpenCRG roads").
+    #[arg(long, value_name = "FILE.crg", conflicts_with_all = ["kind", "length"])]
+    from: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    crg: CrgArgs,
     /// Spacing, m.
     #[arg(long, default_value_t = 0.05)]
     dx: f64,
@@ -54,6 +60,57 @@ pub struct Args {
     format: Format,
     #[command(flatten)]
     out: OutArgs,
+}
+
+/// Where the wheel tracks lie on an OpenCRG road.
+#[derive(Debug, clap::Args)]
+pub struct CrgArgs {
+    /// OpenCRG roads: the vehicle's centre, m left of the reference line (negative: right).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_name = "Y")]
+    track_offset: f64,
+    /// OpenCRG roads: the left and right tracks' distances from the vehicle's centre, m
+    /// (default: `ride profile` 0.75,0.75; `ride simulate` the vehicle's own).
+    #[arg(long, value_name = "L,R", value_delimiter = ',', allow_negative_numbers = true)]
+    lateral_offsets: Option<Vec<f64>>,
+}
+
+impl CrgArgs {
+    /// The tracks on the road, `default` the lateral offsets where none are given.
+    pub fn tracks(&self, default: (f64, f64)) -> Result<ride::simulate::CrgTracks> {
+        let (left, right) = match self.lateral_offsets.as_deref() {
+            Some([l, r]) => (*l, *r),
+            None => default,
+            Some(v) => {
+                return Err(crate::cli::usage(
+                    "--lateral-offsets",
+                    format!("{} values: expected two, L,R (m)", v.len()),
+                ));
+            }
+        };
+        Ok(ride::simulate::CrgTracks { centre: self.track_offset, left, right })
+    }
+}
+
+/// Reads a road profile: an OpenCRG file (`.crg`, or any file when `always_crg`) on the tracks
+/// of `crg`, or a profile CSV.
+pub fn read_road(
+    path: &std::path::Path,
+    crg: &CrgArgs,
+    default: (f64, f64),
+    always_crg: bool,
+) -> Result<ride::simulate::Profile> {
+    let is_crg = always_crg || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("crg"));
+    if !is_crg {
+        return Ok(ride::simulate::Profile::read(path)?);
+    }
+    let (p, filled) = ride::simulate::Profile::from_crg(path, crg.tracks(default)?)?;
+    if filled > 0 {
+        eprintln!(
+            "note: {}: {filled} missing values took their nearest neighbour's",
+            path.display()
+        );
+    }
+    Ok(p)
 }
 
 /// A profile.
@@ -96,7 +153,7 @@ impl Report for ProfileReport {
 }
 
 /// The library's description of the profile the flags ask for.
-fn spec(a: &Args) -> ride::Result<ProfileSpec> {
+fn spec(a: &Args, kind: &str, length: f64) -> ride::Result<ProfileSpec> {
     let settings = ShapeSettings {
         class: a.class.clone(),
         tracks: a.tracks.clone(),
@@ -107,19 +164,23 @@ fn spec(a: &Args) -> ride::Result<ProfileSpec> {
         amplitude: a.amplitude,
         wavelength: a.wavelength,
     };
-    Ok(ProfileSpec {
-        shape: settings.shape(&a.kind)?,
-        length: a.length,
-        dx: a.dx,
-        track: a.track.parse()?,
-    })
+    Ok(ProfileSpec { shape: settings.shape(kind)?, length, dx: a.dx, track: a.track.parse()? })
 }
 
 /// Runs `ride profile`.
 pub fn run(a: Args) -> Result<()> {
-    let p = spec(&a)
-        .and_then(|s| s.generate())
-        .map_err(|e| crate::errors::with_flag("profile", e.into()))?;
+    let p = match (&a.from, &a.kind, a.length) {
+        (Some(f), _, _) => read_road(f, &a.crg, (0.75, 0.75), true)?,
+        (None, Some(kind), Some(length)) => spec(&a, kind, length)
+            .and_then(|s| s.generate())
+            .map_err(|e| crate::errors::with_flag("profile", e.into()))?,
+        _ => {
+            return Err(crate::cli::usage(
+                "--kind",
+                "give --kind and --length, or --from FILE.crg",
+            ));
+        }
+    };
     a.out.write(
         a.format,
         &ProfileReport { distance_m: p.distance, left_m: p.left, right_m: p.right },

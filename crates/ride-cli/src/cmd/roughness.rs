@@ -13,8 +13,11 @@ use std::path::PathBuf;
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// The road profile (CSV: distance_m and left_m,right_m or elevation_m, as `ride simulate
-    /// --profile` reads it).
+    /// --profile` reads it), or an ASAM OpenCRG file (`.crg`) whose tracks --track-offset and
+    /// --lateral-offsets place.
     profile: PathBuf,
+    #[command(flatten)]
+    crg: super::profile::CrgArgs,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "table")]
     format: Format,
@@ -107,7 +110,7 @@ impl Report for RoughnessReport {
 /// Runs `ride roughness`.
 pub fn run(a: Args) -> Result<()> {
     a.out.check_plot_name()?;
-    let p = ride::simulate::Profile::read(&a.profile)?;
+    let p = super::profile::read_road(&a.profile, &a.crg, (0.75, 0.75), false)?;
     let roughness = ride::roughness::roughness(&p)
         .map_err(|e| anyhow::anyhow!("{}: {e}", a.profile.display()))?;
     if roughness.resampled {

@@ -6,7 +6,7 @@
 use crate::cli::{Format, ModelArgs, OutArgs, formats};
 use crate::outputs::{Outputs, StagedWriter};
 use anyhow::Result;
-use ride::simulate::{Profile, SimSettings, SimSummary, Summary, prepare, stream};
+use ride::simulate::{SimSettings, SimSummary, Summary, prepare, stream};
 use ride::table::{Figure, Plot, Scale, Series, Table, format_number};
 use ride_model::Quantity;
 use std::path::PathBuf;
@@ -16,9 +16,12 @@ use std::path::PathBuf;
 pub struct Args {
     #[command(flatten)]
     model: ModelArgs,
-    /// The profile: CSV with distance_m and left_m,right_m or elevation_m (m).
-    #[arg(long)]
+    /// The road: a profile CSV with distance_m and left_m,right_m or elevation_m (m), or an
+    /// ASAM OpenCRG file (`.crg`) whose wheel tracks --track-offset and --lateral-offsets place.
+    #[arg(long, visible_alias = "road")]
     profile: PathBuf,
+    #[command(flatten)]
+    crg: super::profile::CrgArgs,
     /// Speed, m/s.
     #[arg(long, allow_negative_numbers = true, required_unless_present = "speed_profile")]
     speed: Option<f64>,
@@ -72,7 +75,7 @@ fn progress(steps: usize) -> (indicatif::ProgressBar, std::time::Instant, bool) 
 pub fn run(a: Args) -> Result<()> {
     a.out.check_plot_name()?;
     let v = a.model.doc()?.build()?;
-    let profile = Profile::read(&a.profile)?;
+    let profile = super::profile::read_road(&a.profile, &a.crg, v.track_offsets(), false)?;
     let speed_profile = a
         .speed_profile
         .as_deref()

@@ -19,7 +19,7 @@ argument of the wrong type a `TypeError` naming it.
 from ._ride import RideError, __version__, decompose, fit_stevens
 from ._vehicle import Vehicle, roughness
 from . import examples, iso2631, profile
-from .profile import Profile
+from .profile import Profile, read_crg
 from .results import FrequencyResponse, RoadResult, SimulationChunks, to_frame
 from .study import Study, StudyResult
 
@@ -38,6 +38,7 @@ __all__ = [
     "fit_stevens",
     "iso2631",
     "profile",
+    "read_crg",
     "roughness",
     "to_frame",
 ]

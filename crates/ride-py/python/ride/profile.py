@@ -21,8 +21,9 @@ import numpy as np
 import numpy.typing as npt
 
 from ._ride import generate_profile as _generate
+from ._ride import read_crg as _read_crg
 
-__all__ = ["Profile", "iso8608", "bump", "pothole", "step", "ramp", "sine"]
+__all__ = ["Profile", "iso8608", "bump", "pothole", "step", "ramp", "sine", "read_crg"]
 
 
 @dataclass(frozen=True)
@@ -136,3 +137,18 @@ def sine(
     return Profile._of(
         _generate("sine", length, dx, amplitude=amplitude, wavelength=wavelength, track=track)
     )
+
+
+def read_crg(
+    path: Union[str, "os.PathLike[str]"],
+    track_offset: float = 0.0,
+    lateral_offsets: tuple[float, float] = (0.75, 0.75),
+) -> Profile:
+    """The wheel tracks of an ASAM OpenCRG road file (text LRFI/LDFI or binary KRBI/KDBI), as
+    `ride profile --from` reads them: the vehicle's centre `track_offset` m left of the
+    reference line, its left and right tracks `lateral_offsets` m to either side; the distance
+    is the centre's along the reference line. Missing values take their cross-section's nearest
+    present one."""
+    left, right = lateral_offsets
+    d = _read_crg(os.fspath(path), float(track_offset), float(left), float(right))
+    return Profile._of(d)

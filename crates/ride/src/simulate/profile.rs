@@ -3,6 +3,17 @@
 use crate::{Error, Result};
 use std::path::Path;
 
+/// Where a vehicle's wheel tracks lie on an OpenCRG road ([`Profile::from_crg`]), m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrgTracks {
+    /// The vehicle's centre, left of the reference line (negative: right), m.
+    pub centre: f64,
+    /// The left track's distance left of the centre, m.
+    pub left: f64,
+    /// The right track's distance right of the centre, m.
+    pub right: f64,
+}
+
 /// A road profile: elevations (m) of the left and right tracks at increasing distances (m).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Profile {
@@ -95,6 +106,28 @@ impl Profile {
             return bad(v, "strictly increasing distances (m)");
         }
         Ok(Self { distance, left, right })
+    }
+
+    /// The wheel tracks of an ASAM OpenCRG road file (`ride_road::crg`): the vehicle's centre
+    /// `t.centre` m left of the reference line, its left and right tracks `t.left` and `t.right`
+    /// m to either side of it. The distance is the centre's along the reference line, so the
+    /// wheels stay abreast on a curve; the count of filled missing values comes back beside it.
+    ///
+    /// # Errors
+    /// [`Error::File`] naming the file for what the reader refuses or a track outside the
+    /// road's long sections.
+    pub fn from_crg(path: &Path, t: CrgTracks) -> Result<(Self, usize)> {
+        let bytes = std::fs::read(path)
+            .map_err(|e| Error::File { path: path.into(), message: e.to_string() })?;
+        let err =
+            |e: ride_road::RoadError| Error::File { path: path.into(), message: e.to_string() };
+        let crg = ride_road::crg::Crg::parse(&bytes).map_err(err)?;
+        let (distance, _) = crg.track(t.centre).map_err(err)?;
+        let (_, left) = crg.track(t.centre + t.left).map_err(err)?;
+        let (_, right) = crg.track(t.centre - t.right).map_err(err)?;
+        let p = Self::from_columns(distance, left, right)
+            .map_err(|e| Error::File { path: path.into(), message: e.to_string() })?;
+        Ok((p, crg.filled))
     }
 
     /// The elevation of a track at distance `x`, linear between points, held beyond the ends.
