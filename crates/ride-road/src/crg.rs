@@ -16,6 +16,10 @@
 //!   `long section at v = V`.
 //! - A number starting with `*` (`*missing*`) is missing (NaN in the binary forms).
 //!
+//! [`CrgReader`] reads a file row by row (windows along the reference line, memory of one
+//! row), [`read_tracks`] the few tracks a vehicle needs from it, and [`Crg::parse`] the whole
+//! grid for inspection.
+//!
 //! Elevation at (u, v) is the long sections' value interpolated linearly in v, plus the
 //! reference line's elevation Σ slope·Δu (a slope, like a heading, holds over the interval that
 //! ends at its row) and banking·v. Missing values take the nearest present
@@ -126,58 +130,285 @@ fn header(text: &str) -> Result<Header, RoadError> {
     Ok(h)
 }
 
-/// The values of the data part: `count` numbers in rows of `width`.
-fn values(format: &str, data: &[u8], width: usize) -> Result<Vec<f64>, RoadError> {
-    match format {
-        "LRFI" | "LDFI" => {
-            let (chars, per) = if format == "LRFI" { (10, 8) } else { (20, 4) };
-            let text = String::from_utf8_lossy(data);
-            let lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
-            let records = width.div_ceil(per);
-            if !lines.len().is_multiple_of(records) {
-                return Err(bad(format!(
-                    "{} data lines for rows of {records} records each ({width} channels)",
-                    lines.len()
-                )));
-            }
-            let mut out = Vec::with_capacity(lines.len() / records * width);
-            for (r, row) in lines.chunks(records).enumerate() {
-                for (k, line) in row.iter().enumerate() {
-                    let n = per.min(width - k * per);
-                    for j in 0..n {
-                        let cell = line.get(j * chars..(j + 1) * chars).unwrap_or("").trim();
-                        if cell.starts_with('*') {
-                            out.push(f64::NAN);
-                            continue;
-                        }
-                        let v: f64 = cell.parse().map_err(|_| {
-                            bad(format!(
-                                "data row {}, value {}: `{cell}` is not a number",
-                                r + 1,
-                                k * per + j + 1
-                            ))
-                        })?;
-                        out.push(v);
+/// One row of a file, decoded: its u (m), heading (rad), the reference line's elevation from
+/// its slope (m), its banking (m/m) and the long sections' elevations (m), missing ones filled.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Its index, from 0.
+    pub index: usize,
+    /// u, m.
+    pub u: f64,
+    /// Heading, rad.
+    pub phi: f64,
+    /// The reference line's elevation Σ slope·Δu, m.
+    pub line_z: f64,
+    /// Banking, m/m.
+    pub banking: f64,
+    /// Each long section's elevation, m.
+    pub z: Vec<f64>,
+}
+
+/// A CRG file read row by row: the header first, then one [`Row`] at a time, so that a file
+/// of any length is read in memory of one row (windows along the reference line).
+pub struct CrgReader<R> {
+    reader: R,
+    format: String,
+    width: usize,
+    sections: Vec<usize>,
+    cols: [Option<usize>; 3],
+    /// The long sections' lateral positions, m.
+    pub v: Vec<f64>,
+    /// The step of u, m.
+    pub increment: f64,
+    u0: f64,
+    rows: Option<usize>,
+    start_phi: f64,
+    next: usize,
+    last: Option<(f64, f64)>,
+    /// How many missing values were filled so far.
+    pub filled: usize,
+    done: bool,
+}
+
+/// The header's text, up to the `$$$$` line, from a reader.
+fn read_header(r: &mut impl std::io::BufRead) -> Result<String, RoadError> {
+    let mut head = String::new();
+    let mut line = Vec::new();
+    loop {
+        line.clear();
+        let n = r.read_until(b'\n', &mut line).map_err(|e| bad(e.to_string()))?;
+        if n == 0 {
+            return Err(bad("no `$$$$` line before the data: not an OpenCRG file"));
+        }
+        if line.starts_with(b"$$$$") {
+            return Ok(head);
+        }
+        head.push_str(&String::from_utf8_lossy(&line));
+    }
+}
+
+impl<R: std::io::BufRead> CrgReader<R> {
+    /// Reads the header.
+    ///
+    /// # Errors
+    /// [`RoadError::Band`] naming the line or key for a file that is not CRG, an unknown format,
+    /// a missing grid key or a number that cannot be read.
+    pub fn new(mut reader: R) -> Result<Self, RoadError> {
+        let h = header(&read_header(&mut reader)?)?;
+        let width = h.channels.len();
+        let sections: Vec<usize> =
+            (0..width).filter(|i| h.channels[*i].starts_with("long section")).collect();
+        if sections.is_empty() {
+            return Err(bad("no `D:long section` channel: no elevations"));
+        }
+        let road = |k: &str| h.road.get(k).copied();
+        let inc =
+            h.u_channel.map(|u| u.1).or(road("REFERENCE_LINE_INCREMENT")).ok_or_else(|| {
+                bad("$ROAD_CRG: REFERENCE_LINE_INCREMENT missing: expected the u step in m")
+            })?;
+        if !(inc.is_finite() && inc > 0.0) {
+            return Err(bad(format!("REFERENCE_LINE_INCREMENT = {inc}: expected a step > 0 m")));
+        }
+        let u0 = h.u_channel.map(|u| u.0).or(road("REFERENCE_LINE_START_U")).unwrap_or(0.0);
+        let rows = road("REFERENCE_LINE_END_U").map(|end| ((end - u0) / inc).round() as usize + 1);
+        let col = |name: &str| (0..width).find(|i| h.channels[*i].starts_with(name));
+        let cols =
+            [col("reference line phi"), col("reference line slope"), col("reference line banking")];
+        Ok(Self {
+            v: lateral(&h, &sections)?,
+            reader,
+            width,
+            sections,
+            cols,
+            increment: inc,
+            u0,
+            rows,
+            start_phi: road("REFERENCE_LINE_START_PHI").unwrap_or(0.0),
+            next: 0,
+            last: None,
+            filled: 0,
+            done: false,
+            format: h.format,
+        })
+    }
+
+    /// The data format: LRFI, LDFI, KRBI or KDBI.
+    pub fn format(&self) -> &str {
+        &self.format
+    }
+
+    /// The raw values of the next row; `None` at the end of the data.
+    fn raw(&mut self) -> Result<Option<Vec<f64>>, RoadError> {
+        let (w, text) = (self.width, self.format.starts_with('L'));
+        let cut = |got: usize| {
+            bad(format!("the data ends inside row {}: {got} of its {w} values", self.next + 1))
+        };
+        if text {
+            let (chars, per) = if self.format == "LRFI" { (10, 8) } else { (20, 4) };
+            let mut out = Vec::with_capacity(w);
+            let mut line = String::new();
+            while out.len() < w {
+                line.clear();
+                let n = self.reader.read_line(&mut line).map_err(|e| bad(e.to_string()))?;
+                if n == 0 {
+                    return if out.is_empty() { Ok(None) } else { Err(cut(out.len())) };
+                }
+                if line.trim().is_empty() {
+                    continue;
+                }
+                let first = out.len();
+                for j in 0..per.min(w - first) {
+                    let cell = line.get(j * chars..(j + 1) * chars).unwrap_or("").trim();
+                    if cell.starts_with('*') {
+                        out.push(f64::NAN);
+                        continue;
                     }
+                    out.push(cell.parse().map_err(|_| {
+                        bad(format!(
+                            "data row {}, value {}: `{cell}` is not a number",
+                            self.next + 1,
+                            first + j + 1
+                        ))
+                    })?);
                 }
             }
-            Ok(out)
+            return Ok(Some(out));
         }
-        _ => {
-            let size = if format == "KRBI" { 4 } else { 8 };
-            let n = data.len() / size;
-            Ok((0..n)
-                .map(|i| {
-                    let b = &data[i * size..(i + 1) * size];
-                    if size == 4 {
-                        f64::from(f32::from_be_bytes([b[0], b[1], b[2], b[3]]))
-                    } else {
-                        f64::from_be_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]])
-                    }
-                })
-                .collect())
+        let size = if self.format == "KRBI" { 4 } else { 8 };
+        let mut buf = vec![0u8; w * size];
+        let mut got = 0;
+        while got < buf.len() {
+            let n = self.reader.read(&mut buf[got..]).map_err(|e| bad(e.to_string()))?;
+            if n == 0 {
+                break;
+            }
+            got += n;
+        }
+        let vals: Vec<f64> = buf[..got - got % size]
+            .chunks(size)
+            .map(|b| match b {
+                [a, b, c, d] => f64::from(f32::from_be_bytes([*a, *b, *c, *d])),
+                b => f64::from_be_bytes(b.try_into().unwrap_or([0xff; 8])),
+            })
+            .collect();
+        // the last record's NaN filling: a part row, or a whole one, of NaN only
+        if vals.iter().all(|v| v.is_nan()) && (got < buf.len() || self.rows.is_none()) {
+            return Ok(None);
+        }
+        if got < buf.len() {
+            return Err(cut(vals.len()));
+        }
+        Ok(Some(vals))
+    }
+
+    /// The next row, decoded; `None` after the last.
+    ///
+    /// # Errors
+    /// [`RoadError::Band`] naming the data row for a number that cannot be read, data that ends
+    /// early, or a cross-section with no value at all.
+    pub fn next_row(&mut self) -> Result<Option<Row>, RoadError> {
+        if self.done || self.rows.is_some_and(|n| self.next >= n) {
+            return Ok(None);
+        }
+        let Some(vals) = self.raw()? else {
+            self.done = true;
+            if let Some(n) = self.rows.filter(|n| self.next < *n) {
+                return Err(bad(format!(
+                    "the data holds {} rows of {} channels, where REFERENCE_LINE_END_U asks for {n}",
+                    self.next, self.width
+                )));
+            }
+            return Ok(None);
+        };
+        let at = |c: Option<usize>| c.map(|c| vals[c]).filter(|x| x.is_finite());
+        let (prev_phi, prev_z) = self.last.unwrap_or((self.start_phi, 0.0));
+        // the first heading is the start heading (the files mark it unused), a missing one
+        // repeats the previous; a slope, like a heading, holds over the interval that ends at
+        // its row
+        let phi =
+            if self.next == 0 { self.start_phi } else { at(self.cols[0]).unwrap_or(prev_phi) };
+        let line_z = if self.next == 0 {
+            0.0
+        } else {
+            prev_z + at(self.cols[1]).unwrap_or(0.0) * self.increment
+        };
+        let mut z: Vec<f64> = self.sections.iter().map(|c| vals[*c]).collect();
+        self.filled += fill_missing(&mut z).ok_or_else(|| {
+            bad(format!("data row {}: no long section has a value", self.next + 1))
+        })?;
+        let row = Row {
+            index: self.next,
+            u: self.u0 + self.next as f64 * self.increment,
+            phi,
+            line_z,
+            banking: at(self.cols[2]).unwrap_or(0.0),
+            z,
+        };
+        self.last = Some((phi, line_z));
+        self.next += 1;
+        Ok(Some(row))
+    }
+}
+
+/// The elevation (m) of a row at lateral offset `v` (m): its long sections interpolated
+/// linearly in v, plus the reference line's elevation and banking·v.
+fn elevation_at(grid: &[f64], row: &Row, v: f64) -> f64 {
+    let n = grid.len();
+    let (k0, k1) = if n == 1 {
+        (0, 0)
+    } else {
+        let k = grid.partition_point(|x| *x <= v).clamp(1, n - 1);
+        (k - 1, k)
+    };
+    let w = if k1 == k0 { 0.0 } else { (v - grid[k0]) / (grid[k1] - grid[k0]) };
+    row.z[k0] + w * (row.z[k1] - row.z[k0]) + row.line_z + row.banking * v
+}
+
+/// Checks that lateral offset `v` lies on the road.
+fn check_offset(grid: &[f64], v: f64) -> Result<(), RoadError> {
+    let (lo, hi) = (grid[0], grid[grid.len() - 1]);
+    if v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(RoadError::Invalid {
+            name: "lateral offset".into(),
+            value: v,
+            expected: format!("a track inside the road's long sections, {lo} to {hi} m"),
+        })
+    }
+}
+
+/// Tracks of a CRG file: the distance along the centre's track (m), each track's elevations
+/// (m), and how many missing values were filled.
+pub type Tracks = (Vec<f64>, Vec<Vec<f64>>, usize);
+
+/// The tracks at lateral offsets `vs` (m, left positive) of a CRG file read from `r` in
+/// windows of one row: the distance along the track at `centre` (m, from the first row) and
+/// each track's elevation (m), with the count of filled missing values. Memory grows with the
+/// rows and the tracks, not with the file's long sections.
+///
+/// # Errors
+/// As [`CrgReader`], and [`RoadError::Invalid`] for an offset outside the long sections.
+pub fn read_tracks(r: impl std::io::BufRead, centre: f64, vs: &[f64]) -> Result<Tracks, RoadError> {
+    let mut reader = CrgReader::new(r)?;
+    let grid = reader.v.clone();
+    for v in std::iter::once(&centre).chain(vs) {
+        check_offset(&grid, *v)?;
+    }
+    let (mut s, mut z) = (vec![], vec![vec![]; vs.len()]);
+    let mut phi0 = None;
+    while let Some(row) = reader.next_row()? {
+        let p0 = *phi0.get_or_insert(row.phi);
+        // Σ (Δu − v·Δφ) telescopes: r·increment − v·(φ_r − φ_0)
+        s.push(row.index as f64 * reader.increment - centre * (row.phi - p0));
+        for (zk, v) in z.iter_mut().zip(vs) {
+            zk.push(elevation_at(&grid, &row, *v));
         }
     }
+    if s.len() < 2 {
+        return Err(bad(format!("{} rows of data: at least 2", s.len())));
+    }
+    Ok((s, z, reader.filled))
 }
 
 impl Crg {
@@ -188,82 +419,30 @@ impl Crg {
     /// an unknown format, a missing grid key, a number that cannot be read, a data part of the
     /// wrong size, or a cross-section with no value at all.
     pub fn parse(bytes: &[u8]) -> Result<Self, RoadError> {
-        let sep = find_separator(bytes)
-            .ok_or_else(|| bad("no `$$$$` line before the data: not an OpenCRG file"))?;
-        let head = String::from_utf8_lossy(&bytes[..sep.0]);
-        let h = header(&head)?;
-        let width = h.channels.len();
-        let sections: Vec<usize> =
-            (0..width).filter(|i| h.channels[*i].starts_with("long section")).collect();
-        if sections.is_empty() {
-            return Err(bad("no `D:long section` channel: no elevations"));
-        }
-        let mut vals = values(&h.format, &bytes[sep.1..], width)?;
-        let road = |k: &str| h.road.get(k).copied();
-        let inc =
-            h.u_channel.map(|u| u.1).or(road("REFERENCE_LINE_INCREMENT")).ok_or_else(|| {
-                bad("$ROAD_CRG: REFERENCE_LINE_INCREMENT missing: expected the u step in m")
-            })?;
-        if !(inc.is_finite() && inc > 0.0) {
-            return Err(bad(format!("REFERENCE_LINE_INCREMENT = {inc}: expected a step > 0 m")));
-        }
-        let u0 = h.u_channel.map(|u| u.0).or(road("REFERENCE_LINE_START_U")).unwrap_or(0.0);
-        let rows = match road("REFERENCE_LINE_END_U") {
-            Some(end) => ((end - u0) / inc).round() as usize + 1,
-            None => {
-                // without an end, the rows the data holds, less the NaN filling of the last
-                // record of a kernel (binary) form
-                let mut rows = vals.len() / width;
-                while rows > 0 && vals[(rows - 1) * width..rows * width].iter().all(|v| v.is_nan())
-                {
-                    rows -= 1;
-                }
-                rows
-            }
+        let mut r = CrgReader::new(bytes)?;
+        let mut c = Crg {
+            format: r.format().to_string(),
+            u: vec![],
+            increment: r.increment,
+            v: r.v.clone(),
+            z: vec![],
+            phi: vec![],
+            line_z: vec![],
+            banking: vec![],
+            filled: 0,
         };
-        if rows < 2 || vals.len() < rows * width {
-            return Err(bad(format!(
-                "{} values in the data for {rows} rows of {width} channels",
-                vals.len()
-            )));
+        while let Some(row) = r.next_row()? {
+            c.u.push(row.u);
+            c.phi.push(row.phi);
+            c.line_z.push(row.line_z);
+            c.banking.push(row.banking);
+            c.z.push(row.z);
         }
-        vals.truncate(rows * width);
-        let v = lateral(&h, &sections)?;
-        let col = |name: &str| (0..width).find(|i| h.channels[*i].starts_with(name));
-        let column = |c: Option<usize>, default: f64| -> Vec<f64> {
-            (0..rows)
-                .map(|r| c.map_or(default, |c| vals[r * width + c]))
-                .map(|x| if x.is_finite() { x } else { default })
-                .collect()
-        };
-        let start_phi = road("REFERENCE_LINE_START_PHI").unwrap_or(0.0);
-        let mut phi = column(col("reference line phi"), f64::NAN);
-        // the first heading is the start heading (the files mark it unused); later missing
-        // ones repeat the previous
-        phi[0] = start_phi;
-        for r in 1..rows {
-            if !phi[r].is_finite() {
-                phi[r] = phi[r - 1];
-            }
+        if c.u.len() < 2 {
+            return Err(bad(format!("{} rows of data: at least 2", c.u.len())));
         }
-        // a slope, like a heading, holds over the interval that ends at its row (the files
-        // mark the first unused)
-        let slope = column(col("reference line slope"), 0.0);
-        let mut line_z = vec![0.0; rows];
-        for r in 1..rows {
-            line_z[r] = line_z[r - 1] + slope[r] * inc;
-        }
-        let banking = column(col("reference line banking"), 0.0);
-        let mut filled = 0;
-        let mut z = Vec::with_capacity(rows);
-        for r in 0..rows {
-            let mut row: Vec<f64> = sections.iter().map(|c| vals[r * width + c]).collect();
-            filled += fill_missing(&mut row)
-                .ok_or_else(|| bad(format!("data row {}: no long section has a value", r + 1)))?;
-            z.push(row);
-        }
-        let u = (0..rows).map(|r| u0 + r as f64 * inc).collect();
-        Ok(Self { format: h.format, u, increment: inc, v, z, phi, line_z, banking, filled })
+        c.filled = r.filled;
+        Ok(c)
     }
 
     /// The elevation (m) and distance along the track (m, from the first row) of a track at
@@ -272,43 +451,25 @@ impl Crg {
     /// # Errors
     /// [`RoadError::Invalid`] for an offset outside the long sections.
     pub fn track(&self, v: f64) -> Result<(Vec<f64>, Vec<f64>), RoadError> {
-        let (lo, hi) = (self.v[0], self.v[self.v.len() - 1]);
-        if !(v >= lo && v <= hi) {
-            return Err(RoadError::Invalid {
-                name: "lateral offset".into(),
-                value: v,
-                expected: format!("a track inside the road's long sections, {lo} to {hi} m"),
-            });
-        }
-        let k = self.v.partition_point(|x| *x <= v).clamp(1, self.v.len().max(2) - 1);
-        let (k0, k1) = if self.v.len() == 1 { (0, 0) } else { (k - 1, k) };
-        let w = if k1 == k0 { 0.0 } else { (v - self.v[k0]) / (self.v[k1] - self.v[k0]) };
-        let z = self
-            .z
-            .iter()
-            .zip(self.line_z.iter().zip(&self.banking))
-            .map(|(row, (lz, b))| row[k0] + w * (row[k1] - row[k0]) + lz + b * v)
+        check_offset(&self.v, v)?;
+        let z = (0..self.u.len())
+            .map(|r| {
+                let row = Row {
+                    index: r,
+                    u: self.u[r],
+                    phi: self.phi[r],
+                    line_z: self.line_z[r],
+                    banking: self.banking[r],
+                    z: self.z[r].clone(),
+                };
+                elevation_at(&self.v, &row, v)
+            })
             .collect();
-        // Σ (Δu − v·Δφ) telescopes: r·increment − v·(φ_r − φ_0)
         let s = (0..self.u.len())
             .map(|r| r as f64 * self.increment - v * (self.phi[r] - self.phi[0]))
             .collect();
         Ok((s, z))
     }
-}
-
-/// Where the `$$$$` separator line starts and where the data after it starts.
-fn find_separator(bytes: &[u8]) -> Option<(usize, usize)> {
-    let mut start = 0;
-    while start < bytes.len() {
-        let end =
-            bytes[start..].iter().position(|b| *b == b'\n').map_or(bytes.len(), |p| start + p);
-        if bytes[start..end].starts_with(b"$$$$") {
-            return Some((start, (end + 1).min(bytes.len())));
-        }
-        start = end + 1;
-    }
-    None
 }
 
 /// The long sections' lateral positions: from `at v = V` names, else the `$ROAD_CRG` v grid.

@@ -116,7 +116,7 @@ fn bad_files_are_refused_with_the_line_or_row() {
         ),
         (
             straight.replace("REFERENCE_LINE_END_U     = 22.0", "REFERENCE_LINE_END_U     = 40.0"),
-            "for 41 rows",
+            "REFERENCE_LINE_END_U asks for 41",
         ),
         (straight.replace("$ROAD_CRG ", "$ROAD_CRG_FILE "), "another file"),
     ] {
@@ -130,7 +130,7 @@ fn bad_files_are_refused_with_the_line_or_row() {
     )
     .unwrap();
     let e = Crg::parse(&k[..k.len() - 4000]).unwrap_err().to_string();
-    assert!(e.contains("values in the data for 90 rows of 42 channels"), "{e}");
+    assert!(e.contains("the data ends inside row") && e.contains("of its 42 values"), "{e}");
 }
 
 #[test]
@@ -155,4 +155,29 @@ fn kernel_double_precision_reads_as_its_text() {
     assert_eq!(k.format, "KDBI");
     assert_eq!((&k.u, &k.v, &k.z), (&a.u, &a.v, &a.z));
     assert_eq!(k.filled, 1);
+}
+
+#[test]
+fn tracks_read_in_windows_equal_the_whole_grid() {
+    use ride_road::crg::read_tracks;
+    for name in [
+        "handmade_straight.crg",
+        "handmade_curved.crg",
+        "handmade_sloped.crg",
+        "handmade_banked.crg",
+        "belgian_block_crop_krbi.crg",
+        "belgian_block_crop_ldfi.crg",
+    ] {
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/roads/asam").join(name);
+        let whole = read(name);
+        let vs = [0.6, -0.9, 0.0];
+        let file = std::io::BufReader::new(std::fs::File::open(&path).unwrap());
+        let (s, z, filled) = read_tracks(file, 0.3, &vs).unwrap();
+        assert_eq!(s, whole.track(0.3).unwrap().0, "{name}");
+        for (zk, v) in z.iter().zip(vs) {
+            assert_eq!(*zk, whole.track(v).unwrap().1, "{name} at v = {v}");
+        }
+        assert_eq!(filled, whole.filled);
+    }
 }

@@ -117,17 +117,19 @@ impl Profile {
     /// [`Error::File`] naming the file for what the reader refuses or a track outside the
     /// road's long sections.
     pub fn from_crg(path: &Path, t: CrgTracks) -> Result<(Self, usize)> {
-        let bytes = std::fs::read(path)
+        let file = std::fs::File::open(path)
             .map_err(|e| Error::File { path: path.into(), message: e.to_string() })?;
-        let err =
-            |e: ride_road::RoadError| Error::File { path: path.into(), message: e.to_string() };
-        let crg = ride_road::crg::Crg::parse(&bytes).map_err(err)?;
-        let (distance, _) = crg.track(t.centre).map_err(err)?;
-        let (_, left) = crg.track(t.centre + t.left).map_err(err)?;
-        let (_, right) = crg.track(t.centre - t.right).map_err(err)?;
+        // read in windows of one row: memory grows with the two tracks, not the grid
+        let (distance, mut z, filled) = ride_road::crg::read_tracks(
+            std::io::BufReader::new(file),
+            t.centre,
+            &[t.centre + t.left, t.centre - t.right],
+        )
+        .map_err(|e| Error::File { path: path.into(), message: e.to_string() })?;
+        let (right, left) = (z.pop().unwrap_or_default(), z.pop().unwrap_or_default());
         let p = Self::from_columns(distance, left, right)
             .map_err(|e| Error::File { path: path.into(), message: e.to_string() })?;
-        Ok((p, crg.filled))
+        Ok((p, filled))
     }
 
     /// The elevation of a track at distance `x`, linear between points, held beyond the ends.
