@@ -21,7 +21,8 @@
 //!
 //! Wheel order is eq. (10)'s: 1 front-left, 2 rear-left, 3 rear-right, 4 front-right. Signs are
 //! ISO 8855, as eq. (10)'s: positive pitch lowers the front wheels, positive roll raises the left
-//! ones. The crate knows nothing of vehicle dynamics.
+//! ones. The crate knows nothing of ride's vehicle models (the IRI's Golden Car is the
+//! standard's fixed reference filter) and opens no file: it reads bytes and readers.
 //!
 //! # Example
 //! ```
