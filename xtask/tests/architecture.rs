@@ -157,7 +157,7 @@ fn only_vehicle_computes_a_wheelbase() {
         {
             assert!(!code.contains(field), "{} reads geometry.{field}", p.display());
         }
-        if !p.ends_with("ride/src/vehicle.rs") {
+        if !p.ends_with("ride/src/vehicle/mod.rs") {
             assert!(!code.contains("geometry.wheelbase()"), "{} computes a wheelbase", p.display());
             assert!(!code.contains("geometry.track()"), "{} computes a track", p.display());
         }

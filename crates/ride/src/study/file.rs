@@ -5,7 +5,7 @@ use super::{Distribution, MAX_VARIANTS, MonteCarlo, Tolerance, study_err, time_d
 use crate::Result;
 use crate::metrics::Metric;
 use crate::random_road::{RoadSettings, RoadSpec};
-use crate::vehicle::{Override, VehicleDoc};
+use crate::vehicle::{Override, VehicleDoc, as_number};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -177,12 +177,8 @@ fn tolerance(
     vehicle: &VehicleDoc,
     base: &[Override],
 ) -> std::result::Result<Tolerance, String> {
-    let set = base.iter().rev().find(|o| o.key == t.key).map(|o| &o.value);
-    let number = match set {
-        Some(toml::Value::Float(v)) => Some(*v),
-        Some(toml::Value::Integer(v)) => Some(*v as f64),
-        _ => vehicle.number(&t.key),
-    };
+    let set = base.iter().rev().find(|o| o.key == t.key).and_then(|o| as_number(&o.value));
+    let number = set.or_else(|| vehicle.number(&t.key));
     if let Some(nominal) = number {
         return Tolerance::new(&t.key, nominal, d, t.sd, t.range, t.relative);
     }
