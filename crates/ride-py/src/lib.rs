@@ -298,12 +298,7 @@ impl Vehicle {
         speed_profile: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>)>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let speed_profile = speed_columns(speed_profile)?;
-        let columns = match columns {
-            Some((d, l, r)) => {
-                Some((floats("distance_m", &d)?, floats("left_m", &l)?, floats("right_m", &r)?))
-            }
-            None => None,
-        };
+        let columns = profile_columns(columns)?;
         let (sim, summary) = py.allow_threads(|| {
             guard(|| {
                 let (p, s, model) = sim_inputs(
@@ -356,12 +351,7 @@ impl Vehicle {
         speed_profile: Option<(Bound<'py, PyAny>, Bound<'py, PyAny>)>,
     ) -> PyResult<chunks::SimChunks> {
         let speed_profile = speed_columns(speed_profile)?;
-        let columns = match columns {
-            Some((d, l, r)) => {
-                Some((floats("distance_m", &d)?, floats("left_m", &l)?, floats("right_m", &r)?))
-            }
-            None => None,
-        };
+        let columns = profile_columns(columns)?;
         let settings = ride::simulate::SimSettings {
             linear_tyre,
             speed_profile,
@@ -378,6 +368,15 @@ impl Vehicle {
     fn __repr__(&self) -> String {
         format!("Vehicle.load({:?})  # {}", self.doc.path(), self.kind())
     }
+}
+
+/// A profile's columns (distance_m, left_m, right_m) as floats.
+#[allow(clippy::type_complexity)]
+pub(crate) fn profile_columns(
+    cols: Option<(Bound<'_, PyAny>, Bound<'_, PyAny>, Bound<'_, PyAny>)>,
+) -> PyResult<Option<(Vec<f64>, Vec<f64>, Vec<f64>)>> {
+    let Some((d, l, r)) = cols else { return Ok(None) };
+    Ok(Some((floats("distance_m", &d)?, floats("left_m", &l)?, floats("right_m", &r)?)))
 }
 
 /// A speed profile from its columns (distance_m, speed_mps), checked.

@@ -58,14 +58,7 @@ fn roughness(
     profile: Option<std::path::PathBuf>,
     columns: Option<(Bound<'_, PyAny>, Bound<'_, PyAny>, Bound<'_, PyAny>)>,
 ) -> PyResult<String> {
-    let columns = match columns {
-        Some((d, l, r)) => Some((
-            crate::floats("distance_m", &d)?,
-            crate::floats("left_m", &l)?,
-            crate::floats("right_m", &r)?,
-        )),
-        None => None,
-    };
+    let columns = crate::profile_columns(columns)?;
     py.allow_threads(|| {
         guard(|| {
             let (p, name) = match (profile, columns) {
