@@ -329,6 +329,9 @@ fn full_vehicle_params() -> impl Strategy<Value = FullVehicleParams> {
             p.seat.y = -geo.3 + seat.3 + seat.1 * (geo.2 + geo.3 - 2.0 * seat.3);
             p
         })
+        // a car that rests on every wheel: far-off centres of gravity with a stiff body roll
+        // bar can lift one, which `check` rightly refuses
+        .prop_filter("a static load on every wheel", |p| p.check().is_ok())
 }
 
 proptest! {
