@@ -18,6 +18,7 @@
 //! eigenvalues' rounding of about ε·‖A‖ (‖A‖ ≈ k_t/m_u) gave up to 1.6e-10 on the slow modes.
 
 use crate::assembly::System;
+use crate::channels::{Channel, Term};
 use crate::modal::first_order;
 use crate::{ModelError, Result};
 use ride_solver::{C64, Matrix, PoleSum, PoleSums, eigen, modulus, solve};
@@ -27,6 +28,24 @@ pub const MAX_CONDITION: f64 = 1e8;
 
 /// The largest relative error of V·Λ·V⁻¹ against A accepted.
 pub const MAX_RECONSTRUCTION: f64 = 1e-11;
+
+/// A channel's receptance to one road input, t₀ + t₁s + t₂s² + Σ_k ρ_k/(s − λ_k) on the poles of
+/// its [`ModalReceptance`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelForm {
+    /// [t₀, t₁, t₂].
+    pub poly: [C64; 3],
+    /// ρ_k, one per pole.
+    pub residues: Vec<C64>,
+}
+
+impl ChannelForm {
+    /// The receptance at `s` on `poles`.
+    pub fn eval(&self, poles: &[C64], s: C64) -> C64 {
+        let p = self.poly[0] + s * (self.poly[1] + s * self.poly[2]);
+        p + poles.iter().zip(&self.residues).map(|(l, r)| r / (s - l)).sum::<C64>()
+    }
+}
 
 /// One DOF's response to every road input, in pole–residue form.
 #[derive(Debug, Clone, PartialEq)]
@@ -209,7 +228,14 @@ impl PoleResidue {
 /// to that absolute error, and per-frequency outputs use the direct solve.
 #[derive(Debug, Clone)]
 pub struct ModalReceptance {
-    sums: PoleSums,
+    poles: Vec<C64>,
+    /// `r[o]`, `s[o]`: the residues of output o = row·inputs + input ([`Decomposition::residues`]).
+    r: Vec<Vec<C64>>,
+    s: Vec<Vec<C64>>,
+    inputs: usize,
+    /// The SIMD sums of [`ModalReceptance::receptance`], built on its first call: the closed
+    /// forms of [`ModalReceptance::channel_form`] never need them.
+    sums: Option<PoleSums>,
     scratch: Vec<f64>,
     x: Matrix<C64>,
 }
@@ -234,15 +260,61 @@ impl ModalReceptance {
                 ss.push(col(&s));
             }
         }
-        let sums = PoleSums::new(&d.poles, &rs, &ss);
-        let scratch = vec![0.0; sums.scratch_len()];
-        Ok(Some(Self { sums, scratch, x: Matrix::zeros(dofs.len(), inputs) }))
+        let x = Matrix::zeros(dofs.len(), inputs);
+        Ok(Some(Self { poles: d.poles, r: rs, s: ss, inputs, sums: None, scratch: vec![], x }))
+    }
+
+    /// The poles λ_k shared by every entry, 1/s.
+    pub fn poles(&self) -> &[C64] {
+        &self.poles
+    }
+
+    /// `channel`'s receptance to road input `input` in pole–residue form (its terms' rows are
+    /// this form's rows). With each entry H(s) = D + Σ_k a_k/(s − λ_k), a_k = r_k + λ_k·s_k and
+    /// D = Σ_k s_k, a term c(s)·H(s) splits as Σ_k a_k·c(λ_k)/(s − λ_k) plus the polynomial
+    /// c(s)·D + Σ_k a_k·(c₁ + c₂·(s + λ_k)), since c(s) − c(λ) = (s − λ)(c₁ + c₂(s + λ)).
+    /// `None` for an input or row out of range.
+    pub fn channel_form(&self, channel: &Channel, input: usize) -> Option<ChannelForm> {
+        if input >= self.inputs {
+            return None;
+        }
+        let zero = C64::new(0.0, 0.0);
+        let mut poly = [zero; 3];
+        let mut residues = vec![zero; self.poles.len()];
+        for (term, c) in &channel.terms {
+            match *term {
+                Term::Dof(i) => {
+                    let o = i.checked_mul(self.inputs)? + input;
+                    let (r, s) = (self.r.get(o)?, self.s.get(o)?);
+                    let d: C64 = s.iter().sum();
+                    let mut sum_a = zero;
+                    for (k, lam) in self.poles.iter().enumerate() {
+                        let a = r[k] + lam * s[k];
+                        residues[k] += a * (c[0] + lam * (c[1] + lam * c[2]));
+                        poly[0] += a * (c[1] + c[2] * lam);
+                        sum_a += a;
+                    }
+                    poly[0] += d * c[0];
+                    poly[1] += d * c[1] + sum_a * c[2];
+                    poly[2] += d * c[2];
+                }
+                Term::Road(w) if w == input => {
+                    for (p, ci) in poly.iter_mut().zip(c) {
+                        *p += ci;
+                    }
+                }
+                Term::Road(_) => {}
+            }
+        }
+        Some(ChannelForm { poly, residues })
     }
 
     /// The receptance at `omega` (rad/s): entry (i, j) is DOF `dofs[i]`'s response to a unit
     /// displacement of road input j. Not finite only if ω sits exactly on an undamped pole.
     pub fn receptance(&mut self, omega: f64) -> &Matrix<C64> {
-        self.sums.eval_into(omega, &mut self.scratch, self.x.data_mut());
+        let sums = self.sums.get_or_insert_with(|| PoleSums::new(&self.poles, &self.r, &self.s));
+        self.scratch.resize(sums.scratch_len(), 0.0);
+        sums.eval_into(omega, &mut self.scratch, self.x.data_mut());
         &self.x
     }
 }

@@ -10,6 +10,7 @@
 //! | the same, for many frequencies, without allocation | [`SweepSolver`] | in-place LU, reused scratch |
 //! | eigenvalues and eigenvectors of a real matrix | [`eigen`] | faer's dense EVD |
 //! | Σ_k (r_k + jω·s_k)/(jω − λ_k) at many ω, without allocation | [`PoleSum`] | SIMD chosen at run time (pulp) |
+//! | ∫ Re[A·B̄·e^(jωθ)] dω over a band, A and B rational (an exact r.m.s.) | [`BandIntegrals`] | pole–residue closed form, E₁ |
 //! | Moore-Penrose pseudo-inverse of a real matrix | [`pseudo_inverse`] | thin SVD |
 //! | least squares A x ≈ b | [`least_squares`] | Householder QR |
 //!
@@ -31,10 +32,12 @@
 //! ```
 #![warn(rustdoc::broken_intra_doc_links)]
 
+mod band;
 mod matrix;
 mod pole_sum;
 mod sweep;
 
+pub use band::{BandIntegrals, PoleForm, exp_e1};
 pub use matrix::Matrix;
 pub use pole_sum::{PoleSum, PoleSums};
 pub use sweep::{Backend, SMALL_MAX, SweepSolver};

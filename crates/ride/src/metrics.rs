@@ -20,7 +20,7 @@
 //! `NAME.max`, the worst corner; the quarter car's one corner is `NAME`. A per-point metric is
 //! read as `NAME.POINT` (`point_accel_rms_wk.rear_bench`) or `NAME.max`, the worst point.
 
-use crate::random_road::{ChannelPsd, RandomRoad};
+use crate::random_road::{ChannelRms, RandomRoad, RoadRms};
 use crate::{Error, Result};
 use ride_road::Wheel;
 use serde::Serialize;
@@ -117,6 +117,31 @@ impl Quantity {
     pub fn is_road(self) -> bool {
         self != Quantity::MeanDci
     }
+
+    /// The stems of the output channels it is computed from ([`crate::random_road::road_rms_of`]).
+    pub fn channels(self) -> &'static [&'static str] {
+        match self {
+            Quantity::SeatAccelRms | Quantity::SeatAccelRmsWk => &["seat_accel"],
+            Quantity::BodyAccelRms => &["body_accel"],
+            Quantity::FloorAccelRmsWk => &["floor_accel"],
+            Quantity::SeatTransmissibility => &["seat_accel", "floor_accel"],
+            Quantity::PointAccelRmsWk => &["point_accel"],
+            Quantity::SuspensionTravelRms => &["suspension_travel"],
+            Quantity::TyreForceRms | Quantity::TyreLoadRatio => &["tyre_force"],
+            Quantity::MeanDci => &[],
+        }
+    }
+}
+
+/// The channel stems `metrics` are computed from, each once.
+pub fn channel_stems(metrics: &[Metric]) -> Vec<&'static str> {
+    let mut out: Vec<&'static str> = vec![];
+    for s in metrics.iter().flat_map(|m| m.quantity.channels()) {
+        if !out.contains(s) {
+            out.push(s);
+        }
+    }
+    out
 }
 
 /// The unit of a discomfort index.
@@ -234,6 +259,14 @@ impl Metric {
     /// corner selector on the quarter car, or a per-corner metric of the full vehicle without
     /// one.
     pub fn of_road(&self, r: &RandomRoad) -> Result<f64> {
+        self.of_rms(&r.rms())
+    }
+
+    /// The metric's value from a road's r.m.s. values ([`crate::random_road::road_rms`]).
+    ///
+    /// # Errors
+    /// As [`Metric::of_road`].
+    pub fn of_rms(&self, r: &RoadRms) -> Result<f64> {
         match (value(self.quantity, r)?, self.corner) {
             (MetricValue::Value(v), None) => Ok(v),
             (MetricValue::Corners(c), Some(Corner::Max)) => {
@@ -262,19 +295,16 @@ pub enum MetricValue {
 }
 
 /// The value of a road quantity on `r`, per corner where the full vehicle has corners.
-fn value(q: Quantity, r: &RandomRoad) -> Result<MetricValue> {
-    let rms = |c: &ChannelPsd| c.rms;
-    let ratio = |c: &ChannelPsd| c.static_value.map_or(f64::NAN, |s| c.rms / s);
-    let floor_wk = |c: &ChannelPsd| {
-        use ride_psycho::iso2631::{Weighting, weighted_rms_from_psd};
-        weighted_rms_from_psd(Some(Weighting::Wk), &r.freq_hz, &c.psd).unwrap_or(f64::NAN)
-    };
-    let one = |n: &str, f: &dyn Fn(&ChannelPsd) -> f64| -> Result<MetricValue> {
+fn value(q: Quantity, r: &RoadRms) -> Result<MetricValue> {
+    let rms = |c: &ChannelRms| c.rms;
+    let ratio = |c: &ChannelRms| c.static_value.map_or(f64::NAN, |s| c.rms / s);
+    let floor_wk = |c: &ChannelRms| c.rms_wk.unwrap_or(f64::NAN);
+    let one = |n: &str, f: &dyn Fn(&ChannelRms) -> f64| -> Result<MetricValue> {
         r.channel(n)
             .map(|c| MetricValue::Value(f(c)))
             .ok_or_else(|| Error::unknown("channel", n, r.channels.iter().map(|c| &c.name)))
     };
-    let corners = |stem: &str, f: &dyn Fn(&ChannelPsd) -> f64| -> Result<MetricValue> {
+    let corners = |stem: &str, f: &dyn Fn(&ChannelRms) -> f64| -> Result<MetricValue> {
         if r.channel(stem).is_some() {
             return one(stem, f);
         }
@@ -324,6 +354,14 @@ fn value(q: Quantity, r: &RandomRoad) -> Result<MetricValue> {
 /// # Errors
 /// [`Error::UnknownName`] if `r` lacks a channel a metric needs.
 pub fn road_metrics(r: &RandomRoad) -> Result<BTreeMap<&'static str, MetricValue>> {
+    rms_metrics(&r.rms())
+}
+
+/// [`road_metrics`] from a road's r.m.s. values.
+///
+/// # Errors
+/// As [`road_metrics`].
+pub fn rms_metrics(r: &RoadRms) -> Result<BTreeMap<&'static str, MetricValue>> {
     let mut out = BTreeMap::new();
     for q in Quantity::ALL.iter().filter(|q| q.is_road()) {
         match value(*q, r)? {

@@ -21,7 +21,7 @@
 
 use crate::metrics::{Metric, Quantity};
 use crate::pipeline::{Settings, predict_patterns};
-use crate::random_road::{RoadSettings, road_metrics};
+use crate::random_road::{RoadSettings, road_rms_of};
 use crate::vehicle::{Override, Vehicle, VehicleDoc};
 use crate::{Error, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -145,7 +145,8 @@ impl Evaluator {
     /// response or the prediction.
     pub fn evaluate(&self, v: &Vehicle, metrics: &[Metric]) -> Result<Vec<f64>> {
         let road = if metrics.iter().any(|m| m.quantity.is_road()) {
-            Some(road_metrics(v, &self.road)?)
+            let stems = crate::metrics::channel_stems(metrics);
+            Some(road_rms_of(v, &self.road, Some(&stems))?)
         } else {
             None
         };
@@ -160,7 +161,7 @@ impl Evaluator {
                     })?;
                     Ok(predict_patterns(v, &[Motion::Heave], model, s)?.remove(0).mean_dci())
                 }
-                (_, Some(r)) => m.of_road(r),
+                (_, Some(r)) => m.of_rms(r),
                 (_, None) => Err(Error::unknown("metric", &m.to_string(), Vec::<String>::new())),
             })
             .collect()

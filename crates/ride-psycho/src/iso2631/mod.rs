@@ -161,23 +161,58 @@ impl Weighting {
 
     /// The complex weighting W(j2πf) at `freq_hz`.
     pub fn response(self, freq_hz: f64) -> C64 {
+        self.transfer(C64::new(0.0, 2.0 * PI * freq_hz))
+    }
+
+    /// The analog transfer function W(s) at any complex `s`, rad/s.
+    pub fn transfer(self, s: C64) -> C64 {
         let p = self.parameters();
-        let s = C64::new(0.0, 2.0 * PI * freq_hz);
-        let ht = if p.f4.is_infinite() {
-            C64::new(1.0, 0.0)
-        } else {
-            let w4 = 2.0 * PI * p.f4;
-            let num =
-                if p.f3.is_infinite() { C64::new(1.0, 0.0) } else { 1.0 + s / (2.0 * PI * p.f3) };
-            num / (1.0 + s / (p.q4 * w4) + s * s / (w4 * w4))
-        };
-        let hs = if p.f5.is_infinite() {
-            C64::new(1.0, 0.0)
-        } else {
-            let (w5, w6) = (2.0 * PI * p.f5, 2.0 * PI * p.f6);
-            (s * s + s * w5 / p.q5 + w5 * w5) / (s * s + s * w6 / p.q6 + w6 * w6)
-        };
-        p.k * high_pass(s, p.f1) * low_pass(s, p.f2) * ht * hs
+        p.k * self.stages(p).iter().map(|st| st.at(s)).product::<C64>()
+    }
+
+    /// The weighting's stages, each a numerator over a monic quadratic (module docs).
+    fn stages(self, p: Parameters) -> Vec<Stage> {
+        let w = |f: f64| 2.0 * PI * f;
+        let mut out = vec![Stage { num: [0.0, 0.0, 1.0], wc: w(p.f1), q: FRAC_1_SQRT_2 }];
+        if p.f2.is_finite() {
+            out.push(Stage { num: [w(p.f2).powi(2), 0.0, 0.0], wc: w(p.f2), q: FRAC_1_SQRT_2 });
+        }
+        if p.f4.is_finite() {
+            // (1 + s/ω₃)/(1 + s/(Q₄ω₄) + s²/ω₄²) = ω₄²(1 + s/ω₃)/(s² + ω₄ s/Q₄ + ω₄²)
+            let w4 = w(p.f4);
+            let c1 = if p.f3.is_finite() { w4 * w4 / w(p.f3) } else { 0.0 };
+            out.push(Stage { num: [w4 * w4, c1, 0.0], wc: w4, q: p.q4 });
+        }
+        if p.f5.is_finite() {
+            let w5 = w(p.f5);
+            out.push(Stage { num: [w5 * w5, w5 / p.q5, 1.0], wc: w(p.f6), q: p.q6 });
+        }
+        out
+    }
+
+    /// W(s) = Σ_m σ_m/(s − μ_m): the weighting's poles μ_m (each stage's two, in the left
+    /// half-plane) and their residues σ_m. Every weighting has a low-pass stage, so W is
+    /// strictly proper and has no polynomial part; a test checks the sum against
+    /// [`Weighting::response`].
+    pub fn pole_residue(self) -> (Vec<C64>, Vec<C64>) {
+        let p = self.parameters();
+        let stages = self.stages(p);
+        let mut poles = Vec::new();
+        let mut residues = Vec::new();
+        for (i, st) in stages.iter().enumerate() {
+            let (r1, r2) = st.roots();
+            for (mu, other) in [(r1, r2), (r2, r1)] {
+                let rest: C64 = stages
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, _)| *j != i)
+                    .map(|(_, o)| o.at(mu))
+                    .product();
+                poles.push(mu);
+                residues.push(p.k * rest * st.numerator(mu) / (mu - other));
+            }
+        }
+        (poles, residues)
     }
 
     /// |W(f)|.
@@ -217,6 +252,30 @@ impl Weighting {
             deg += 360.0;
         }
         deg
+    }
+}
+
+/// One stage: (n₀ + n₁s + n₂s²)/(s² + ω_c s/Q + ω_c²).
+struct Stage {
+    num: [f64; 3],
+    wc: f64,
+    q: f64,
+}
+
+impl Stage {
+    fn numerator(&self, s: C64) -> C64 {
+        self.num[0] + s * (self.num[1] + s * self.num[2])
+    }
+
+    fn at(&self, s: C64) -> C64 {
+        self.numerator(s) / (s * s + s * (self.wc / self.q) + self.wc * self.wc)
+    }
+
+    /// The denominator's roots ω_c(−1/(2Q) ± √(1/(4Q²) − 1)).
+    fn roots(&self) -> (C64, C64) {
+        let h = 1.0 / (2.0 * self.q);
+        let d = C64::new(h * h - 1.0, 0.0).sqrt();
+        (self.wc * (-h + d), self.wc * (-h - d))
     }
 }
 
@@ -352,5 +411,26 @@ impl WeightingFilter {
             v = y;
         }
         v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_pole_residue_form_is_the_weighting() {
+        for w in Weighting::ALL {
+            let (poles, res) = w.pole_residue();
+            for f in [0.05, 0.4, 1.0, 3.3, 12.5, 80.0, 400.0] {
+                let s = C64::new(0.0, 2.0 * PI * f);
+                let sum: C64 = poles.iter().zip(&res).map(|(p, r)| r / (s - p)).sum();
+                let want = w.response(f);
+                // relative to |W| and, where |W| is far below its peak of about 1, absolute
+                let err = (sum - want).norm();
+                assert!(err < 1e-12 * want.norm() + 1e-13, "{w:?} {f}: {err:e}");
+                assert!(poles.iter().all(|p| p.re < 0.0), "{w:?}: a pole off the left half-plane");
+            }
+        }
     }
 }

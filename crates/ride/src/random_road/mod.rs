@@ -18,6 +18,7 @@
 //! checks the quarter car against the exact (Lyapunov) r.m.s. on a white road velocity.
 
 mod bands;
+mod exact;
 pub mod linearise;
 mod spec;
 
@@ -25,6 +26,7 @@ pub use bands::{
     BandRating, check_rates_seat, rate_bands, third_octave_bands, third_octave_dci,
     third_octave_rms,
 };
+pub use exact::{ChannelRms, RmsMethod, RoadRms, road_rms, road_rms_of};
 pub use spec::{RoadSpec, road_class};
 
 use crate::grid::{FrequencyGrid, Spacing};
@@ -122,8 +124,8 @@ impl RandomRoad {
     }
 }
 
-/// The checked band of a run: the requested band within the road's at this speed.
-fn band(s: &RoadSettings) -> Result<FrequencyGrid> {
+/// The checked band of a run: the requested band within the road's at this speed, Hz.
+fn band_limits(s: &RoadSettings) -> Result<(f64, f64)> {
     let (f_min, f_max) = (s.f_min, s.f_max);
     if !(f_min.is_finite() && f_max.is_finite()) || f_min >= f_max {
         return Err(Error::setting("band", format!("{f_min}–{f_max} Hz"), "f_min below f_max"));
@@ -137,6 +139,12 @@ fn band(s: &RoadSettings) -> Result<FrequencyGrid> {
             format!("a band that meets the road's band {lo:.4}–{hi:.4} Hz at {} m/s", s.speed),
         ));
     }
+    Ok((a, b))
+}
+
+/// The checked grid of a run: [`band_limits`] on the settings' points.
+fn band(s: &RoadSettings) -> Result<FrequencyGrid> {
+    let (a, b) = band_limits(s)?;
     FrequencyGrid::new(a, b, s.points, Spacing::Log)
 }
 

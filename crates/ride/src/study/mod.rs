@@ -223,10 +223,10 @@ impl Study {
         };
         if let Some((names, road)) = &st.metrics {
             // every metric name is checked on the baseline before the run
-            let r = crate::random_road::road_metrics(&st.vehicle.build()?, road)
+            let r = crate::random_road::road_rms(&st.vehicle.build()?, road)
                 .map_err(|e| study_err(path, format!("study.road: {e}")))?;
             for n in names {
-                n.of_road(&r).map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
+                n.of_rms(&r).map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
             }
         }
         Ok(st)
@@ -326,9 +326,10 @@ impl Study {
         let c = predict_patterns(&v, &[self.input], &self.stevens, &self.settings)?.remove(0);
         let mut m = BTreeMap::new();
         if let Some((names, road)) = &self.metrics {
-            let r = crate::random_road::road_metrics(&v, road)?;
+            let stems = crate::metrics::channel_stems(names);
+            let r = crate::random_road::road_rms_of(&v, road, Some(&stems))?;
             for n in names {
-                m.insert(n.to_string(), n.of_road(&r)?);
+                m.insert(n.to_string(), n.of_rms(&r)?);
             }
         }
         if let Some(td) = &self.time_domain {

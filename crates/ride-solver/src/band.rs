@@ -1,0 +1,406 @@
+//! Exact band integrals of rational spectra: the closed form of an r.m.s. over a frequency band.
+//!
+//! A response to white noise through a rational transfer function has a rational PSD, so its
+//! mean square over a band [ω_a, ω_b] is an integral of a rational function, and a response fed by
+//! two inputs τ apart (the rear wheels of a vehicle) adds integrals of a rational function times
+//! e^(jωτ). Both have closed forms in the pole–residue form
+//!
+//! ```text
+//! A(s) = d_A + Σ_k α_k / (s − p_k),   B(s) = d_B + Σ_k β_k / (s − p_k)   (Re p_k < 0)
+//! ```
+//!
+//! on the poles they share. With u = jω, A(u)·conj(B(u)) splits into the poles p_k with residues
+//! α_k·conj(B(−p̄_k)) and the mirrored poles with the conjugate residues, so that
+//!
+//! ```text
+//! ∫ Re[A·B̄·e^(jωθ)] dω = Re Σ_k [α_k·conj(B(−p̄_k))·J₊(p_k) + β_k·conj(A(−p̄_k))·J₋(p_k)]
+//!                         + Re[d_A·d̄_B·∫ e^(jωθ) dω]
+//! ```
+//!
+//! with J±(p) = ∫ e^(±jωθ)/(jω − p) dω over the band ([`BandIntegrals`]). At θ = 0 both are
+//! −j·[Log(jω_b − p) − Log(jω_a − p)], whose argument stays in the right half-plane. For θ > 0 they
+//! are differences of g(ζ) = e^ζ·E₁(ζ) (the exponential integral), J₋ in the right half-plane and
+//! J₊ in the left one, where E₁ is continued across its cut so that it stays continuous along the
+//! band ([`exp_e1`]). Nothing is sampled: the cost is O(N²) per form and O(N) per pair of forms,
+//! whatever the band.
+
+use crate::C64;
+use std::f64::consts::PI;
+
+/// Euler–Mascheroni constant γ.
+const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+
+/// g(ζ) = e^ζ·E₁(ζ) on the principal branch (|arg ζ| < π; on the negative real axis, the limit
+/// from above), for ζ ≠ 0.
+///
+/// Three regimes, each accurate to about 1e-13 relative (tests compare them where they
+/// overlap, and against quadrature): the power series of E₁ for |ζ| < 2 and near the negative
+/// real axis (|ζ| + Re ζ < 10, where its terms do not cancel), the asymptotic series
+/// Σ (−1)^k k!/ζ^(k+1) for |ζ| ≥ 40, and the continued fraction
+/// 1/(ζ + 1 − 1²/(ζ + 3 − 2²/(ζ + 5 − …))) elsewhere.
+pub fn exp_e1(z: C64) -> C64 {
+    let r = crate::modulus(z);
+    if r >= 40.0 {
+        asymptotic(z)
+    } else if r < 2.0 || (z.re < 0.0 && r + z.re < 10.0) {
+        z.exp() * e1_series(z)
+    } else {
+        continued_fraction(z)
+    }
+}
+
+/// E₁(ζ) = −γ − Log ζ − Σ_{k≥1} (−ζ)^k/(k·k!), principal Log (arg in (−π, π]).
+fn e1_series(z: C64) -> C64 {
+    let mut term = C64::new(1.0, 0.0);
+    let mut sum = C64::new(0.0, 0.0);
+    for k in 1..400 {
+        let kf = k as f64;
+        term *= -z / kf;
+        let add = term / kf;
+        sum += add;
+        if add.norm_sqr() <= 1e-34 * sum.norm_sqr() {
+            break;
+        }
+    }
+    let log = if z.im == 0.0 && z.re < 0.0 { C64::new((-z.re).ln(), PI) } else { z.ln() };
+    -EULER_GAMMA - log - sum
+}
+
+/// Σ (−1)^k k!/ζ^(k+1), summed while its terms fall.
+fn asymptotic(z: C64) -> C64 {
+    let inv = 1.0 / z;
+    let mut term = inv;
+    let mut sum = term;
+    for k in 1..200 {
+        let next = -term * (k as f64) * inv;
+        let n2 = next.norm_sqr();
+        if n2 >= term.norm_sqr() || n2 <= 1e-34 * sum.norm_sqr() {
+            break;
+        }
+        term = next;
+        sum += term;
+    }
+    sum
+}
+
+/// e^ζ·E₁(ζ) by the even continued fraction 1/T, T = b₁ + a₂/(b₂ + a₃/(b₃ + …)) with
+/// b_n = ζ + 2n − 1 and a_n = −(n − 1)², T evaluated by the modified Lentz method.
+fn continued_fraction(z: C64) -> C64 {
+    let tiny = C64::new(1e-150, 0.0);
+    let b1 = z + 1.0;
+    let mut f = if b1.norm_sqr() < 1e-300 { tiny } else { b1 };
+    let (mut c, mut d) = (f, C64::new(0.0, 0.0));
+    for n in 2..2000 {
+        let nf = n as f64;
+        let a = -(nf - 1.0) * (nf - 1.0);
+        let b = z + (2.0 * nf - 1.0);
+        d = b + a * d;
+        if d.norm_sqr() < 1e-300 {
+            d = tiny;
+        }
+        c = b + a / c;
+        if c.norm_sqr() < 1e-300 {
+            c = tiny;
+        }
+        d = 1.0 / d;
+        let delta = c * d;
+        f *= delta;
+        if (delta - 1.0).norm_sqr() < 1e-32 {
+            break;
+        }
+    }
+    1.0 / f
+}
+
+/// g on the branch continued across the negative real axis from above: for Re ζ < 0 and
+/// Im ζ < 0 it is the principal value minus 2πi·e^ζ, so that it is continuous on every vertical
+/// line of the left half-plane.
+fn exp_e1_left(z: C64) -> C64 {
+    let g = exp_e1(z);
+    if z.re < 0.0 && z.im < 0.0 { g - C64::new(0.0, 2.0 * PI) * z.exp() } else { g }
+}
+
+/// The band integrals of shared stable poles over [ω_a, ω_b] with delay θ (module docs).
+#[derive(Debug, Clone)]
+pub struct BandIntegrals {
+    poles: Vec<C64>,
+    /// ω_a, ω_b, rad/s.
+    band: (f64, f64),
+    theta: f64,
+    /// ∫ dω/(jω − p_k).
+    j0: Vec<C64>,
+    /// ∫ e^(jωθ)/(jω − p_k) dω.
+    jp: Vec<C64>,
+    /// ∫ e^(−jωθ)/(jω − p_k) dω.
+    jm: Vec<C64>,
+    /// 1/(−p̄_k − p_l), row-major N × N.
+    cauchy: Vec<C64>,
+    /// [∫ dω/(jω), ∫ e^(jωθ)/(jω) dω, ∫ e^(−jωθ)/(jω) dω, ∫ e^(jωθ)/ω² dω]: the pole at 0.
+    zero: [C64; 4],
+}
+
+/// A function F(s) = d + z/s + Σ_k r_k/(s − p_k) on the poles of a [`BandIntegrals`], with the
+/// mirror conj(F′(−p̄_k)) of its stable part F′ = F − z/s at each pole and F′(0), ready for
+/// [`BandIntegrals::cross`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoleForm {
+    constant: C64,
+    zero: C64,
+    residues: Vec<C64>,
+    mirror: Vec<C64>,
+    /// F′(0).
+    stable_at_zero: C64,
+    /// r_k/p_k.
+    over_pole: Vec<C64>,
+}
+
+impl BandIntegrals {
+    /// The integrals of `poles` over [`lo`, `hi`] rad/s with delay `theta` s, or `None` when a
+    /// pole is not strictly stable (Re p ≥ 0), two poles' mirrors meet (p_k + p̄_l = 0), the band
+    /// is not 0 < lo < hi, θ < 0, or a value is not finite.
+    pub fn new(poles: &[C64], lo: f64, hi: f64, theta: f64) -> Option<Self> {
+        if !(lo > 0.0 && hi > lo && hi.is_finite() && theta >= 0.0 && theta.is_finite()) {
+            return None;
+        }
+        if poles.iter().any(|p| !(p.re < 0.0 && p.im.is_finite())) {
+            return None;
+        }
+        let j = C64::new(0.0, 1.0);
+        let at = |w: f64| C64::new(0.0, w);
+        let j0 = poles.iter().map(|p| -j * ((at(hi) - p).ln() - (at(lo) - p).ln())).collect();
+        let (jp, jm) = if theta > 0.0 {
+            let e = |w: f64, sign: f64| C64::from_polar(1.0, sign * w * theta);
+            let plus = |p: &C64| {
+                let zeta = |w: f64| -theta * (at(w) - p);
+                j * (e(hi, 1.0) * exp_e1_left(zeta(hi)) - e(lo, 1.0) * exp_e1_left(zeta(lo)))
+            };
+            let minus = |p: &C64| {
+                let eta = |w: f64| theta * (at(w) - p);
+                j * (e(hi, -1.0) * exp_e1(eta(hi)) - e(lo, -1.0) * exp_e1(eta(lo)))
+            };
+            (poles.iter().map(plus).collect(), poles.iter().map(minus).collect())
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        let mut cauchy = Vec::with_capacity(poles.len() * poles.len());
+        for pk in poles {
+            for pl in poles {
+                let den = -pk.conj() - pl;
+                if den.norm() == 0.0 {
+                    return None;
+                }
+                cauchy.push(1.0 / den);
+            }
+        }
+        let zero = zero_integrals(lo, hi, theta);
+        let all_finite = |v: &[C64]| v.iter().all(|z| z.re.is_finite() && z.im.is_finite());
+        let out = Self { poles: poles.to_vec(), band: (lo, hi), theta, j0, jp, jm, cauchy, zero };
+        let finite = [&out.j0, &out.jp, &out.jm].iter().all(|v| all_finite(v));
+        (finite && all_finite(&out.zero)).then_some(out)
+    }
+
+    /// The shared poles.
+    pub fn poles(&self) -> &[C64] {
+        &self.poles
+    }
+
+    /// The band (ω_a, ω_b), rad/s.
+    pub fn band(&self) -> (f64, f64) {
+        self.band
+    }
+
+    /// The function `constant` + `zero`/s + Σ_k `residues[k]`/(s − p_k) (missing residues are
+    /// zero).
+    pub fn form(&self, constant: C64, zero: C64, residues: &[C64]) -> PoleForm {
+        let n = self.poles.len();
+        let mut res = residues.to_vec();
+        res.resize(n, C64::new(0.0, 0.0));
+        let mirror = self
+            .cauchy
+            .chunks_exact(n.max(1))
+            .take(n)
+            .map(|row| (constant + row.iter().zip(&res).map(|(k, r)| k * r).sum::<C64>()).conj())
+            .collect();
+        let over_pole: Vec<C64> = res.iter().zip(&self.poles).map(|(r, p)| r / p).collect();
+        let stable_at_zero = constant - over_pole.iter().sum::<C64>();
+        PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
+    }
+
+    /// ∫_{ω_a}^{ω_b} Re[A(jω)·conj(B(jω))·e^(jωθ)] dω, with θ the delay of [`BandIntegrals::new`]
+    /// when `delayed` and 0 otherwise. ∫ |A|² dω is `cross(a, a, false)`.
+    pub fn cross(&self, a: &PoleForm, b: &PoleForm, delayed: bool) -> f64 {
+        let delayed = delayed && self.theta > 0.0;
+        let (jp, jm) = if delayed { (&self.jp, &self.jm) } else { (&self.j0, &self.j0) };
+        let [z0, zp, zm, z2] = self.zero;
+        let (zp, zm) = if delayed { (zp, zm) } else { (z0, z0) };
+        // the stable parts A′·B̄′
+        let mut s = C64::new(0.0, 0.0);
+        for k in 0..self.poles.len() {
+            s += a.residues[k] * b.mirror[k] * jp[k] + b.residues[k] * a.mirror[k] * jm[k];
+        }
+        let (lo, hi) = self.band;
+        let dd = a.constant * b.constant.conj();
+        s += if delayed {
+            let t = self.theta;
+            dd * (C64::from_polar(1.0, hi * t) - C64::from_polar(1.0, lo * t)) / C64::new(0.0, t)
+        } else {
+            dd * (hi - lo)
+        };
+        // the poles at 0: conj(B) = conj(B′) − z̄_B/(jω), A′(u)/u = A′(0)/u + Σ (r_k/p_k)/(u − p_k)
+        let dot = |w: &[C64], j: &[C64]| w.iter().zip(j).map(|(x, y)| x * y).sum::<C64>();
+        if b.zero != C64::new(0.0, 0.0) {
+            s -= b.zero.conj() * (a.stable_at_zero * zp + dot(&a.over_pole, jp));
+        }
+        if a.zero != C64::new(0.0, 0.0) {
+            s -= a.zero.conj() * (b.stable_at_zero * zm + dot(&b.over_pole, jm));
+            let k = if delayed { z2 } else { C64::new(1.0 / lo - 1.0 / hi, 0.0) };
+            s += a.zero * b.zero.conj() * k;
+        }
+        s.re
+    }
+}
+
+/// The integrals of the pole at 0 over [lo, hi] (the `zero` field of [`BandIntegrals`]): with
+/// ∫ e^(jωθ)/ω dω = E₁(−jθa) − E₁(−jθb), ∫ e^(jωθ)/ω² dω = e^(jaθ)/a − e^(jbθ)/b + jθ·∫ e^(jωθ)/ω dω.
+fn zero_integrals(lo: f64, hi: f64, theta: f64) -> [C64; 4] {
+    let j = C64::new(0.0, 1.0);
+    let j0 = -j * (hi / lo).ln();
+    if theta == 0.0 {
+        return [j0, j0, j0, C64::new(1.0 / lo - 1.0 / hi, 0.0)];
+    }
+    // e^(±jωθ)·g(∓jθω) = E₁(∓jθω)
+    let e1 =
+        |w: f64, sign: f64| C64::from_polar(1.0, sign * w * theta) * exp_e1(-sign * j * theta * w);
+    let over_w_plus = e1(lo, 1.0) - e1(hi, 1.0);
+    let over_w_minus = e1(lo, -1.0) - e1(hi, -1.0);
+    let over_w2 = C64::from_polar(1.0 / lo, lo * theta) - C64::from_polar(1.0 / hi, hi * theta)
+        + j * theta * over_w_plus;
+    [j0, -j * over_w_plus, -j * over_w_minus, over_w2]
+}
+
+impl PoleForm {
+    /// The function's value at `s`.
+    pub fn eval(&self, poles: &[C64], s: C64) -> C64 {
+        let stable: C64 = poles.iter().zip(&self.residues).map(|(p, r)| r / (s - p)).sum();
+        self.constant + self.zero / s + stable
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Composite Simpson's rule of `f` over [a, b] on `n` (even) intervals.
+    fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
+        let h = (b - a) / n as f64;
+        let mut s = f(a) + f(b);
+        for i in 1..n {
+            s += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        s * h / 3.0
+    }
+
+    #[test]
+    fn the_three_regimes_of_g_agree_where_they_meet() {
+        // each pair evaluated by two regimes at the same point
+        let pts = [
+            C64::new(3.0, 4.0),
+            C64::new(-3.0, 9.0),
+            C64::new(-6.0, -12.0),
+            C64::new(-1.0, -1.5),
+            C64::new(-30.0, 25.0),
+            C64::new(2.5, 0.0),
+        ];
+        for z in pts {
+            let cf = continued_fraction(z);
+            let series = z.exp() * e1_series(z);
+            assert!((cf - series).norm() < 1e-11 * cf.norm(), "{z}: {cf} vs {series}");
+        }
+        for z in [C64::new(-25.0, 32.0), C64::new(30.0, 27.0), C64::new(0.0, 40.5)] {
+            let (cf, asy) = (continued_fraction(z), asymptotic(z));
+            assert!((cf - asy).norm() < 1e-13 * cf.norm(), "{z}: {cf} vs {asy}");
+        }
+    }
+
+    #[test]
+    fn g_is_the_exponential_integral() {
+        // E₁(x) = ∫_1^∞ e^(−x t)/t dt for Re x > 0; g = e^x E₁(x) = ∫_0^∞ e^(−u)/(u + x) du,
+        // computed here in u = v/(1 − v)
+        for z in [C64::new(0.7, 0.3), C64::new(5.0, -8.0), C64::new(0.2, 15.0)] {
+            let f = |v: f64, part: fn(C64) -> f64| {
+                if v >= 1.0 {
+                    return 0.0;
+                }
+                let u = v / (1.0 - v);
+                part((-u).exp() / (u + z) / ((1.0 - v) * (1.0 - v)))
+            };
+            let re = simpson(|v| f(v, |c| c.re), 0.0, 1.0, 200_000);
+            let im = simpson(|v| f(v, |c| c.im), 0.0, 1.0, 200_000);
+            let g = exp_e1(z);
+            assert!((g - C64::new(re, im)).norm() < 1e-9 * g.norm(), "{z}: {g} vs {re}+{im}i");
+        }
+    }
+
+    #[test]
+    fn the_band_integrals_equal_quadrature() {
+        // J±(p) and J0(p) for poles near and far from the band, against Simpson on 4e5 intervals
+        let poles = [
+            C64::new(-2.0, 7.5),
+            C64::new(-2.0, -7.5),
+            C64::new(-40.0, 60.0),
+            C64::new(-0.3, 150.0),
+            C64::new(-90.0, 0.0),
+        ];
+        let (lo, hi, theta) = (3.0, 350.0, 0.125);
+        let b = BandIntegrals::new(&poles, lo, hi, theta).unwrap();
+        for (k, p) in poles.iter().enumerate() {
+            let integrand =
+                |sign: f64, w: f64| C64::from_polar(1.0, sign * w * theta) / (C64::new(0.0, w) - p);
+            for (sign, got) in [(1.0, b.jp[k]), (-1.0, b.jm[k]), (0.0, b.j0[k])] {
+                let re = simpson(|w| integrand(sign, w).re, lo, hi, 400_000);
+                let im = simpson(|w| integrand(sign, w).im, lo, hi, 400_000);
+                let want = C64::new(re, im);
+                assert!((got - want).norm() < 1e-9 * want.norm().max(1e-3), "{p} {sign}: {got}");
+            }
+        }
+    }
+
+    #[test]
+    fn cross_integrals_equal_quadrature() {
+        let poles = [
+            C64::new(-2.0, 7.5),
+            C64::new(-2.0, -7.5),
+            C64::new(-15.0, 60.0),
+            C64::new(-15.0, -60.0),
+            C64::new(-120.0, 0.0),
+        ];
+        let (lo, hi, theta) = (2.0, 300.0, 0.2);
+        let b = BandIntegrals::new(&poles, lo, hi, theta).unwrap();
+        let ra =
+            [C64::new(3.0, 1.0), C64::new(3.0, -1.0), C64::new(-1.0, 8.0), C64::new(-1.0, -8.0)];
+        let rb = [C64::new(0.5, -2.0), C64::new(0.5, 2.0), C64::new(4.0, 0.5), C64::new(4.0, -0.5)];
+        let fa = b.form(C64::new(0.02, 0.0), C64::new(0.3, -0.1), &ra);
+        let fb = b.form(
+            C64::new(-0.01, 0.0),
+            C64::new(-0.2, 0.0),
+            &[rb[0], rb[1], rb[2], rb[3], C64::new(7.0, 0.0)],
+        );
+        for delayed in [false, true] {
+            let t = if delayed { theta } else { 0.0 };
+            let f = |w: f64| {
+                let s = C64::new(0.0, w);
+                (fa.eval(&poles, s) * fb.eval(&poles, s).conj() * C64::from_polar(1.0, w * t)).re
+            };
+            let want = simpson(f, lo, hi, 600_000);
+            let got = b.cross(&fa, &fb, delayed);
+            assert!((got - want).abs() < 1e-10 * want.abs().max(1.0), "{delayed}: {got} {want}");
+        }
+    }
+
+    #[test]
+    fn unstable_poles_and_bad_bands_have_no_integrals() {
+        assert!(BandIntegrals::new(&[C64::new(0.0, 3.0)], 1.0, 2.0, 0.0).is_none());
+        assert!(BandIntegrals::new(&[C64::new(-1.0, 3.0)], 2.0, 1.0, 0.0).is_none());
+        assert!(BandIntegrals::new(&[C64::new(-1.0, 3.0)], 1.0, 2.0, -1.0).is_none());
+    }
+}

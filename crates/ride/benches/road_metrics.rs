@@ -1,0 +1,45 @@
+//! The cost of one design's road metrics, the inner step of `optimize`, `pareto` and studies:
+//! the closed form ([`ride::random_road::road_rms`]) against the 1000-point quadrature it
+//! replaces, on a built vehicle, and the whole design step from the vehicle file's overrides.
+#![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use ride::random_road::{RoadSettings, road_metrics, road_rms, road_rms_of};
+use ride::vehicle::{Override, VehicleDoc};
+use ride_road::spectrum::{Iso8608, RoadClass};
+use std::hint::black_box;
+use std::path::Path;
+
+fn bench(c: &mut Criterion) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles");
+    let road =
+        RoadSettings { points: 1000, ..RoadSettings::new(Iso8608::class(RoadClass::C), 20.0) };
+    let mut g = c.benchmark_group("road metrics");
+    for (name, file, key) in [
+        ("quarter car", "quarter-car-maxwell.toml", "suspension.damping"),
+        ("full vehicle", "full-vehicle.toml", "front.damping"),
+    ] {
+        let doc = VehicleDoc::read(&dir.join(file)).unwrap();
+        let v = doc.build().unwrap();
+        g.bench_function(format!("{name}, exact, every channel"), |b| {
+            b.iter(|| road_rms(black_box(&v), &road).unwrap())
+        });
+        g.bench_function(format!("{name}, 1000-point quadrature"), |b| {
+            b.iter(|| road_metrics(black_box(&v), &road).unwrap())
+        });
+        // what `optimize` evaluates for seat acceleration under a travel constraint
+        let stems = ["seat_accel", "suspension_travel"];
+        g.bench_function(format!("{name}, one design from the file, seat and travel"), |b| {
+            b.iter(|| {
+                let mut d = doc.clone();
+                d.set(&Override::number(key, black_box(1500.0))).unwrap();
+                road_rms_of(&d.build().unwrap(), &road, Some(&stems)).unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,270 @@
+//! The r.m.s. values a design is reduced to ([`RoadRms`]), exact on the ISO 8608 roads.
+//!
+//! On a road of waviness 2 the road velocity is white: G(f) = c/f² with c = G_d(n₀)·n₀²·V inside
+//! the road's band. A channel's mean square is then 2πc·∫ gain dω over the band (ω in rad/s),
+//! with each wheel's receptance taken as F_w(s) = T_w(s)/s (and T_w(s)·W_k(s)/s for the
+//! Wk-weighted value), which is rational: the channel's pole–residue form
+//! ([`ride_model::ModalReceptance::channel_form`]) times the weighting's
+//! ([`ride_psycho::iso2631::Weighting::pole_residue`]). The track gain |F_L|² + |F_R|² +
+//! 2ρ·Re(F_L·F̄_R), with F_L = F_fl + F_rl·e^(−jωτ), expands into the wheel pairs' integrals
+//! ∫ Re[F_i·F̄_j·e^(jωθ)] dω, θ ∈ {0, τ}, which [`ride_solver::BandIntegrals`] evaluates in
+//! closed form. Nothing is sampled, so the result does not depend on a frequency grid; a test
+//! checks it against a 10⁵-point Simpson quadrature to 1e-9 relative on both models.
+//!
+//! F keeps its pole at s = 0, whose residue is the static receptance T(0): a full vehicle's
+//! suspension travel and tyre force follow one wheel's rise through the warp of the four
+//! corners. One part of F is dropped: a term in s, which only a channel growing as s² at high
+//! frequency would have. When it would add more than 1e-20 of a channel's mean square, or when the
+//! road is not of waviness 2, the tyre envelopes the road, the tracks' coherence varies with
+//! frequency, or the design has no trusted pole–residue form, the values come from the
+//! quadrature of [`super::road_metrics`] instead, and [`RoadRms::method`] says so.
+
+use super::{RandomRoad, RoadSettings, band_limits, modal_receptance, road_metrics};
+use crate::Result;
+use crate::vehicle::Vehicle;
+use ride_model::{C64, ChannelForm, MaxwellForm};
+use ride_psycho::iso2631::{Weighting, weighted_rms_from_psd};
+use ride_road::spectrum::Tracks;
+use ride_solver::{BandIntegrals, PoleForm};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// How the values of a [`RoadRms`] were computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RmsMethod {
+    /// In closed form (module docs).
+    Exact,
+    /// By the trapezoidal rule on the settings' log-spaced grid.
+    Quadrature,
+}
+
+/// One channel's r.m.s. on a road.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChannelRms {
+    /// The channel's name.
+    pub name: String,
+    /// Its unit.
+    pub unit: &'static str,
+    /// R.m.s. over the band, unit.
+    pub rms: f64,
+    /// The ISO 2631-1 Wk-weighted r.m.s. of an acceleration channel (m/s²).
+    pub rms_wk: Option<f64>,
+    /// The channel's static value (a tyre's static load, N), where it has one.
+    pub static_value: Option<f64>,
+}
+
+/// Every channel's r.m.s. on a road: what sweeps, studies and optimisers reduce a design to.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RoadRms {
+    /// The effective band, Hz.
+    pub band_hz: (f64, f64),
+    /// Every output channel.
+    pub channels: Vec<ChannelRms>,
+    /// Unweighted seat acceleration r.m.s., m/s².
+    pub seat_accel_rms: f64,
+    /// Wk-weighted seat acceleration r.m.s., m/s².
+    pub seat_accel_rms_wk: f64,
+    /// How the values were computed.
+    pub method: RmsMethod,
+}
+
+impl RoadRms {
+    /// The channel called `name`.
+    pub fn channel(&self, name: &str) -> Option<&ChannelRms> {
+        self.channels.iter().find(|c| c.name == name)
+    }
+}
+
+impl RandomRoad {
+    /// The r.m.s. values of this response, the Wk-weighted ones of its acceleration channels
+    /// by the trapezoidal rule on its grid.
+    pub fn rms(&self) -> RoadRms {
+        let channels = self
+            .channels
+            .iter()
+            .map(|c| ChannelRms {
+                name: c.name.clone(),
+                unit: c.unit,
+                rms: c.rms,
+                rms_wk: (c.unit == "m/s²").then(|| {
+                    weighted_rms_from_psd(Some(Weighting::Wk), &self.freq_hz, &c.psd)
+                        .unwrap_or(f64::NAN)
+                }),
+                static_value: c.static_value,
+            })
+            .collect();
+        RoadRms {
+            band_hz: self.band_hz,
+            channels,
+            seat_accel_rms: self.seat_accel_rms,
+            seat_accel_rms_wk: self.seat_accel_rms_wk,
+            method: RmsMethod::Quadrature,
+        }
+    }
+}
+
+/// Every channel's r.m.s. on the road of `s`: exact where the module docs allow, else by the
+/// quadrature of [`road_metrics`] on the settings' grid.
+///
+/// # Errors
+/// As [`super::road_response`].
+pub fn road_rms(vehicle: &Vehicle, s: &RoadSettings) -> Result<RoadRms> {
+    road_rms_of(vehicle, s, None)
+}
+
+/// As [`road_rms`], for the seat and the channels of the stems `stems` only (`seat_accel`,
+/// `suspension_travel` for every corner's, `point_accel` for every point's; see
+/// [`crate::metrics::Quantity::channels`]), or every channel for `None`. The closed form costs
+/// in proportion to the channels; the quadrature fallback returns every channel.
+///
+/// # Errors
+/// As [`super::road_response`].
+pub fn road_rms_of(vehicle: &Vehicle, s: &RoadSettings, stems: Option<&[&str]>) -> Result<RoadRms> {
+    match exact(vehicle, s, stems)? {
+        Some(r) => Ok(r),
+        None => Ok(road_metrics(vehicle, s)?.rms()),
+    }
+}
+
+/// Whether channel `name` is the seat's or has one of `stems` (exactly, or before `_` or `.`).
+fn selected(name: &str, stems: Option<&[&str]>) -> bool {
+    let has = |stem: &str| {
+        name.strip_prefix(stem).is_some_and(|r| r.is_empty() || r.starts_with(['_', '.']))
+    };
+    name == "seat_accel" || stems.is_none_or(|st| st.iter().any(|s| has(s)))
+}
+
+/// The closed form, or `None` where it does not apply (module docs).
+fn exact(vehicle: &Vehicle, s: &RoadSettings, stems: Option<&[&str]>) -> Result<Option<RoadRms>> {
+    let tracks = s.tracks.with_width(vehicle.track());
+    // within 1e-12 of 2, f^(−w) is f^(−2) to 1e-11 over any band of ratio 1e4
+    if (s.road.waviness - 2.0).abs() > 1e-12
+        || vehicle.footprint_length().is_some()
+        || matches!(tracks, Tracks::Coherent { .. })
+    {
+        return Ok(None);
+    }
+    let tau = vehicle.rear_delay(s.speed)?;
+    let (fa, fb) = band_limits(s)?;
+    let chans = vehicle.channels()?;
+    let sys = vehicle.system(MaxwellForm::Condensed)?;
+    let Some(modal) = modal_receptance(vehicle, &sys) else { return Ok(None) };
+    let weighting = Weighting::Wk.pole_residue();
+    let wk_poles = &weighting.0;
+    let lam = modal.poles();
+    let mut poles = lam.to_vec();
+    poles.extend_from_slice(wk_poles);
+    let (lo, hi) = (2.0 * PI * fa, 2.0 * PI * fb);
+    let Some(bands) = BandIntegrals::new(&poles, lo, hi, tau) else { return Ok(None) };
+    // G(f)·f² is c inside the band for waviness 2
+    let fm = (fa * fb).sqrt();
+    let c = s.road.temporal_psd(fm, s.speed) * fm * fm;
+    let pair = Pair { bands: &bands, wheels: vehicle.wheels(), rho: tracks.rho() };
+    let mut out = Vec::with_capacity(chans.len());
+    for ch in chans.iter().filter(|c| selected(&c.name, stems)) {
+        let forms: Option<Vec<ChannelForm>> =
+            (0..pair.wheels.len()).map(|w| modal.channel_form(ch, w)).collect();
+        let Some(forms) = forms else { return Ok(None) };
+        let plain: Vec<(PoleForm, f64)> =
+            forms.iter().map(|t| over_s(&bands, &unweighted(t, wk_poles.len()))).collect();
+        let Some(ms) = pair.mean_square(&plain) else { return Ok(None) };
+        let rms_wk = if ch.unit == "m/s²" {
+            let w: Vec<(PoleForm, f64)> =
+                forms.iter().map(|t| over_s(&bands, &weighted(t, lam, &weighting))).collect();
+            let Some(ms) = pair.mean_square(&w) else { return Ok(None) };
+            Some((2.0 * PI * c * ms).max(0.0).sqrt())
+        } else {
+            None
+        };
+        out.push(ChannelRms {
+            name: ch.name.clone(),
+            unit: ch.unit,
+            rms: (2.0 * PI * c * ms).max(0.0).sqrt(),
+            rms_wk,
+            static_value: ch.static_value,
+        });
+    }
+    let Some(seat) = out.iter().find(|c| c.name == "seat_accel") else { return Ok(None) };
+    let (seat_accel_rms, seat_accel_rms_wk) = (seat.rms, seat.rms_wk.unwrap_or(f64::NAN));
+    Ok(Some(RoadRms {
+        band_hz: (fa, fb),
+        channels: out,
+        seat_accel_rms,
+        seat_accel_rms_wk,
+        method: RmsMethod::Exact,
+    }))
+}
+
+/// A rational function g₀ + g₁s + Σ_i r_i/(s − π_i) on the shared poles (the vehicle's, then the
+/// weighting's), with the s² coefficient a channel may carry, g₂.
+struct Rational {
+    poly: [C64; 3],
+    residues: Vec<C64>,
+}
+
+/// T on the shared poles: zero residues at the weighting's.
+fn unweighted(t: &ChannelForm, n_weighting: usize) -> Rational {
+    let mut residues = t.residues.clone();
+    residues.resize(t.residues.len() + n_weighting, C64::new(0.0, 0.0));
+    Rational { poly: t.poly, residues }
+}
+
+/// T·W with W = Σ_m σ_m/(s − μ_m) strictly proper: residue ρ_k·W(λ_k) at λ_k and σ_m·T(μ_m) at
+/// μ_m, and the polynomial Σ_m σ_m·(t₁ + t₂(s + μ_m)) that T's polynomial part leaves.
+fn weighted(t: &ChannelForm, lam: &[C64], (mu, sigma): &(Vec<C64>, Vec<C64>)) -> Rational {
+    let w_at = |s: C64| mu.iter().zip(sigma).map(|(m, r)| r / (s - m)).sum::<C64>();
+    let mut residues: Vec<C64> = t.residues.iter().zip(lam).map(|(r, l)| r * w_at(*l)).collect();
+    residues.extend(mu.iter().zip(sigma).map(|(m, r)| r * t.eval(lam, *m)));
+    let [_, t1, t2] = t.poly;
+    let sum_sigma: C64 = sigma.iter().sum();
+    let g0: C64 = mu.iter().zip(sigma).map(|(m, r)| r * (t1 + t2 * m)).sum();
+    Rational { poly: [g0, t2 * sum_sigma, C64::new(0.0, 0.0)], residues }
+}
+
+/// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i), as a form without its s term, and
+/// the mean square that term would add over the band (module docs).
+fn over_s(bands: &BandIntegrals, g: &Rational) -> (PoleForm, f64) {
+    let poles = bands.poles();
+    let res: Vec<C64> = g.residues.iter().zip(poles).map(|(r, p)| r / p).collect();
+    let at_zero = g.poly[0] - res.iter().sum::<C64>();
+    let (lo, hi) = bands.band();
+    let dropped = g.poly[2].norm_sqr() * (hi.powi(3) - lo.powi(3)) / 3.0;
+    (bands.form(g.poly[1], at_zero, &res), dropped)
+}
+
+/// The wheels' pairs of one channel.
+struct Pair<'a> {
+    bands: &'a BandIntegrals,
+    wheels: &'static [ride_road::Wheel],
+    rho: f64,
+}
+
+impl Pair<'_> {
+    /// ∫ gain dω (module docs) over the wheels' forms, or `None` when what the forms dropped
+    /// exceeds 1e-20 of it.
+    fn mean_square(&self, forms: &[(PoleForm, f64)]) -> Option<f64> {
+        let mut total = 0.0;
+        for (i, (fi, _)) in forms.iter().enumerate() {
+            for (j, (fj, _)) in forms.iter().enumerate().skip(i) {
+                let (wi, wj) = (self.wheels[i], self.wheels[j]);
+                let weight = if wi.side() == wj.side() { 1.0 } else { self.rho };
+                if weight == 0.0 {
+                    continue;
+                }
+                let value = match (i == j, wi.is_rear(), wj.is_rear()) {
+                    (true, ..) => self.bands.cross(fi, fi, false),
+                    (false, false, false) | (false, true, true) => {
+                        2.0 * self.bands.cross(fi, fj, false)
+                    }
+                    // F_i·F̄_j·e^(−jω(d_i − d_j)): the front one leads by τ
+                    (false, false, true) => 2.0 * self.bands.cross(fi, fj, true),
+                    (false, true, false) => 2.0 * self.bands.cross(fj, fi, true),
+                };
+                total += weight * value;
+            }
+        }
+        let dropped: f64 = forms.iter().map(|f| f.1).sum::<f64>() * forms.len() as f64;
+        (dropped <= 1e-20 * total.abs() && total.is_finite()).then_some(total)
+    }
+}

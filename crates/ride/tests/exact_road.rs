@@ -1,0 +1,89 @@
+//! The closed-form road r.m.s. ([`ride::random_road::road_rms`]) against an independent
+//! quadrature: Simpson's rule in ln f on 10⁵ + 1 points of the pole–residue PSD, for both models,
+//! every channel, unweighted and Wk-weighted, on the three track models it covers.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp)] // tests: a panic is the failure report; the fallback is bit for bit
+
+use ride::random_road::{RmsMethod, RoadSettings, road_metrics, road_rms};
+use ride::vehicle::{Vehicle, VehicleDoc};
+use ride_psycho::iso2631::Weighting;
+use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+use std::path::Path;
+
+fn vehicle(name: &str) -> Vehicle {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles").join(name);
+    VehicleDoc::read(&p).unwrap().build().unwrap()
+}
+
+/// √∫ S(f)·|W(f)|² df by Simpson's rule in x = ln f on the (uniform in x) log grid `f`.
+fn simpson_rms(f: &[f64], psd: &[f64], w: Option<Weighting>) -> f64 {
+    let n = f.len() - 1;
+    assert!(n.is_multiple_of(2));
+    let h = (f[n] / f[0]).ln() / n as f64;
+    let g = |i: usize| psd[i] * f[i] * w.map_or(1.0, |w| w.magnitude(f[i]).powi(2));
+    let mut s = g(0) + g(n);
+    for i in 1..n {
+        s += g(i) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    (s * h / 3.0).sqrt()
+}
+
+/// The largest relative difference between the closed form and the quadrature, over every
+/// channel's r.m.s. and every acceleration's Wk r.m.s.
+fn worst(v: &Vehicle, s: &RoadSettings) -> f64 {
+    let exact = road_rms(v, s).unwrap();
+    assert_eq!(exact.method, RmsMethod::Exact);
+    let q = road_metrics(v, &RoadSettings { points: 100_001, ..s.clone() }).unwrap();
+    let mut worst = 0.0_f64;
+    for c in &q.channels {
+        let e = exact.channel(&c.name).unwrap();
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        worst = worst.max(rel(e.rms, simpson_rms(&q.freq_hz, &c.psd, None)));
+        if let Some(wk) = e.rms_wk {
+            worst = worst.max(rel(wk, simpson_rms(&q.freq_hz, &c.psd, Some(Weighting::Wk))));
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_closed_form_equals_a_fine_quadrature_on_both_models() {
+    for (file, speed) in [("quarter-car-maxwell.toml", 20.0), ("full-vehicle.toml", 20.0)] {
+        let v = vehicle(file);
+        for tracks in [Tracks::Independent, Tracks::Identical, Tracks::Correlated(0.4)] {
+            let s =
+                RoadSettings { tracks, ..RoadSettings::new(Iso8608::class(RoadClass::C), speed) };
+            let w = worst(&v, &s);
+            eprintln!("{file} {tracks:?}: {w:e}");
+            assert!(w < 1e-9, "{file} {tracks:?}: {w:e}");
+        }
+    }
+}
+
+#[test]
+fn slow_and_fast_roads_and_narrow_bands_too() {
+    // τ from 0.5 s (5 m/s) to 0.07 s (35 m/s), and a band cut inside the road's
+    let v = vehicle("full-vehicle.toml");
+    for (speed, f_min, f_max) in [(5.0, 0.5, 80.0), (35.0, 0.5, 80.0), (20.0, 1.0, 20.0)] {
+        let s =
+            RoadSettings { f_min, f_max, ..RoadSettings::new(Iso8608::class(RoadClass::B), speed) };
+        let w = worst(&v, &s);
+        eprintln!("{speed} m/s {f_min}–{f_max} Hz: {w:e}");
+        assert!(w < 1e-9, "{speed} m/s: {w:e}");
+    }
+}
+
+#[test]
+fn roads_the_closed_form_does_not_cover_fall_back_to_the_quadrature() {
+    let v = vehicle("full-vehicle.toml");
+    let wavy = Iso8608::new(256e-6, 2.5, 0.011, 2.83).unwrap();
+    let coherent = Tracks::Coherent { width: None };
+    for s in [
+        RoadSettings::new(wavy, 20.0),
+        RoadSettings { tracks: coherent, ..RoadSettings::new(Iso8608::class(RoadClass::C), 20.0) },
+    ] {
+        let r = road_rms(&v, &s).unwrap();
+        assert_eq!(r.method, RmsMethod::Quadrature);
+        let q = road_metrics(&v, &s).unwrap();
+        assert_eq!(r.seat_accel_rms, q.seat_accel_rms);
+    }
+}
