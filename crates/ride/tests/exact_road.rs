@@ -4,7 +4,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp)] // tests: a panic is the failure report; the fallback is bit for bit
 
 use ride::random_road::{RmsMethod, RoadSettings, road_metrics, road_rms};
-use ride::vehicle::{Vehicle, VehicleDoc};
+use proptest::prelude::*;
+use ride::vehicle::{Override, Vehicle, VehicleDoc};
 use ride_psycho::iso2631::Weighting;
 use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
 use std::path::Path;
@@ -30,9 +31,14 @@ fn simpson_rms(f: &[f64], psd: &[f64], w: Option<Weighting>) -> f64 {
 /// The largest relative difference between the closed form and the quadrature, over every
 /// channel's r.m.s. and every acceleration's Wk r.m.s.
 fn worst(v: &Vehicle, s: &RoadSettings) -> f64 {
+    worst_on(v, s, 100_001)
+}
+
+/// [`worst`] with a quadrature on `points` (odd) frequencies.
+fn worst_on(v: &Vehicle, s: &RoadSettings, points: usize) -> f64 {
     let exact = road_rms(v, s).unwrap();
     assert_eq!(exact.method, RmsMethod::Exact);
-    let q = road_metrics(v, &RoadSettings { points: 100_001, ..s.clone() }).unwrap();
+    let q = road_metrics(v, &RoadSettings { points, ..s.clone() }).unwrap();
     let mut worst = 0.0_f64;
     for c in &q.channels {
         let e = exact.channel(&c.name).unwrap();
@@ -85,5 +91,38 @@ fn roads_the_closed_form_does_not_cover_fall_back_to_the_quadrature() {
         assert_eq!(r.method, RmsMethod::Quadrature);
         let q = road_metrics(&v, &s).unwrap();
         assert_eq!(r.seat_accel_rms, q.seat_accel_rms);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
+
+    /// Random full vehicles (Table 4 with every suspension, tyre, seat and mass key scaled by
+    /// 0.5–2) at random speeds and track correlations: the closed form equals Simpson's rule on
+    /// 4·10⁴ + 1 frequencies to 1e-9 relative, every channel.
+    #[test]
+    fn the_closed_form_equals_quadrature_on_random_vehicles(
+        scale in proptest::collection::vec(0.5f64..2.0, 10),
+        speed in 5.0f64..40.0,
+        rho in 0.0f64..1.0,
+    ) {
+        let keys = [
+            "front.damping", "rear.damping", "front.spring_stiffness", "rear.spring_stiffness",
+            "front.top_mount_stiffness", "rear.tyre_stiffness", "front.hub_mass",
+            "seat.mount_stiffness", "seat.mount_damping", "body.pitch_inertia",
+        ];
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/full-vehicle.toml");
+        let mut doc = VehicleDoc::read(&p).unwrap();
+        for (k, f) in keys.iter().zip(&scale) {
+            let v = doc.number(k).unwrap();
+            doc.set(&Override::number(k, v * f)).unwrap();
+        }
+        let v = doc.build().unwrap();
+        let s = RoadSettings {
+            tracks: Tracks::Correlated(rho),
+            ..RoadSettings::new(Iso8608::class(RoadClass::D), speed)
+        };
+        let w = worst_on(&v, &s, 40_001);
+        prop_assert!(w < 1e-9, "{w:e}");
     }
 }
