@@ -231,6 +231,14 @@ impl OutArgs {
         Ok(())
     }
 
+    /// Refuses `--plot` before any work, for a command whose result is no figure, saying `why`.
+    pub fn refuse_plot(&self, why: &str) -> Result<()> {
+        match &self.plot {
+            Some(_) => Err(usage("--plot", why)),
+            None => Ok(()),
+        }
+    }
+
     /// The SVG of `figure` if `--plot` asks for one.
     pub fn plot_svg(&self, figure: Option<ride::table::Figure>) -> Result<Option<String>> {
         self.check_plot_name()?;

@@ -3,8 +3,8 @@
 //! every channel, unweighted and Wk-weighted, on the three track models it covers.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp)] // tests: a panic is the failure report; the fallback is bit for bit
 
-use ride::random_road::{RmsMethod, RoadSettings, road_metrics, road_rms};
 use proptest::prelude::*;
+use ride::random_road::{RmsMethod, RoadSettings, road_metrics, road_rms};
 use ride::vehicle::{Override, Vehicle, VehicleDoc};
 use ride_psycho::iso2631::Weighting;
 use ride_road::spectrum::{Iso8608, RoadClass, Tracks};

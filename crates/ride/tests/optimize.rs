@@ -167,3 +167,29 @@ fn designs_that_cannot_be_built_are_skipped_and_reported() {
     assert!(!o.skipped.is_empty() && o.skipped[0].contains("seat.mass"), "{:?}", o.skipped.first());
     assert!(o.values[0].1 > 0.0 && o.objective.value.is_finite());
 }
+
+#[test]
+fn the_default_front_covers_a_dense_reference_front_within_2_percent() {
+    // seat acceleration against road holding, where the front is steep at its comfort end
+    // (issue 24: 2.88 → 2.24 m/s² between the first two of 15 evenly spaced ε)
+    let (a, b) = ("seat_accel_rms", "tyre_load_ratio");
+    let p = problem(300.0, 6000.0, a, vec![]);
+    let (front, _) = pareto(&p, a.parse().unwrap(), b.parse().unwrap(), 15).unwrap();
+    // the reference: 400 dampings between the front's ends, each evaluated directly
+    let (lo, hi) = (
+        front[0].values[0].1.min(front.last().unwrap().values[0].1),
+        front[0].values[0].1.max(front.last().unwrap().values[0].1),
+    );
+    let e = evaluator();
+    let names = [a.parse().unwrap(), b.parse().unwrap()];
+    for i in 0..400 {
+        let c = lo + (hi - lo) * i as f64 / 399.0;
+        let mut d = doc();
+        d.set(&Override::number("suspension.damping", c)).unwrap();
+        let m = e.evaluate(&d.build().unwrap(), &names).unwrap();
+        let near = |f: &ride::optimize::FrontPoint| {
+            (f.metrics[0] / m[0] - 1.0).abs() <= 0.02 && (f.metrics[1] / m[1] - 1.0).abs() <= 0.02
+        };
+        assert!(front.iter().any(near), "no design within 2 % of {c} N·s/m: {m:?}");
+    }
+}

@@ -194,6 +194,9 @@ fn axes(a: &Args) -> Result<Vec<(String, String, Weighting, f64)>> {
 
 /// Runs `ride iso2631 evaluate`.
 pub fn run(a: Args) -> Result<()> {
+    a.out.refuse_plot(
+        "`ride iso2631 evaluate` has nothing to plot: its result is a table of metrics per axis",
+    )?;
     let axes = axes(&a)?;
     if let Some(h) = a.exposure_hours
         && !(h.is_finite() && h > 0.0 && h <= 24.0)

@@ -109,6 +109,8 @@ impl Report for ShockReport {
 
 /// Runs `ride iso2631 shock`.
 pub fn run(a: Args) -> Result<()> {
+    a.out
+        .refuse_plot("`ride iso2631 shock` has nothing to plot: its result is the dose and risk")?;
     let sex: Sex = a.sex.parse()?;
     let exposure = Exposure {
         sex,

@@ -7,7 +7,7 @@ use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::metrics::Metric;
 use ride::optimize::{
-    Constraint, Evaluator, FreeKey, FrontPoint, Optimum, Problem, optimize, pareto,
+    Constraint, Evaluator, FreeKey, FrontPoint, Optimum, Problem, pareto_with_progress,
 };
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use serde::Serialize;
@@ -132,12 +132,15 @@ impl Report for OptimizeReport {
 
 /// Runs `ride optimize`.
 pub fn run(a: Args) -> Result<()> {
+    a.out.refuse_plot("`ride optimize` has nothing to plot: its result is one design (`ride pareto` plots a front)")?;
     let objective: Metric = a.objective.parse()?;
     let p = problem(&a.common, objective, a.points)?;
     ride::optimize::check_free(&p.free)?;
     let designs = ride::optimize::max_evaluations(p.free.len());
     crate::cli::check_work("optimize (designs at most)", designs, a.points)?;
-    let o: Optimum = optimize(&p)?;
+    let bar = crate::progress::Progress::new("optimize", ride::optimize::OPTIMIZE_STEPS, "steps");
+    let o: Optimum = ride::optimize::optimize_with_progress(&p, &|| bar.tick())?;
+    bar.finish();
     for s in o.skipped.iter().take(5) {
         eprintln!("warning: skipped the design {s}");
     }
@@ -221,11 +224,15 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
         usage("--objectives", format!("{} metric(s) given: expected exactly two, A,B", v.len()))
     })?;
     let (oa, ob): (Metric, Metric) = (oa.parse()?, ob.parse()?);
+    a.out.check_plot_name()?;
     let p = problem(&a.common, oa, a.points)?;
     ride::optimize::check_free(&p.free)?;
     let designs = ride::optimize::max_evaluations(p.free.len()).saturating_mul(a.designs);
     crate::cli::check_work("pareto (designs at most)", designs, a.points)?;
-    let (front, evaluations) = pareto(&p, oa, ob, a.designs)?;
+    let steps = 2 + 2 * a.designs.saturating_sub(2);
+    let bar = crate::progress::Progress::new("pareto", steps, "designs");
+    let (front, evaluations) = pareto_with_progress(&p, oa, ob, a.designs, &|| bar.tick())?;
+    bar.finish();
     let mut units: crate::output::Units =
         p.free.iter().map(|f| (f.key.clone(), crate::output::KEY_UNIT.into())).collect();
     for o in [oa, ob] {

@@ -61,6 +61,9 @@ impl Report for StaticReport {
 
 /// Runs `ride static`.
 pub fn run(a: Args) -> Result<()> {
+    a.out.refuse_plot(
+        "`ride static` has nothing to plot: its result is a table of wheel loads and sags",
+    )?;
     let v = a.model.doc()?.build()?;
     let statics = ride::statics::statics(&v)?;
     for w in &statics.warnings {

@@ -15,9 +15,8 @@
 //! bound. A design whose model cannot be built or solved is skipped and reported, never
 //! printed as NaN.
 //!
-//! [`pareto`] traces the front between two metrics by the ε-constraint method: it minimises the
-//! first subject to the second ≤ ε for ε spread evenly between the second's own optimum and its
-//! value at the first's optimum, each solve started from the previous one.
+//! [`pareto`] traces the front between two metrics by the ε-constraint method, with its designs
+//! spread evenly along the front ([`pareto`]'s "Method").
 
 use crate::metrics::{Metric, Quantity};
 use crate::pipeline::{Settings, predict_patterns};
@@ -31,6 +30,9 @@ use ride_psycho::stevens::{Motion, StevensModel};
 use serde::Serialize;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+
+mod front;
+pub use front::{FrontPoint, non_dominated, pareto, pareto_with_progress};
 
 /// A free key and its bounds, `KEY=LO:HI`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -396,11 +398,27 @@ fn nelder_mead(search: &Search<'_>, start: &[f64], mu: f64, scale: f64, size: f6
 /// base design); [`Error::NoDesign`] when no design could be evaluated, or when no design
 /// satisfies the constraints, naming the smallest value each violated constraint reached.
 pub fn optimize(p: &Problem) -> Result<Optimum> {
-    optimize_from(p, None)
+    optimize_from(p, None, &|| {})
 }
 
+/// As [`optimize`], calling `tick` after the first sample and after each of the three penalty
+/// stages of each of the three starts ([`OPTIMIZE_STEPS`] in all), from any thread.
+///
+/// # Errors
+/// As [`optimize`].
+pub fn optimize_with_progress(p: &Problem, tick: &(dyn Fn() + Sync)) -> Result<Optimum> {
+    optimize_from(p, None, tick)
+}
+
+/// The steps [`optimize_with_progress`] reports: the sample, then 3 starts × 3 stages.
+pub const OPTIMIZE_STEPS: usize = 10;
+
 /// As [`optimize`], started from `start` (box coordinates) instead of a sample of the box.
-fn optimize_from(p: &Problem, start: Option<Vec<f64>>) -> Result<Optimum> {
+pub(super) fn optimize_from(
+    p: &Problem,
+    start: Option<Vec<f64>>,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Optimum> {
     check(p)?;
     let search = Search::new(p);
     // the sample is evaluated in parallel but read in its own order, and the objective's scale
@@ -429,11 +447,13 @@ fn optimize_from(p: &Problem, start: Option<Vec<f64>>) -> Result<Optimum> {
         }
     };
     let scale = scale.filter(|v| *v > 0.0).unwrap_or(1.0);
+    tick();
     let size = if starts.len() == 1 { 0.02 } else { 0.1 };
     starts.par_iter().for_each(|s| {
         let mut t = s.clone();
         for mu in [1e2, 1e4, 1e6] {
             t = nelder_mead(&search, &t, mu, scale, size);
+            tick();
         }
     });
     best(&search)
@@ -532,87 +552,6 @@ fn best(search: &Search<'_>) -> Result<Optimum> {
         evaluations: search.evaluations.load(Ordering::Relaxed),
         skipped,
     })
-}
-
-/// One design of a trade-off front.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FrontPoint {
-    /// The free keys' values.
-    pub values: Vec<(String, f64)>,
-    /// The two metrics.
-    pub metrics: [f64; 2],
-}
-
-/// The trade-off front between metrics `a` and `b` over the problem's free keys (its objective
-/// is ignored; its constraints hold throughout), with `points` designs, non-dominated, sorted by
-/// `b` (module docs).
-///
-/// # Errors
-/// As [`optimize`]; [`Error::InvalidSetting`] (`designs`) for fewer than 2 designs.
-pub fn pareto(
-    p: &Problem,
-    a: Metric,
-    b: Metric,
-    points: usize,
-) -> Result<(Vec<FrontPoint>, usize)> {
-    if points < 2 {
-        return Err(Error::setting("designs", points, "at least 2 designs"));
-    }
-    let with = |objective: Metric, extra: Option<f64>| {
-        let mut q = p.clone();
-        q.objective = objective;
-        if let Some(e) = extra {
-            q.constraints.push(Constraint { metric: b, limit: e });
-        }
-        q
-    };
-    let opt_a = optimize(&with(a, None))?;
-    let opt_b = optimize(&with(b, None))?;
-    let eval = |o: &Optimum| -> Result<Vec<f64>> { metrics_at(p, &o.values, &[a, b]) };
-    let (ma, mb) = (eval(&opt_a)?, eval(&opt_b)?);
-    let (b_lo, b_hi) = (mb[1], ma[1]);
-    let mut evaluations = opt_a.evaluations + opt_b.evaluations;
-    let mut front = vec![FrontPoint { values: opt_b.values.clone(), metrics: [mb[0], mb[1]] }];
-    let mut start = to_box(p, &opt_b.values);
-    for k in 1..points - 1 {
-        let eps = b_lo + (b_hi - b_lo) * k as f64 / (points - 1) as f64;
-        let o = optimize_from(&with(a, Some(eps)), Some(start.clone()))
-            .or_else(|_| optimize(&with(a, Some(eps))))?;
-        evaluations += o.evaluations;
-        let m = eval(&o)?;
-        start = to_box(p, &o.values);
-        front.push(FrontPoint { values: o.values, metrics: [m[0], m[1]] });
-    }
-    front.push(FrontPoint { values: opt_a.values.clone(), metrics: [ma[0], ma[1]] });
-    Ok((non_dominated(front), evaluations))
-}
-
-/// The metrics `names` at the design `values`.
-fn metrics_at(p: &Problem, values: &[(String, f64)], names: &[Metric]) -> Result<Vec<f64>> {
-    let mut d = p.doc.clone();
-    for (k, v) in values {
-        d.set(&Override::number(k, *v))?;
-    }
-    p.evaluator.evaluate(&d.build()?, names)
-}
-
-/// The box coordinates of a design.
-fn to_box(p: &Problem, values: &[(String, f64)]) -> Vec<f64> {
-    p.free.iter().zip(values).map(|(f, (_, v))| (v - f.lo) / (f.hi - f.lo)).collect()
-}
-
-/// The points no other point beats in both metrics, sorted by the second.
-pub fn non_dominated(mut pts: Vec<FrontPoint>) -> Vec<FrontPoint> {
-    pts.sort_by(|x, y| {
-        x.metrics[1].total_cmp(&y.metrics[1]).then(x.metrics[0].total_cmp(&y.metrics[0]))
-    });
-    let mut out: Vec<FrontPoint> = vec![];
-    for p in pts {
-        if out.last().is_none_or(|l| p.metrics[0] < l.metrics[0]) {
-            out.push(p);
-        }
-    }
-    out
 }
 
 #[cfg(test)]
