@@ -131,10 +131,7 @@ fn seat_geometry(fx: &Fixtures) -> Result<SeatGeometry> {
     let number = |k: &str| {
         doc.number(k).ok_or_else(|| Error::Fixture(format!("the full vehicle has no `{k}`")))
     };
-    let targets = [
-        Target { dof: "seat_pitch".into(), freq_hz: 6.5 },
-        Target { dof: "seat_roll".into(), freq_hz: 4.0 },
-    ];
+    let targets = [Target::mode("seat_pitch", 6.5), Target::mode("seat_roll", 4.0)];
     let mut fresh = doc.clone();
     for k in &keys {
         fresh.set(&Override::number(k, 0.2))?;

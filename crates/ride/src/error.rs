@@ -125,14 +125,17 @@ pub enum Error {
         what: String,
     },
     /// A calibration of a vehicle file failed: the free keys and targets, and the model's reason.
-    #[error("free {}, targets {}: {reason}", free.join(", "), targets.join(", "))]
+    #[error("free {}, targets {}: {reason}{explanation}", free.join(", "), targets.join(", "))]
     Calibration {
         /// The free keys.
         free: Vec<String>,
-        /// The targets, as `DOF = HZ Hz`.
+        /// The targets, as `NAME = VALUE UNIT`.
         targets: Vec<String>,
         /// The model layer's reason.
         reason: Box<ride_model::ModelError>,
+        /// What each free key can move at the file's design, and whether the targets outnumber
+        /// the keys (empty, or starting with `. `).
+        explanation: String,
     },
     /// An optimisation found no design that could be evaluated, or none that meets the
     /// constraints.

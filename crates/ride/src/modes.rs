@@ -12,63 +12,137 @@ pub fn vehicle_modes(v: &Vehicle) -> Result<ModalAnalysis> {
     Ok(modes(&v.system(MaxwellForm::Explicit)?)?)
 }
 
-/// A calibration target: the natural frequency of the mode named by its dominant DOF.
+/// A calibration target (`ride calibrate --target NAME=VALUE`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Target {
-    /// DOF naming the mode, for example `seat_pitch`.
-    pub dof: String,
-    /// Target undamped natural frequency, Hz.
-    pub freq_hz: f64,
+    /// The name as written: a DOF (`body_heave`), a DOF's damping ratio (`body_heave.zeta`),
+    /// or an axle's ride frequency (`front_ride`, `rear_ride`; `ride` for the quarter car).
+    pub name: String,
+    /// What the name stands for.
+    pub quantity: TargetQuantity,
+    /// The target: Hz for a frequency, 1 for a damping ratio.
+    pub value: f64,
+}
+
+/// What a [`Target`] sets.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum TargetQuantity {
+    /// The undamped natural frequency |λ|/2π of the mode this DOF dominates, Hz.
+    ModeFrequency(String),
+    /// The damping ratio −Re λ/|λ| of the mode this DOF dominates.
+    DampingRatio(String),
+    /// The mean ride frequency of these corners, as `ride static` defines it, Hz.
+    RideFrequency(&'static [&'static str]),
 }
 
 impl Target {
-    /// Parses `DOF=HZ`.
+    /// Parses `DOF=HZ`, `DOF.zeta=RATIO`, `front_ride=HZ`, `rear_ride=HZ` or `ride=HZ`.
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for a malformed target.
+    /// [`Error::InvalidSetting`] for a malformed target or a damping ratio outside (0, 1).
     pub fn parse(s: &str) -> Result<Self> {
-        let bad = || Error::setting("target", s, "DOF=HZ, for example seat_pitch=6.5");
+        let bad = || {
+            Error::setting(
+                "target",
+                s,
+                "DOF=HZ, DOF.zeta=RATIO, front_ride=HZ, rear_ride=HZ or ride=HZ, for example \
+                 seat_pitch=6.5 or body_heave.zeta=0.3",
+            )
+        };
         let (d, f) = s.split_once('=').ok_or_else(bad)?;
-        let f: f64 = f.trim().parse().map_err(|_| bad())?;
-        if !(f.is_finite() && f > 0.0) {
+        let (name, value) = (d.trim(), f.trim().parse::<f64>().map_err(|_| bad())?);
+        if !(value.is_finite() && value > 0.0) || name.is_empty() {
             return Err(bad());
         }
-        Ok(Self { dof: d.trim().into(), freq_hz: f })
+        let quantity = match (name, name.strip_suffix(".zeta")) {
+            ("front_ride", _) => TargetQuantity::RideFrequency(&["fl", "fr"]),
+            ("rear_ride", _) => TargetQuantity::RideFrequency(&["rl", "rr"]),
+            ("ride", _) => TargetQuantity::RideFrequency(&["wheel"]),
+            (_, Some(dof)) if value < 1.0 => TargetQuantity::DampingRatio(dof.into()),
+            (_, Some(_)) => return Err(bad()),
+            _ => TargetQuantity::ModeFrequency(name.into()),
+        };
+        Ok(Self { name: name.into(), quantity, value })
+    }
+
+    /// The natural frequency `hz` of the mode `dof` dominates.
+    pub fn mode(dof: &str, hz: f64) -> Self {
+        Self { name: dof.into(), quantity: TargetQuantity::ModeFrequency(dof.into()), value: hz }
+    }
+
+    /// The target's unit: `Hz`, or `1` for a damping ratio.
+    pub fn unit(&self) -> &'static str {
+        match self.quantity {
+            TargetQuantity::DampingRatio(_) => "1",
+            _ => "Hz",
+        }
     }
 }
 
-/// The natural frequency of the mode named by each target's DOF.
-fn target_freqs(v: &Vehicle, targets: &[Target]) -> ride_model::Result<Vec<f64>> {
-    let m = match v {
-        Vehicle::QuarterCar(q) => modes(&q.assemble(MaxwellForm::Explicit)?)?,
-        Vehicle::FullVehicle(f) => modes(&f.assemble(MaxwellForm::Explicit)?)?,
+/// Each target's value on `v`.
+fn target_values(v: &Vehicle, targets: &[Target]) -> ride_model::Result<Vec<f64>> {
+    let is_ride = |t: &Target| matches!(t.quantity, TargetQuantity::RideFrequency(_));
+    let m = if !targets.iter().all(is_ride) {
+        Some(match v {
+            Vehicle::QuarterCar(q) => modes(&q.assemble(MaxwellForm::Explicit)?)?,
+            Vehicle::FullVehicle(f) => modes(&f.assemble(MaxwellForm::Explicit)?)?,
+        })
+    } else {
+        None
+    };
+    let refused = |reason: String| ModelError::Refused { values: vec![], reason };
+    let statics = if targets.iter().any(is_ride) {
+        Some(crate::statics::statics(v).map_err(|e| refused(e.to_string()))?)
+    } else {
+        None
     };
     targets
         .iter()
         .map(|t| {
-            m.mode_of(&t.dof).map(|md| md.natural_freq_hz).ok_or_else(|| ModelError::Refused {
-                values: vec![],
-                reason: format!(
-                    "no mode is dominated by `{}`; DOFs are {}",
-                    t.dof,
-                    m.massed_dofs.join(", ")
-                ),
-            })
+            let mode = |dof: &str| {
+                m.as_ref().and_then(|m| m.mode_of(dof)).ok_or_else(|| {
+                    let known = m.as_ref().map(|m| m.massed_dofs.join(", ")).unwrap_or_default();
+                    refused(format!("no mode is dominated by `{dof}`; DOFs are {known}"))
+                })
+            };
+            match &t.quantity {
+                TargetQuantity::ModeFrequency(d) => mode(d).map(|md| md.natural_freq_hz),
+                TargetQuantity::DampingRatio(d) => mode(d).map(|md| md.damping_ratio),
+                TargetQuantity::RideFrequency(corners) => {
+                    let f: Vec<f64> = statics
+                        .iter()
+                        .flat_map(|s| &s.corners)
+                        .filter(|c| corners.contains(&c.corner.as_str()))
+                        .map(|c| c.ride_frequency_hz)
+                        .collect();
+                    if f.is_empty() {
+                        return Err(refused(format!(
+                            "`{}` names corners this model does not have (front_ride and \
+                             rear_ride are the full vehicle's, ride the quarter car's)",
+                            t.name
+                        )));
+                    }
+                    Ok(f.iter().sum::<f64>() / f.len() as f64)
+                }
+            }
         })
         .collect()
 }
 
 /// Finds values of the `free` keys (positive parameters, started from the file's values) that
-/// put each target's mode at its frequency, to within `tolerance_hz`.
+/// put each target at its value ([`Target`]), each to within `tolerance` in its unit (Hz, or 1
+/// for a damping ratio).
 ///
 /// # Errors
 /// [`Error::Override`] for a free key the file does not hold as a number, [`Error::Model`] when the
-/// targets cannot be reached.
+/// targets cannot be reached ([`Error::Calibration`] then says what each free key moves, and
+/// whether the targets outnumber the keys); [`Error::UnknownName`] for a DOF no mode has;
+/// [`Error::InvalidSetting`] (`target`) for an axle the model does not have.
 pub fn calibrate_doc(
     doc: &VehicleDoc,
     free: &[String],
     targets: &[Target],
-    tolerance_hz: f64,
+    tolerance: f64,
 ) -> Result<CalibrationReport> {
     let start: Vec<f64> = free
         .iter()
@@ -79,11 +153,21 @@ pub fn calibrate_doc(
             })
         })
         .collect::<Result<_>>()?;
-    // every target must name a mode of the file's own design
-    let base = vehicle_modes(&doc.build()?)?;
-    if let Some(t) = targets.iter().find(|t| base.mode_of(&t.dof).is_none()) {
-        return Err(Error::unknown("target DOF", &t.dof, &base.massed_dofs));
+    // every target must name a mode, or corners, of the file's own design
+    let base = doc.build()?;
+    let modal = vehicle_modes(&base)?;
+    for t in targets {
+        match &t.quantity {
+            TargetQuantity::ModeFrequency(d) | TargetQuantity::DampingRatio(d)
+                if modal.mode_of(d).is_none() =>
+            {
+                return Err(Error::unknown("target DOF", d, &modal.massed_dofs));
+            }
+            _ => {}
+        }
     }
+    target_values(&base, targets)
+        .map_err(|e| Error::setting("target", e.to_string(), "a target of this model"))?;
     let eval = |x: &[f64]| -> ride_model::Result<Vec<f64>> {
         let mut d = doc.clone();
         for (k, v) in free.iter().zip(x) {
@@ -93,15 +177,54 @@ pub fn calibrate_doc(
         let v = d
             .build()
             .map_err(|e| ModelError::Refused { values: x.to_vec(), reason: e.to_string() })?;
-        target_freqs(&v, targets)
+        target_values(&v, targets)
     };
-    let t: Vec<f64> = targets.iter().map(|t| t.freq_hz).collect();
+    let t: Vec<f64> = targets.iter().map(|t| t.value).collect();
     // the solver's message gives values in the order of `free` and `targets`: name them
-    calibrate(eval, &start, &t, tolerance_hz).map_err(|reason| Error::Calibration {
+    calibrate(eval, &start, &t, tolerance).map_err(|reason| Error::Calibration {
         free: free.to_vec(),
-        targets: targets.iter().map(|t| format!("{} = {} Hz", t.dof, t.freq_hz)).collect(),
+        targets: targets.iter().map(|t| format!("{} = {} {}", t.name, t.value, t.unit())).collect(),
         reason: Box::new(reason),
+        explanation: explain(&eval, &start, free, targets),
     })
+}
+
+/// What each free key can move, at the file's design: each target's change when a key is
+/// doubled (a forward difference in ln x), and whether there are more targets than keys.
+fn explain(
+    eval: &impl Fn(&[f64]) -> ride_model::Result<Vec<f64>>,
+    start: &[f64],
+    free: &[String],
+    targets: &[Target],
+) -> String {
+    let mut out = String::new();
+    if targets.len() > free.len() {
+        out.push_str(&format!(
+            ". Over-determined: {} targets for {} free key(s); give as many free keys as targets",
+            targets.len(),
+            free.len()
+        ));
+    }
+    let Ok(g0) = eval(start) else { return out };
+    let h: f64 = 1e-4;
+    let mut moves = vec![];
+    for (j, key) in free.iter().enumerate() {
+        let mut x = start.to_vec();
+        x[j] *= h.exp();
+        let Ok(g) = eval(&x) else { continue };
+        let per: Vec<String> = targets
+            .iter()
+            .zip(g.iter().zip(&g0))
+            .map(|(t, (a, b))| {
+                format!("{} by {:+.3} {}", t.name, (a - b) / h * std::f64::consts::LN_2, t.unit())
+            })
+            .collect();
+        moves.push(format!("doubling {key} moves {}", per.join(", ")));
+    }
+    if !moves.is_empty() {
+        out.push_str(&format!(". At the file's design, {}", moves.join("; ")));
+    }
+    out
 }
 
 /// The text of the vehicle file `text` (read from `path`) with the calibrated values written in:
@@ -132,10 +255,10 @@ pub fn calibrated_text(
     let reached: Vec<String> = targets
         .iter()
         .zip(&report.achieved)
-        .map(|(t, v)| format!("the {} mode is at {v:.4} Hz (target {} Hz)", t.dof, t.freq_hz))
+        .map(|(t, v)| format!("{} is {v:.4} {u} (target {} {u})", t.name, t.value, u = t.unit()))
         .collect();
     let note = format!(
-        "{} identified by `ride calibrate` (Gauss-Newton in log-parameters on the first-order modes) so that {}; largest error {:.1e} Hz",
+        "{} identified by `ride calibrate` (Gauss-Newton in log-parameters on the first-order modes and the static ride frequencies) so that {}; largest error {:.1e}",
         free.join(", "),
         reached.join(" and "),
         report.max_error

@@ -19,10 +19,12 @@ pub struct Args {
     /// A parameter free to move (dotted path). Repeatable.
     #[arg(long, required = true)]
     free: Vec<String>,
-    /// A target: DOF=HZ, the natural frequency of the mode that DOF dominates. Repeatable.
+    /// A target (repeatable): DOF=HZ, the natural frequency of the mode that DOF dominates;
+    /// DOF.zeta=RATIO, that mode's damping ratio; front_ride=HZ or rear_ride=HZ, an axle's mean
+    /// ride frequency as `ride static` reports it (ride=HZ for the quarter car).
     #[arg(long, required = true)]
     target: Vec<String>,
-    /// Tolerance on each target, Hz.
+    /// Tolerance on each target, in its unit (Hz, or 1 for a damping ratio).
     #[arg(long, default_value_t = 1e-4)]
     tolerance: f64,
     /// Write a copy of the vehicle file with the identified values (and any --set overrides),
@@ -40,11 +42,15 @@ pub struct Args {
 #[derive(Debug, Serialize)]
 struct CalibrationOut {
     values: BTreeMap<String, f64>,
+    /// Each frequency target's achieved value, Hz.
     achieved_hz: BTreeMap<String, f64>,
-    max_error_hz: f64,
+    /// Each damping-ratio target's achieved value.
+    achieved_ratio: BTreeMap<String, f64>,
+    /// The largest error, in each target's unit.
+    max_error: f64,
     iterations: usize,
     #[serde(skip)]
-    targets: Vec<(String, f64, f64)>,
+    targets: Vec<(String, f64, f64, &'static str)>,
 }
 
 impl Report for CalibrationOut {
@@ -59,17 +65,17 @@ impl Report for CalibrationOut {
         let mut n: Vec<String> = self
             .targets
             .iter()
-            .map(|(d, t, v)| format!("# {d} mode: {v:.5} Hz (target {t} Hz)"))
+            .map(|(d, t, v, u)| format!("# {d}: {v:.5} {u} (target {t} {u})"))
             .collect();
         n.push(format!(
-            "# {} Gauss-Newton iterations, largest error {:.2e} Hz",
-            self.iterations, self.max_error_hz
+            "# {} Gauss-Newton iterations, largest error {:.2e}",
+            self.iterations, self.max_error
         ));
         n
     }
     fn figure(&self) -> Option<Figure> {
         let mut t = Table::new(&["target_hz", "achieved_hz"]);
-        for (_, target, achieved) in &self.targets {
+        for (_, target, achieved, _) in self.targets.iter().filter(|t| t.3 == "Hz") {
             t.push(vec![*target, *achieved]);
         }
         Some(Figure {
@@ -88,6 +94,16 @@ impl Report for CalibrationOut {
     }
 }
 
+/// The achieved values of the targets in `unit`, by name.
+fn achieved(targets: &[Target], values: &[f64], unit: &str) -> BTreeMap<String, f64> {
+    targets
+        .iter()
+        .zip(values)
+        .filter(|(t, _)| t.unit() == unit)
+        .map(|(t, v)| (t.name.clone(), *v))
+        .collect()
+}
+
 /// Runs `ride calibrate`.
 pub fn run(a: Args) -> Result<()> {
     let doc = a.model.linear_doc()?;
@@ -97,25 +113,19 @@ pub fn run(a: Args) -> Result<()> {
         .map(|t| Target::parse(t).map_err(|e| usage("--target", e)))
         .collect::<Result<Vec<_>>>()?;
     if !(a.tolerance.is_finite() && a.tolerance > 0.0) {
-        return Err(usage(
-            "--tolerance",
-            format!("{}: expected a finite value > 0 Hz", a.tolerance),
-        ));
+        return Err(usage("--tolerance", format!("{}: expected a finite value > 0", a.tolerance)));
     }
     let r = calibrate_doc(&doc, &a.free, &targets, a.tolerance)?;
     let report = CalibrationOut {
         values: a.free.iter().cloned().zip(r.values.iter().copied()).collect(),
-        achieved_hz: targets
-            .iter()
-            .map(|t| t.dof.clone())
-            .zip(r.achieved.iter().copied())
-            .collect(),
-        max_error_hz: r.max_error,
+        achieved_hz: achieved(&targets, &r.achieved, "Hz"),
+        achieved_ratio: achieved(&targets, &r.achieved, "1"),
+        max_error: r.max_error,
         iterations: r.iterations,
         targets: targets
             .iter()
             .zip(&r.achieved)
-            .map(|(t, v)| (t.dof.clone(), t.freq_hz, *v))
+            .map(|(t, v)| (t.name.clone(), t.value, *v, t.unit()))
             .collect(),
     };
     // the written vehicle file, the plot and the result are committed together
