@@ -42,7 +42,8 @@ pub struct Args {
     /// NAME.max for a full-vehicle corner) or mean_dci.
     #[arg(long)]
     objective: String,
-    /// Number of log-spaced frequencies of the road integration.
+    /// Number of log-spaced frequencies of the road integration, where it is one: on ISO 8608
+    /// roads of waviness 2 the metrics are exact and need no frequencies (docs/design.md).
     #[arg(long, default_value_t = 1000)]
     points: usize,
     /// Output format.
@@ -60,10 +61,11 @@ pub struct ParetoArgs {
     /// The two metrics, A,B (each as for `optimize --objective`).
     #[arg(long, value_delimiter = ',', required = true)]
     objectives: Vec<String>,
-    /// Designs on the front.
+    /// Designs on the front, spread at equal arc length along it.
     #[arg(long, default_value_t = 15)]
     designs: usize,
-    /// Number of log-spaced frequencies of the road integration (as for `optimize`).
+    /// Number of log-spaced frequencies of the road integration, where it is one (as for
+    /// `optimize`).
     #[arg(long, default_value_t = 1000)]
     points: usize,
     /// Output format.

@@ -25,8 +25,8 @@ pub struct Args {
     grid: GridArgs,
     /// Reduction: `peak` (the DOF's largest magnitude over the grid and its frequency, refined
     /// beyond the grid), or a random-road metric (seat_accel_rms, suspension_travel_rms,
-    /// tyre_load_ratio.max, …) on the road of --class and --speed, integrated over the grid's
-    /// band on --points log-spaced frequencies.
+    /// tyre_load_ratio.max, …) on the road of --class and --speed over the grid's band: exact
+    /// on ISO 8608 roads of waviness 2, else integrated on --points log-spaced frequencies.
     #[arg(long, default_value = "peak")]
     reduce: String,
     /// ISO 8608 class of the road, for a road metric.

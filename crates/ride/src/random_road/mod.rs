@@ -12,13 +12,16 @@
 //!   above at ρ = 0 and 1;
 //! - the quarter car: S(f) = G(f)·|T|², one track.
 //!
-//! The r.m.s. are integrated by the trapezoidal rule on a log-spaced grid over the intersection
-//! of the requested band with the road's temporal band [V·n_min, V·n_max]; the default of 4000
-//! points changes the r.m.s. by less than 0.1 % when doubled (a test checks it), and a test
-//! checks the quarter car against the exact (Lyapunov) r.m.s. on a white road velocity.
+//! [`road_response`] integrates the r.m.s. by the trapezoidal rule on a log-spaced grid over the
+//! intersection of the requested band with the road's temporal band [V·n_min, V·n_max]; the
+//! default of 4000 points changes the r.m.s. by less than 0.1 % when doubled (a test checks it),
+//! and a test checks the quarter car against the exact (Lyapunov) r.m.s. on a white road
+//! velocity. [`road_rms`], what sweeps, studies and optimisers reduce a design to, evaluates the
+//! same r.m.s. in closed form where the road allows ([`exact`]): to 1e-14 of a
+//! 10⁵-point Simpson quadrature, with no grid.
 
 mod bands;
-mod exact;
+pub mod exact;
 pub mod linearise;
 mod spec;
 
