@@ -39,6 +39,8 @@ pub const FLAGS: &[(&str, &str, &str)] = &[
     ("*", "free", "--free"),
     ("*", "designs", "--designs"),
     ("*", "constraint", "--constraint"),
+    ("*", "condition", "--condition"),
+    ("*", "weights", "--weights"),
     ("profile", "length", "--length"),
     ("profile", "dx", "--dx"),
     ("profile", "length/dx", "--length, --dx"),

@@ -120,10 +120,18 @@ fn exp_e1_left(z: C64) -> C64 {
     if z.re < 0.0 && z.im < 0.0 { g - C64::new(0.0, 2.0 * PI) * z.exp() } else { g }
 }
 
-/// The band integrals of shared stable poles over [ω_a, ω_b] with delay θ (module docs).
+/// Strictly stable poles shared by the functions of one design, with their mirrors'
+/// 1/(−p̄_k − p_l): what every [`PoleForm`] of the design is built on, whatever the band.
+#[derive(Debug, Clone)]
+pub struct PoleSet {
+    poles: Vec<C64>,
+    /// 1/(−p̄_k − p_l), row-major N × N.
+    cauchy: Vec<C64>,
+}
+
+/// The band integrals of a [`PoleSet`] over [ω_a, ω_b] with delay θ (module docs).
 #[derive(Debug, Clone)]
 pub struct BandIntegrals {
-    poles: Vec<C64>,
     /// ω_a, ω_b, rad/s.
     band: (f64, f64),
     theta: f64,
@@ -133,13 +141,11 @@ pub struct BandIntegrals {
     jp: Vec<C64>,
     /// ∫ e^(−jωθ)/(jω − p_k) dω.
     jm: Vec<C64>,
-    /// 1/(−p̄_k − p_l), row-major N × N.
-    cauchy: Vec<C64>,
     /// [∫ dω/(jω), ∫ e^(jωθ)/(jω) dω, ∫ e^(−jωθ)/(jω) dω, ∫ e^(jωθ)/ω² dω]: the pole at 0.
     zero: [C64; 4],
 }
 
-/// A function F(s) = d + z/s + Σ_k r_k/(s − p_k) on the poles of a [`BandIntegrals`], with the
+/// A function F(s) = d + z/s + Σ_k r_k/(s − p_k) on the poles of a [`PoleSet`], with the
 /// mirror conj(F′(−p̄_k)) of its stable part F′ = F − z/s at each pole and F′(0), ready for
 /// [`BandIntegrals::cross`].
 #[derive(Debug, Clone, PartialEq)]
@@ -154,17 +160,38 @@ pub struct PoleForm {
     over_pole: Vec<C64>,
 }
 
-impl BandIntegrals {
-    /// The integrals of `poles` over [`lo`, `hi`] rad/s with delay `theta` s, or `None` when a
-    /// pole is not strictly stable (Re p ≥ 0), two poles' mirrors meet (p_k + p̄_l = 0), the band
-    /// is not 0 < lo < hi, θ < 0, or a value is not finite.
-    pub fn new(poles: &[C64], lo: f64, hi: f64, theta: f64) -> Option<Self> {
-        if !(lo > 0.0 && hi > lo && hi.is_finite() && theta >= 0.0 && theta.is_finite()) {
-            return None;
-        }
+impl PoleSet {
+    /// The set of `poles`, or `None` when a pole is not strictly stable (Re p ≥ 0) or two
+    /// poles' mirrors meet (p_k + p̄_l = 0).
+    pub fn new(poles: &[C64]) -> Option<Self> {
         if poles.iter().any(|p| !(p.re < 0.0 && p.im.is_finite())) {
             return None;
         }
+        let mut cauchy = Vec::with_capacity(poles.len() * poles.len());
+        for pk in poles {
+            for pl in poles {
+                let den = -pk.conj() - pl;
+                if den.norm() == 0.0 {
+                    return None;
+                }
+                cauchy.push(1.0 / den);
+            }
+        }
+        Some(Self { poles: poles.to_vec(), cauchy })
+    }
+
+    /// The poles.
+    pub fn poles(&self) -> &[C64] {
+        &self.poles
+    }
+
+    /// The integrals of the poles over [`lo`, `hi`] rad/s with delay `theta` s, or `None` when
+    /// the band is not 0 < lo < hi, θ < 0, or a value is not finite.
+    pub fn band(&self, lo: f64, hi: f64, theta: f64) -> Option<BandIntegrals> {
+        if !(lo > 0.0 && hi > lo && hi.is_finite() && theta >= 0.0 && theta.is_finite()) {
+            return None;
+        }
+        let poles = &self.poles;
         let j = C64::new(0.0, 1.0);
         let at = |w: f64| C64::new(0.0, w);
         let j0 = poles.iter().map(|p| -j * ((at(hi) - p).ln() - (at(lo) - p).ln())).collect();
@@ -182,31 +209,11 @@ impl BandIntegrals {
         } else {
             (Vec::new(), Vec::new())
         };
-        let mut cauchy = Vec::with_capacity(poles.len() * poles.len());
-        for pk in poles {
-            for pl in poles {
-                let den = -pk.conj() - pl;
-                if den.norm() == 0.0 {
-                    return None;
-                }
-                cauchy.push(1.0 / den);
-            }
-        }
         let zero = zero_integrals(lo, hi, theta);
         let all_finite = |v: &[C64]| v.iter().all(|z| z.re.is_finite() && z.im.is_finite());
-        let out = Self { poles: poles.to_vec(), band: (lo, hi), theta, j0, jp, jm, cauchy, zero };
+        let out = BandIntegrals { band: (lo, hi), theta, j0, jp, jm, zero };
         let finite = [&out.j0, &out.jp, &out.jm].iter().all(|v| all_finite(v));
         (finite && all_finite(&out.zero)).then_some(out)
-    }
-
-    /// The shared poles.
-    pub fn poles(&self) -> &[C64] {
-        &self.poles
-    }
-
-    /// The band (ω_a, ω_b), rad/s.
-    pub fn band(&self) -> (f64, f64) {
-        self.band
     }
 
     /// The function `constant` + `zero`/s + Σ_k `residues[k]`/(s − p_k) (missing residues are
@@ -225,8 +232,15 @@ impl BandIntegrals {
         let stable_at_zero = constant - over_pole.iter().sum::<C64>();
         PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
     }
+}
 
-    /// ∫_{ω_a}^{ω_b} Re[A(jω)·conj(B(jω))·e^(jωθ)] dω, with θ the delay of [`BandIntegrals::new`]
+impl BandIntegrals {
+    /// The band (ω_a, ω_b), rad/s.
+    pub fn band(&self) -> (f64, f64) {
+        self.band
+    }
+
+    /// ∫_{ω_a}^{ω_b} Re[A(jω)·conj(B(jω))·e^(jωθ)] dω, with θ the delay of [`PoleSet::band`]
     /// when `delayed` and 0 otherwise. ∫ |A|² dω is `cross(a, a, false)`.
     pub fn cross(&self, a: &PoleForm, b: &PoleForm, delayed: bool) -> f64 {
         let delayed = delayed && self.theta > 0.0;
@@ -235,7 +249,7 @@ impl BandIntegrals {
         let (zp, zm) = if delayed { (zp, zm) } else { (z0, z0) };
         // the stable parts A′·B̄′
         let mut s = C64::new(0.0, 0.0);
-        for k in 0..self.poles.len() {
+        for k in 0..self.j0.len() {
             s += a.residues[k] * b.mirror[k] * jp[k] + b.residues[k] * a.mirror[k] * jm[k];
         }
         let (lo, hi) = self.band;
@@ -352,7 +366,8 @@ mod tests {
             C64::new(-90.0, 0.0),
         ];
         let (lo, hi, theta) = (3.0, 350.0, 0.125);
-        let b = BandIntegrals::new(&poles, lo, hi, theta).unwrap();
+        let set = PoleSet::new(&poles).unwrap();
+        let b = set.band(lo, hi, theta).unwrap();
         for (k, p) in poles.iter().enumerate() {
             let integrand =
                 |sign: f64, w: f64| C64::from_polar(1.0, sign * w * theta) / (C64::new(0.0, w) - p);
@@ -375,12 +390,13 @@ mod tests {
             C64::new(-120.0, 0.0),
         ];
         let (lo, hi, theta) = (2.0, 300.0, 0.2);
-        let b = BandIntegrals::new(&poles, lo, hi, theta).unwrap();
+        let set = PoleSet::new(&poles).unwrap();
+        let b = set.band(lo, hi, theta).unwrap();
         let ra =
             [C64::new(3.0, 1.0), C64::new(3.0, -1.0), C64::new(-1.0, 8.0), C64::new(-1.0, -8.0)];
         let rb = [C64::new(0.5, -2.0), C64::new(0.5, 2.0), C64::new(4.0, 0.5), C64::new(4.0, -0.5)];
-        let fa = b.form(C64::new(0.02, 0.0), C64::new(0.3, -0.1), &ra);
-        let fb = b.form(
+        let fa = set.form(C64::new(0.02, 0.0), C64::new(0.3, -0.1), &ra);
+        let fb = set.form(
             C64::new(-0.01, 0.0),
             C64::new(-0.2, 0.0),
             &[rb[0], rb[1], rb[2], rb[3], C64::new(7.0, 0.0)],
@@ -399,8 +415,9 @@ mod tests {
 
     #[test]
     fn unstable_poles_and_bad_bands_have_no_integrals() {
-        assert!(BandIntegrals::new(&[C64::new(0.0, 3.0)], 1.0, 2.0, 0.0).is_none());
-        assert!(BandIntegrals::new(&[C64::new(-1.0, 3.0)], 2.0, 1.0, 0.0).is_none());
-        assert!(BandIntegrals::new(&[C64::new(-1.0, 3.0)], 1.0, 2.0, -1.0).is_none());
+        assert!(PoleSet::new(&[C64::new(0.0, 3.0)]).is_none());
+        let set = PoleSet::new(&[C64::new(-1.0, 3.0)]).unwrap();
+        assert!(set.band(2.0, 1.0, 0.0).is_none());
+        assert!(set.band(1.0, 2.0, -1.0).is_none());
     }
 }

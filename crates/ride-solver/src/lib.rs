@@ -37,7 +37,7 @@ mod matrix;
 mod pole_sum;
 mod sweep;
 
-pub use band::{BandIntegrals, PoleForm, exp_e1};
+pub use band::{BandIntegrals, PoleForm, PoleSet, exp_e1};
 pub use matrix::Matrix;
 pub use pole_sum::{PoleSum, PoleSums};
 pub use sweep::{Backend, SMALL_MAX, SweepSolver};

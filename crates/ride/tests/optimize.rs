@@ -3,8 +3,11 @@
 //! the trade-off front against a dense grid of designs.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::optimize::{Constraint, Evaluator, FreeKey, Problem, optimize, pareto};
+use ride::optimize::{
+    Aggregate, Condition, Constraint, Evaluator, FreeKey, Problem, optimize, pareto,
+};
 use ride::random_road::RoadSettings;
+use ride::random_road::{RoadSpec, road_rms_each, road_rms_of};
 use ride::vehicle::{Override, VehicleDoc};
 use ride_road::spectrum::{Iso8608, RoadClass};
 use std::path::Path;
@@ -24,13 +27,13 @@ fn evaluator() -> Evaluator {
 }
 
 fn problem(lo: f64, hi: f64, objective: &str, constraints: Vec<Constraint>) -> Problem {
-    Problem {
-        doc: doc(),
-        free: vec![FreeKey { key: "suspension.damping".into(), lo, hi }],
-        objective: objective.parse().unwrap(),
+    Problem::new(
+        doc(),
+        vec![FreeKey { key: "suspension.damping".into(), lo, hi }],
+        objective.parse().unwrap(),
         constraints,
-        evaluator: evaluator(),
-    }
+        evaluator(),
+    )
 }
 
 /// Brute force: (damping, seat_accel_rms, suspension_travel_rms) on a grid.
@@ -192,4 +195,73 @@ fn the_default_front_covers_a_dense_reference_front_within_2_percent() {
         };
         assert!(front.iter().any(near), "no design within 2 % of {c} N·s/m: {m:?}");
     }
+}
+
+/// The three conditions of issue 24's example.
+fn conditions() -> Vec<Condition> {
+    let base = RoadSpec::new("C", f64::NAN);
+    ["class=C,speed=15", "class=C,speed=25", "class=B,speed=35"]
+        .iter()
+        .map(|s| Condition::parse(s, &base).unwrap())
+        .collect()
+}
+
+#[test]
+fn several_roads_at_once_equal_each_road_alone() {
+    let v = doc().build().unwrap();
+    let roads: Vec<_> = conditions().into_iter().map(|c| c.road).collect();
+    let each = road_rms_each(&v, &roads, None).unwrap();
+    for (r, s) in each.iter().zip(&roads) {
+        assert_eq!(r, &road_rms_of(&v, s, None).unwrap());
+    }
+}
+
+#[test]
+fn a_multi_condition_optimum_beats_every_feasible_grid_design_and_holds_in_each_condition() {
+    let travel: ride::metrics::Metric = "suspension_travel_rms".parse().unwrap();
+    let mut p =
+        problem(300.0, 6000.0, "seat_accel_rms", vec![Constraint { metric: travel, limit: 0.01 }]);
+    p.conditions = conditions();
+    p.aggregate = Aggregate::Weighted(vec![0.3, 0.5, 0.2]);
+    let o = optimize(&p).unwrap();
+    // brute force: each condition's single-road evaluator, combined here by hand
+    let names = ["seat_accel_rms".parse().unwrap(), travel];
+    let mut best = f64::INFINITY;
+    for i in 0..400 {
+        let c = 300.0 + 5700.0 * i as f64 / 399.0;
+        let mut d = doc();
+        d.set(&ride::vehicle::Override::number("suspension.damping", c)).unwrap();
+        let v = d.build().unwrap();
+        let m: Vec<Vec<f64>> = p
+            .conditions
+            .iter()
+            .map(|k| {
+                Evaluator { road: k.road.clone(), stevens: None }.evaluate(&v, &names).unwrap()
+            })
+            .collect();
+        let weighted = 0.3 * m[0][0] + 0.5 * m[1][0] + 0.2 * m[2][0];
+        if m.iter().all(|x| x[1] <= 0.01) {
+            best = best.min(weighted);
+        }
+    }
+    assert!(
+        o.objective.value <= best * (1.0 + 1e-9),
+        "{} against the grid's {best}",
+        o.objective.value
+    );
+    assert!(
+        o.objective.value >= best * (1.0 - 2e-3),
+        "{} far below the grid's {best}",
+        o.objective.value
+    );
+    assert_eq!(o.conditions.len(), 3);
+    assert!(o.conditions.iter().all(|k| k.constraints[0].satisfied));
+    let by_hand: f64 =
+        [0.3, 0.5, 0.2].iter().zip(&o.conditions).map(|(w, k)| w * k.objective).sum();
+    assert!((by_hand / o.objective.value - 1.0).abs() < 1e-12);
+    // the worst case is the largest condition's objective
+    p.aggregate = Aggregate::Worst;
+    let w = optimize(&p).unwrap();
+    let worst = w.conditions.iter().map(|k| k.objective).fold(0.0, f64::max);
+    assert!((worst / w.objective.value - 1.0).abs() < 1e-12);
 }

@@ -7,7 +7,8 @@ use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::metrics::Metric;
 use ride::optimize::{
-    Constraint, Evaluator, FreeKey, FrontPoint, Optimum, Problem, pareto_with_progress,
+    Aggregate, Condition, Constraint, Evaluator, FreeKey, FrontPoint, Optimum, Problem,
+    pareto_with_progress,
 };
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use serde::Serialize;
@@ -27,6 +28,18 @@ pub struct Common {
     constraint: Vec<String>,
     #[command(flatten)]
     road: RoadArgs,
+    /// A road condition evaluated with the others (repeatable): KEY=VALUE pairs over the road
+    /// flags, KEY one of class, speed, gd_n0, tracks; e.g. --condition class=C,speed=15
+    /// --condition class=B,speed=35. Constraints hold in every condition.
+    #[arg(long, value_name = "KEY=VALUE,…")]
+    condition: Vec<String>,
+    /// How the objective combines the conditions: weighted (by --weights, equal without) or
+    /// worst.
+    #[arg(long, default_value = "weighted", value_parser = ["weighted", "worst"])]
+    aggregate: String,
+    /// The conditions' weights, in their order, for --aggregate weighted.
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    weights: Vec<f64>,
     /// Fitted Stevens parameters, for the metric mean_dci (heave input, 1–15 Hz, 0.25 Hz steps).
     #[arg(long)]
     stevens: Option<PathBuf>,
@@ -88,8 +101,31 @@ fn problem(c: &Common, objective: Metric, road_points: usize) -> Result<Problem>
         .map(|s| Constraint::parse(s).map_err(|e| usage("--constraint", e)))
         .collect::<Result<_>>()?;
     let stevens = c.stevens.as_deref().map(ride::perception::read_model).transpose()?;
-    let evaluator = Evaluator::new(c.road.settings(road_points)?, stevens)?;
-    Ok(Problem { doc: c.model.linear_doc()?, free, objective, constraints, evaluator })
+    let base = c.road.spec(road_points);
+    let conditions: Vec<Condition> = c
+        .condition
+        .iter()
+        .map(|s| Condition::parse(s, &base).map_err(|e| usage("--condition", e)))
+        .collect::<Result<_>>()?;
+    let road = match conditions.first() {
+        Some(first) if c.road.speed.is_none() => first.road.clone(),
+        _ => c.road.settings(road_points)?,
+    };
+    let evaluator = Evaluator::new(road, stevens)?;
+    if conditions.is_empty() && (!c.weights.is_empty() || c.aggregate != "weighted") {
+        return Err(usage("--aggregate", "--aggregate and --weights combine several --condition"));
+    }
+    let mut p = Problem::new(c.model.linear_doc()?, free, objective, constraints, evaluator);
+    p.aggregate = match c.aggregate.as_str() {
+        "worst" if !c.weights.is_empty() => {
+            return Err(usage("--weights", "weights apply to --aggregate weighted, not worst"));
+        }
+        "worst" => Aggregate::Worst,
+        _ => Aggregate::Weighted(c.weights.clone()),
+    };
+    p.aggregate.check(conditions.len())?;
+    p.conditions = conditions;
+    Ok(p)
 }
 
 /// The result of `ride optimize`.
@@ -100,6 +136,10 @@ struct OptimizeReport {
     constraints: Vec<ride::optimize::ConstraintValue>,
     evaluations: usize,
     skipped: Vec<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    aggregate: Option<String>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    conditions: Vec<ride::optimize::ConditionValues>,
     units: crate::output::Units,
 }
 
@@ -120,12 +160,21 @@ impl Report for OptimizeReport {
             Cell::Text(String::new()),
             Cell::Text(String::new()),
         ]);
-        for c in &self.constraints {
+        let each = self.conditions.iter().flat_map(|k| {
+            let objective = (format!("{} [{}]", self.objective.name, k.name), k.objective, None);
+            std::iter::once(objective).chain(
+                k.constraints
+                    .iter()
+                    .map(|c| (format!("{} [{}]", c.name, k.name), c.value, Some(c))),
+            )
+        });
+        let all = self.constraints.iter().map(|c| (c.name.clone(), c.value, Some(c))).chain(each);
+        for (name, value, c) in all {
             r.rows.push(vec![
-                Cell::Text(c.name.clone()),
-                Cell::Num(c.value),
-                Cell::Num(c.limit),
-                Cell::Text(c.satisfied.to_string()),
+                Cell::Text(name),
+                Cell::Num(value),
+                c.map_or(Cell::Text(String::new()), |c| Cell::Num(c.limit)),
+                Cell::Text(c.map(|c| c.satisfied.to_string()).unwrap_or_default()),
             ]);
         }
         r
@@ -158,6 +207,8 @@ pub fn run(a: Args) -> Result<()> {
         constraints: o.constraints,
         evaluations: o.evaluations,
         skipped: o.skipped,
+        aggregate: o.aggregate,
+        conditions: o.conditions,
     };
     a.out.write(a.format, &report)
 }

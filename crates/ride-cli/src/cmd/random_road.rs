@@ -141,7 +141,7 @@ pub fn run(a: Args) -> Result<()> {
             waviness: rs.road.waviness,
             band_cycles_per_m: [rs.road.n_min, rs.road.n_max],
         },
-        speed_mps: a.road.speed,
+        speed_mps: rs.speed,
         tracks: a.road.tracks.clone(),
         band_hz: [r.band_hz.0, r.band_hz.1],
         points: r.freq_hz.len(),

@@ -21,9 +21,9 @@ pub struct RoadArgs {
     /// Spatial band, cycles/m: upper end.
     #[arg(long, default_value_t = 2.83)]
     n_max: f64,
-    /// Speed, m/s.
+    /// Speed, m/s (required, unless every `--condition` gives its own).
     #[arg(long, allow_negative_numbers = true)]
-    pub speed: f64,
+    pub speed: Option<f64>,
     /// Left and right tracks: independent (same PSD, uncorrelated), identical, correlated=RHO
     /// (cross-spectrum RHO·G, 0 ≤ RHO ≤ 1), or coherent=isotropic[:WIDTH] (the isotropic
     /// coherence x·K₁(x), x = 2π·n·WIDTH, WIDTH the vehicle's track unless given; docs/model.md).
@@ -38,7 +38,8 @@ pub struct RoadArgs {
 }
 
 impl RoadArgs {
-    /// The flags as the library's road spec, integrated on `points` log-spaced frequencies.
+    /// The flags as the library's road spec, integrated on `points` log-spaced frequencies; the
+    /// speed is NaN where none is given (a condition may give it).
     pub fn spec(&self, points: usize) -> RoadSpec {
         RoadSpec {
             class: self.class.clone(),
@@ -46,7 +47,7 @@ impl RoadArgs {
             waviness: self.waviness,
             n_min: self.n_min,
             n_max: self.n_max,
-            speed: self.speed,
+            speed: self.speed.unwrap_or(f64::NAN),
             tracks: self.tracks.clone(),
             f_min: self.f_min,
             f_max: self.f_max,
@@ -56,6 +57,9 @@ impl RoadArgs {
 
     /// The checked road (an error names its flag through [`crate::errors`]).
     pub fn settings(&self, points: usize) -> Result<RoadSettings> {
+        if self.speed.is_none() {
+            return Err(crate::cli::usage("--speed", "the road's speed is required, m/s"));
+        }
         Ok(self.spec(points).check()?)
     }
 }

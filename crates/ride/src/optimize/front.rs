@@ -56,6 +56,13 @@ pub fn pareto_with_progress(
     if points < 2 {
         return Err(Error::setting("designs", points, "at least 2 designs"));
     }
+    if !p.conditions.is_empty() {
+        return Err(Error::Unsupported {
+            what: "a front over several conditions".into(),
+            needs: "one road (`optimize` aggregates several)",
+            key: "condition",
+        });
+    }
     let f = Front { p, a, b };
     let (opt_a, opt_b) = (optimize(&f.with(None))?, optimize(&f.problem(b, None))?);
     tick();

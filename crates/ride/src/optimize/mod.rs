@@ -20,7 +20,7 @@
 
 use crate::metrics::{Metric, Quantity};
 use crate::pipeline::{Settings, predict_patterns};
-use crate::random_road::{RoadSettings, road_rms_of};
+use crate::random_road::{RoadSettings, road_rms_each};
 use crate::vehicle::{Override, Vehicle, VehicleDoc};
 use crate::{Error, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -31,7 +31,9 @@ use serde::Serialize;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+mod conditions;
 mod front;
+pub use conditions::{Aggregate, Condition, ConditionValues};
 pub use front::{FrontPoint, non_dominated, pareto, pareto_with_progress};
 
 /// A free key and its bounds, `KEY=LO:HI`.
@@ -146,27 +148,48 @@ impl Evaluator {
     /// [`Error::UnknownName`] for a corner the model does not have; any error of the road
     /// response or the prediction.
     pub fn evaluate(&self, v: &Vehicle, metrics: &[Metric]) -> Result<Vec<f64>> {
-        let road = if metrics.iter().any(|m| m.quantity.is_road()) {
+        let mut each = self.evaluate_on(v, metrics, std::slice::from_ref(&self.road))?;
+        each.pop().ok_or_else(|| Error::NotFinite { what: "a metric".into() })
+    }
+
+    /// The metrics `names` of vehicle `v` on each road of `roads` (the design's decomposition
+    /// is shared: [`crate::random_road::road_rms_each`]); `mean_dci` does not depend on the road.
+    ///
+    /// # Errors
+    /// As [`Evaluator::evaluate`].
+    pub fn evaluate_on(
+        &self,
+        v: &Vehicle,
+        metrics: &[Metric],
+        roads: &[RoadSettings],
+    ) -> Result<Vec<Vec<f64>>> {
+        let rms = if metrics.iter().any(|m| m.quantity.is_road()) {
             let stems = crate::metrics::channel_stems(metrics);
-            Some(road_rms_of(v, &self.road, Some(&stems))?)
+            road_rms_each(v, roads, Some(&stems))?
         } else {
-            None
+            vec![]
         };
-        metrics
-            .iter()
-            .map(|m| match (m.quantity, &road) {
-                (Quantity::MeanDci, _) => {
-                    let (model, s) = self.stevens.as_ref().ok_or_else(|| Error::Unsupported {
-                        what: format!("metric `{m}`"),
-                        needs: "Stevens parameters",
-                        key: "metric",
-                    })?;
-                    Ok(predict_patterns(v, &[Motion::Heave], model, s)?.remove(0).mean_dci())
+        let mut dci = None;
+        let mut value = |m: &Metric, road: Option<&crate::random_road::RoadRms>| match m.quantity {
+            Quantity::MeanDci => {
+                if let Some(d) = dci {
+                    return Ok(d);
                 }
-                (_, Some(r)) => m.of_rms(r),
-                (_, None) => Err(Error::unknown("metric", &m.to_string(), Vec::<String>::new())),
-            })
-            .collect()
+                let (model, s) = self.stevens.as_ref().ok_or_else(|| Error::Unsupported {
+                    what: format!("metric `{m}`"),
+                    needs: "Stevens parameters",
+                    key: "metric",
+                })?;
+                let d = predict_patterns(v, &[Motion::Heave], model, s)?.remove(0).mean_dci();
+                dci = Some(d);
+                Ok(d)
+            }
+            _ => match road {
+                Some(r) => m.of_rms(r),
+                None => Err(Error::unknown("metric", &m.to_string(), Vec::<String>::new())),
+            },
+        };
+        (0..roads.len()).map(|k| metrics.iter().map(|m| value(m, rms.get(k))).collect()).collect()
     }
 }
 
@@ -183,6 +206,40 @@ pub struct Problem {
     pub constraints: Vec<Constraint>,
     /// How metrics are computed.
     pub evaluator: Evaluator,
+    /// Road conditions evaluated together instead of the evaluator's one road (none: that road
+    /// alone): the objective is aggregated over them and every constraint holds in each.
+    pub conditions: Vec<Condition>,
+    /// How the objective is aggregated over `conditions`.
+    pub aggregate: Aggregate,
+}
+
+impl Problem {
+    /// The problem on the evaluator's one road.
+    pub fn new(
+        doc: VehicleDoc,
+        free: Vec<FreeKey>,
+        objective: Metric,
+        constraints: Vec<Constraint>,
+        evaluator: Evaluator,
+    ) -> Self {
+        let aggregate = Aggregate::Weighted(vec![]);
+        Self { doc, free, objective, constraints, evaluator, conditions: vec![], aggregate }
+    }
+
+    /// The metrics `names` of `v`: on the one road, or aggregated over the conditions
+    /// ([`Aggregate::combine`]).
+    fn metrics_of(&self, v: &Vehicle, names: &[Metric]) -> Result<Vec<f64>> {
+        if self.conditions.is_empty() {
+            return self.evaluator.evaluate(v, names);
+        }
+        Ok(self.aggregate.combine(&self.each(v, names)?))
+    }
+
+    /// The metrics `names` of `v` in each condition.
+    fn each(&self, v: &Vehicle, names: &[Metric]) -> Result<Vec<Vec<f64>>> {
+        let roads: Vec<RoadSettings> = self.conditions.iter().map(|c| c.road.clone()).collect();
+        self.evaluator.evaluate_on(v, names, &roads)
+    }
 }
 
 /// One constraint at the optimum.
@@ -223,10 +280,16 @@ pub struct Optimum {
     pub evaluations: usize,
     /// Designs skipped because their model could not be built or solved, with the reason.
     pub skipped: Vec<String>,
+    /// How the objective was aggregated over several conditions, where there are any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub aggregate: Option<String>,
+    /// Each condition's objective and constraints at the optimum, where there are several.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub conditions: Vec<ConditionValues>,
 }
 
 /// Relative tolerance on a constraint's limit.
-const FEASIBLE_RTOL: f64 = 1e-6;
+pub(crate) const FEASIBLE_RTOL: f64 = 1e-6;
 
 /// Everything evaluated, shared by the sampling and the Nelder–Mead runs.
 struct Search<'a> {
@@ -265,7 +328,7 @@ impl<'a> Search<'a> {
             for (f, v) in self.p.free.iter().zip(&x) {
                 d.set(&Override::number(&f.key, *v))?;
             }
-            let m = self.p.evaluator.evaluate(&d.build()?, &self.names)?;
+            let m = self.p.metrics_of(&d.build()?, &self.names)?;
             if m.iter().all(|v| v.is_finite()) {
                 Ok(m)
             } else {
@@ -473,7 +536,8 @@ fn check(p: &Problem) -> Result<()> {
     }
     let mut names = vec![p.objective];
     names.extend(p.constraints.iter().map(|c| c.metric));
-    p.evaluator.check(&p.doc.build()?, &names)
+    p.aggregate.check(p.conditions.len())?;
+    p.metrics_of(&p.doc.build()?, &names).map(|_| ())
 }
 
 /// Checks a problem's free keys: at least one, at most [`MAX_FREE_KEYS`], each key once.
@@ -534,6 +598,15 @@ fn best(search: &Search<'_>) -> Result<Optimum> {
         });
     };
     let x = search.values(t);
+    let conditions = if p.conditions.is_empty() {
+        vec![]
+    } else {
+        let mut d = p.doc.clone();
+        for (f, v) in p.free.iter().zip(&x) {
+            d.set(&Override::number(&f.key, *v))?;
+        }
+        conditions::per_condition(p, &p.each(&d.build()?, &search.names)?)
+    };
     Ok(Optimum {
         values: p.free.iter().map(|f| f.key.clone()).zip(x).collect(),
         objective: ObjectiveValue { name: p.objective.to_string(), value: m[0] },
@@ -551,6 +624,8 @@ fn best(search: &Search<'_>) -> Result<Optimum> {
             .collect(),
         evaluations: search.evaluations.load(Ordering::Relaxed),
         skipped,
+        aggregate: (!p.conditions.is_empty()).then(|| p.aggregate.describe()),
+        conditions,
     })
 }
 

@@ -25,7 +25,7 @@ use crate::vehicle::Vehicle;
 use ride_model::{C64, ChannelForm, MaxwellForm};
 use ride_psycho::iso2631::{Weighting, weighted_rms_from_psd};
 use ride_road::spectrum::Tracks;
-use ride_solver::{BandIntegrals, PoleForm};
+use ride_solver::{BandIntegrals, PoleForm, PoleSet};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -121,10 +121,36 @@ pub fn road_rms(vehicle: &Vehicle, s: &RoadSettings) -> Result<RoadRms> {
 /// # Errors
 /// As [`super::road_response`].
 pub fn road_rms_of(vehicle: &Vehicle, s: &RoadSettings, stems: Option<&[&str]>) -> Result<RoadRms> {
-    match exact(vehicle, s, stems)? {
-        Some(r) => Ok(r),
-        None => Ok(road_metrics(vehicle, s)?.rms()),
-    }
+    let mut r = road_rms_each(vehicle, std::slice::from_ref(s), stems)?;
+    r.pop().ok_or_else(|| crate::Error::NotFinite { what: "a road's r.m.s.".into() })
+}
+
+/// As [`road_rms_of`] on each of `roads`: the design's decomposition and its channels' forms
+/// are computed once, and each road adds only its band integrals.
+///
+/// # Errors
+/// As [`super::road_response`], for the first road that fails.
+pub fn road_rms_each(
+    vehicle: &Vehicle,
+    roads: &[RoadSettings],
+    stems: Option<&[&str]>,
+) -> Result<Vec<RoadRms>> {
+    let prepared = if roads.iter().any(|s| covered(vehicle, s)) {
+        Prepared::new(vehicle, stems)?
+    } else {
+        None
+    };
+    roads
+        .iter()
+        .map(|s| {
+            if let Some(p) = prepared.as_ref().filter(|_| covered(vehicle, s))
+                && let Some(r) = p.rms(vehicle, s)?
+            {
+                return Ok(r);
+            }
+            Ok(road_metrics(vehicle, s)?.rms())
+        })
+        .collect()
 }
 
 /// Whether channel `name` is the seat's or has one of `stems` (exactly, or before `_` or `.`).
@@ -135,65 +161,105 @@ fn selected(name: &str, stems: Option<&[&str]>) -> bool {
     name == "seat_accel" || stems.is_none_or(|st| st.iter().any(|s| has(s)))
 }
 
-/// The closed form, or `None` where it does not apply (module docs).
-fn exact(vehicle: &Vehicle, s: &RoadSettings, stems: Option<&[&str]>) -> Result<Option<RoadRms>> {
-    let tracks = s.tracks.with_width(vehicle.track());
+/// Whether the closed form covers road `s` for `vehicle` (module docs).
+fn covered(vehicle: &Vehicle, s: &RoadSettings) -> bool {
     // within 1e-12 of 2, f^(−w) is f^(−2) to 1e-11 over any band of ratio 1e4
-    if (s.road.waviness - 2.0).abs() > 1e-12
-        || vehicle.footprint_length().is_some()
-        || matches!(tracks, Tracks::Coherent { .. })
-    {
-        return Ok(None);
+    (s.road.waviness - 2.0).abs() <= 1e-12
+        && vehicle.footprint_length().is_none()
+        && !matches!(s.tracks.with_width(vehicle.track()), Tracks::Coherent { .. })
+}
+
+/// A form F and its dropped s coefficient.
+type Form = (PoleForm, C64);
+
+/// One channel's forms, one per wheel, unweighted and (for an acceleration) Wk-weighted.
+struct ChannelForms {
+    name: String,
+    unit: &'static str,
+    static_value: Option<f64>,
+    plain: Vec<Form>,
+    weighted: Option<Vec<Form>>,
+}
+
+/// What the closed form needs of a design, whatever the road: the poles and every selected
+/// channel's forms on them.
+struct Prepared {
+    set: PoleSet,
+    channels: Vec<ChannelForms>,
+}
+
+impl Prepared {
+    /// The design's forms, or `None` without a trusted pole–residue form or stable poles.
+    fn new(vehicle: &Vehicle, stems: Option<&[&str]>) -> Result<Option<Self>> {
+        let chans = vehicle.channels()?;
+        let sys = vehicle.system(MaxwellForm::Condensed)?;
+        let Some(modal) = modal_receptance(vehicle, &sys) else { return Ok(None) };
+        let weighting = Weighting::Wk.pole_residue();
+        let lam = modal.poles();
+        let mut poles = lam.to_vec();
+        poles.extend_from_slice(&weighting.0);
+        let Some(set) = PoleSet::new(&poles) else { return Ok(None) };
+        let mut channels = vec![];
+        for ch in chans.iter().filter(|c| selected(&c.name, stems)) {
+            let forms: Option<Vec<ChannelForm>> =
+                (0..vehicle.wheels().len()).map(|w| modal.channel_form(ch, w)).collect();
+            let Some(forms) = forms else { return Ok(None) };
+            let plain = forms.iter().map(|t| over_s(&set, &unweighted(t, weighting.0.len())));
+            let weighted = (ch.unit == "m/s²").then(|| {
+                forms.iter().map(|t| over_s(&set, &weighted(t, lam, &weighting))).collect()
+            });
+            channels.push(ChannelForms {
+                name: ch.name.clone(),
+                unit: ch.unit,
+                static_value: ch.static_value,
+                plain: plain.collect(),
+                weighted,
+            });
+        }
+        Ok(Some(Self { set, channels }))
     }
-    let tau = vehicle.rear_delay(s.speed)?;
-    let (fa, fb) = band_limits(s)?;
-    let chans = vehicle.channels()?;
-    let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let Some(modal) = modal_receptance(vehicle, &sys) else { return Ok(None) };
-    let weighting = Weighting::Wk.pole_residue();
-    let wk_poles = &weighting.0;
-    let lam = modal.poles();
-    let mut poles = lam.to_vec();
-    poles.extend_from_slice(wk_poles);
-    let (lo, hi) = (2.0 * PI * fa, 2.0 * PI * fb);
-    let Some(bands) = BandIntegrals::new(&poles, lo, hi, tau) else { return Ok(None) };
-    // G(f)·f² is c inside the band for waviness 2
-    let fm = (fa * fb).sqrt();
-    let c = s.road.temporal_psd(fm, s.speed) * fm * fm;
-    let pair = Pair { bands: &bands, wheels: vehicle.wheels(), rho: tracks.rho() };
-    let mut out = Vec::with_capacity(chans.len());
-    for ch in chans.iter().filter(|c| selected(&c.name, stems)) {
-        let forms: Option<Vec<ChannelForm>> =
-            (0..pair.wheels.len()).map(|w| modal.channel_form(ch, w)).collect();
-        let Some(forms) = forms else { return Ok(None) };
-        let plain: Vec<(PoleForm, f64)> =
-            forms.iter().map(|t| over_s(&bands, &unweighted(t, wk_poles.len()))).collect();
-        let Some(ms) = pair.mean_square(&plain) else { return Ok(None) };
-        let rms_wk = if ch.unit == "m/s²" {
-            let w: Vec<(PoleForm, f64)> =
-                forms.iter().map(|t| over_s(&bands, &weighted(t, lam, &weighting))).collect();
-            let Some(ms) = pair.mean_square(&w) else { return Ok(None) };
-            Some((2.0 * PI * c * ms).max(0.0).sqrt())
-        } else {
-            None
+
+    /// The r.m.s. on road `s`, or `None` when a dropped part is not negligible.
+    fn rms(&self, vehicle: &Vehicle, s: &RoadSettings) -> Result<Option<RoadRms>> {
+        let tau = vehicle.rear_delay(s.speed)?;
+        let (fa, fb) = band_limits(s)?;
+        let Some(bands) = self.set.band(2.0 * PI * fa, 2.0 * PI * fb, tau) else {
+            return Ok(None);
         };
-        out.push(ChannelRms {
-            name: ch.name.clone(),
-            unit: ch.unit,
-            rms: (2.0 * PI * c * ms).max(0.0).sqrt(),
-            rms_wk,
-            static_value: ch.static_value,
-        });
+        // G(f)·f² is c inside the band for waviness 2
+        let fm = (fa * fb).sqrt();
+        let c = s.road.temporal_psd(fm, s.speed) * fm * fm;
+        let rho = s.tracks.with_width(vehicle.track()).rho();
+        let pair = Pair { bands: &bands, wheels: vehicle.wheels(), rho };
+        let rms = |ms: f64| (2.0 * PI * c * ms).max(0.0).sqrt();
+        let mut out = Vec::with_capacity(self.channels.len());
+        for ch in &self.channels {
+            let Some(ms) = pair.mean_square(&ch.plain) else { return Ok(None) };
+            let rms_wk = match &ch.weighted {
+                Some(w) => match pair.mean_square(w) {
+                    Some(ms) => Some(rms(ms)),
+                    None => return Ok(None),
+                },
+                None => None,
+            };
+            out.push(ChannelRms {
+                name: ch.name.clone(),
+                unit: ch.unit,
+                rms: rms(ms),
+                rms_wk,
+                static_value: ch.static_value,
+            });
+        }
+        let Some(seat) = out.iter().find(|c| c.name == "seat_accel") else { return Ok(None) };
+        let (seat_accel_rms, seat_accel_rms_wk) = (seat.rms, seat.rms_wk.unwrap_or(f64::NAN));
+        Ok(Some(RoadRms {
+            band_hz: (fa, fb),
+            channels: out,
+            seat_accel_rms,
+            seat_accel_rms_wk,
+            method: RmsMethod::Exact,
+        }))
     }
-    let Some(seat) = out.iter().find(|c| c.name == "seat_accel") else { return Ok(None) };
-    let (seat_accel_rms, seat_accel_rms_wk) = (seat.rms, seat.rms_wk.unwrap_or(f64::NAN));
-    Ok(Some(RoadRms {
-        band_hz: (fa, fb),
-        channels: out,
-        seat_accel_rms,
-        seat_accel_rms_wk,
-        method: RmsMethod::Exact,
-    }))
 }
 
 /// A rational function g₀ + g₁s + Σ_i r_i/(s − π_i) on the shared poles (the vehicle's, then the
@@ -222,15 +288,12 @@ fn weighted(t: &ChannelForm, lam: &[C64], (mu, sigma): &(Vec<C64>, Vec<C64>)) ->
     Rational { poly: [g0, t2 * sum_sigma, C64::new(0.0, 0.0)], residues }
 }
 
-/// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i), as a form without its s term, and
-/// the mean square that term would add over the band (module docs).
-fn over_s(bands: &BandIntegrals, g: &Rational) -> (PoleForm, f64) {
-    let poles = bands.poles();
-    let res: Vec<C64> = g.residues.iter().zip(poles).map(|(r, p)| r / p).collect();
+/// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i), as a form without its s term, and that
+/// term's coefficient g₂ (module docs).
+fn over_s(set: &PoleSet, g: &Rational) -> Form {
+    let res: Vec<C64> = g.residues.iter().zip(set.poles()).map(|(r, p)| r / p).collect();
     let at_zero = g.poly[0] - res.iter().sum::<C64>();
-    let (lo, hi) = bands.band();
-    let dropped = g.poly[2].norm_sqr() * (hi.powi(3) - lo.powi(3)) / 3.0;
-    (bands.form(g.poly[1], at_zero, &res), dropped)
+    (set.form(g.poly[1], at_zero, &res), g.poly[2])
 }
 
 /// The wheels' pairs of one channel.
@@ -243,7 +306,7 @@ struct Pair<'a> {
 impl Pair<'_> {
     /// ∫ gain dω (module docs) over the wheels' forms, or `None` when what the forms dropped
     /// exceeds 1e-20 of it.
-    fn mean_square(&self, forms: &[(PoleForm, f64)]) -> Option<f64> {
+    fn mean_square(&self, forms: &[Form]) -> Option<f64> {
         let mut total = 0.0;
         for (i, (fi, _)) in forms.iter().enumerate() {
             for (j, (fj, _)) in forms.iter().enumerate().skip(i) {
@@ -264,7 +327,11 @@ impl Pair<'_> {
                 total += weight * value;
             }
         }
-        let dropped: f64 = forms.iter().map(|f| f.1).sum::<f64>() * forms.len() as f64;
+        // what the s terms would add: ∫ |g₂ω|² dω over the band, per wheel
+        let (lo, hi) = self.bands.band();
+        let dropped: f64 =
+            forms.iter().map(|f| f.1.norm_sqr()).sum::<f64>() * (hi.powi(3) - lo.powi(3)) / 3.0
+                * forms.len() as f64;
         (dropped <= 1e-20 * total.abs() && total.is_finite()).then_some(total)
     }
 }

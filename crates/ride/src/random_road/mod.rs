@@ -29,7 +29,7 @@ pub use bands::{
     BandRating, check_rates_seat, rate_bands, third_octave_bands, third_octave_dci,
     third_octave_rms,
 };
-pub use exact::{ChannelRms, RmsMethod, RoadRms, road_rms, road_rms_of};
+pub use exact::{ChannelRms, RmsMethod, RoadRms, road_rms, road_rms_each, road_rms_of};
 pub use spec::{RoadSpec, road_class};
 
 use crate::grid::{FrequencyGrid, Spacing};

@@ -1,0 +1,153 @@
+//! Several road conditions at once: one design evaluated on each road and speed, its objective
+//! aggregated over them and each constraint held in every one.
+
+use super::{ConstraintValue, FEASIBLE_RTOL, Problem};
+use crate::random_road::{RoadSettings, RoadSpec};
+use crate::{Error, Result};
+use serde::Serialize;
+
+/// One road condition: a name (the spec as written) and its road.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Condition {
+    /// The condition as the user wrote it, for example `class=C,speed=25`.
+    pub name: String,
+    /// Its checked road.
+    pub road: RoadSettings,
+}
+
+impl Condition {
+    /// Parses `KEY=VALUE[,KEY=VALUE…]` over `base`: `class` (A–H), `speed` (m/s), `gd_n0` (m³)
+    /// and `tracks` (as `--tracks`) replace the base road's.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (`condition`) for a malformed pair or an unknown key; the road's
+    /// own errors ([`RoadSpec::check`]) for its values.
+    pub fn parse(spec: &str, base: &RoadSpec) -> Result<Self> {
+        let bad = |why: &str| {
+            Error::setting(
+                "condition",
+                spec,
+                format!(
+                    "{why}: KEY=VALUE pairs separated by commas, KEY one of class, speed, gd_n0, tracks (for example class=C,speed=25)"
+                ),
+            )
+        };
+        let mut road = base.clone();
+        for pair in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            let (k, v) = pair.split_once('=').ok_or_else(|| bad("a pair without `=`"))?;
+            let num =
+                || v.trim().parse::<f64>().map_err(|_| bad(&format!("`{k}` is not a number")));
+            match k.trim() {
+                "class" => road.class = v.trim().into(),
+                "speed" => road.speed = num()?,
+                "gd_n0" => road.gd_n0 = Some(num()?),
+                "tracks" => road.tracks = v.trim().into(),
+                other => return Err(bad(&format!("unknown key `{other}`"))),
+            }
+        }
+        if !road.speed.is_finite() {
+            return Err(bad("no speed: give speed= here or a base speed"));
+        }
+        Ok(Self { name: spec.trim().into(), road: road.check()? })
+    }
+}
+
+/// How the objective is combined over the conditions; the constraints always hold in each.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Aggregate {
+    /// Σ w_k·f_k / Σ w_k (equal weights when none are given).
+    Weighted(Vec<f64>),
+    /// max_k f_k.
+    Worst,
+}
+
+impl Aggregate {
+    /// Checks the weights against `n` conditions: one each, finite, ≥ 0, summing to more than 0.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (`weights`).
+    pub fn check(&self, n: usize) -> Result<()> {
+        let Aggregate::Weighted(w) = self else { return Ok(()) };
+        let shown = || w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
+        if !w.is_empty() && w.len() != n {
+            return Err(Error::setting(
+                "weights",
+                shown(),
+                format!("one weight per condition ({n})"),
+            ));
+        }
+        if w.iter().any(|x| !(x.is_finite() && *x >= 0.0))
+            || (!w.is_empty() && w.iter().sum::<f64>() <= 0.0)
+        {
+            return Err(Error::setting("weights", shown(), "finite weights ≥ 0 with a sum > 0"));
+        }
+        Ok(())
+    }
+
+    /// The aggregate of one design's metrics over the conditions (`each[k]` is condition k's):
+    /// the objective (index 0) combined, every other metric (a constraint) at its worst.
+    pub fn combine(&self, each: &[Vec<f64>]) -> Vec<f64> {
+        let n = each.first().map_or(0, Vec::len);
+        (0..n)
+            .map(|i| {
+                let worst = each.iter().map(|m| m[i]).fold(f64::NEG_INFINITY, f64::max);
+                match self {
+                    Aggregate::Weighted(w) if i == 0 => {
+                        let w = |k: usize| if w.is_empty() { 1.0 } else { w[k] };
+                        let total: f64 = (0..each.len()).map(w).sum();
+                        each.iter().enumerate().map(|(k, m)| w(k) * m[i]).sum::<f64>() / total
+                    }
+                    _ => worst,
+                }
+            })
+            .collect()
+    }
+
+    /// `weighted w1,w2,…` (`equal` without weights) or `worst`.
+    pub fn describe(&self) -> String {
+        match self {
+            Aggregate::Weighted(w) if w.is_empty() => "weighted, equal weights".into(),
+            Aggregate::Weighted(w) => format!(
+                "weighted {}",
+                w.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",")
+            ),
+            Aggregate::Worst => "worst".into(),
+        }
+    }
+}
+
+/// One condition's metrics at the optimum.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConditionValues {
+    /// The condition, as written.
+    pub name: String,
+    /// The objective in this condition.
+    pub objective: f64,
+    /// Each constraint in this condition.
+    pub constraints: Vec<ConstraintValue>,
+}
+
+/// Each condition's objective and constraints at the design `m_each` was evaluated for.
+pub(super) fn per_condition(p: &Problem, m_each: &[Vec<f64>]) -> Vec<ConditionValues> {
+    p.conditions
+        .iter()
+        .zip(m_each)
+        .map(|(c, m)| ConditionValues {
+            name: c.name.clone(),
+            objective: m[0],
+            constraints: p
+                .constraints
+                .iter()
+                .zip(&m[1..])
+                .map(|(k, v)| ConstraintValue {
+                    name: k.metric.to_string(),
+                    value: *v,
+                    limit: k.limit,
+                    satisfied: *v <= k.limit * (1.0 + FEASIBLE_RTOL),
+                    rel_tolerance: FEASIBLE_RTOL,
+                })
+                .collect(),
+        })
+        .collect()
+}
