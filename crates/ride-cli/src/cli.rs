@@ -50,7 +50,7 @@ pub enum Command {
     /// Constrained design optimisation on a random road: minimise a metric over free keys.
     Optimize(cmd::optimize::Args),
     /// The trade-off front between two metrics over free keys (comfort against road holding).
-    Pareto(cmd::optimize::ParetoArgs),
+    Pareto(cmd::pareto::ParetoArgs),
     /// Road profiles (CSV distance_m,left_m,right_m): ISO 8608 random roads, bumps, potholes, steps, ramps, sines.
     Profile(cmd::profile::Args),
     /// Drive a vehicle over a road profile in the time domain (nonlinear laws, lift-off), with ISO 2631-1 and -5 evaluation.

@@ -12,6 +12,7 @@ pub mod iso2631_shock;
 pub mod make_fixtures;
 pub mod modes;
 pub mod optimize;
+pub mod pareto;
 pub mod predict;
 pub mod profile;
 pub mod random_road;
@@ -73,7 +74,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Predict(a) => predict::run(a),
         Command::Study(a) => study::run(a),
         Command::Optimize(a) => optimize::run(a),
-        Command::Pareto(a) => optimize::run_pareto(a),
+        Command::Pareto(a) => pareto::run_pareto(a),
         Command::Profile(a) => profile::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Static(a) => statics::run(a),

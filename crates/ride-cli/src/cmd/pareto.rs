@@ -1,0 +1,121 @@
+//! `ride pareto`: the trade-off front between two metrics on a random road
+//! (`ride::optimize::pareto`).
+
+use super::optimize::{Common, problem};
+use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::output::{Report, Rows};
+use anyhow::Result;
+use ride::metrics::Metric;
+use ride::optimize::{FrontPoint, pareto_with_progress};
+use ride::table::{Figure, Plot, Scale, Series, Table};
+use serde::Serialize;
+
+/// The flags of `ride pareto`.
+#[derive(Debug, clap::Args)]
+pub struct ParetoArgs {
+    #[command(flatten)]
+    common: Common,
+    /// The two metrics, A,B (each as for `optimize --objective`).
+    #[arg(long, value_delimiter = ',', required = true)]
+    objectives: Vec<String>,
+    /// Designs on the front, spread at equal arc length along it.
+    #[arg(long, default_value_t = 15)]
+    designs: usize,
+    /// Number of log-spaced frequencies of the road integration, where it is one (as for
+    /// `optimize`).
+    #[arg(long, default_value_t = 1000)]
+    points: usize,
+    /// Output format.
+    #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
+    format: Format,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// The result of `ride pareto`.
+#[derive(Debug, Serialize)]
+struct ParetoReport {
+    keys: Vec<String>,
+    objectives: [Metric; 2],
+    front: Vec<FrontPoint>,
+    evaluations: usize,
+    units: crate::output::Units,
+}
+
+impl ParetoReport {
+    fn table(&self) -> Table {
+        let names: Vec<String> = self.objectives.iter().map(Metric::to_string).collect();
+        let mut cols: Vec<&str> = self.keys.iter().map(String::as_str).collect();
+        cols.extend(names.iter().map(String::as_str));
+        let mut t = Table::new(&cols);
+        for p in &self.front {
+            let mut row: Vec<f64> = p.values.iter().map(|v| v.1).collect();
+            row.extend(p.metrics);
+            t.push(row);
+        }
+        t
+    }
+}
+
+/// A metric's axis label with its unit.
+fn labelled(metric: Metric) -> String {
+    match metric.quantity {
+        ride::metrics::Quantity::MeanDci => format!("{metric} (Table 5 scale)"),
+        _ => format!("{metric} ({})", metric.unit()),
+    }
+}
+
+impl Report for ParetoReport {
+    fn rows(&self) -> Rows {
+        Rows::from(&self.table())
+    }
+    fn figure(&self) -> Option<Figure> {
+        let [a, b] = self.objectives;
+        Some(Figure {
+            id: "pareto".into(),
+            title: format!("Trade-off front: {a} against {b} over {}", self.keys.join(", ")),
+            table: self.table(),
+            plot: Plot::lines(
+                b.to_string(),
+                vec![Series {
+                    markers: true,
+                    ..Series::line(&a.to_string(), "non-dominated designs")
+                }],
+                labelled(b),
+                labelled(a),
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        })
+    }
+}
+
+/// Runs `ride pareto`.
+pub fn run_pareto(a: ParetoArgs) -> Result<()> {
+    let [oa, ob] = <[String; 2]>::try_from(a.objectives.clone()).map_err(|v| {
+        usage("--objectives", format!("{} metric(s) given: expected exactly two, A,B", v.len()))
+    })?;
+    let (oa, ob): (Metric, Metric) = (oa.parse()?, ob.parse()?);
+    a.out.check_plot_name()?;
+    let p = problem(&a.common, oa, a.points)?;
+    ride::optimize::check_free(&p.free)?;
+    let designs = ride::optimize::max_evaluations(p.free.len()).saturating_mul(a.designs);
+    crate::cli::check_work("pareto (designs at most)", designs, a.points)?;
+    let steps = 2 + 2 * a.designs.saturating_sub(2);
+    let bar = crate::progress::Progress::new("pareto", steps, "designs");
+    let (front, evaluations) = pareto_with_progress(&p, oa, ob, a.designs, &|| bar.tick())?;
+    bar.finish();
+    let mut units: crate::output::Units =
+        p.free.iter().map(|f| (f.key.clone(), crate::output::KEY_UNIT.into())).collect();
+    for o in [oa, ob] {
+        units.insert(o.to_string(), o.unit().into());
+    }
+    let report = ParetoReport {
+        units,
+        keys: p.free.iter().map(|f| f.key.clone()).collect(),
+        objectives: [oa, ob],
+        front,
+        evaluations,
+    };
+    a.out.write(a.format, &report)
+}
