@@ -80,7 +80,7 @@ fn sensitivities_of_a_near_linear_metric_match_its_gradient() {
     let stats = out.statistics().unwrap();
     let mc = st.monte_carlo.as_ref().unwrap();
     let metric = "seat_accel_rms_wk";
-    let road = &st.metrics.as_ref().unwrap().1;
+    let road = &st.metrics.as_ref().unwrap().roads[0].1;
     let value = |over: &[(&str, f64)]| {
         let mut d: VehicleDoc = st.vehicle.clone();
         for (k, v) in over {
@@ -240,4 +240,35 @@ fn a_damper_curve_is_toleranced_by_one_factor_on_its_forces() {
     std::fs::write(&p, text.replace("range = 0.15", "range = 100.0\nrelative = false")).unwrap();
     let e = Study::read(&p).unwrap_err().to_string();
     assert!(e.contains("scaled by one factor"), "{e}");
+}
+
+#[test]
+fn study_conditions_report_each_metric_per_road() {
+    let dir = std::env::temp_dir().join(format!("ride-cond-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = fixtures();
+    let text = format!(
+        "[study]\nvehicle = \"{}\"\nstevens = \"{}\"\nf_min = 2.0\nf_max = 8.0\npoints = 7\n\
+         metrics = [\"seat_accel_rms_wk\"]\n\
+         [[study.condition]]\nname = \"town\"\nclass = \"C\"\nspeed = 12.0\n\
+         [[study.condition]]\nname = \"motorway\"\nclass = \"B\"\nspeed = 33.0\n\
+         [[variant]]\nname = \"baseline\"\n",
+        f.join("vehicles/quarter-car-kelvin-voigt.toml").display(),
+        f.join("stevens/synthetic-params.csv").display(),
+    );
+    let p = dir.join("conditions.toml");
+    std::fs::write(&p, text).unwrap();
+    let st = Study::read(&p).unwrap();
+    let out = run(&st, Shard::WHOLE);
+    let m = &out.variants[0].metrics;
+    let v = st.vehicle.build().unwrap();
+    for (name, class, speed) in [("town", "C", 12.0), ("motorway", "B", 33.0)] {
+        let road = ride::random_road::RoadSpec::new(class, speed).check().unwrap();
+        let alone = ride::random_road::road_rms(&v, &road).unwrap().seat_accel_rms_wk;
+        assert_eq!(m[&format!("seat_accel_rms_wk@{name}")], alone, "{name}");
+    }
+    // a condition without a name, and both forms at once, are refused
+    let bad = std::fs::read_to_string(&p).unwrap().replace("name = \"town\"\n", "");
+    std::fs::write(&p, bad).unwrap();
+    assert!(Study::read(&p).unwrap_err().to_string().contains("study.condition[0].name"));
 }

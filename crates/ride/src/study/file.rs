@@ -30,6 +30,9 @@ pub(super) struct StudyHeader {
     /// The road of those metrics.
     #[serde(default)]
     pub(super) road: Option<RoadSpec>,
+    /// Several named roads instead (`[[study.condition]]`: `name` and a road's keys).
+    #[serde(default)]
+    pub(super) condition: Vec<toml::Table>,
     /// A tolerance study's sampling.
     #[serde(default)]
     pub(super) monte_carlo: Option<MonteCarloSpec>,
@@ -310,27 +313,98 @@ pub(super) fn check_variants(
     Ok(())
 }
 
-/// The metrics of `[study]` and their road, checked.
-pub(super) fn road_metrics(
-    path: &Path,
-    h: &StudyHeader,
-) -> Result<Option<(Vec<Metric>, RoadSettings)>> {
-    match (&h.road, h.metrics.is_empty()) {
-        (None, true) => Ok(None),
-        (None, false) => {
-            Err(study_err(path, "study.metrics needs a [study.road] table (class, speed)"))
+/// The metrics of `[study]` and their roads, checked: `[study.road]` (names as they are) or
+/// `[[study.condition]]` tables (each metric reported as `METRIC@NAME`).
+pub(super) fn road_metrics(path: &Path, h: &StudyHeader) -> Result<Option<RoadMetrics>> {
+    let roads: Vec<(Option<String>, RoadSettings)> = match (&h.road, h.condition.is_empty()) {
+        (Some(_), false) => {
+            return Err(study_err(
+                path,
+                "give [study.road] or [[study.condition]] tables, not both",
+            ));
         }
-        (Some(_), true) => {
+        (Some(r), true) => {
+            vec![(None, r.check().map_err(|e| study_err(path, format!("study.road.{e}")))?)]
+        }
+        (None, _) => h
+            .condition
+            .iter()
+            .enumerate()
+            .map(|(i, t)| condition(path, i, t))
+            .collect::<Result<_>>()?,
+    };
+    match (roads.is_empty(), h.metrics.is_empty()) {
+        (true, true) => Ok(None),
+        (true, false) => Err(study_err(
+            path,
+            "study.metrics needs a [study.road] table (class, speed) or [[study.condition]] tables",
+        )),
+        (false, true) => {
             Err(study_err(path, "[study.road] without study.metrics: name the metrics to report"))
         }
-        (Some(r), false) => {
-            let road = r.check().map_err(|e| study_err(path, format!("study.road.{e}")))?;
+        (false, false) => {
             let metrics = h
                 .metrics
                 .iter()
                 .map(|m| m.parse().map_err(|e| study_err(path, format!("study.metrics: {e}"))))
                 .collect::<Result<_>>()?;
-            Ok(Some((metrics, road)))
+            Ok(Some(RoadMetrics { metrics, roads }))
         }
+    }
+}
+
+/// `[[study.condition]]` table `i`: its `name` (once, without `@`) and its road.
+fn condition(path: &Path, i: usize, t: &toml::Table) -> Result<(Option<String>, RoadSettings)> {
+    let at = format!("study.condition[{i}]");
+    let mut t = t.clone();
+    let name = match t.remove("name") {
+        Some(toml::Value::String(n)) if !n.is_empty() && !n.contains('@') => n,
+        _ => return Err(study_err(path, format!("{at}.name: a non-empty name without `@`"))),
+    };
+    let spec: RoadSpec = toml::Value::Table(t)
+        .try_into()
+        .map_err(|e| study_err(path, format!("{at}: {}", e.message())))?;
+    let road = spec.check().map_err(|e| study_err(path, format!("{at}.{e}")))?;
+    Ok((Some(name), road))
+}
+
+/// The random-road metrics of a study and the roads they are computed on.
+#[derive(Debug, Clone)]
+pub struct RoadMetrics {
+    /// The metrics.
+    pub metrics: Vec<Metric>,
+    /// The roads: `[study.road]` alone (no name), or each `[[study.condition]]` by name.
+    pub roads: Vec<(Option<String>, RoadSettings)>,
+}
+
+impl RoadMetrics {
+    /// The reported names: each metric, or `METRIC@CONDITION` for each condition.
+    pub fn names(&self) -> Vec<String> {
+        self.roads
+            .iter()
+            .flat_map(|(c, _)| {
+                self.metrics.iter().map(move |m| match c {
+                    Some(c) => format!("{m}@{c}"),
+                    None => m.to_string(),
+                })
+            })
+            .collect()
+    }
+
+    /// Every reported metric of `v` by name; the design's decomposition is shared by the roads.
+    ///
+    /// # Errors
+    /// As [`crate::random_road::road_rms_each`] and [`Metric::of_rms`].
+    pub fn evaluate(&self, v: &crate::vehicle::Vehicle) -> Result<Vec<(String, f64)>> {
+        let stems = crate::metrics::channel_stems(&self.metrics);
+        let roads: Vec<RoadSettings> = self.roads.iter().map(|r| r.1.clone()).collect();
+        let each = crate::random_road::road_rms_each(v, &roads, Some(&stems))?;
+        let mut out = vec![];
+        for (name, r) in self.names().chunks(self.metrics.len().max(1)).zip(&each) {
+            for (n, m) in name.iter().zip(&self.metrics) {
+                out.push((n.clone(), m.of_rms(r)?));
+            }
+        }
+        Ok(out)
     }
 }

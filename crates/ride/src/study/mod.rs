@@ -18,6 +18,12 @@
 //! class = "C"                                   # ISO 8608 class
 //! speed = 20.0                                  # m/s
 //!
+//! # or several named roads instead, each metric reported as METRIC@NAME:
+//! # [[study.condition]]
+//! # name = "town"
+//! # class = "C"
+//! # speed = 12.0
+//!
 //! [[variant]]                                   # the first variant is the baseline
 //! name = "baseline"
 //!
@@ -64,7 +70,7 @@ pub mod shard;
 pub mod summary;
 pub mod time_domain;
 
-pub use file::MAX_SAMPLES;
+pub use file::{MAX_SAMPLES, RoadMetrics};
 use file::{
     check_metric_names, check_variants, factorial, monte_carlo_plan, named_variants, parse_file,
     road_metrics,
@@ -74,9 +80,7 @@ pub use shard::{Shard, StudyInfo, StudyOutput, merge};
 pub use summary::{KEY_UNIT, Summary};
 
 use crate::grid::{FrequencyGrid, Spacing};
-use crate::metrics::Metric;
 use crate::pipeline::{Curve, Settings, predict_patterns};
-use crate::random_road::RoadSettings;
 use crate::vehicle::{Override, VehicleDoc};
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -100,8 +104,8 @@ pub struct Study {
     pub settings: Settings,
     /// (name, overrides), baseline first.
     pub variants: Vec<(String, Vec<Override>)>,
-    /// Random-road metrics reported per variant, and the road they are computed on.
-    pub metrics: Option<(Vec<Metric>, RoadSettings)>,
+    /// Random-road metrics reported per variant, and the roads they are computed on.
+    pub metrics: Option<RoadMetrics>,
     /// The sampling of a tolerance study: its samples are drawn around the baseline (the only
     /// variant).
     pub monte_carlo: Option<MonteCarlo>,
@@ -196,8 +200,7 @@ impl Study {
         if let Some(td) = &time_domain {
             texts.push(crate::read_text(&td.profile_path)?);
         }
-        let mut metric_names: Vec<String> =
-            metrics.iter().flat_map(|(m, _)| m.iter().map(|m| m.to_string())).collect();
+        let mut metric_names: Vec<String> = metrics.iter().flat_map(RoadMetrics::names).collect();
         metric_names.extend(time_domain.iter().flat_map(|t| t.metrics.iter().cloned()));
         check_metric_names(path, &metric_names, monte_carlo.is_some())?;
         let info = StudyInfo {
@@ -221,13 +224,10 @@ impl Study {
             time_domain,
             info,
         };
-        if let Some((names, road)) = &st.metrics {
+        if let Some(rm) = &st.metrics {
             // every metric name is checked on the baseline before the run
-            let r = crate::random_road::road_rms(&st.vehicle.build()?, road)
-                .map_err(|e| study_err(path, format!("study.road: {e}")))?;
-            for n in names {
-                n.of_rms(&r).map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
-            }
+            rm.evaluate(&st.vehicle.build()?)
+                .map_err(|e| study_err(path, format!("study.metrics: {e}")))?;
         }
         Ok(st)
     }
@@ -325,12 +325,8 @@ impl Study {
         let v = d.build()?;
         let c = predict_patterns(&v, &[self.input], &self.stevens, &self.settings)?.remove(0);
         let mut m = BTreeMap::new();
-        if let Some((names, road)) = &self.metrics {
-            let stems = crate::metrics::channel_stems(names);
-            let r = crate::random_road::road_rms_of(&v, road, Some(&stems))?;
-            for n in names {
-                m.insert(n.to_string(), n.of_rms(&r)?);
-            }
+        if let Some(rm) = &self.metrics {
+            m.extend(rm.evaluate(&v)?);
         }
         if let Some(td) = &self.time_domain {
             m.extend(td.metrics(&v)?);
