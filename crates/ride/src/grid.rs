@@ -47,9 +47,47 @@ impl Spacing {
     fn at(self, f_min: f64, f_max: f64, points: usize, i: usize) -> f64 {
         let t = i as f64 / (points - 1) as f64;
         match self {
-            Spacing::Linear => f_min + (f_max - f_min) * t,
+            Spacing::Linear => match decimal_linear(f_min, f_max, points) {
+                Some((a, s, scale)) => (a + i as f64 * s) / scale,
+                None => f_min + (f_max - f_min) * t,
+            },
             Spacing::Log => f_min * (f_max / f_min).powf(t),
         }
+    }
+}
+
+/// `x` as an integer count of 10⁻ᵏ, where that is exact: the integer X with X/10ᵏ the double `x`
+/// (so `x` is a decimal of at most k places as typed).
+fn as_decimal(x: f64, scale: f64) -> Option<f64> {
+    let n = (x * scale).round();
+    (n.abs() < 9e15 && (n / scale).to_bits() == x.to_bits()).then_some(n)
+}
+
+/// The linear grid from `lo` to `hi` on `points` points as integers of 10⁻ᵏ, (A, S, 10ᵏ), where
+/// both ends and the step are decimals of at most 9 places: point i is then (A + i·S)/10ᵏ, the
+/// double nearest the exact decimal, so that a grid of 0.1 Hz steps prints 2.4, not
+/// 2.4000000000000004.
+fn decimal_linear(lo: f64, hi: f64, points: usize) -> Option<(f64, f64, f64)> {
+    let intervals = (points.checked_sub(1)? as f64).max(1.0);
+    (0..=9).find_map(|k| {
+        let scale = 10f64.powi(k);
+        let (a, b) = (as_decimal(lo, scale)?, as_decimal(hi, scale)?);
+        let s = (b - a) / intervals;
+        (s.fract() == 0.0 && b.abs() < 9e15).then_some((a, s, scale))
+    })
+}
+
+/// `n` values `start` + i·`step`: where both are decimals of at most 9 places, each is the double
+/// nearest the exact decimal ([`decimal_linear`]'s arithmetic), else the plain products.
+pub fn decimal_steps(start: f64, step: f64, n: usize) -> Vec<f64> {
+    let exact = (0..=9).find_map(|k| {
+        let scale = 10f64.powi(k);
+        let (a, s) = (as_decimal(start, scale)?, as_decimal(step, scale)?);
+        (s != 0.0 && (a.abs() + s.abs() * n as f64) < 9e15).then_some((a, s, scale))
+    });
+    match exact {
+        Some((a, s, scale)) => (0..n).map(|i| (a + i as f64 * s) / scale).collect(),
+        None => (0..n).map(|i| start + i as f64 * step).collect(),
     }
 }
 
@@ -152,6 +190,25 @@ impl FrequencyGrid {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    #[allow(clippy::float_cmp)]
+    fn grids_of_decimals_are_the_decimals() {
+        // 0.5–30 Hz in 0.1 Hz steps: every point is the double nearest its decimal
+        let g = FrequencyGrid::new(0.5, 30.0, 296, Spacing::Linear).unwrap();
+        for (i, f) in g.freqs().iter().enumerate() {
+            let want: f64 = format!("{}.{}", (5 + i) / 10, (5 + i) % 10).parse().unwrap();
+            assert_eq!(*f, want, "point {i}");
+        }
+        // 1–15 Hz on 57 points is 0.25 Hz steps; 0.3 steps from 1.2
+        let g = FrequencyGrid::new(1.0, 15.0, 57, Spacing::Linear).unwrap();
+        assert_eq!((g.freqs()[5], g.freqs()[56]), (2.25, 15.0));
+        assert_eq!(decimal_steps(1.2, 0.3, 4), vec![1.2, 1.5, 1.8, 2.1]);
+        // a step that is no short decimal keeps the plain formula, ends included
+        let g = FrequencyGrid::new(1.0, 2.0, 4, Spacing::Linear).unwrap();
+        assert_eq!(g.freqs(), &[1.0, 1.0 + 1.0 / 3.0, 1.0 + 2.0 / 3.0, 2.0]);
+        assert_eq!(decimal_steps(0.0, std::f64::consts::PI, 3)[2], 2.0 * std::f64::consts::PI);
+    }
+
     use super::*;
 
     #[test]

@@ -51,10 +51,7 @@ impl ParamRange {
             )));
         }
         let n = count as usize;
-        Ok(Self {
-            key: key.trim().into(),
-            values: (0..n).map(|i| start + step * i as f64).collect(),
-        })
+        Ok(Self { key: key.trim().into(), values: crate::grid::decimal_steps(start, step, n) })
     }
 }
 

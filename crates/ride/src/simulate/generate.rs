@@ -321,19 +321,11 @@ impl ProfileSpec {
 }
 
 /// `n` distances `dx` apart from 0. Where `dx` is a decimal of at most 9 places as typed (0.05,
-/// 0.01), each distance is the double nearest the exact decimal i·dx: the integer i·(dx·10ᵏ)
-/// divided by 10ᵏ, both exact, rounds once. So 7 × 0.05 is written 0.35, not
-/// 0.35000000000000003, and a regenerated profile is the committed one.
+/// 0.01), each distance is the double nearest the exact decimal i·dx
+/// ([`crate::grid::decimal_steps`]). So 7 × 0.05 is written 0.35, not 0.35000000000000003, and
+/// a regenerated profile is the committed one.
 fn decimal_grid(n: usize, dx: f64) -> Vec<f64> {
-    for places in 0..=9 {
-        let scale = 10f64.powi(places);
-        let steps = (dx * scale).round();
-        // i·steps must stay an exact integer (below 2⁵³)
-        if steps >= 1.0 && (steps / scale).to_bits() == dx.to_bits() && steps * (n as f64) < 9e15 {
-            return (0..n).map(|i| i as f64 * steps / scale).collect();
-        }
-    }
-    (0..n).map(|i| i as f64 * dx).collect()
+    crate::grid::decimal_steps(0.0, dx, n)
 }
 
 #[cfg(test)]
