@@ -1455,3 +1455,15 @@ fn an_opencrg_road_is_read_as_a_profile_and_driven() {
     );
     fails(&["profile", "--from", "fixtures/vehicles/full-vehicle.toml"], &["not an OpenCRG file"]);
 }
+
+#[test]
+fn plot_titles_name_the_vehicle_by_its_meta_name_not_its_path() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("modes.svg");
+    let model = root().join("fixtures/vehicles/full-vehicle.toml");
+    ok(&["modes", model.to_str().unwrap(), "--plot", svg.to_str().unwrap(), "--format", "csv"]);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    // fixtures/vehicles/full-vehicle.toml: [meta] name
+    assert!(text.contains("Table 4 vehicle with seat-occupant: modes"), "{text:.400}");
+    assert!(!text.contains("full-vehicle.toml"));
+}

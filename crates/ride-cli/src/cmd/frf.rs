@@ -53,6 +53,9 @@ struct FrfReport {
     #[serde(skip)]
     log_x: bool,
     model: PathBuf,
+    /// The vehicle's name, for the plot's title.
+    #[serde(skip)]
+    name: String,
     input: String,
     freq_hz: Vec<f64>,
     dofs: Vec<DofResponse>,
@@ -77,7 +80,8 @@ impl FrfReport {
             ("magnitude", "each DOF's `unit` per metre of road displacement"),
             ("phase_deg", "deg, relative to the road displacement"),
         ]);
-        Self { log_x: false, model, input, freq_hz: r.freqs.clone(), dofs, units }
+        let name = model.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into());
+        Self { log_x: false, model, name, input, freq_hz: r.freqs.clone(), dofs, units }
     }
 
     fn table(&self) -> Table {
@@ -114,7 +118,7 @@ impl Report for FrfReport {
             .collect();
         Some(Figure {
             id: "frf".into(),
-            title: format!("{}: response to {} input", self.model.display(), self.input),
+            title: format!("{}: response to {} input", self.name, self.input),
             table: self.table(),
             plot: Plot::lines(
                 "freq_hz",
@@ -162,6 +166,7 @@ pub fn run(a: Args) -> Result<()> {
 fn report(a: &Args, v: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> Result<FrfReport> {
     let r = ride::response::frf(v, input, grid)?;
     let mut report = FrfReport::new(a.model.model.clone(), a.input.clone(), &r);
+    report.name = a.model.doc()?.display_name();
     // a log-spaced grid gets a log frequency axis
     report.log_x = a.grid.freqs.is_none() && a.grid.spacing == "log";
     if !a.channels.is_empty() {

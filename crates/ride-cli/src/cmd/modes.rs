@@ -7,7 +7,6 @@ use ride::table::{Figure, Plot, Scale, Series, Table};
 use ride_model::{ModalAnalysis, RealRoot};
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 /// The flags of `ride modes`.
 #[derive(Debug, clap::Args)]
@@ -50,8 +49,9 @@ struct ShapeOut {
 /// The result of `ride modes`.
 #[derive(Debug, Serialize)]
 struct ModesReport {
+    /// The vehicle's name, for the plot's title.
     #[serde(skip)]
-    model: PathBuf,
+    name: String,
     modes: Vec<ModeOut>,
     real_roots: Vec<RealRoot>,
     units: crate::output::Units,
@@ -60,7 +60,7 @@ struct ModesReport {
 }
 
 impl ModesReport {
-    fn new(model: PathBuf, m: &ModalAnalysis, shapes: bool) -> Self {
+    fn new(name: String, m: &ModalAnalysis, shapes: bool) -> Self {
         let count = |d: &str| m.modes.iter().filter(|x| x.dominant_dof == d).count();
         let mut seen: BTreeMap<String, usize> = BTreeMap::new();
         let modes = m
@@ -112,7 +112,7 @@ impl ModesReport {
             ("real_roots.eigenvalue", "1/s"),
             ("real_roots.time_constant_s", "s"),
         ]);
-        Self { model, modes, real_roots, units, shapes }
+        Self { name, modes, real_roots, units, shapes }
     }
 }
 
@@ -173,7 +173,7 @@ impl Report for ModesReport {
         }
         Some(Figure {
             id: "modes".into(),
-            title: format!("{}: modes (first-order form)", self.model.display()),
+            title: format!("{}: modes (first-order form)", self.name),
             table: t,
             plot: Plot::lines(
                 "natural_freq_hz",
@@ -194,7 +194,8 @@ impl Report for ModesReport {
 pub fn run(a: Args) -> Result<()> {
     let v = a.model.linear_vehicle()?;
     let m = ride::modes::vehicle_modes(&v)?;
-    a.out.write(a.format, &ModesReport::new(a.model.model.clone(), &m, a.shapes))
+    let report = ModesReport::new(a.model.doc()?.display_name(), &m, a.shapes);
+    a.out.write(a.format, &report)
 }
 
 #[cfg(test)]
@@ -217,7 +218,7 @@ mod tests {
             modes: vec![mode(14.0, "wheel_rr"), mode(15.0, "wheel_rr"), mode(2.0, "body")],
             real_roots: vec![],
         };
-        let r = ModesReport::new("x.toml".into(), &m, false);
+        let r = ModesReport::new("x".into(), &m, false);
         let labels: Vec<&str> = r.modes.iter().map(|m| m.label.as_str()).collect();
         assert_eq!(labels, ["wheel_rr (1)", "wheel_rr (2)", "body"]);
     }

@@ -379,6 +379,16 @@ impl VehicleDoc {
         &self.path
     }
 
+    /// The vehicle's name for titles: `[meta] name` where the file gives one, else the file's
+    /// stem (a plot then names the car, not the path it was read from).
+    pub fn display_name(&self) -> String {
+        let meta = self.table.get("meta").and_then(|m| m.get("name")).and_then(|n| n.as_str());
+        match meta {
+            Some(n) if !n.trim().is_empty() => n.trim().to_string(),
+            _ => self.path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into()),
+        }
+    }
+
     /// The value at a dotted key path, if there is one.
     fn value(&self, key: &str) -> Option<&toml::Value> {
         let mut t = &self.table;
