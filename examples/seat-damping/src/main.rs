@@ -5,7 +5,7 @@
 //! change at 5 Hz (near the seat resonance) and 13 Hz (wheel hop). Run it with
 //!
 //! ```sh
-//! cargo run --release -p example-seat-damping [-- FACTOR]
+//! cargo run -p example-seat-damping [-- FACTOR]
 //! ```
 
 use ride::grid::FrequencyGrid;
