@@ -1,8 +1,9 @@
-//! The README's library example runs on the build that `cargo test --workspace` made
-//! (`cargo run -p example-seat-damping`, README "The library can be used directly"). Cargo
-//! resolves features per selection of packages, so this holds only while the example's manifest
-//! switches on every feature that the workspace's tests add to a crate the example uses. This test
-//! fails, naming the crate and the features, when a new dev-dependency changes that.
+//! The README's commands share one build: `cargo test --workspace` reuses what
+//! `cargo xtask reproduce-figures` built for `ride-cli`, and `cargo run -p example-seat-damping`
+//! reuses both (docs/performance.md, "Set-up"). Cargo resolves features per selection of
+//! packages, so this holds only while those two manifests switch on every feature that the
+//! workspace's tests add to a crate they use. These tests fail, naming the crate and the
+//! features, when a new dependency changes that.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -31,13 +32,13 @@ fn features(args: &[&str]) -> BTreeMap<String, BTreeSet<String>> {
     map
 }
 
-#[test]
-fn the_example_builds_with_the_test_builds_features() {
+/// The packages whose features differ between the whole workspace's test build and `package`'s
+/// own build, with the features by which they differ.
+fn differences(package: &str) -> Vec<String> {
     let workspace = features(&["--workspace", "-e", "normal,build,dev"]);
-    let example = features(&["-p", "example-seat-damping", "-e", "normal,build"]);
-    assert!(example.len() > 50, "the example's graph is read: {} packages", example.len());
-    let differ: Vec<String> = example
-        .iter()
+    let own = features(&["-p", package, "-e", "normal,build"]);
+    assert!(own.len() > 50, "{package}'s graph is read: {} packages", own.len());
+    own.iter()
         .filter_map(|(package, own)| {
             let all = workspace.get(package)?;
             (all != own).then(|| {
@@ -46,11 +47,27 @@ fn the_example_builds_with_the_test_builds_features() {
                 format!("{package}: the workspace adds {extra:?}, the example adds {fewer:?}")
             })
         })
-        .collect();
+        .collect()
+}
+
+#[test]
+fn the_example_builds_with_the_test_builds_features() {
+    let differ = differences("example-seat-damping");
     assert!(
         differ.is_empty(),
         "examples/seat-damping/Cargo.toml must switch on these features too, or \
          `cargo run -p example-seat-damping` compiles their crates again:\n{}",
+        differ.join("\n")
+    );
+}
+
+#[test]
+fn the_figures_build_is_the_test_builds() {
+    let differ = differences("ride-cli");
+    assert!(
+        differ.is_empty(),
+        "crates/ride-cli/Cargo.toml must switch on these features too, or `cargo test` \
+         compiles their crates again after `cargo xtask reproduce-figures`:\n{}",
         differ.join("\n")
     );
 }
