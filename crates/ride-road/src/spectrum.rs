@@ -141,8 +141,17 @@ impl Iso8608 {
     }
 
     /// Temporal displacement PSD G(f) = G_d(f/V)/V at speed V, m²/Hz (zero outside the band).
+    ///
+    /// The band is [`Iso8608::temporal_band`]'s, compared in Hz: its ends are in it. (Comparing
+    /// f/V with n_max instead put the top end, V·n_max, outside by one rounding, and dropped the
+    /// last sample of every quadrature whose band the road's ends.)
     pub fn temporal_psd(&self, f: f64, speed: f64) -> f64 {
-        self.spatial_psd(f / speed) / speed
+        let (lo, hi) = self.temporal_band(speed);
+        if f < lo || f > hi {
+            0.0
+        } else {
+            self.gd_n0 * (f / speed / self.n0).powf(-self.waviness) / speed
+        }
     }
 
     /// The temporal band [V·n_min, V·n_max], Hz.
@@ -312,6 +321,21 @@ pub fn constant_velocity_displacement(v: f64, freq_hz: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_temporal_bands_ends_are_in_it() {
+        // V·n_max / V rounds above n_max at 24.03641490830623 m/s (the proptest case of
+        // crates/ride/tests/exact_road.rs that found it): both ends must still carry the PSD
+        let road = Iso8608::class(RoadClass::D);
+        for speed in [24.03641490830623, 20.0, 7.3, 35.0] {
+            let (lo, hi) = road.temporal_band(speed);
+            for f in [lo, hi] {
+                let want = road.gd_n0 * (f / speed / road.n0).powf(-road.waviness) / speed;
+                assert!((road.temporal_psd(f, speed) / want - 1.0).abs() < 1e-12, "{speed} {f}");
+            }
+            assert_eq!(road.temporal_psd(hi * (1.0 + 1e-9), speed), 0.0);
+        }
+    }
 
     #[test]
     fn temporal_psd_is_spatial_over_speed_inside_the_band() {
