@@ -20,13 +20,13 @@ pub struct Cli {
 /// The commands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Frequency response of every DOF to an input pattern (per unit road displacement).
+    /// Frequency response of every DOF and channel (travel, tyre force, points) to an input pattern, per unit road displacement.
     Frf(cmd::frf::Args),
-    /// Peak response of one DOF while one parameter varies.
+    /// One parameter varied: the peak response of a DOF, or a random-road metric, per value.
     Sweep(cmd::sweep::Args),
     /// Natural frequencies, damping ratios and dominant DOFs (first-order form).
     Modes(cmd::modes::Args),
-    /// Find parameter values that put named modes at target frequencies.
+    /// Find parameter values that meet targets: mode frequencies, damping ratios, axle ride frequencies.
     Calibrate(cmd::calibrate::Args),
     /// Compute every figure of the paper (CSV, SVG), summary.json and report.md.
     Figures(cmd::figures::Args),
@@ -45,9 +45,9 @@ pub enum Command {
     RandomRoad(cmd::random_road::Args),
     /// Seat acceleration and predicted discomfort per frequency for heave, pitch, roll or all inputs.
     Predict(cmd::predict::Args),
-    /// Run a study file of variants (named, swept or full-factorial) and compare them.
+    /// Run a study file (named, swept, full-factorial or tolerance variants; road conditions; shards) and compare.
     Study(cmd::study::Args),
-    /// Constrained design optimisation on a random road: minimise a metric over free keys.
+    /// Constrained design optimisation on random roads: minimise a metric over free keys, on one or several conditions.
     Optimize(cmd::optimize::Args),
     /// The trade-off front between two metrics over free keys (comfort against road holding).
     Pareto(cmd::pareto::ParetoArgs),

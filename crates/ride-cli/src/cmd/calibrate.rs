@@ -1,5 +1,5 @@
-//! `ride calibrate`: parameter values that put named modes at target frequencies, and
-//! `--write`, a copy of the vehicle file with them.
+//! `ride calibrate`: parameter values that meet targets (mode frequencies, damping ratios of named
+//! modes, per-axle ride frequencies), and `--write`, a copy of the vehicle file with them.
 
 use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
 use crate::output::{Cell, Report, Rows};
