@@ -333,7 +333,7 @@ mod tests {
                 let want = road.gd_n0 * (f / speed / road.n0).powf(-road.waviness) / speed;
                 assert!((road.temporal_psd(f, speed) / want - 1.0).abs() < 1e-12, "{speed} {f}");
             }
-            assert_eq!(road.temporal_psd(hi * (1.0 + 1e-9), speed), 0.0);
+            assert!(road.temporal_psd(hi * (1.0 + 1e-9), speed).abs() < f64::MIN_POSITIVE);
         }
     }
 

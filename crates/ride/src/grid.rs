@@ -78,7 +78,8 @@ fn decimal_linear(lo: f64, hi: f64, points: usize) -> Option<(f64, f64, f64)> {
 }
 
 /// `n` values `start` + i·`step`: where both are decimals of at most 9 places, each is the double
-/// nearest the exact decimal ([`decimal_linear`]'s arithmetic), else the plain products.
+/// nearest the exact decimal (the arithmetic of the linear [`FrequencyGrid`]), else the plain
+/// products.
 pub fn decimal_steps(start: f64, step: f64, n: usize) -> Vec<f64> {
     let exact = (0..=9).find_map(|k| {
         let scale = 10f64.powi(k);
