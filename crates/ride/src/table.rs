@@ -109,6 +109,17 @@ impl Series {
     }
 }
 
+/// A point marked on a line plot, such as the vehicle file's own design.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mark {
+    /// x, in the x column's unit.
+    pub x: f64,
+    /// y, in the left axis's unit.
+    pub y: f64,
+    /// Legend label.
+    pub label: String,
+}
+
 /// How to draw a table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub enum Plot {
@@ -130,6 +141,8 @@ pub enum Plot {
         y2_label: Option<String>,
         /// Named x ticks (value, name) instead of numbers, for a categorical x such as the wheel.
         x_ticks: Option<Vec<(f64, String)>>,
+        /// Points marked on the plot (against the left y axis), each in the legend.
+        marks: Vec<Mark>,
     },
     /// A heat map of z over a regular (x, y) grid given in long form.
     Heatmap {
@@ -169,6 +182,7 @@ impl Plot {
             y_scale,
             y2_label: None,
             x_ticks: None,
+            marks: vec![],
         }
     }
 
@@ -203,9 +217,38 @@ pub struct Figure {
     pub plot: Plot,
 }
 
+impl Figure {
+    /// The same figure with the point (`x`, `y`) marked and listed in the legend as `label`,
+    /// such as the vehicle file's own design in a sweep or beside a front. A non-finite point,
+    /// or a heat map, leaves the figure as it is.
+    pub fn with_mark(mut self, label: &str, x: f64, y: f64) -> Self {
+        if let Plot::Lines { marks, .. } = &mut self.plot
+            && x.is_finite()
+            && y.is_finite()
+        {
+            marks.push(Mark { x, y, label: label.into() });
+        }
+        self
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_mark_is_kept_beside_the_table_and_a_non_finite_one_is_not() {
+        let fig = Figure {
+            id: "s".into(),
+            title: "t".into(),
+            table: Table::new(&["k", "y"]),
+            plot: Plot::lines("k", vec![], "k", "y", Scale::Linear, Scale::Linear),
+        };
+        let fig = fig.with_mark("the file's design", 2.0, 20.0).with_mark("none", f64::NAN, 1.0);
+        let Plot::Lines { marks, .. } = &fig.plot else { panic!("lines") };
+        assert_eq!(marks, &[Mark { x: 2.0, y: 20.0, label: "the file's design".into() }]);
+        assert!(fig.table.rows.is_empty());
+    }
 
     #[test]
     fn numbers_are_written_at_full_precision_and_read_back_exactly() {

@@ -27,7 +27,8 @@ pub struct Args {
     speed: Option<f64>,
     /// Output channels to add, comma separated: seat_accel, body_accel, suspension_travel and
     /// tyre_force (quarter car); seat_accel, body_accel, suspension_travel_fl/rl/rr/fr and
-    /// tyre_force_fl/rl/rr/fr (full vehicle). Units and signs are in docs/model.md.
+    /// tyre_force_fl/rl/rr/fr (full vehicle). Units and signs are in docs/model.md. With --plot
+    /// only these are drawn, one y axis per unit (at most two units).
     #[arg(long, value_delimiter = ',')]
     channels: Vec<String>,
     /// Output format.
@@ -59,6 +60,9 @@ struct FrfReport {
     input: String,
     freq_hz: Vec<f64>,
     dofs: Vec<DofResponse>,
+    /// The first response the plot draws: 0, or the first channel when --channels names some.
+    #[serde(skip)]
+    plot_from: usize,
     units: crate::output::Units,
 }
 
@@ -81,7 +85,16 @@ impl FrfReport {
             ("phase_deg", "deg, relative to the road displacement"),
         ]);
         let name = model.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into());
-        Self { log_x: false, model, name, input, freq_hz: r.freqs.clone(), dofs, units }
+        Self {
+            log_x: false,
+            model,
+            name,
+            input,
+            freq_hz: r.freqs.clone(),
+            dofs,
+            plot_from: 0,
+            units,
+        }
     }
 
     fn table(&self) -> Table {
@@ -107,30 +120,81 @@ impl Report for FrfReport {
         Rows::from(&self.table())
     }
     fn figure(&self) -> Option<Figure> {
-        // rotations (rad/m) get the right axis, translations (m/m) the left
-        let series = self
-            .dofs
+        // with --channels only they are drawn; one y axis per unit, the first on the left
+        let drawn = &self.dofs[self.plot_from..];
+        let units = plot_units(drawn.iter().map(|d| d.unit.as_str()));
+        let series = drawn
             .iter()
             .map(|d| Series {
-                right_axis: d.unit.starts_with("rad"),
+                right_axis: units.get(1) == Some(&d.unit.as_str()),
                 ..Series::line(&format!("{}_mag", d.name), &format!("{} ({})", d.name, d.unit))
             })
             .collect();
+        let plot = Plot::lines(
+            "freq_hz",
+            series,
+            "Frequency (Hz)",
+            axis_label(units.first().copied().unwrap_or("m/m")),
+            if self.log_x { Scale::Log } else { Scale::Linear },
+            Scale::Log,
+        );
         Some(Figure {
             id: "frf".into(),
             title: format!("{}: response to {} input", self.name, self.input),
             table: self.table(),
-            plot: Plot::lines(
-                "freq_hz",
-                series,
-                "Frequency (Hz)",
-                "Translation per unit road displacement (m/m)",
-                if self.log_x { Scale::Log } else { Scale::Linear },
-                Scale::Log,
-            )
-            .with_right_axis("Rotation per unit road displacement (rad/m)"),
+            plot: match units.get(1) {
+                Some(unit) => plot.with_right_axis(axis_label(unit)),
+                None => plot,
+            },
         })
     }
+}
+
+/// The distinct units of the plotted responses, in their order.
+fn plot_units<'a>(units: impl Iterator<Item = &'a str>) -> Vec<&'a str> {
+    let mut out: Vec<&str> = vec![];
+    for u in units {
+        if !out.contains(&u) {
+            out.push(u);
+        }
+    }
+    out
+}
+
+/// The y-axis label of responses in `unit` (per metre of road displacement).
+fn axis_label(unit: &str) -> String {
+    let what = match unit {
+        "m/m" => "Translation",
+        "rad/m" => "Rotation",
+        "m/s²/m" => "Acceleration",
+        "N/m" => "Force",
+        _ => "Response",
+    };
+    format!("{what} per unit road displacement ({unit})")
+}
+
+/// Refuses, before any work, a `--plot` of channels in more than two units: the plot has a left
+/// and a right y axis, and drawing N/m and m/s² per m against one would mislabel one of them.
+fn check_plot_units(v: &Vehicle, channels: &[String]) -> Result<()> {
+    let all = v.channels()?;
+    let units: Vec<String> = channels
+        .iter()
+        .filter_map(|n| all.iter().find(|c| &c.name == n).map(|c| format!("{}/m", c.unit)))
+        .collect();
+    let distinct = plot_units(units.iter().map(String::as_str));
+    if distinct.len() > 2 {
+        return Err(usage(
+            "--plot",
+            format!(
+                "the channels {} are in {} units ({}): a plot has two y axes, so plot channels \
+                 of at most two units at a time (the CSV and JSON hold them all)",
+                channels.join(","),
+                distinct.len(),
+                distinct.join(", ")
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Frequencies per block of a streamed FRF: about 20 MB of rows for the full vehicle.
@@ -145,6 +209,9 @@ pub fn run(a: Args) -> Result<()> {
     }
     if a.format == Format::Csv && a.out.plot.is_none() {
         return stream(&a, &v, &input);
+    }
+    if a.out.plot.is_some() {
+        check_plot_units(&v, &a.channels)?;
     }
     if a.grid.freqs.is_none() && a.grid.points > ride::grid::MAX_POINTS {
         return Err(usage(
@@ -172,6 +239,7 @@ fn report(a: &Args, v: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> 
     if !a.channels.is_empty() {
         let ch = ride::response::channel_frf(v, input, grid, &a.channels)
             .map_err(|e| usage("--channels", e))?;
+        report.plot_from = report.dofs.len();
         report.dofs.extend(ch.iter().map(|c| DofResponse {
             name: c.name.clone(),
             unit: format!("{}/m", c.unit),

@@ -40,9 +40,28 @@ struct ParetoReport {
     front: Vec<FrontPoint>,
     evaluations: usize,
     units: crate::output::Units,
+    /// The vehicle file's own design's two metrics (A, B), marked on the plot.
+    #[serde(skip)]
+    file_design: Option<[f64; 2]>,
+    /// The file's values of the free keys.
+    #[serde(skip)]
+    file_values: Vec<(String, f64)>,
 }
 
 impl ParetoReport {
+    /// The legend label of the file's own design: its values of the free keys.
+    fn file_label(&self) -> String {
+        let values: Vec<String> = self
+            .file_values
+            .iter()
+            .map(|(k, v)| {
+                let unit = ride::vehicle::key_unit(k).map_or(String::new(), |u| format!(" {u}"));
+                format!("{k} = {}{unit}", ride::table::format_number(*v))
+            })
+            .collect();
+        format!("this file's design ({})", values.join(", "))
+    }
+
     fn table(&self) -> Table {
         let names: Vec<String> = self.objectives.iter().map(Metric::to_string).collect();
         let mut cols: Vec<&str> = self.keys.iter().map(String::as_str).collect();
@@ -71,7 +90,7 @@ impl Report for ParetoReport {
     }
     fn figure(&self) -> Option<Figure> {
         let [a, b] = self.objectives;
-        Some(Figure {
+        let fig = Figure {
             id: "pareto".into(),
             title: format!("Trade-off front: {a} against {b} over {}", self.keys.join(", ")),
             table: self.table(),
@@ -86,6 +105,10 @@ impl Report for ParetoReport {
                 Scale::Linear,
                 Scale::Linear,
             ),
+        };
+        Some(match self.file_design {
+            Some([va, vb]) => fig.with_mark(&self.file_label(), vb, va),
+            None => fig,
         })
     }
 }
@@ -110,7 +133,17 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
     for o in [oa, ob] {
         units.insert(o.to_string(), o.unit().into());
     }
+    // the file's own design, for the plot to mark beside the front
+    let file_design = match &a.out.plot {
+        Some(_) => Some(p.evaluator.evaluate(&p.doc.build()?, &[oa, ob])?)
+            .and_then(|m| <[f64; 2]>::try_from(m).ok()),
+        None => None,
+    };
+    let file_values =
+        p.free.iter().filter_map(|f| Some((f.key.clone(), p.doc.number(&f.key)?))).collect();
     let report = ParetoReport {
+        file_design,
+        file_values,
         units,
         keys: p.free.iter().map(|f| f.key.clone()).collect(),
         objectives: [oa, ob],

@@ -1,4 +1,5 @@
-//! `ride sweep`: the peak of one DOF's response while one parameter varies.
+//! `ride sweep`: one parameter varied, and per value the peak of one DOF's response or a
+//! random-road metric.
 
 use crate::cli::{ALL_FORMATS, Format, GridArgs, ModelArgs, OutArgs, formats, usage};
 use crate::output::{Report, Rows};
@@ -50,6 +51,12 @@ struct SweepReport {
     input: String,
     points: Vec<PointOut>,
     units: crate::output::Units,
+    /// The vehicle file's own value of the parameter and its peak, marked on the plot.
+    #[serde(skip)]
+    file_design: Option<[f64; 2]>,
+    /// The unit of `peak_mag`: the output DOF's unit per metre of road displacement.
+    #[serde(skip)]
+    dof_unit: String,
 }
 
 #[derive(Debug, Serialize)]
@@ -75,19 +82,21 @@ impl Report for SweepReport {
         Rows::from(&self.table())
     }
     fn figure(&self) -> Option<Figure> {
-        Some(Figure {
+        let unit = &self.dof_unit;
+        let fig = Figure {
             id: "sweep".into(),
             title: format!("Peak {} response against {}", self.output, self.parameter),
             table: self.table(),
             plot: Plot::lines(
                 self.parameter.clone(),
                 vec![Series::line("peak_mag", "peak magnitude")],
-                self.parameter.clone(),
-                format!("Peak {} magnitude per unit road displacement", self.output),
+                key_label(&self.parameter),
+                format!("Peak {} magnitude per unit road displacement ({unit})", self.output),
                 Scale::Linear,
                 Scale::Linear,
             ),
-        })
+        };
+        Some(mark_file_design(fig, &self.parameter, self.file_design))
     }
 }
 
@@ -98,6 +107,12 @@ struct MetricSweep {
     metric: String,
     points: Vec<[f64; 2]>,
     units: crate::output::Units,
+    /// The vehicle file's own value of the parameter and its metric, marked on the plot.
+    #[serde(skip)]
+    file_design: Option<[f64; 2]>,
+    /// The metric's unit, for the y axis.
+    #[serde(skip)]
+    metric_unit: &'static str,
 }
 
 impl MetricSweep {
@@ -115,20 +130,37 @@ impl Report for MetricSweep {
         Rows::from(&self.table())
     }
     fn figure(&self) -> Option<Figure> {
-        Some(Figure {
+        let fig = Figure {
             id: "sweep".into(),
             title: format!("{} against {}", self.metric, self.parameter),
             table: self.table(),
             plot: Plot::lines(
                 self.parameter.clone(),
                 vec![Series::line(&self.metric, &self.metric)],
-                self.parameter.clone(),
-                self.metric.clone(),
+                key_label(&self.parameter),
+                format!("{} ({})", self.metric, self.metric_unit),
                 Scale::Linear,
                 Scale::Linear,
             ),
-        })
+        };
+        Some(mark_file_design(fig, &self.parameter, self.file_design))
     }
+}
+
+/// A key with its unit, for an axis: `front.damping (N·s/m)`.
+fn key_label(key: &str) -> String {
+    match ride::vehicle::key_unit(key) {
+        Some(unit) => format!("{key} ({unit})"),
+        None => key.to_string(),
+    }
+}
+
+/// `fig` with the file's own design marked, labelled with the key's value.
+fn mark_file_design(fig: Figure, key: &str, file: Option<[f64; 2]>) -> Figure {
+    let Some([x, y]) = file else { return fig };
+    let unit = ride::vehicle::key_unit(key).map_or(String::new(), |u| format!(" {u}"));
+    let label = format!("this file's design ({key} = {}{unit})", ride::table::format_number(x));
+    fig.with_mark(&label, x, y)
 }
 
 /// `ride sweep --reduce METRIC`.
@@ -153,7 +185,17 @@ fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
     let bar = crate::progress::Progress::new("sweep", range.values.len(), "values");
     let points =
         ride::sweep::sweep_metric_with_progress(doc, range, &evaluator, metric, &|| bar.tick())?;
+    let file_design = match file_value(a, doc, range) {
+        Some(one) => {
+            ride::sweep::sweep_metric_with_progress(doc, &one, &evaluator, metric, &|| {})?
+                .first()
+                .map(|(v, m)| [*v, *m])
+        }
+        None => None,
+    };
     let report = MetricSweep {
+        file_design,
+        metric_unit: metric.unit(),
         units: crate::output::units(&[
             ("points[0]", crate::output::KEY_UNIT),
             ("points[1]", metric.unit()),
@@ -163,6 +205,13 @@ fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
         points: points.into_iter().map(|(v, m)| [v, m]).collect(),
     };
     a.out.write(a.format, &report)
+}
+
+/// The file's own value of the swept key as a one-value range, when `--plot` will mark it.
+fn file_value(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> Option<ParamRange> {
+    a.out.plot.as_ref()?;
+    let value = doc.number(&range.key)?;
+    Some(ParamRange { key: range.key.clone(), values: vec![value] })
 }
 
 /// Runs `ride sweep`.
@@ -195,12 +244,26 @@ pub fn run(a: Args) -> Result<()> {
             range.key,
         );
     }
+    let file_design = match file_value(&a, &doc, &range) {
+        Some(one) => sweep_peak_with_progress(&doc, &one, &a.input, &output_dof, &grid, &|| {})?
+            .first()
+            .map(|p| [p.value, p.peak.magnitude]),
+        None => None,
+    };
+    let dof_unit = v
+        .system(ride_model::MaxwellForm::Condensed)?
+        .dofs()
+        .iter()
+        .find(|d| d.name == output_dof)
+        .map_or("m", |d| d.unit.symbol());
     let report = SweepReport {
+        file_design,
         units: crate::output::units(&[
             ("value", crate::output::KEY_UNIT),
             ("peak_mag", "the output DOF's unit (m or rad) per metre of road displacement"),
             ("peak_freq_hz", "Hz"),
         ]),
+        dof_unit: format!("{dof_unit}/m"),
         parameter: range.key.clone(),
         output: output_dof.clone(),
         input: a.input.clone(),

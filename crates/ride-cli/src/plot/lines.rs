@@ -1,7 +1,7 @@
 //! Line plots: lines or markers of y columns against an x column, with optional error bars.
 
 use super::{Axis, B, CHAR, Canvas, H, R, T, W, esc, frame};
-use ride::table::{Scale, Series, Table};
+use ride::table::{Mark, Scale, Series, Table};
 use std::fmt::Write;
 
 pub(super) const COLOURS: [&str; 8] =
@@ -44,8 +44,7 @@ fn span(t: &Table, s: &Series) -> Vec<f64> {
 pub(super) fn render(
     title: &str,
     t: &Table,
-    x: &str,
-    series: &[Series],
+    (x, series, marks): (&str, &[Series], &[Mark]),
     (x_label, y_label, y2_label): (&str, &str, Option<&str>),
     (xs, ys): (Scale, Scale),
     x_ticks: Option<&[(f64, String)]>,
@@ -54,9 +53,13 @@ pub(super) fn render(
     // a right axis only when asked for and used; otherwise every series is on the left
     let two = y2_label.is_some() && series.iter().any(|s| s.right_axis);
     let on_right = |s: &Series| two && s.right_axis;
-    let left_y = series.iter().filter(|s| !on_right(s)).flat_map(|s| span(t, s));
+    let left_y = series
+        .iter()
+        .filter(|s| !on_right(s))
+        .flat_map(|s| span(t, s))
+        .chain(marks.iter().map(|m| m.y));
     let right_y = series.iter().filter(|s| on_right(s)).flat_map(|s| span(t, s));
-    let xa = Axis::new(xv.iter().copied(), xs);
+    let xa = Axis::x(xv.iter().copied().chain(marks.iter().map(|m| m.x)), xs);
     let ya = Axis::new(left_y, ys);
     let ya2 = Axis::new(right_y, ys);
     let shift = if two { RIGHT } else { 0.0 };
@@ -65,6 +68,7 @@ pub(super) fn render(
         .iter()
         .map(|s| if on_right(s) { format!("{} (right axis)", s.label) } else { s.label.clone() })
         .collect();
+    labels.extend(marks.iter().map(|m| m.label.clone()));
     if flagged_any {
         labels.push(FLAG_KEY.into());
     }
@@ -73,7 +77,7 @@ pub(super) fn render(
     let mut s = String::new();
     frame(&mut s, c, title, &xa, &ya, x_label, y_label, x_ticks);
     if let (true, Some(label)) = (two, y2_label) {
-        right_axis(&mut s, &ya2, (pw, ph), label);
+        super::right_axis(&mut s, &ya2, (pw, ph), label, RIGHT);
     }
     let p = Px { xa: &xa, pw, ph };
     let axis_of = |se: &Series| if on_right(se) { &ya2 } else { &ya };
@@ -85,9 +89,18 @@ pub(super) fn render(
             draw_series(&mut s, &p, axis_of(se), (t, &xv), se, (k, colour, &shapes[k]));
         legend_entry(&mut s, (k, (shapes[k].0, 3.0)), se, &labels[k], colour, shift);
     }
+    for (j, m) in marks.iter().enumerate() {
+        // a black diamond, larger than any series' marker, over everything
+        let at = (p.x(m.x), p.y(&ya, m.y));
+        marker(&mut s, (2, 6.0), at, "black", "black");
+        let ly = T + 16.0 + ENTRY * (series.len() + j) as f64;
+        let lx = W - R + shift + 12.0;
+        marker(&mut s, (2, 6.0), (lx + 14.0, ly), "black", "black");
+        let _ = write!(s, r#"<text x="{}" y="{}">{}</text>"#, lx + 34.0, ly + 4.0, esc(&m.label));
+    }
     if flagged_drawn {
         // the key of the hollow markers, below the last legend entry
-        let ly = T + 16.0 + ENTRY * series.len() as f64;
+        let ly = T + 16.0 + ENTRY * (series.len() + marks.len()) as f64;
         let lx = W - R + shift + 12.0;
         marker(&mut s, (0, 3.5), (lx + 14.0, ly), "white", "black");
         let _ = write!(s, r#"<text x="{}" y="{}">{FLAG_KEY}</text>"#, lx + 34.0, ly + 4.0);
@@ -159,6 +172,10 @@ fn draw_series(
     let flagged = |i: usize| flags.get(i).is_some_and(|f| *f != 0.0);
     let mut flagged_drawn = false;
     for (i, (a, b)) in xv.iter().zip(&yv).enumerate() {
+        if !(a.is_finite() && b.is_finite()) {
+            // no value here (a marked design's row, a gap): nothing to draw
+            continue;
+        }
         let at = (p.x(*a), p.y(axis, *b));
         if se.markers {
             let fill = if flagged(i) { "white" } else { colour };
@@ -243,28 +260,6 @@ fn marker(s: &mut String, (j, r): (usize, f64), (x, y): (f64, f64), fill: &str, 
             y + 0.8 * r
         ),
     };
-}
-
-/// The right y axis: its ticks, tick labels and rotated label, beside the plot.
-fn right_axis(s: &mut String, ya: &Axis, (pw, ph): (f64, f64), label: &str) {
-    let x = super::L + pw;
-    for t in ya.ticks() {
-        let y = T + ph - ya.frac(t) * ph;
-        let _ = write!(
-            s,
-            r#"<line x1="{x}" y1="{y:.1}" x2="{}" y2="{y:.1}" stroke="black"/><text x="{}" y="{:.1}" text-anchor="start">{}</text>"#,
-            x + 4.0,
-            x + 6.0,
-            y + 4.0,
-            super::tick_label(ya, t)
-        );
-    }
-    let (lx, mid) = (x + RIGHT - 8.0, T + ph / 2.0);
-    let _ = write!(
-        s,
-        r#"<text x="{lx}" y="{mid}" text-anchor="middle" transform="rotate(90 {lx} {mid})">{}</text>"#,
-        esc(label)
-    );
 }
 
 /// The legend entry of series `k`: its line or marker and its whole label.

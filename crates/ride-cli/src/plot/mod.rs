@@ -5,8 +5,11 @@
 //! The canvas grows to fit its legend: every series is listed, with its whole name, inside the
 //! canvas, however many there are.
 
+mod axis;
 mod heatmap;
 mod lines;
+
+use axis::Axis;
 
 use ride::table::{Figure, Plot, Scale};
 use std::fmt::Write;
@@ -34,80 +37,6 @@ impl Canvas {
     /// The plotting area's width and height.
     fn plot_size(&self) -> (f64, f64) {
         (W - L - R, self.h - T - B)
-    }
-}
-
-/// One axis: its range and scale.
-struct Axis {
-    lo: f64,
-    hi: f64,
-    scale: Scale,
-}
-
-impl Axis {
-    fn new(values: impl Iterator<Item = f64>, scale: Scale) -> Self {
-        let v: Vec<f64> =
-            values.filter(|v| v.is_finite() && (scale == Scale::Linear || *v > 0.0)).collect();
-        let (mut lo, mut hi) =
-            v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(*x), b.max(*x)));
-        if !lo.is_finite() {
-            (lo, hi) = if scale == Scale::Log { (1.0, 10.0) } else { (0.0, 1.0) };
-        }
-        match scale {
-            Scale::Log => {
-                lo = 10f64.powf(lo.log10().floor());
-                hi = 10f64.powf(hi.log10().ceil());
-                if hi <= lo {
-                    hi = lo * 10.0;
-                }
-                // keep at most 8 decades so that small values do not squash the plot
-                if hi / lo > 1e8 {
-                    lo = hi / 1e8;
-                }
-            }
-            Scale::Linear => {
-                if hi <= lo {
-                    // one value (a single calibration target, a constant): centre it
-                    let half = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
-                    (lo, hi) = (lo - half, hi + half);
-                }
-                let pad = 0.04 * (hi - lo);
-                lo -= pad;
-                hi += pad;
-            }
-        }
-        Self { lo, hi, scale }
-    }
-
-    fn frac(&self, v: f64) -> f64 {
-        match self.scale {
-            Scale::Linear => (v - self.lo) / (self.hi - self.lo),
-            Scale::Log => {
-                (v.max(self.lo * 1e-3).log10() - self.lo.log10())
-                    / (self.hi.log10() - self.lo.log10())
-            }
-        }
-    }
-
-    fn ticks(&self) -> Vec<f64> {
-        match self.scale {
-            Scale::Log => {
-                let (a, b) = (self.lo.log10().round() as i32, self.hi.log10().round() as i32);
-                (a..=b).map(|e| 10f64.powi(e)).collect()
-            }
-            Scale::Linear => {
-                let span = self.hi - self.lo;
-                let mag = 10f64.powf((span / 6.0).log10().floor());
-                let step = [1.0, 2.0, 2.5, 5.0, 10.0]
-                    .iter()
-                    .map(|m| m * mag)
-                    .find(|s| span / s <= 8.0)
-                    .unwrap_or(mag * 10.0);
-                let start = (self.lo / step).ceil() as i64;
-                let end = (self.hi / step).floor() as i64;
-                (start..=end).map(|i| i as f64 * step).collect()
-            }
-        }
     }
 }
 
@@ -238,15 +167,36 @@ fn grid_and_ticks(
     }
 }
 
+/// The right y axis: its ticks, tick labels and rotated label, in `room` px beside the plot.
+fn right_axis(s: &mut String, ya: &Axis, (pw, ph): (f64, f64), label: &str, room: f64) {
+    let x = L + pw;
+    for t in ya.ticks() {
+        let y = T + ph - ya.frac(t) * ph;
+        let _ = write!(
+            s,
+            r#"<line x1="{x}" y1="{y:.1}" x2="{}" y2="{y:.1}" stroke="black"/><text x="{}" y="{:.1}" text-anchor="start">{}</text>"#,
+            x + 4.0,
+            x + 6.0,
+            y + 4.0,
+            tick_label(ya, t)
+        );
+    }
+    let (lx, mid) = (x + room - 8.0, T + ph / 2.0);
+    let _ = write!(
+        s,
+        r#"<text x="{lx}" y="{mid}" text-anchor="middle" transform="rotate(90 {lx} {mid})">{}</text>"#,
+        esc(label)
+    );
+}
+
 /// Renders a figure as SVG text.
 pub fn render(fig: &Figure) -> String {
     match &fig.plot {
-        Plot::Lines { x, series, x_label, y_label, x_scale, y_scale, y2_label, x_ticks } => {
+        Plot::Lines { x, series, x_label, y_label, x_scale, y_scale, y2_label, x_ticks, marks } => {
             lines::render(
                 &fig.title,
                 &fig.table,
-                x,
-                series,
+                (x, series, marks),
                 (x_label, y_label, y2_label.as_deref()),
                 (*x_scale, *y_scale),
                 x_ticks.as_deref(),

@@ -115,6 +115,47 @@ fn a_single_point_sits_in_the_middle_of_the_plot() {
 }
 
 #[test]
+fn a_log_x_axis_follows_the_data_with_1_2_5_ticks() {
+    // the issue 27 trial: data over 0.5–30 Hz was drawn in a 0.1–100 Hz frame
+    let a = Axis::x([0.5, 3.0, 30.0].into_iter(), Scale::Log);
+    assert_eq!((a.lo, a.hi), (0.5, 30.0));
+    assert!(a.frac(0.5).abs() < 1e-12 && (a.frac(30.0) - 1.0).abs() < 1e-12);
+    assert_eq!(a.ticks(), [0.5, 1.0, 2.0, 5.0, 10.0, 20.0]);
+    // over more than three decades only the decades are ticked
+    let wide = Axis::x([0.01, 1000.0].into_iter(), Scale::Log);
+    assert_eq!(wide.ticks().len(), 6);
+    // a linear x axis keeps its padding, and negative values
+    let lin = Axis::x([-1.0, 1.0].into_iter(), Scale::Linear);
+    assert!(lin.lo < -1.0 && lin.hi > 1.0);
+}
+
+#[test]
+fn a_marked_design_is_a_black_diamond_with_its_legend_entry() {
+    let mut t = Table::new(&["k", "y"]);
+    for (k, y) in [(1.0, 1.0), (2.0, 4.0), (3.0, 9.0)] {
+        t.push(vec![k, y]);
+    }
+    let fig = Figure {
+        id: "s".into(),
+        title: "sweep".into(),
+        table: t,
+        plot: Plot::lines(
+            "k",
+            vec![Series::line("y", "y")],
+            "k (m)",
+            "y (m)",
+            Scale::Linear,
+            Scale::Linear,
+        ),
+    }
+    .with_mark("this file's design (k = 2.5 m)", 2.5, 6.25);
+    let svg = render(&fig);
+    assert_text_inside(&svg);
+    assert_eq!(svg.matches(r#"fill="black" stroke="black""#).count(), 2, "the mark and its key");
+    assert!(svg.contains(">this file's design (k = 2.5 m)<"));
+}
+
+#[test]
 fn no_two_of_the_first_32_series_look_alike() {
     // regression: colour k % 8 and dash k % 4 made series k and k + 8 identical
     use super::lines::{COLOURS, dash};

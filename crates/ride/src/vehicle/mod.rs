@@ -8,8 +8,10 @@ use ride_model::{
 use ride_road::{Pattern, Side, Wheel};
 use std::path::{Path, PathBuf};
 
+mod key_units;
 mod overrides;
 
+pub use key_units::key_unit;
 pub use overrides::Override;
 pub(crate) use overrides::as_number;
 
