@@ -621,7 +621,13 @@ fn decompose_and_random_road() {
         "--format",
         "csv",
     ]);
-    assert!(csv.starts_with("freq_hz,road_psd,seat_accel_psd,body_accel_psd,"), "{}", &csv[..80]);
+    assert!(
+        csv.starts_with(
+            "freq_hz,road_psd_m2_per_hz,seat_accel_psd_m2s-4_per_hz,body_accel_psd_m2s-4_per_hz,"
+        ),
+        "{}",
+        &csv[..120]
+    );
     fails(&["decompose", "--track", "0", "--wheelbase", "2.6", "0", "0", "0", "0"], &["track = 0"]);
     fails(
         &["random-road", FV, "--class", "Q", "--speed", "20"],

@@ -60,13 +60,18 @@ struct RoadReport {
     linearisation: Option<Linearisation>,
     #[serde(skip)]
     psd: RandomRoad,
+    /// The vehicle's name, for the plot's title.
+    #[serde(skip)]
+    name: String,
 }
 
 impl RoadReport {
     /// The PSD of the road and of every channel, per frequency.
     fn table(&self) -> Table {
-        let mut cols = vec!["freq_hz".to_string(), "road_psd".to_string()];
-        cols.extend(self.psd.channels.iter().map(|c| format!("{}_psd", c.name)));
+        let mut cols = vec!["freq_hz".to_string(), format!("road_psd_{}", psd_unit("m"))];
+        cols.extend(
+            self.psd.channels.iter().map(|c| format!("{}_psd_{}", c.name, psd_unit(c.unit))),
+        );
         let mut t = Table::new(&cols.iter().map(String::as_str).collect::<Vec<_>>());
         for k in 0..self.psd.freq_hz.len() {
             let mut row = vec![self.psd.freq_hz[k], self.psd.road_psd[k]];
@@ -77,6 +82,18 @@ impl RoadReport {
     }
 }
 
+/// A PSD column's unit, as the suffix of its name (the CSV has no other place for it): the
+/// channel's unit squared per hertz, in ASCII, `m/s²` → `m2s-4_per_hz`.
+fn psd_unit(unit: &str) -> String {
+    let squared = match unit {
+        "m/s²" => "m2s-4".to_string(),
+        "rad/s²" => "rad2s-4".to_string(),
+        "N" => "n2".to_string(),
+        other => format!("{}2", other.replace(['/', '·', '²'], "")),
+    };
+    format!("{squared}_per_hz")
+}
+
 impl Report for RoadReport {
     fn rows(&self) -> Rows {
         Rows::from(&self.table())
@@ -84,11 +101,14 @@ impl Report for RoadReport {
     fn figure(&self) -> Option<Figure> {
         Some(Figure {
             id: "random-road".into(),
-            title: format!("Seat acceleration PSD at {} m/s", self.speed_mps),
+            title: format!("{}: seat acceleration PSD at {} m/s", self.name, self.speed_mps),
             table: self.table(),
             plot: Plot::lines(
                 "freq_hz",
-                vec![Series::line("seat_accel_psd", "seat vertical acceleration")],
+                vec![Series::line(
+                    &format!("seat_accel_psd_{}", psd_unit("m/s²")),
+                    "seat vertical acceleration",
+                )],
                 "Frequency (Hz)",
                 "PSD ((m/s²)²/Hz)",
                 Scale::Log,
@@ -164,6 +184,7 @@ pub fn run(a: Args) -> Result<()> {
         dci_third_octave_heave: dci,
         linearisation,
         psd: r,
+        name: a.model.doc()?.display_name(),
     };
     a.out.write(a.format, &report)
 }
