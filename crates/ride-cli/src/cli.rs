@@ -51,6 +51,8 @@ pub enum Command {
     Optimize(cmd::optimize::Args),
     /// The trade-off front between two metrics over free keys (comfort against road holding).
     Pareto(cmd::pareto::ParetoArgs),
+    /// Overlay columns of earlier runs' CSV results in one SVG (runs, speeds, variants).
+    Plot(cmd::plot::Args),
     /// Road profiles (CSV distance_m,left_m,right_m): ISO 8608 random roads, bumps, potholes, steps, ramps, sines.
     Profile(cmd::profile::Args),
     /// Drive a vehicle over a road profile in the time domain (nonlinear laws, lift-off), with ISO 2631-1 and -5 evaluation.

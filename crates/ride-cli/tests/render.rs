@@ -239,6 +239,8 @@ fn every_command_plot_renders_inside_its_canvas() {
             ],
         ),
         ("simulate", &["simulate", FV, "--profile", profile, "--speed", "10"]),
+        ("road15", &["random-road", FV, "--speed", "15", "--format", "csv"]),
+        ("road35", &["random-road", FV, "--speed", "35", "--format", "csv"]),
     ];
     let mut bad = Vec::new();
     for (name, args) in cases {
@@ -257,6 +259,21 @@ fn every_command_plot_renders_inside_its_canvas() {
         assert!(o.status.success(), "ride {full:?}: {}", String::from_utf8_lossy(&o.stderr));
         bad.extend(check(name, &std::fs::read_to_string(&svg).unwrap(), &db));
     }
+    // `ride plot` overlays two of the results above, read back from their CSV
+    let (a, b) = (tmp.path().join("road15.out"), tmp.path().join("road35.out"));
+    let svg = tmp.path().join("overlay.svg");
+    let o = Command::new(env!("CARGO_BIN_EXE_ride"))
+        .current_dir(root())
+        .args(["plot", a.to_str().unwrap(), b.to_str().unwrap()])
+        .args(["--x", "freq_hz", "--y", "seat_accel_psd_m2s-4_per_hz", "--labels", "15 m/s,35 m/s"])
+        .args(["--log-x", "--log-y", "--out", svg.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "ride plot: {}", String::from_utf8_lossy(&o.stderr));
+    let overlay = std::fs::read_to_string(&svg).unwrap();
+    assert!(overlay.contains(">15 m/s<") && overlay.contains(">35 m/s<"));
+    assert!(overlay.contains(">seat_accel_psd_m2s-4_per_hz ((m/s²)²/Hz)<"));
+    bad.extend(check("plot_overlay", &overlay, &db));
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
 

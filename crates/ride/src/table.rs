@@ -1,9 +1,13 @@
 //! Tables of numbers and the plot that goes with each: what `ride` hands to writers and
-//! renderers. Rendering and file output live in `ride-cli`.
+//! renderers, and [`Table::read_csv`] to read back the columns of an earlier run's CSV.
+//! Rendering and file output live in `ride-cli`.
 
+use crate::{Error, Result};
 use serde::Serialize;
+use std::path::Path;
 
-/// A rectangular table of finite numbers with named columns.
+/// A rectangular table of numbers with named columns: finite in a result, with NaN for a gap
+/// only in a table read back ([`Table::read_csv`]) or overlaid (`ride plot`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table {
     /// An optional first column of text labels: its name and one label per row.
@@ -43,6 +47,53 @@ impl Table {
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let i = self.col(name)?;
         Some(self.rows.iter().map(|r| r[i]).collect())
+    }
+
+    /// The columns `names` of the CSV file at `path` (a header line, then rows), such as an
+    /// earlier run's result, in that order. An empty cell reads as NaN (a gap).
+    ///
+    /// # Errors
+    /// [`Error::File`] naming the file for a file that cannot be read or is not CSV, a column it
+    /// lacks (with the columns it has), a cell that is not a number (with its line and column),
+    /// no rows, or more than [`crate::grid::MAX_POINTS`] rows.
+    pub fn read_csv(path: &Path, names: &[&str]) -> Result<Self> {
+        let text = crate::read_text(path)?;
+        let bad = |message: String| Error::File { path: path.into(), message };
+        let mut reader =
+            csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
+        let header = reader.headers().map_err(|e| bad(format!("not CSV: {e}")))?.clone();
+        let at: Vec<usize> = names
+            .iter()
+            .map(|n| {
+                header.iter().position(|h| h == *n).ok_or_else(|| {
+                    let has: Vec<&str> = header.iter().collect();
+                    bad(format!("no column `{n}`: it has {}", has.join(", ")))
+                })
+            })
+            .collect::<Result<_>>()?;
+        let mut table = Table::new(names);
+        for record in reader.records() {
+            let record = record.map_err(|e| bad(format!("not CSV: {e}")))?;
+            let line = record.position().map_or(0, csv::Position::line);
+            if table.rows.len() == crate::grid::MAX_POINTS {
+                return Err(bad(format!("more than {} rows", crate::grid::MAX_POINTS)));
+            }
+            let row = at
+                .iter()
+                .zip(names)
+                .map(|(i, n)| match record.get(*i).unwrap_or("") {
+                    "" => Ok(f64::NAN),
+                    cell => cell.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
+                        bad(format!("line {line}, column `{n}`: `{cell}` is not a finite number"))
+                    }),
+                })
+                .collect::<Result<Vec<f64>>>()?;
+            table.rows.push(row);
+        }
+        if table.rows.is_empty() {
+            return Err(bad("no rows below the header".into()));
+        }
+        Ok(table)
     }
 
     /// The first non-finite entry, as (row, column name), if any.
@@ -248,6 +299,25 @@ mod tests {
         let Plot::Lines { marks, .. } = &fig.plot else { panic!("lines") };
         assert_eq!(marks, &[Mark { x: 2.0, y: 20.0, label: "the file's design".into() }]);
         assert!(fig.table.rows.is_empty());
+    }
+
+    #[test]
+    fn a_csv_is_read_back_by_column_and_bad_cells_are_named() {
+        let dir = std::env::temp_dir().join(format!("ride-table-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("a.csv");
+        std::fs::write(&p, "x,name,y\n1,a,0.5\n2,b,\n3,c,1e-3\n").unwrap();
+        let t = Table::read_csv(&p, &["y", "x"]).unwrap();
+        assert_eq!(t.columns, ["y", "x"]);
+        assert_eq!(t.rows[0], [0.5, 1.0]);
+        assert!(t.rows[1][0].is_nan() && t.rows[1][1].to_bits() == 2f64.to_bits());
+        let e = Table::read_csv(&p, &["z"]).unwrap_err().to_string();
+        assert!(e.contains("no column `z`: it has x, name, y") && e.contains("a.csv"), "{e}");
+        let e = Table::read_csv(&p, &["name"]).unwrap_err().to_string();
+        assert!(e.contains("line 2, column `name`: `a` is not a finite number"), "{e}");
+        std::fs::write(&p, "x,y\n").unwrap();
+        assert!(Table::read_csv(&p, &["x"]).unwrap_err().to_string().contains("no rows"));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

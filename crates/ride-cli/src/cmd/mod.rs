@@ -13,6 +13,7 @@ pub mod make_fixtures;
 pub mod modes;
 pub mod optimize;
 pub mod pareto;
+pub mod plot;
 pub mod predict;
 pub mod profile;
 pub mod random_road;
@@ -52,6 +53,7 @@ fn name(c: &Command) -> &'static str {
         Command::Study(_) => "study",
         Command::Optimize(_) => "optimize",
         Command::Pareto(_) => "pareto",
+        Command::Plot(_) => "plot",
         Command::Profile(_) => "profile",
         Command::Simulate(_) => "simulate",
         Command::Static(_) => "static",
@@ -75,6 +77,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Study(a) => study::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Pareto(a) => pareto::run_pareto(a),
+        Command::Plot(a) => plot::run(a),
         Command::Profile(a) => profile::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Static(a) => statics::run(a),
