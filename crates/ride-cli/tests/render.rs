@@ -239,6 +239,10 @@ fn every_command_plot_renders_inside_its_canvas() {
             ],
         ),
         ("simulate", &["simulate", FV, "--profile", profile, "--speed", "10"]),
+        (
+            "simulate_window",
+            &["simulate", MX, "--profile", profile, "--speed", "10", "--window", "0.9:2.2"],
+        ),
         ("road15", &["random-road", FV, "--speed", "15", "--format", "csv"]),
         ("road35", &["random-road", FV, "--speed", "35", "--format", "csv"]),
     ];

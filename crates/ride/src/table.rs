@@ -171,6 +171,17 @@ pub struct Mark {
     pub label: String,
 }
 
+/// One panel of [`Plot::Panels`]: its lines and y axis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Panel {
+    /// The lines.
+    pub series: Vec<Series>,
+    /// y-axis label with unit.
+    pub y_label: String,
+    /// y scale.
+    pub y_scale: Scale,
+}
+
 /// How to draw a table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub enum Plot {
@@ -194,6 +205,16 @@ pub enum Plot {
         x_ticks: Option<Vec<(f64, String)>>,
         /// Points marked on the plot (against the left y axis), each in the legend.
         marks: Vec<Mark>,
+    },
+    /// Line plots stacked over one shared x column, each with its own y axis: quantities of
+    /// different units over the same time (acceleration, travel, tyre force).
+    Panels {
+        /// Column holding x.
+        x: String,
+        /// x-axis label with unit.
+        x_label: String,
+        /// The panels, top first.
+        panels: Vec<Panel>,
     },
     /// A heat map of z over a regular (x, y) grid given in long form.
     Heatmap {

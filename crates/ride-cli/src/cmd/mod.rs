@@ -20,6 +20,7 @@ pub mod random_road;
 pub mod road_args;
 pub mod roughness;
 pub mod simulate;
+mod simulate_plot;
 pub mod statics;
 pub mod study;
 mod study_plot;

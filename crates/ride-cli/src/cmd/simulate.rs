@@ -3,12 +3,12 @@
 //! is written sample by sample and the summary is accumulated, in constant memory (the Stevens
 //! bands of `--stevens` keep the seat acceleration alone, and the plot a decimated copy).
 
+use super::simulate_plot::Decimated;
 use crate::cli::{Format, ModelArgs, OutArgs, formats};
 use crate::outputs::{Outputs, StagedWriter};
 use anyhow::Result;
 use ride::simulate::{SimSettings, SimSummary, Summary, prepare, stream};
-use ride::table::{Figure, Plot, Scale, Series, Table, format_number};
-use ride_model::Quantity;
+use ride::table::{Figure, format_number};
 use std::path::PathBuf;
 
 /// The flags of `ride simulate`.
@@ -47,6 +47,9 @@ pub struct Args {
     /// Output format: csv (the time histories) or json (the summary).
     #[arg(long, value_parser = formats(&[Format::Csv, Format::Json]), default_value = "json")]
     format: Format,
+    /// The plot's time range, T0:T1 in s (the CSV and the summary cover the whole run).
+    #[arg(long, value_name = "T0:T1", requires = "plot")]
+    window: Option<String>,
     #[command(flatten)]
     out: OutArgs,
 }
@@ -74,7 +77,9 @@ fn progress(steps: usize) -> (indicatif::ProgressBar, std::time::Instant, bool) 
 /// Runs `ride simulate`: prepare the run, stream its samples, summarise, commit the outputs.
 pub fn run(a: Args) -> Result<()> {
     a.out.check_plot_name()?;
-    let v = a.model.doc()?.build()?;
+    let window = a.window.as_deref().map(super::simulate_plot::parse_window).transpose()?;
+    let doc = a.model.doc()?;
+    let v = doc.build()?;
     let profile = super::profile::read_road(&a.profile, &a.crg, v.track_offsets(), false)?;
     let speed_profile = a
         .speed_profile
@@ -93,8 +98,15 @@ pub fn run(a: Args) -> Result<()> {
         ride::random_road::check_rates_seat(m)?;
     }
     let run = prepare(&v, &profile, &s)?;
+    let duration = run.steps() as f64 * run.dt();
+    if let Some((t0, _)) = window.filter(|w| w.0 >= duration) {
+        return Err(crate::cli::usage(
+            "--window",
+            format!("starts at {t0} s, after the run's end at {duration} s"),
+        ));
+    }
     let mut sum = Summary::new(run.channels(), run.dt(), stevens.is_some())?;
-    let mut plot = Decimated::new(&run);
+    let mut plot = Decimated::new(&run, window);
     let mut sink = open_sink(&a)?;
     let mut header = vec!["time_s".to_string()];
     header.extend(run.dof_names());
@@ -102,34 +114,7 @@ pub fn run(a: Args) -> Result<()> {
     sink.write(&header)?;
     stream_samples(&run, &mut sum, &mut plot, &mut sink)?;
     let report = sum.finish(stevens.as_ref())?;
-    commit(&a, plot.table, sink, &report)
-}
-
-/// A decimated copy of the seat and body accelerations for `--plot`: at most about 10 000 rows.
-struct Decimated {
-    table: Table,
-    every: usize,
-    seat: Option<usize>,
-    body: Option<usize>,
-}
-
-impl Decimated {
-    fn new(run: &ride::simulate::Run<'_>) -> Self {
-        let at = |q| run.channels().iter().position(|c| c.quantity == q);
-        Self {
-            table: Table::new(&["time_s", "seat_accel", "body_accel"]),
-            every: run.steps().div_ceil(10_000).max(1),
-            seat: at(Quantity::SeatAccel),
-            body: at(Quantity::BodyAccel),
-        }
-    }
-
-    fn push(&mut self, k: usize, t: f64, c: &[f64]) {
-        if k.is_multiple_of(self.every) {
-            let v = |i: Option<usize>| i.map_or(0.0, |i| c[i]);
-            self.table.push(vec![t, v(self.seat), v(self.body)]);
-        }
-    }
+    commit(&a, plot.figure(&doc.display_name()), sink, &report)
 }
 
 impl Sink {
@@ -198,23 +183,10 @@ fn stream_samples(
 }
 
 /// Commits the plot and the CSV (or the JSON summary) together.
-fn commit(a: &Args, plot: Table, sink: Sink, report: &SimSummary) -> Result<()> {
+fn commit(a: &Args, plot: Figure, sink: Sink, report: &SimSummary) -> Result<()> {
     let mut o = Outputs::new();
     if let Some(p) = &a.out.plot {
-        let f = Figure {
-            id: "simulate".into(),
-            title: "Seat and body vertical acceleration".into(),
-            table: plot,
-            plot: Plot::lines(
-                "time_s",
-                vec![Series::line("seat_accel", "seat"), Series::line("body_accel", "body")],
-                "Time (s)",
-                "Acceleration (m/s²)",
-                Scale::Linear,
-                Scale::Linear,
-            ),
-        };
-        o.add(p, crate::plot::render(&f).as_bytes())?;
+        o.add(p, crate::plot::render(&plot).as_bytes())?;
     }
     match sink {
         Sink::File(w) => {

@@ -8,6 +8,7 @@
 mod axis;
 mod heatmap;
 mod lines;
+mod panels;
 
 use axis::Axis;
 
@@ -201,6 +202,9 @@ pub fn render(fig: &Figure) -> String {
                 (*x_scale, *y_scale),
                 x_ticks.as_deref(),
             )
+        }
+        Plot::Panels { x, x_label, panels } => {
+            panels::render(&fig.title, &fig.table, x, x_label, panels)
         }
         Plot::Heatmap { x, y, z, x_label, y_label, z_label, z_scale } => heatmap::render(
             &fig.title,
