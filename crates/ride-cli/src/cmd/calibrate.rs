@@ -51,6 +51,9 @@ struct CalibrationOut {
     iterations: usize,
     #[serde(skip)]
     targets: Vec<(String, f64, f64, &'static str)>,
+    /// The vehicle's name, for the plot's title.
+    #[serde(skip)]
+    name: String,
 }
 
 impl Report for CalibrationOut {
@@ -80,7 +83,7 @@ impl Report for CalibrationOut {
         }
         Some(Figure {
             id: "calibrate".into(),
-            title: "Calibration: achieved against target natural frequencies".into(),
+            title: format!("{}: achieved against target natural frequencies", self.name),
             table: t,
             plot: Plot::lines(
                 "target_hz",
@@ -117,6 +120,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let r = calibrate_doc(&doc, &a.free, &targets, a.tolerance)?;
     let report = CalibrationOut {
+        name: doc.display_name(),
         values: a.free.iter().cloned().zip(r.values.iter().copied()).collect(),
         achieved_hz: achieved(&targets, &r.achieved, "Hz"),
         achieved_ratio: achieved(&targets, &r.achieved, "1"),

@@ -46,6 +46,9 @@ struct ParetoReport {
     /// The file's values of the free keys.
     #[serde(skip)]
     file_values: Vec<(String, f64)>,
+    /// The vehicle's name, for the plot's title.
+    #[serde(skip)]
+    name: String,
 }
 
 impl ParetoReport {
@@ -92,7 +95,11 @@ impl Report for ParetoReport {
         let [a, b] = self.objectives;
         let fig = Figure {
             id: "pareto".into(),
-            title: format!("Trade-off front: {a} against {b} over {}", self.keys.join(", ")),
+            title: format!(
+                "{}: trade-off front, {a} against {b} over {}",
+                self.name,
+                self.keys.join(", ")
+            ),
             table: self.table(),
             plot: Plot::lines(
                 b.to_string(),
@@ -142,6 +149,7 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
     let file_values =
         p.free.iter().filter_map(|f| Some((f.key.clone(), p.doc.number(&f.key)?))).collect();
     let report = ParetoReport {
+        name: p.doc.display_name(),
         file_design,
         file_values,
         units,

@@ -89,6 +89,9 @@ struct PredictReport {
     weighting: String,
     units: std::collections::BTreeMap<&'static str, String>,
     curves: Vec<CurveOut>,
+    /// The vehicle's name, for the plot's title.
+    #[serde(skip)]
+    name: String,
 }
 
 impl PredictReport {
@@ -176,7 +179,10 @@ impl Report for PredictReport {
             .collect();
         Some(Figure {
             id: "predict".into(),
-            title: format!("Predicted DCI, {} m/s at every wheel", self.velocity_mps),
+            title: format!(
+                "{}: predicted DCI, {} m/s at every wheel",
+                self.name, self.velocity_mps
+            ),
             table: t,
             plot: Plot::lines(
                 "freq_hz",
@@ -226,6 +232,7 @@ pub fn run(a: Args) -> Result<()> {
         if hint { e.context("--extrapolate predicts there, flagged") } else { e }
     })?;
     let report = PredictReport {
+        name: a.model.doc()?.display_name(),
         model: a.model.model.clone(),
         stevens: a.stevens.clone(),
         velocity_mps: a.velocity,

@@ -57,6 +57,9 @@ struct SweepReport {
     /// The unit of `peak_mag`: the output DOF's unit per metre of road displacement.
     #[serde(skip)]
     dof_unit: String,
+    /// The vehicle's name, for the plot's title.
+    #[serde(skip)]
+    name: String,
 }
 
 #[derive(Debug, Serialize)]
@@ -85,7 +88,10 @@ impl Report for SweepReport {
         let unit = &self.dof_unit;
         let fig = Figure {
             id: "sweep".into(),
-            title: format!("Peak {} response against {}", self.output, self.parameter),
+            title: format!(
+                "{}: peak {} response against {}",
+                self.name, self.output, self.parameter
+            ),
             table: self.table(),
             plot: Plot::lines(
                 self.parameter.clone(),
@@ -113,6 +119,9 @@ struct MetricSweep {
     /// The metric's unit, for the y axis.
     #[serde(skip)]
     metric_unit: &'static str,
+    /// The vehicle's name, for the plot's title.
+    #[serde(skip)]
+    name: String,
 }
 
 impl MetricSweep {
@@ -132,7 +141,7 @@ impl Report for MetricSweep {
     fn figure(&self) -> Option<Figure> {
         let fig = Figure {
             id: "sweep".into(),
-            title: format!("{} against {}", self.metric, self.parameter),
+            title: format!("{}: {} against {}", self.name, self.metric, self.parameter),
             table: self.table(),
             plot: Plot::lines(
                 self.parameter.clone(),
@@ -194,6 +203,7 @@ fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
         None => None,
     };
     let report = MetricSweep {
+        name: doc.display_name(),
         file_design,
         metric_unit: metric.unit(),
         units: crate::output::units(&[
@@ -257,6 +267,7 @@ pub fn run(a: Args) -> Result<()> {
         .find(|d| d.name == output_dof)
         .map_or("m", |d| d.unit.symbol());
     let report = SweepReport {
+        name: doc.display_name(),
         file_design,
         units: crate::output::units(&[
             ("value", crate::output::KEY_UNIT),
