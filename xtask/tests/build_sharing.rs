@@ -44,7 +44,7 @@ fn differences(package: &str) -> Vec<String> {
             (all != own).then(|| {
                 let extra: Vec<_> = all.difference(own).collect();
                 let fewer: Vec<_> = own.difference(all).collect();
-                format!("{package}: the workspace adds {extra:?}, the example adds {fewer:?}")
+                format!("{package}: the workspace adds {extra:?}, the own build {fewer:?}")
             })
         })
         .collect()

@@ -61,6 +61,8 @@ pub enum Command {
     Static(cmd::statics::Args),
     /// A road profile's roughness per track: IRI (ASTM E1926) and ISO 8608 PSD, fit and class.
     Roughness(cmd::roughness::Args),
+    /// Serve the explorer's JSON API on loopback: frf, modes, random-road, predict and simulate of edited vehicles.
+    Serve(cmd::serve::Args),
 }
 
 /// A flag whose value cannot be used: printed like any error, but exit code 2.

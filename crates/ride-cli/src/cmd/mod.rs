@@ -19,6 +19,8 @@ pub mod profile;
 pub mod random_road;
 pub mod road_args;
 pub mod roughness;
+pub mod serve;
+mod serve_api;
 pub mod simulate;
 mod simulate_plot;
 pub mod statics;
@@ -59,6 +61,7 @@ fn name(c: &Command) -> &'static str {
         Command::Simulate(_) => "simulate",
         Command::Static(_) => "static",
         Command::Roughness(_) => "roughness",
+        Command::Serve(_) => "serve",
     }
 }
 
@@ -83,5 +86,6 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Simulate(a) => simulate::run(a),
         Command::Static(a) => statics::run(a),
         Command::Roughness(a) => roughness::run(a),
+        Command::Serve(a) => serve::run(a),
     }
 }
