@@ -94,7 +94,10 @@ fn grid_figure(title: &str, results: &[VariantResult]) -> Option<Figure> {
         plot: Plot::lines(
             x_key.as_str(),
             series,
-            format!("{x_key} (SI, as in the vehicle file)"),
+            format!(
+                "{x_key} ({})",
+                ride::vehicle::key_unit(x_key).unwrap_or("SI, as in the vehicle file")
+            ),
             "DCI (raw)",
             Scale::Linear,
             Scale::Linear,
