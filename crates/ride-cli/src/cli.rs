@@ -61,7 +61,7 @@ pub enum Command {
     Static(cmd::statics::Args),
     /// A road profile's roughness per track: IRI (ASTM E1926) and ISO 8608 PSD, fit and class.
     Roughness(cmd::roughness::Args),
-    /// Serve the explorer's JSON API on loopback: frf, modes, random-road, predict and simulate of edited vehicles.
+    /// Serve the interactive explorer on loopback: a page of sliders and live plots, and its JSON API (frf, modes, random-road, predict, simulate).
     Serve(cmd::serve::Args),
 }
 

@@ -147,9 +147,12 @@ fn errors_are_the_clis_messages_with_a_4xx_status() {
 fn it_reads_only_its_own_files_and_refuses_what_it_must() {
     let s = serve();
     // traversal, in the path and in the vehicle's name
-    for path in
-        ["/../Cargo.toml", "/api/../Cargo.toml", "/fixtures/vehicles/full-vehicle.toml", "/"]
-    {
+    for path in [
+        "/../Cargo.toml",
+        "/api/../Cargo.toml",
+        "/fixtures/vehicles/full-vehicle.toml",
+        "/index.html",
+    ] {
         let (status, _, _) = request(s.port, "GET", path, b"");
         assert_eq!(status, 404, "{path}");
     }
@@ -198,4 +201,61 @@ fn two_hundred_concurrent_requests_are_all_answered_correctly() {
         assert_eq!(status, 200);
         assert_eq!(body, want);
     }
+}
+
+#[test]
+fn the_page_is_served_and_an_edited_file_keeps_its_comments() {
+    let s = serve();
+    let (status, head, page) = request(s.port, "GET", "/", b"");
+    assert_eq!(status, 200);
+    assert!(head.contains("text/html") && page.contains("ride explorer"), "{head}");
+    // the page loads nothing from elsewhere: no script or style from another address
+    assert!(!page.contains("src=\"http") && !page.contains("href=\"http"));
+    let (status, body) = post(
+        s.port,
+        "/api/toml",
+        r#"{"vehicle": "full-vehicle.toml", "set": {"front.damping": 3000}}"#,
+    );
+    assert_eq!(status, 200, "{body}");
+    let v: serde_json::Value = serde_json::from_str(&body).unwrap();
+    let text = v["toml"].as_str().unwrap();
+    assert_eq!(v["name"], "full-vehicle.toml");
+    assert!(text.contains("damping = 3000.0             # c, N·s/m"), "{text}");
+    assert!(text.contains("explorer = \"set in the ride serve explorer: front.damping = 3000.0\""));
+    // the written file is a vehicle again, with the value set
+    let (status, body) =
+        post(s.port, "/api/keys", &serde_json::json!({ "vehicle": text }).to_string());
+    assert_eq!(status, 200, "{body}");
+    assert!(body.contains(r#"{"key":"front.damping","unit":"N·s/m","value":3000.0}"#), "{body}");
+    let (status, body) = post(
+        s.port,
+        "/api/toml",
+        r#"{"vehicle": "full-vehicle.toml", "set": {"front.damping": -1}}"#,
+    );
+    assert!(status == 422 && body.contains("front.damping"), "{body}");
+}
+
+/// Sends `raw` bytes as they are and returns the status line's code.
+fn raw(port: u16, raw: &[u8]) -> u16 {
+    let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
+    let _ = s.write_all(raw);
+    let mut text = String::new();
+    let _ = s.read_to_string(&mut text);
+    text.split(' ').nth(1).and_then(|c| c.parse().ok()).unwrap_or(0)
+}
+
+#[test]
+fn malformed_and_oversized_requests_are_refused() {
+    let s = serve();
+    let chunked =
+        b"POST /api/modes HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n\r\n";
+    assert_eq!(raw(s.port, chunked), 411);
+    let mut big = b"GET /api/vehicles HTTP/1.1\r\nX-Pad: ".to_vec();
+    big.extend(std::iter::repeat_n(b'a', 20_000));
+    big.extend_from_slice(b"\r\n\r\n");
+    assert_eq!(raw(s.port, &big), 431);
+    assert_eq!(raw(s.port, b"HELLO\r\n\r\n"), 400);
+    assert_eq!(raw(s.port, b"GET / SPDY/3\r\n\r\n"), 400);
+    // the server goes on answering
+    assert_eq!(request(s.port, "GET", "/api/vehicles", b"").0, 200);
 }

@@ -1,20 +1,30 @@
-//! `ride serve`: the JSON API of the explorer on loopback (docs/explorer.md). `POST
-//! /api/<command>` runs frf, modes, random-road, predict or simulate on a served vehicle or on
-//! TOML text, with `set` overrides, and answers exactly the CLI's `--format json` result.
+//! `ride serve`: the interactive explorer on loopback (docs/explorer.md). `GET /` is the page
+//! (embedded, `assets/explorer.html`); `POST /api/<command>` runs frf, modes, random-road,
+//! predict or simulate on a served vehicle or on TOML text, with `set` overrides, and answers
+//! exactly the CLI's `--format json` result; `/api/toml` writes the edited file.
 //!
 //! It reads only the files on its command line, caps request bodies at 1 MiB, runs at most
 //! `--workers` computations at once (each under the CLI's work caps), sends no CORS headers and
 //! answers 404 to every path that is not a route.
 
+use super::http;
 use super::serve_api::{Answer, COMMANDS, Served, answer};
 use crate::cli::usage;
 use anyhow::{Context, Result};
 use std::collections::BTreeMap;
-use std::io::Read;
+use std::net::TcpStream;
 use std::path::PathBuf;
+use std::sync::mpsc::TrySendError;
+use std::sync::{Arc, Mutex};
 
 /// The largest request body, bytes.
 const MAX_BODY: usize = 1 << 20;
+/// Connections waiting for a worker before further ones are answered 503.
+const QUEUE: usize = 1024;
+/// How long a client may take to send its request, or to read the answer.
+const TIMEOUT: std::time::Duration = std::time::Duration::from_secs(10);
+const JSON: &str = "application/json";
+const HTML: &str = "text/html; charset=utf-8";
 
 /// The flags of `ride serve`.
 #[derive(Debug, clap::Args)]
@@ -46,9 +56,9 @@ pub fn run(a: Args) -> Result<()> {
             a.host
         );
     }
-    let server = tiny_http::Server::http((a.host, a.port))
+    let listener = std::net::TcpListener::bind((a.host, a.port))
         .map_err(|e| usage("--port", format!("cannot listen on {}:{}: {e}", a.host, a.port)))?;
-    let addr = server.server_addr().to_ip().context("the server has no IP address")?;
+    let addr = listener.local_addr().context("the server has no address")?;
     let workers = a
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()))
@@ -58,19 +68,28 @@ pub fn run(a: Args) -> Result<()> {
         "ride serve: http://{addr}/ ({} vehicle(s), {workers} worker(s))",
         served.vehicles.len()
     );
-    let (server, served) = (std::sync::Arc::new(server), std::sync::Arc::new(served));
-    let threads: Vec<_> = (0..workers)
-        .map(|_| {
-            let (server, served) = (server.clone(), served.clone());
-            std::thread::spawn(move || {
-                while let Ok(request) = server.recv() {
-                    respond(&served, request);
-                }
-            })
-        })
-        .collect();
-    for t in threads {
-        let _ = t.join();
+    // connections wait in a bounded queue for one of the workers; beyond it they get 503
+    let (queue, waiting) = std::sync::mpsc::sync_channel::<TcpStream>(QUEUE);
+    let waiting = Arc::new(Mutex::new(waiting));
+    let served = Arc::new(served);
+    for _ in 0..workers {
+        let (waiting, served) = (waiting.clone(), served.clone());
+        std::thread::spawn(move || {
+            loop {
+                let next = waiting.lock().map_err(|_| ()).and_then(|w| w.recv().map_err(|_| ()));
+                let Ok(mut stream) = next else { break };
+                respond(&served, &mut stream);
+            }
+        });
+    }
+    for stream in listener.incoming() {
+        let Ok(stream) = stream else { continue };
+        let _ = stream.set_read_timeout(Some(TIMEOUT));
+        let _ = stream.set_write_timeout(Some(TIMEOUT));
+        if let Err(TrySendError::Full(mut s)) = queue.try_send(stream) {
+            let busy = Answer::error(503, format!("{QUEUE} requests are waiting already"));
+            http::write_response(&mut s, busy.status, JSON, &busy.body);
+        }
     }
     Ok(())
 }
@@ -95,53 +114,57 @@ fn served(a: &Args) -> Result<Served> {
     Ok(Served { vehicles, stevens: a.stevens.clone() })
 }
 
-/// Answers one request.
-fn respond(served: &Served, mut request: tiny_http::Request) {
-    let answer = route(served, &mut request);
-    let json = tiny_http::Header::from_bytes(&b"Content-Type"[..], &b"application/json"[..]);
-    let mut response =
-        tiny_http::Response::from_string(answer.body).with_status_code(answer.status);
-    if let Ok(h) = json {
-        response = response.with_header(h);
-    }
-    // a client that went away is its own business
-    let _ = request.respond(response);
+/// The explorer page, embedded: plain HTML and JavaScript, no library, no network.
+const PAGE: &str = include_str!("../../assets/explorer.html");
+
+/// Answers one connection's request, and logs it on stderr: method, path, status and time.
+fn respond(served: &Served, stream: &mut TcpStream) {
+    let start = std::time::Instant::now();
+    let (what, answer, kind) = match http::read_request(stream, MAX_BODY) {
+        Ok(r) if r.path == "/" && r.method == "GET" => {
+            ("GET /".to_string(), Answer { status: 200, body: PAGE.to_string() }, HTML)
+        }
+        Ok(r) => (format!("{} {}", r.method, r.path), route(served, &r), JSON),
+        Err(http::Refused(status, why)) => {
+            ("(refused)".to_string(), Answer::error(status, why), JSON)
+        }
+    };
+    http::write_response(stream, answer.status, kind, &answer.body);
+    let ms = start.elapsed().as_secs_f64() * 1e3;
+    eprintln!("{what} {} {ms:.1} ms", answer.status);
 }
 
-/// The answer to `request`: a route, or 404 / 405 / 413.
-fn route(served: &Served, request: &mut tiny_http::Request) -> Answer {
-    let path = request.url().split('?').next().unwrap_or("").to_string();
-    let method = request.method().clone();
+/// The answer to `request`: a route, or 404 / 405.
+fn route(served: &Served, request: &http::Request) -> Answer {
+    let path = request.path.as_str();
     if path == "/api/vehicles" {
-        return match method {
-            tiny_http::Method::Get => vehicles(served),
+        return match request.method.as_str() {
+            "GET" => vehicles(served),
             _ => Answer::error(405, "GET /api/vehicles"),
         };
     }
-    let Some(command) = path.strip_prefix("/api/").filter(|c| COMMANDS.contains(c)) else {
+    let edit = matches!(path, "/api/toml" | "/api/keys");
+    let Some(command) = path.strip_prefix("/api/").filter(|c| edit || COMMANDS.contains(c)) else {
         return Answer::error(
             404,
             format!(
-                "no route `{path}`: the routes are /api/vehicles and /api/{{{}}}",
+                "no route `{path}`: the routes are /, /api/vehicles, /api/toml, /api/keys and \
+                 /api/{{{}}}",
                 COMMANDS.join(",")
             ),
         );
     };
-    if method != tiny_http::Method::Post {
+    if request.method != "POST" {
         return Answer::error(405, format!("POST /api/{command} with a JSON body"));
     }
-    if request.body_length().is_some_and(|n| n > MAX_BODY) {
-        return Answer::error(413, format!("the body is over {MAX_BODY} bytes"));
-    }
-    let mut body = Vec::new();
-    if request.as_reader().take(MAX_BODY as u64 + 1).read_to_end(&mut body).is_err() {
-        return Answer::error(400, "the body could not be read");
-    }
-    if body.len() > MAX_BODY {
-        return Answer::error(413, format!("the body is over {MAX_BODY} bytes"));
+    let body = &request.body;
+    match command {
+        "toml" => return super::serve_api::edited(served, body),
+        "keys" => return super::serve_api::keys(body),
+        _ => {}
     }
     match tempfile::tempdir() {
-        Ok(dir) => answer(served, command, &body, dir.path()),
+        Ok(dir) => answer(served, command, body, dir.path()),
         Err(e) => Answer::error(500, format!("no temporary folder: {e}")),
     }
 }
@@ -153,11 +176,7 @@ fn vehicles(served: &Served) -> Answer {
         .iter()
         .filter_map(|(name, p)| {
             let doc = ride::vehicle::VehicleDoc::read(p).ok()?;
-            let keys: Vec<serde_json::Value> = doc
-                .numbers()
-                .into_iter()
-                .map(|(k, v)| serde_json::json!({"key": k, "value": v, "unit": ride::vehicle::key_unit(&k)}))
-                .collect();
+            let keys = super::serve_api::key_list(&doc);
             Some(serde_json::json!({"name": name, "title": doc.display_name(), "keys": keys}))
         })
         .collect();
