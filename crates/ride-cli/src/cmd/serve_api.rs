@@ -68,10 +68,9 @@ pub(super) fn answer(served: &Served, command: &str, body: &[u8], dir: &Path) ->
 }
 
 fn run(served: &Served, command: &str, body: &[u8], dir: &Path) -> Result<String, Answer> {
-    let request: serde_json::Map<String, Value> = serde_json::from_slice(body)
-        .map_err(|e| Answer::error(400, format!("the request is not a JSON object: {e}")))?;
+    let request = object(body)?;
     let mut args = vec!["ride".to_string(), command.to_string()];
-    args.push(vehicle(served, request.get("vehicle"), dir)?);
+    args.push(vehicle_file(served, &request, dir)?);
     if let Some(set) = request.get("set") {
         let Value::Object(set) = set else {
             return Err(Answer::error(400, "`set`: expected an object of key: value"));
@@ -107,28 +106,52 @@ fn run(served: &Served, command: &str, body: &[u8], dir: &Path) -> Result<String
     std::fs::read_to_string(&out).map_err(|e| Answer::error(500, format!("no result: {e}")))
 }
 
-/// The vehicle file of a request: a served file by its name, or TOML text written into `dir`.
-fn vehicle(served: &Served, v: Option<&Value>, dir: &Path) -> Result<String, Answer> {
-    let Some(Value::String(v)) = v else {
+/// What a request's `vehicle` names: a served file, or TOML text.
+enum Source<'a> {
+    Served(&'a Path),
+    Text(&'a str),
+}
+
+/// The request's `vehicle`: a served file by its name, or TOML text (anything with an `=`).
+fn source<'a>(
+    served: &'a Served,
+    request: &'a serde_json::Map<String, Value>,
+) -> Result<Source<'a>, Answer> {
+    let Some(Value::String(v)) = request.get("vehicle") else {
         return Err(Answer::error(400, "`vehicle`: expected a served file's name or TOML text"));
     };
-    if let Some(p) = served.vehicles.get(v) {
-        return Ok(p.display().to_string());
+    match served.vehicles.get(v) {
+        Some(p) => Ok(Source::Served(p)),
+        None if v.contains('=') => Ok(Source::Text(v)),
+        None => {
+            let names: Vec<&str> = served.vehicles.keys().map(String::as_str).collect();
+            Err(Answer::error(
+                404,
+                format!(
+                    "vehicle `{v}`: not a served file (served: {}) nor TOML text",
+                    names.join(", ")
+                ),
+            ))
+        }
     }
-    if !v.contains('=') {
-        let names: Vec<&str> = served.vehicles.keys().map(String::as_str).collect();
-        return Err(Answer::error(
-            404,
-            format!(
-                "vehicle `{v}`: not a served file (served: {}) nor TOML text",
-                names.join(", ")
-            ),
-        ));
+}
+
+/// The vehicle file of a request for the command line: a served file, or its TOML text written
+/// into `dir`.
+fn vehicle_file(
+    served: &Served,
+    request: &serde_json::Map<String, Value>,
+    dir: &Path,
+) -> Result<String, Answer> {
+    match source(served, request)? {
+        Source::Served(p) => Ok(p.display().to_string()),
+        Source::Text(text) => {
+            let p = dir.join("vehicle.toml");
+            std::fs::write(&p, text)
+                .map_err(|e| Answer::error(500, format!("cannot stage the vehicle: {e}")))?;
+            Ok(p.display().to_string())
+        }
     }
-    let p = dir.join("vehicle.toml");
-    std::fs::write(&p, v)
-        .map_err(|e| Answer::error(500, format!("cannot stage the vehicle: {e}")))?;
-    Ok(p.display().to_string())
 }
 
 /// A JSON number, string or boolean as the text of a flag's value.
@@ -211,15 +234,11 @@ fn vehicle_text(
     served: &Served,
     request: &serde_json::Map<String, Value>,
 ) -> Result<(String, PathBuf), Answer> {
-    let Some(Value::String(v)) = request.get("vehicle") else {
-        return Err(Answer::error(400, "`vehicle`: expected a served file's name or TOML text"));
-    };
-    match served.vehicles.get(v) {
-        Some(p) => std::fs::read_to_string(p)
-            .map(|t| (t, p.clone()))
+    match source(served, request)? {
+        Source::Served(p) => std::fs::read_to_string(p)
+            .map(|t| (t, p.to_path_buf()))
             .map_err(|e| Answer::error(500, format!("{}: {e}", p.display()))),
-        None if v.contains('=') => Ok((v.clone(), PathBuf::from("(the request's vehicle)"))),
-        None => Err(Answer::error(404, format!("vehicle `{v}`: not a served file nor TOML text"))),
+        Source::Text(text) => Ok((text.to_string(), PathBuf::from("(the request's vehicle)"))),
     }
 }
 
