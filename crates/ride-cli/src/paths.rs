@@ -4,6 +4,12 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+/// A file's name for a title or a legend: its stem (`seat-variants` for
+/// `fixtures/studies/seat-variants.toml`), not the path it was read from.
+pub fn stem(p: &Path) -> String {
+    p.file_stem().map_or_else(|| p.display().to_string(), |s| s.to_string_lossy().into_owned())
+}
+
 /// The file a new output's name resolves to, so that two names of one file (`x.svg` and
 /// `./x.svg`, `d/../x.svg`, a symlinked folder) are found to be one: component by component,
 /// each prefix that exists resolved by the file system (symlinks, `..`), the rest lexically.

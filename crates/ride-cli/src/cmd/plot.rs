@@ -4,7 +4,7 @@
 use crate::cli::usage;
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series, Table};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// The flags of `ride plot`.
 #[derive(Debug, clap::Args)]
@@ -58,18 +58,13 @@ pub fn run(a: Args) -> Result<()> {
         ));
     }
     let names: Vec<String> = match a.labels.is_empty() {
-        true => a.files.iter().map(|f| file_name(f)).collect(),
+        true => a.files.iter().map(|f| crate::paths::stem(f)).collect(),
         false => a.labels.clone(),
     };
     let fig = figure(&a, &names)?;
     let mut o = crate::outputs::Outputs::new();
     o.add(&a.out, crate::plot::render(&fig).as_bytes())?;
     o.commit()
-}
-
-/// A file's name for the legend: its stem.
-fn file_name(p: &Path) -> String {
-    p.file_stem().map_or_else(|| p.display().to_string(), |s| s.to_string_lossy().into_owned())
 }
 
 /// A column's axis label with its unit where the name tells it: a metric (`seat_accel_rms

@@ -112,7 +112,7 @@ impl Report for StudyReport {
     fn figure(&self) -> Option<Figure> {
         let s = &self.summary;
         if self.results.len() > super::study_plot::MANY {
-            let title = format!("{} ({} input)", stem(&s.study), s.input);
+            let title = format!("{} ({} input)", crate::paths::stem(&s.study), s.input);
             return Some(super::study_plot::summary_figure(title, &self.results));
         }
         let cols: Vec<&str> = std::iter::once("freq_hz")
@@ -129,7 +129,11 @@ impl Report for StudyReport {
         }
         Some(Figure {
             id: "study".into(),
-            title: format!("{}: predicted DCI per variant ({} input)", stem(&s.study), s.input),
+            title: format!(
+                "{}: predicted DCI per variant ({} input)",
+                crate::paths::stem(&s.study),
+                s.input
+            ),
             table: t,
             plot: Plot::lines(
                 "freq_hz",
@@ -141,11 +145,6 @@ impl Report for StudyReport {
             ),
         })
     }
-}
-
-/// A study file's name for a title: its stem, not the path it was read from.
-pub(super) fn stem(p: &std::path::Path) -> String {
-    p.file_stem().map_or_else(|| p.display().to_string(), |s| s.to_string_lossy().into_owned())
 }
 
 /// Runs `ride study` or `ride study merge`.

@@ -95,7 +95,7 @@ impl Report for SampleReport {
         let samples = self.samples.len();
         Some(Figure {
             id: "study_histograms".into(),
-            title: format!("{}: {samples} samples", super::study::stem(&self.summary.study)),
+            title: format!("{}: {samples} samples", crate::paths::stem(&self.summary.study)),
             table: t,
             plot: Plot::lines(
                 "deviation_pct",
