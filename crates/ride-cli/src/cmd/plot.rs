@@ -70,20 +70,17 @@ pub fn run(a: Args) -> Result<()> {
 /// A column's axis label with its unit where the name tells it: a metric (`seat_accel_rms
 /// (m/s²)`), a vehicle key (`front.damping (N·s/m)`), or a unit suffix (`freq_hz (Hz)`).
 fn column_label(column: &str) -> String {
-    const SUFFIXES: [(&str, &str); 9] = [
-        // the PSD columns of random-road first, then the plain suffixes
-        ("_m2s-4_per_hz", "(m/s²)²/Hz"),
-        ("_rad2s-4_per_hz", "(rad/s²)²/Hz"),
-        ("_m2_per_hz", "m²/Hz"),
-        ("_n2_per_hz", "N²/Hz"),
-        ("_hz", "Hz"),
-        ("_deg", "deg"),
-        ("_mps", "m/s"),
-        ("_s", "s"),
-        ("_m", "m"),
-    ];
+    const SUFFIXES: [(&str, &str); 5] =
+        [("_hz", "Hz"), ("_deg", "deg"), ("_mps", "m/s"), ("_s", "s"), ("_m", "m")];
     let unit = ride::metrics::unit_of(column)
         .or_else(|| ride::vehicle::key_unit(column))
+        // random-road's PSD columns before the plain suffixes (`…_per_hz` ends in `_hz` too)
+        .or_else(|| {
+            super::random_road::PSD_UNITS
+                .iter()
+                .find(|(_, s, _)| column.strip_suffix(s).is_some_and(|c| c.ends_with('_')))
+                .map(|(_, _, label)| *label)
+        })
         .or_else(|| SUFFIXES.iter().find(|(s, _)| column.ends_with(s)).map(|(_, u)| *u));
     match unit {
         Some(u) => format!("{column} ({u})"),

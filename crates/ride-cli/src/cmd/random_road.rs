@@ -82,16 +82,23 @@ impl RoadReport {
     }
 }
 
-/// A PSD column's unit, as the suffix of its name (the CSV has no other place for it): the
-/// channel's unit squared per hertz, in ASCII, `m/s²` → `m2s-4_per_hz`.
+/// The PSD columns' units: a channel's unit, the suffix of its PSD column's name (its square
+/// per hertz in ASCII: the CSV has no other place for it) and the suffix's axis label. `ride
+/// plot` reads the suffixes back.
+pub(super) const PSD_UNITS: [(&str, &str, &str); 4] = [
+    ("m/s²", "m2s-4_per_hz", "(m/s²)²/Hz"),
+    ("rad/s²", "rad2s-4_per_hz", "(rad/s²)²/Hz"),
+    ("N", "n2_per_hz", "N²/Hz"),
+    ("m", "m2_per_hz", "m²/Hz"),
+];
+
+/// A PSD column's unit suffix ([`PSD_UNITS`]), `m/s²` → `m2s-4_per_hz`; another unit squared
+/// the same way.
 fn psd_unit(unit: &str) -> String {
-    let squared = match unit {
-        "m/s²" => "m2s-4".to_string(),
-        "rad/s²" => "rad2s-4".to_string(),
-        "N" => "n2".to_string(),
-        other => format!("{}2", other.replace(['/', '·', '²'], "")),
-    };
-    format!("{squared}_per_hz")
+    match PSD_UNITS.iter().find(|(u, _, _)| *u == unit) {
+        Some((_, suffix, _)) => (*suffix).to_string(),
+        None => format!("{}2_per_hz", unit.replace(['/', '·', '²'], "")),
+    }
 }
 
 impl Report for RoadReport {
