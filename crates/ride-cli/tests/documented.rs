@@ -13,6 +13,13 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
+/// Runs `ride ARGS` from the repository root; fails the test, with its stderr, if it fails.
+fn ride<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(args: &[S]) {
+    let o =
+        Command::new(env!("CARGO_BIN_EXE_ride")).current_dir(root()).args(args).output().unwrap();
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+}
+
 /// The `ride …` commands of a Markdown text's code blocks, continuation lines joined.
 fn commands(md: &str) -> Vec<Vec<String>> {
     let mut out = vec![];
@@ -59,12 +66,7 @@ fn the_documented_profiles_are_the_committed_files() {
             // `args` drops the leading `ride`: --out is at at - 1, its value after it
             args[at - 1] = format!("--out={}", out.display());
             args.remove(at);
-            let o = Command::new(env!("CARGO_BIN_EXE_ride"))
-                .current_dir(root())
-                .args(&args)
-                .output()
-                .unwrap();
-            assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+            ride(&args);
             let committed = root().join(&cmd[at + 1]);
             assert!(
                 std::fs::read(&out).unwrap() == std::fs::read(&committed).unwrap(),
@@ -109,12 +111,7 @@ fn the_documented_optima_and_quarter_car_front_are_the_committed_files() {
             outputs.push((to.clone(), root().join("docs/design").join(name)));
             args.extend(["--out".into(), to.display().to_string()]);
         }
-        let o = Command::new(env!("CARGO_BIN_EXE_ride"))
-            .current_dir(root())
-            .args(&args)
-            .output()
-            .unwrap();
-        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+        ride(&args);
         for (written, committed) in outputs {
             assert!(
                 std::fs::read(&written).unwrap() == std::fs::read(&committed).unwrap(),
@@ -161,12 +158,7 @@ fn the_documented_tolerance_study_is_the_committed_files() {
     let (summary, samples) = (at("--summary"), at("--out"));
     let tmp = tempfile::tempdir().unwrap();
     let shard = tmp.path().join("shard.json");
-    let o = Command::new(env!("CARGO_BIN_EXE_ride"))
-        .current_dir(root())
-        .args([&cmd[1], &cmd[2], "--shard", "7/10", "--out", shard.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ride(&[&cmd[1], &cmd[2], "--shard", "7/10", "--out", shard.to_str().unwrap()]);
     let mut csv = csv::Reader::from_path(&samples).unwrap();
     let header: Vec<String> = csv.headers().unwrap().iter().map(String::from).collect();
     let rows: Vec<Vec<f64>> =
