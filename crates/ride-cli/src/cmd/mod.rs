@@ -22,6 +22,7 @@ pub mod road_args;
 pub mod roughness;
 pub mod serve;
 mod serve_api;
+mod serve_edit;
 pub mod simulate;
 mod simulate_plot;
 pub mod statics;

@@ -159,8 +159,8 @@ fn route(served: &Served, request: &http::Request) -> Answer {
     }
     let body = &request.body;
     match command {
-        "toml" => return super::serve_api::edited(served, body),
-        "keys" => return super::serve_api::keys(body),
+        "toml" => return super::serve_edit::edited(served, body),
+        "keys" => return super::serve_edit::keys(body),
         _ => {}
     }
     match tempfile::tempdir() {
@@ -176,7 +176,7 @@ fn vehicles(served: &Served) -> Answer {
         .iter()
         .filter_map(|(name, p)| {
             let doc = ride::vehicle::VehicleDoc::read(p).ok()?;
-            let keys = super::serve_api::key_list(&doc);
+            let keys = super::serve_edit::key_list(&doc);
             Some(serde_json::json!({"name": name, "title": doc.display_name(), "keys": keys}))
         })
         .collect();
