@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride::optimize::{
-    Aggregate, Condition, Constraint, Evaluator, FreeKey, Problem, optimize, pareto,
+    Aggregate, Condition, Constraint, Evaluator, FreeKey, Method, Problem, optimize, pareto,
 };
 use ride::random_road::RoadSettings;
 use ride::random_road::{RoadSpec, road_rms_each, road_rms_of};
@@ -264,4 +264,85 @@ fn a_multi_condition_optimum_beats_every_feasible_grid_design_and_holds_in_each_
     let w = optimize(&p).unwrap();
     let worst = w.conditions.iter().map(|k| k.objective).fold(0.0, f64::max);
     assert!((worst / w.objective.value - 1.0).abs() < 1e-12);
+}
+
+/// The Table 2 car's damping and spring rate, travel ≤ 10 mm: a two-key problem whose optimum
+/// lies on the constraint.
+fn two_keys(method: Method) -> ride::optimize::Optimum {
+    let mut p = problem(
+        300.0,
+        6000.0,
+        "seat_accel_rms",
+        vec![Constraint { metric: "suspension_travel_rms".parse().unwrap(), limit: 0.01 }],
+    );
+    p.free.push(FreeKey { key: "suspension.stiffness".into(), lo: 20000.0, hi: 80000.0 });
+    p.method = method;
+    optimize(&p).unwrap()
+}
+
+#[test]
+fn the_gradient_search_finds_nelder_meads_optimum_in_fewer_designs() {
+    // two independent searches of the same problem: their optima agree to the 1e-4 issue 24
+    // asks (the constraint is active in both to the search's 1e-6)
+    let (g, n) = (two_keys(Method::Gradient), two_keys(Method::NelderMead));
+    assert_eq!((g.method, n.method), ("gradient", "nelder-mead"));
+    assert!((g.objective.value / n.objective.value - 1.0).abs() < 1e-4, "{g:?} against {n:?}");
+    for (a, b) in g.values.iter().zip(&n.values) {
+        assert!((a.1 / b.1 - 1.0).abs() < 1e-3, "{a:?} against {b:?}");
+    }
+    assert!(g.constraints[0].satisfied && (g.constraints[0].value / 0.01 - 1.0).abs() < 1e-5);
+    assert!(g.evaluations * 3 < n.evaluations, "{} against {}", g.evaluations, n.evaluations);
+    // the default takes the gradient search for this smooth problem
+    assert_eq!(two_keys(Method::Auto).method, "gradient");
+}
+
+#[test]
+fn the_gradient_search_is_refused_where_the_objective_is_not_smooth() {
+    let mut p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
+    p.conditions = conditions();
+    p.aggregate = Aggregate::Worst;
+    p.method = Method::Gradient;
+    let e = optimize(&p).unwrap_err();
+    assert!(e.to_string().contains("gradient method") && e.setting_key() == Some("method"), "{e}");
+    // the default falls back to Nelder–Mead for the worst condition
+    p.method = Method::Auto;
+    assert_eq!(optimize(&p).unwrap().method, "nelder-mead");
+    assert!("simplex".parse::<Method>().is_err() && "nelder-mead".parse::<Method>().is_ok());
+}
+
+#[test]
+fn a_front_over_several_conditions_holds_its_second_metric_in_each() {
+    let (a, b): (ride::metrics::Metric, ride::metrics::Metric) =
+        ("seat_accel_rms".parse().unwrap(), "tyre_load_ratio".parse().unwrap());
+    let mut p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
+    p.conditions = conditions()[..2].to_vec();
+    let (front, _) = pareto(&p, a, b, 6).unwrap();
+    assert!(front.len() >= 5, "{} points", front.len());
+    // each point by hand: a's mean over the two roads, b's worst
+    let by_hand = |c: f64| {
+        let mut d = doc();
+        d.set(&Override::number("suspension.damping", c)).unwrap();
+        let v = d.build().unwrap();
+        let m: Vec<Vec<f64>> = p
+            .conditions
+            .iter()
+            .map(|k| Evaluator { road: k.road.clone(), stevens: None }.evaluate(&v, &[a, b]))
+            .collect::<Result<_, _>>()
+            .unwrap();
+        [(m[0][0] + m[1][0]) / 2.0, m[0][1].max(m[1][1])]
+    };
+    for f in &front {
+        let m = by_hand(f.values[0].1);
+        assert!(
+            (m[0] / f.metrics[0] - 1.0).abs() < 1e-12 && (m[1] / f.metrics[1] - 1.0).abs() < 1e-12
+        );
+    }
+    // no design of a 200-point grid beats a point of the front in both
+    for i in 0..200 {
+        let m = by_hand(300.0 + 5700.0 * i as f64 / 199.0);
+        let beaten = |f: &&ride::optimize::FrontPoint| {
+            m[0] < f.metrics[0] * (1.0 - 1e-3) && m[1] < f.metrics[1] * (1.0 - 1e-3)
+        };
+        assert!(front.iter().find(beaten).is_none(), "the grid's {m:?} dominates the front");
+    }
 }

@@ -39,6 +39,10 @@ pub struct Common {
     /// Fitted Stevens parameters, for the metric mean_dci (heave input, 1–15 Hz, 0.25 Hz steps).
     #[arg(long)]
     stevens: Option<PathBuf>,
+    /// The search: gradient (SQP, for road r.m.s. objectives), nelder-mead (any metric), or auto
+    /// (gradient where the problem is smooth).
+    #[arg(long, default_value = "auto", value_parser = ["auto", "gradient", "nelder-mead"])]
+    method: String,
 }
 
 /// The flags of `ride optimize`.
@@ -99,6 +103,7 @@ pub(super) fn problem(c: &Common, objective: Metric, road_points: usize) -> Resu
     };
     p.aggregate.check(conditions.len())?;
     p.conditions = conditions;
+    p.method = c.method.parse().map_err(|e| usage("--method", e))?;
     Ok(p)
 }
 
@@ -108,6 +113,7 @@ struct OptimizeReport {
     values: BTreeMap<String, f64>,
     objective: ride::optimize::ObjectiveValue,
     constraints: Vec<ride::optimize::ConstraintValue>,
+    method: &'static str,
     evaluations: usize,
     skipped: Vec<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -179,6 +185,7 @@ pub fn run(a: Args) -> Result<()> {
         values: o.values.into_iter().collect(),
         objective: o.objective,
         constraints: o.constraints,
+        method: o.method,
         evaluations: o.evaluations,
         skipped: o.skipped,
         aggregate: o.aggregate,

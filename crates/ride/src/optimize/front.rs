@@ -22,6 +22,10 @@ pub struct FrontPoint {
 /// is ignored; its constraints hold throughout), with `points` designs, non-dominated, sorted by
 /// `b`.
 ///
+/// Over several conditions, `a` is aggregated as the problem's [`super::Aggregate`] says and `b`
+/// is its worst over the conditions, as a constraint is: each design of the front holds `b` to
+/// its value in every condition.
+///
 /// ## Method
 /// The two ends minimise `a` and `b` alone. A first pass of the ε-constraint method minimises
 /// `a` subject to `b` ≤ ε for ε spread evenly between the ends, each solve started from the
@@ -55,13 +59,6 @@ pub fn pareto_with_progress(
 ) -> Result<(Vec<FrontPoint>, usize)> {
     if points < 2 {
         return Err(Error::setting("designs", points, "at least 2 designs"));
-    }
-    if !p.conditions.is_empty() {
-        return Err(Error::Unsupported {
-            what: "a front over several conditions".into(),
-            needs: "one road (`optimize` aggregates several)",
-            key: "condition",
-        });
     }
     let f = Front { p, a, b };
     let (opt_a, opt_b) = (optimize(&f.with(None))?, optimize(&f.problem(b, None))?);
@@ -107,6 +104,10 @@ impl Front<'_> {
     fn problem(&self, objective: Metric, eps: Option<f64>) -> Problem {
         let mut q = self.p.clone();
         q.objective = objective;
+        if objective == self.b && q.conditions.len() > 1 {
+            // the b end minimises b's worst condition, the front's b axis
+            q.aggregate = super::Aggregate::Worst;
+        }
         if let Some(e) = eps {
             q.constraints.push(Constraint { metric: self.b, limit: e });
         }
@@ -171,7 +172,7 @@ fn metrics_at(p: &Problem, values: &[(String, f64)], names: &[Metric]) -> Result
     for (k, v) in values {
         d.set(&Override::number(k, *v))?;
     }
-    p.evaluator.evaluate(&d.build()?, names)
+    p.metrics_of(&d.build()?, names)
 }
 
 /// The box coordinates of a design.

@@ -7,13 +7,23 @@
 //!
 //! ## Method
 //! The free keys are mapped to the unit box. A coarse sample of the box (64 designs; 64 per key
-//! for one key) picks the three best starts, and from each a bounded Nelder–Mead (argmin's, on
-//! the box coordinates clamped to it) minimises the objective plus an exterior penalty
-//! μ·Σ max(0, g/limit − 1)² for the constraints, with μ raised 1e2 → 1e4 → 1e6 so that the
-//! result sits on an active constraint to about 1e-6 relative. The best feasible design wins:
-//! multistart keeps a shallow local minimum from trapping it, and clamping lets it end on a
-//! bound. A design whose model cannot be built or solved is skipped and reported, never
-//! printed as NaN.
+//! for one key) picks the three best starts, and from each of them, in parallel, one of two
+//! searches runs ([`Method`]):
+//!
+//! - **Gradient** (the default where the problem is smooth: every road r.m.s. objective of one
+//!   channel or corner): sequential quadratic programming with finite-difference gradients of
+//!   the exact road metrics, a BFGS Hessian and an ℓ₁ merit line search, constraints split into
+//!   smooth parts (`NAME.max` per corner, several conditions each on its own); details in
+//!   `gradient.rs`'s "Method". It converges superlinearly, in tens of iterations.
+//! - **Nelder–Mead** (for `mean_dci`, `NAME.max` or the worst condition as the objective): a
+//!   bounded Nelder–Mead (argmin's, on the box coordinates clamped to it) minimises the
+//!   objective plus an exterior penalty μ·Σ max(0, g/limit − 1)² for the constraints, with μ
+//!   raised 1e2 → 1e4 → 1e6 so that the result sits on an active constraint to about 1e-6
+//!   relative.
+//!
+//! The best feasible design any search evaluated wins: multistart keeps a shallow local
+//! minimum from trapping it, and clamping lets it end on a bound. A design whose model cannot
+//! be built or solved is skipped and reported, never printed as NaN.
 //!
 //! [`pareto`] traces the front between two metrics by the ε-constraint method, with its designs
 //! spread evenly along the front ([`pareto`]'s "Method").
@@ -33,6 +43,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod conditions;
 mod front;
+mod gradient;
 pub use conditions::{Aggregate, Condition, ConditionValues};
 pub use front::{FrontPoint, non_dominated, pareto, pareto_with_progress};
 
@@ -211,6 +222,35 @@ pub struct Problem {
     pub conditions: Vec<Condition>,
     /// How the objective is aggregated over `conditions`.
     pub aggregate: Aggregate,
+    /// The search method.
+    pub method: Method,
+}
+
+/// How [`optimize`] searches (module docs, "Method").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// The gradient search where the problem is smooth, else Nelder–Mead.
+    #[default]
+    Auto,
+    /// Sequential quadratic programming with finite-difference gradients; refused for a problem
+    /// that is not smooth (`mean_dci`, `NAME.max` or the worst of several conditions as the
+    /// objective).
+    Gradient,
+    /// Bounded Nelder–Mead with an exterior penalty, for any metric.
+    NelderMead,
+}
+
+impl std::str::FromStr for Method {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "auto" => Ok(Self::Auto),
+            "gradient" => Ok(Self::Gradient),
+            "nelder-mead" => Ok(Self::NelderMead),
+            _ => Err(Error::setting("method", s, "auto, gradient or nelder-mead")),
+        }
+    }
 }
 
 impl Problem {
@@ -223,7 +263,8 @@ impl Problem {
         evaluator: Evaluator,
     ) -> Self {
         let aggregate = Aggregate::Weighted(vec![]);
-        Self { doc, free, objective, constraints, evaluator, conditions: vec![], aggregate }
+        let method = Method::Auto;
+        Self { doc, free, objective, constraints, evaluator, conditions: vec![], aggregate, method }
     }
 
     /// The metrics `names` of `v`: on the one road, or aggregated over the conditions
@@ -276,7 +317,9 @@ pub struct Optimum {
     pub objective: ObjectiveValue,
     /// Each constraint at the optimum.
     pub constraints: Vec<ConstraintValue>,
-    /// Designs evaluated.
+    /// The search that ran: `gradient` (SQP) or `nelder-mead`.
+    pub method: &'static str,
+    /// Designs evaluated (with the gradient search, its finite-difference designs too).
     pub evaluations: usize,
     /// Designs skipped because their model could not be built or solved, with the reason.
     pub skipped: Vec<String>,
@@ -321,26 +364,36 @@ impl<'a> Search<'a> {
 
     /// The metrics at box point `t`, or `None` for a design that cannot be built or solved.
     fn metrics(&self, t: &[f64]) -> Option<Vec<f64>> {
+        self.design(t, |v| {
+            let m = self.p.metrics_of(v, &self.names)?;
+            Ok((m.clone(), m))
+        })
+    }
+
+    /// Evaluates the design at box point `t` (clamped to the box) with `f`, which returns the
+    /// problem's metrics (objective, then each constraint), recorded as seen, and its own
+    /// result; or `None` for a design that cannot be built or solved, recorded as skipped.
+    fn design<R>(&self, t: &[f64], f: impl FnOnce(&Vehicle) -> Result<(Vec<f64>, R)>) -> Option<R> {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         let x = self.values(t);
-        let run = || -> Result<Vec<f64>> {
+        let run = || -> Result<(Vec<f64>, R)> {
             let mut d = self.p.doc.clone();
             for (f, v) in self.p.free.iter().zip(&x) {
                 d.set(&Override::number(&f.key, *v))?;
             }
-            let m = self.p.metrics_of(&d.build()?, &self.names)?;
+            let (m, r) = f(&d.build()?)?;
             if m.iter().all(|v| v.is_finite()) {
-                Ok(m)
+                Ok((m, r))
             } else {
                 Err(Error::NotFinite { what: "a metric".into() })
             }
         };
         match run() {
-            Ok(m) => {
+            Ok((m, r)) => {
                 if let Ok(mut s) = self.seen.lock() {
-                    s.push((t.iter().map(|v| v.clamp(0.0, 1.0)).collect(), m.clone()));
+                    s.push((t.iter().map(|v| v.clamp(0.0, 1.0)).collect(), m));
                 }
-                Some(m)
+                Some(r)
             }
             Err(e) => {
                 if let Ok(mut s) = self.skipped.lock() {
@@ -389,11 +442,14 @@ impl CostFunction for Stage<'_, '_> {
 }
 
 /// A bound on the designs one [`optimize`] evaluates with `n_free` keys: the first sample, then
-/// three starts × three penalty stages × 150 Nelder–Mead iterations of up to n + 2 evaluations
-/// each. A front of [`pareto`] runs one optimisation per design. For the work cap: designs ×
-/// frequencies.
+/// three starts of either search: three penalty stages × 150 Nelder–Mead iterations of up to
+/// n + 2 evaluations each, or the gradient search's iterations of 2n finite-difference designs
+/// and a line search each. A front of [`pareto`] runs one optimisation per design. For the work
+/// cap: designs × frequencies.
 pub fn max_evaluations(n_free: usize) -> usize {
-    sample_size(n_free) + 3 * 3 * 150 * (n_free + 2)
+    let nelder_mead = 3 * 150 * (n_free + 2);
+    let sqp = (gradient::MAX_ITERS + 1) * (2 * n_free + 1 + gradient::LINE_SEARCH);
+    sample_size(n_free) + 3 * nelder_mead.max(sqp)
 }
 
 /// Points per key of [`sample`]`(n)`: 64 for one key, 8 × 8 for two, 4³ for three, 2ⁿ above.
@@ -511,15 +567,31 @@ pub(super) fn optimize_from(
     };
     let scale = scale.filter(|v| *v > 0.0).unwrap_or(1.0);
     tick();
+    let smooth = match p.method {
+        Method::NelderMead => None,
+        _ => gradient::Smooth::new(&search, scale),
+    };
+    if p.method == Method::Gradient && smooth.is_none() {
+        return Err(Error::Unsupported {
+            what: format!("the gradient method on the objective `{}`", p.objective),
+            needs: "a smooth objective: a road r.m.s. of one channel or corner, not mean_dci, \
+                    NAME.max or the worst of several conditions (the Nelder–Mead method takes any)",
+            key: "method",
+        });
+    }
     let size = if starts.len() == 1 { 0.02 } else { 0.1 };
-    starts.par_iter().for_each(|s| {
-        let mut t = s.clone();
-        for mu in [1e2, 1e4, 1e6] {
-            t = nelder_mead(&search, &t, mu, scale, size);
-            tick();
+    starts.par_iter().for_each(|s| match &smooth {
+        Some(sm) => sm.sqp(s, tick),
+        None => {
+            let mut t = s.clone();
+            for mu in [1e2, 1e4, 1e6] {
+                t = nelder_mead(&search, &t, mu, scale, size);
+                tick();
+            }
         }
     });
-    best(&search)
+    let method = if smooth.is_some() { "gradient" } else { "nelder-mead" };
+    best(&search, method)
 }
 
 /// Checks the free keys, and the metrics on the file's own design (a design inside the bounds
@@ -570,7 +642,7 @@ pub fn check_free(free: &[FreeKey]) -> Result<()> {
 }
 
 /// The best feasible design seen, or the error that says how close the search came.
-fn best(search: &Search<'_>) -> Result<Optimum> {
+fn best(search: &Search<'_>, method: &'static str) -> Result<Optimum> {
     let p = search.p;
     let seen = search.seen.lock().map(|s| s.clone()).unwrap_or_default();
     let skipped = search.skipped.lock().map(|s| s.clone()).unwrap_or_default();
@@ -622,6 +694,7 @@ fn best(search: &Search<'_>) -> Result<Optimum> {
                 rel_tolerance: FEASIBLE_RTOL,
             })
             .collect(),
+        method,
         evaluations: search.evaluations.load(Ordering::Relaxed),
         skipped,
         aggregate: (!p.conditions.is_empty()).then(|| p.aggregate.describe()),

@@ -1,0 +1,425 @@
+//! The gradient search of [`super::optimize`] for smooth problems: sequential quadratic
+//! programming on the unit box of the free keys.
+//!
+//! ## Method
+//! A problem is smooth when its objective is a road r.m.s. of one channel or corner, aggregated
+//! by weights over the conditions (not `mean_dci`, not `NAME.max`, not `--aggregate worst` over
+//! several conditions). Its constraints are made smooth by splitting them: `NAME.max ≤ L`
+//! becomes one constraint per corner, and a constraint over several conditions one per
+//! condition, which is the same feasible set.
+//!
+//! Each iteration takes the objective's and every constraint's gradient by second-order finite
+//! differences in box coordinates (step 1e-5; one-sided three-point stencils at a bound), from
+//! designs evaluated in parallel. The exact road metrics ([`crate::random_road::exact`]) carry
+//! about 1e-14 relative error, so the differences are good to about 1e-9. A quadratic model
+//! with a damped BFGS Hessian of the Lagrangian (Powell) and the linearised constraints gives the
+//! step. Its elastic form (a linearisation that cannot be met costs 1e4 per unit of violation)
+//! always has a solution, found through its dual: a convex quadratic in the multipliers over a
+//! box, solved by a projected Newton method. A backtracking line search on the ℓ₁ merit
+//! function f + ν·Σ max(0, g) takes the step. The search ends when the step is below 1e-9 of
+//! the box, or the merit stops falling, or after [`MAX_ITERS`] iterations.
+
+use super::Search;
+use crate::Result;
+use crate::metrics::{Corner, Metric};
+use crate::vehicle::Vehicle;
+use rayon::prelude::*;
+use ride_road::Wheel;
+use ride_solver::{Matrix, inverse};
+
+/// The most SQP iterations of one start.
+pub(super) const MAX_ITERS: usize = 60;
+
+/// The most designs one line search evaluates.
+pub(super) const LINE_SEARCH: usize = 20;
+
+/// The finite-difference step, in box coordinates.
+const STEP: f64 = 1e-5;
+
+/// The cost of a unit of violation of a linearised constraint in the elastic step.
+const ELASTIC: f64 = 1e4;
+
+/// A smooth problem: the objective, then the constraints split into smooth parts.
+pub(super) struct Smooth<'s, 'a> {
+    search: &'s Search<'a>,
+    /// The objective, then each smooth part of the constraints.
+    names: Vec<Metric>,
+    /// For each name after the first: the constraint it is part of.
+    owner: Vec<usize>,
+    /// The objective's scale (its value on the first design).
+    scale: f64,
+}
+
+/// A design with its scaled objective, its constraints g ≤ 0 (one per smooth part and
+/// condition, each relative to its limit) and their gradients.
+#[derive(Clone)]
+struct Point {
+    t: Vec<f64>,
+    f: f64,
+    g: Vec<f64>,
+    df: Vec<f64>,
+    dg: Vec<Vec<f64>>,
+}
+
+impl<'s, 'a> Smooth<'s, 'a> {
+    /// The smooth form of the search's problem, if it has one.
+    pub(super) fn new(search: &'s Search<'a>, scale: f64) -> Option<Self> {
+        let p = search.p;
+        let o = p.objective;
+        let worst = p.conditions.len() > 1 && p.aggregate == super::Aggregate::Worst;
+        if !o.quantity.is_road() || o.corner == Some(Corner::Max) || worst {
+            return None;
+        }
+        let mut names = vec![o];
+        let mut owner = vec![];
+        for (i, c) in p.constraints.iter().enumerate() {
+            let m = c.metric;
+            let parts: Vec<Metric> = match m.corner {
+                Some(Corner::Max) if m.quantity.per_corner() => Wheel::ALL
+                    .iter()
+                    .map(|w| Metric { quantity: m.quantity, corner: Some(Corner::Wheel(*w)) })
+                    .collect(),
+                Some(Corner::Max) => return None,
+                _ => vec![m],
+            };
+            owner.extend(std::iter::repeat_n(i, parts.len()));
+            names.extend(parts);
+        }
+        let s = Self { search, names, owner, scale };
+        // every part must evaluate on the file's own design
+        s.rows(&p.doc.build().ok()?).ok()?;
+        Some(s)
+    }
+
+    /// The objective (unscaled), the constraint rows (relative to their limits, each condition
+    /// in turn) and the original metrics (objective, each constraint at its worst) of `v`.
+    fn rows(&self, v: &Vehicle) -> Result<(Vec<f64>, Vec<f64>)> {
+        let p = self.search.p;
+        let each = if p.conditions.is_empty() {
+            vec![p.evaluator.evaluate(v, &self.names)?]
+        } else {
+            p.each(v, &self.names)?
+        };
+        let objective = p.aggregate.combine(&each).first().copied().unwrap_or(f64::NAN);
+        let mut original = vec![objective];
+        original.extend(std::iter::repeat_n(f64::NEG_INFINITY, p.constraints.len()));
+        let mut g = vec![];
+        for m in &each {
+            for (j, c) in self.owner.iter().enumerate() {
+                let value = m[j + 1];
+                g.push(value / p.constraints[*c].limit - 1.0);
+                original[c + 1] = original[c + 1].max(value);
+            }
+        }
+        Ok((original, g))
+    }
+
+    /// The scaled objective and the constraint rows at box point `t`, recorded in the search.
+    fn eval(&self, t: &[f64]) -> Option<(f64, Vec<f64>)> {
+        self.search.design(t, |v| {
+            let (original, g) = self.rows(v)?;
+            let f = original[0] / self.scale;
+            Ok((original, (f, g)))
+        })
+    }
+
+    /// The point at `t` with its gradients, or `None` where a design fails.
+    fn point(&self, t: Vec<f64>, f: f64, g: Vec<f64>) -> Option<Point> {
+        let n = t.len();
+        // each key's step h (negative at the upper bound) and whether its stencil is central:
+        // designs at ±h, or one-sided at h and 2h; both second order
+        let stencils: Vec<(f64, bool)> = t
+            .iter()
+            .map(|t| {
+                if t + STEP > 1.0 {
+                    (-STEP, false)
+                } else if t - STEP < 0.0 {
+                    (STEP, false)
+                } else {
+                    (STEP, true)
+                }
+            })
+            .collect();
+        let offsets: Vec<(usize, f64)> = stencils
+            .iter()
+            .enumerate()
+            .flat_map(|(k, &(h, central))| [(k, h), (k, if central { -h } else { 2.0 * h })])
+            .collect();
+        let values: Vec<(f64, Vec<f64>)> = offsets
+            .par_iter()
+            .map(|(k, h)| {
+                let mut u = t.clone();
+                u[*k] += h;
+                self.eval(&u)
+            })
+            .collect::<Option<_>>()?;
+        let rows = g.len();
+        let mut df = vec![0.0; n];
+        let mut dg = vec![vec![0.0; n]; rows];
+        for (k, &(h, central)) in stencils.iter().enumerate() {
+            let ((fa, ga), (fb, gb)) = (&values[2 * k], &values[2 * k + 1]);
+            let d = |x0: f64, xa: f64, xb: f64| {
+                if central {
+                    (xa - xb) / (2.0 * h)
+                } else {
+                    (-3.0 * x0 + 4.0 * xa - xb) / (2.0 * h)
+                }
+            };
+            df[k] = d(f, *fa, *fb);
+            for r in 0..rows {
+                dg[r][k] = d(g[r], ga[r], gb[r]);
+            }
+        }
+        Some(Point { t, f, g, df, dg })
+    }
+
+    /// One SQP run from box point `start`, calling `tick` three times; every design it
+    /// evaluates is recorded in the search, which picks the best.
+    pub(super) fn sqp(&self, start: &[f64], tick: &(dyn Fn() + Sync)) {
+        let mut ticks = 0;
+        let mut tick_to = |k: usize| {
+            while ticks < k {
+                tick();
+                ticks += 1;
+            }
+        };
+        self.run(start, &mut |iter| match iter {
+            3 => tick_to(1),
+            10 => tick_to(2),
+            _ => {}
+        });
+        tick_to(3);
+    }
+
+    /// The iterations of [`Smooth::sqp`], calling `at` with each iteration's number.
+    fn run(&self, start: &[f64], at: &mut dyn FnMut(usize)) -> Option<()> {
+        let n = start.len();
+        let t0: Vec<f64> = start.iter().map(|v| v.clamp(0.0, 1.0)).collect();
+        let (f0, g0) = self.eval(&t0)?;
+        let mut x = self.point(t0, f0, g0)?;
+        let mut b = identity(n);
+        let mut nu = 1.0_f64;
+        for iter in 0..MAX_ITERS {
+            at(iter);
+            let (d, mu) = step(&b, &x)?;
+            if d.iter().all(|v| v.abs() < 1e-9) {
+                break;
+            }
+            nu = nu.max(1.5 * mu.iter().fold(0.0_f64, |m, v| m.max(*v)) + 1e-6);
+            let merit = |f: f64, g: &[f64]| f + nu * g.iter().map(|v| v.max(0.0)).sum::<f64>();
+            let linear: f64 =
+                x.g.iter().zip(&x.dg).map(|(g, dg)| (g + dot(dg, &d)).max(0.0) - g.max(0.0)).sum();
+            let slope = dot(&x.df, &d) + nu * linear;
+            if slope >= 0.0 {
+                break;
+            }
+            let m0 = merit(x.f, &x.g);
+            let mut alpha = 1.0;
+            let mut next = None;
+            for _ in 0..LINE_SEARCH {
+                let t: Vec<f64> =
+                    x.t.iter().zip(&d).map(|(t, d)| (t + alpha * d).clamp(0.0, 1.0)).collect();
+                let (f, g) = self.eval(&t)?;
+                if merit(f, &g) <= m0 + 1e-4 * alpha * slope {
+                    next = Some((t, f, g));
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            let (t, f, g) = next?;
+            let fell = m0 - merit(f, &g);
+            let y_new = self.point(t, f, g)?;
+            bfgs(&mut b, &x, &y_new, &mu);
+            let moved = y_new.t.iter().zip(&x.t).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+            x = y_new;
+            if moved < 1e-9 || fell.abs() <= 1e-14 * (1.0 + m0.abs()) {
+                break;
+            }
+        }
+        Some(())
+    }
+}
+
+/// The n × n identity.
+fn identity(n: usize) -> Vec<Vec<f64>> {
+    (0..n).map(|i| (0..n).map(|j| f64::from(u8::from(i == j))).collect()).collect()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| a * b).sum()
+}
+
+fn mat_vec(m: &[Vec<f64>], v: &[f64]) -> Vec<f64> {
+    m.iter().map(|r| dot(r, v)).collect()
+}
+
+/// The damped BFGS update of the Lagrangian's Hessian `b` from `x` to `y` with the constraint
+/// multipliers `mu` (Powell's damping keeps it positive definite).
+fn bfgs(b: &mut [Vec<f64>], x: &Point, y: &Point, mu: &[f64]) {
+    let grad = |p: &Point| -> Vec<f64> {
+        let mut l = p.df.clone();
+        for (m, dg) in mu.iter().zip(&p.dg) {
+            for (l, d) in l.iter_mut().zip(dg) {
+                *l += m * d;
+            }
+        }
+        l
+    };
+    let s: Vec<f64> = y.t.iter().zip(&x.t).map(|(a, b)| a - b).collect();
+    let mut r: Vec<f64> = grad(y).iter().zip(grad(x)).map(|(a, b)| a - b).collect();
+    let bs = mat_vec(b, &s);
+    let sbs = dot(&s, &bs);
+    if sbs <= 1e-300 {
+        return;
+    }
+    let sr = dot(&s, &r);
+    if sr < 0.2 * sbs {
+        let theta = 0.8 * sbs / (sbs - sr);
+        r = r.iter().zip(&bs).map(|(r, bs)| theta * r + (1.0 - theta) * bs).collect();
+    }
+    let sr = dot(&s, &r);
+    if sr <= 1e-300 {
+        return;
+    }
+    for i in 0..s.len() {
+        for j in 0..s.len() {
+            b[i][j] += r[i] * r[j] / sr - bs[i] * bs[j] / sbs;
+        }
+    }
+}
+
+/// The step d of the elastic quadratic model at `x` with Hessian `b`, and the multipliers of the
+/// constraint rows: min ½dᵀBd + ∇fᵀd subject to g + ∇g·d ≤ 0 (elastic) and 0 ≤ t + d ≤ 1.
+///
+/// With the rows A·d ≤ r (constraints, then upper and lower bounds), the dual is
+/// min ½μᵀ(A B⁻¹ Aᵀ)μ + (r + A B⁻¹ ∇f)ᵀμ over 0 ≤ μ ≤ u (u = [`ELASTIC`] for a constraint, ∞
+/// for a bound), and d = −B⁻¹(∇f + Aᵀμ).
+fn step(b: &[Vec<f64>], x: &Point) -> Option<(Vec<f64>, Vec<f64>)> {
+    let n = x.t.len();
+    let bm = Matrix::from_fn(n, n, |i, j| b[i][j]);
+    let b_inv = inverse(&bm).ok()?;
+    let bi: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| b_inv[(i, j)]).collect()).collect();
+    let mut a: Vec<Vec<f64>> = x.dg.clone();
+    let mut r: Vec<f64> = x.g.iter().map(|g| -g).collect();
+    let mut upper = vec![ELASTIC; x.g.len()];
+    for k in 0..n {
+        let mut e = vec![0.0; n];
+        e[k] = 1.0;
+        a.push(e.clone());
+        r.push(1.0 - x.t[k]);
+        e[k] = -1.0;
+        a.push(e);
+        r.push(x.t[k]);
+        upper.extend([f64::INFINITY, f64::INFINITY]);
+    }
+    let bia: Vec<Vec<f64>> = a.iter().map(|row| mat_vec(&bi, row)).collect();
+    let h: Vec<Vec<f64>> = a.iter().map(|ai| bia.iter().map(|bj| dot(ai, bj)).collect()).collect();
+    let bif = mat_vec(&bi, &x.df);
+    let q: Vec<f64> = a.iter().zip(&r).map(|(ai, ri)| ri + dot(ai, &bif)).collect();
+    let mu = box_qp(&h, &q, &upper);
+    let mut rhs = x.df.clone();
+    for (m, ai) in mu.iter().zip(&a) {
+        for (v, aij) in rhs.iter_mut().zip(ai) {
+            *v += m * aij;
+        }
+    }
+    let d = mat_vec(&bi, &rhs).iter().map(|v| -v).collect();
+    Some((d, mu[..x.g.len()].to_vec()))
+}
+
+/// min ½μᵀHμ + qᵀμ over 0 ≤ μ ≤ `upper`, H positive semi-definite, by an active-set method
+/// (as Lawson–Hanson's for non-negative least squares): from μ = 0 with every variable held at
+/// its bound, the variable that most violates its optimality condition is freed, the free
+/// variables move towards their minimum with the others held (a tiny ridge keeps that solve
+/// regular), stopping at the first bound they meet, which holds that variable again, until no
+/// held variable would lower the value by moving.
+fn box_qp(h: &[Vec<f64>], q: &[f64], upper: &[f64]) -> Vec<f64> {
+    let p = q.len();
+    let tol = 1e-13 * (1.0 + q.iter().fold(0.0_f64, |m, v| m.max(v.abs())));
+    let ridge = 1e-12 * (1.0 + (0..p).fold(0.0_f64, |m, i| m.max(h[i][i])));
+    let mut mu = vec![0.0; p];
+    let mut free = vec![false; p];
+    for _ in 0..4 * p + 20 {
+        subspace_minimum(h, q, upper, ridge, &mut mu, &mut free);
+        let grad: Vec<f64> = mat_vec(h, &mu).iter().zip(q).map(|(a, b)| a + b).collect();
+        // a held variable that would lower the value by moving off its bound
+        let violation = |i: usize| if mu[i] <= 0.0 { -grad[i] } else { grad[i] };
+        let worst = (0..p)
+            .filter(|&i| !free[i])
+            .map(|i| (i, violation(i)))
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        match worst {
+            Some((i, v)) if v > tol => free[i] = true,
+            _ => break,
+        }
+    }
+    mu
+}
+
+/// Moves the free variables of `mu` towards their minimum with the held ones fixed, holding
+/// each variable whose bound stops the move, until a move is not stopped.
+fn subspace_minimum(
+    h: &[Vec<f64>],
+    q: &[f64],
+    upper: &[f64],
+    ridge: f64,
+    mu: &mut [f64],
+    free: &mut [bool],
+) {
+    for _ in 0..=q.len() {
+        let idx: Vec<usize> = (0..q.len()).filter(|&i| free[i]).collect();
+        if idx.is_empty() {
+            return;
+        }
+        let hff = Matrix::from_fn(idx.len(), idx.len(), |a, b| {
+            h[idx[a]][idx[b]] + if a == b { ridge } else { 0.0 }
+        });
+        let Ok(inv) = inverse(&hff) else { return };
+        let rhs: Vec<f64> = idx
+            .iter()
+            .map(|&i| {
+                -(q[i] + (0..q.len()).filter(|&j| !free[j]).map(|j| h[i][j] * mu[j]).sum::<f64>())
+            })
+            .collect();
+        let target: Vec<f64> =
+            (0..idx.len()).map(|a| (0..idx.len()).map(|b| inv[(a, b)] * rhs[b]).sum()).collect();
+        let mut alpha = 1.0;
+        let mut stop = None;
+        for (a, &i) in idx.iter().enumerate() {
+            let d = target[a] - mu[i];
+            let bound = if d < 0.0 { 0.0 } else { upper[i] };
+            if d != 0.0 && (bound - mu[i]) / d < alpha {
+                alpha = ((bound - mu[i]) / d).max(0.0);
+                stop = Some((i, bound));
+            }
+        }
+        for (a, &i) in idx.iter().enumerate() {
+            mu[i] = (mu[i] + alpha * (target[a] - mu[i])).clamp(0.0, upper[i]);
+        }
+        match stop {
+            Some((i, bound)) => {
+                mu[i] = bound;
+                free[i] = false;
+            }
+            None => return,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::box_qp;
+
+    #[test]
+    fn the_box_qp_finds_a_known_minimum() {
+        // min ½(μ₁² + μ₂²) + μ₁·(−2) + μ₂·(1) over 0 ≤ μ ≤ (1, ∞): μ = (1, 0), the first held at
+        // its upper bound (unconstrained minimum 2), the second at its lower (−1)
+        let h = vec![vec![1.0, 0.0], vec![0.0, 1.0]];
+        let mu = box_qp(&h, &[-2.0, 1.0], &[1.0, f64::INFINITY]);
+        assert!((mu[0] - 1.0).abs() < 1e-12 && mu[1].abs() < 1e-12, "{mu:?}");
+        // a coupled interior minimum: H μ = −q for H = [[2, 1], [1, 2]], q = (−3, −3): μ = (1, 1)
+        let h = vec![vec![2.0, 1.0], vec![1.0, 2.0]];
+        let mu = box_qp(&h, &[-3.0, -3.0], &[f64::INFINITY, f64::INFINITY]);
+        assert!((mu[0] - 1.0).abs() < 1e-10 && (mu[1] - 1.0).abs() < 1e-10, "{mu:?}");
+    }
+}
