@@ -1,10 +1,13 @@
 //! `cargo xtask bench-compare [--runs N]`: `ride sweep` against the numpy implementation of the
-//! same sweep in `bench/numpy/sweep.py`, as whole processes, in one run (issue 11).
+//! same sweep in `bench/numpy/sweep.py`, as whole processes, in one run (issue 11); then
+//! `ride optimize` and `ride pareto` against scipy's SLSQP on the independent numpy model of
+//! `bench/numpy/optimize.py` (issue 24).
 //!
-//! It builds `ride` in release mode, makes a Python virtual environment with numpy in
-//! `target/bench-venv` (once), checks that the two programs give the same peaks (the numpy
-//! script compares them), then times each case `--runs` times (default 15), alternating the
-//! programs, and prints the medians and their ratios as a Markdown table.
+//! It builds `ride` in release mode, makes a Python virtual environment with numpy and scipy in
+//! `target/bench-venv` (once), checks that the two programs give the same results (the Python
+//! scripts compare them), then times each case, alternating the programs: each sweep `--runs`
+//! times (default 15), each optimisation 3 times (scipy's front takes seconds a run), and
+//! prints the medians and their ratios as Markdown tables.
 //!
 //! Timing is this driver's only job: the numbers, and their agreement, come from the two
 //! programs.
@@ -15,6 +18,70 @@ use std::time::Instant;
 
 /// numpy as pinned for the comparison in `docs/performance.md`.
 const NUMPY: &str = "numpy==2.4.6";
+
+/// scipy as pinned for the optimiser comparison in `docs/performance.md`.
+const SCIPY: &str = "scipy==1.17.1";
+
+/// The optimiser cases: a name, and the argument list both `ride` and `optimize.py` take.
+const OPTIMA: [(&str, &[&str]); 3] = [
+    (
+        "quarter-car optimum of docs/design.md (damping, travel ≤ 10 mm)",
+        &[
+            "optimize",
+            "fixtures/vehicles/quarter-car-maxwell.toml",
+            "--free",
+            "suspension.damping=300:6000",
+            "--objective",
+            "seat_accel_rms",
+            "--constraint",
+            "suspension_travel_rms<=0.01",
+            "--class",
+            "C",
+            "--speed",
+            "20",
+        ],
+    ),
+    (
+        "the same over issue 24's three conditions, weights 0.3, 0.5, 0.2",
+        &[
+            "optimize",
+            "fixtures/vehicles/quarter-car-maxwell.toml",
+            "--free",
+            "suspension.damping=300:6000",
+            "--objective",
+            "seat_accel_rms",
+            "--constraint",
+            "suspension_travel_rms<=0.01",
+            "--condition",
+            "class=C,speed=15",
+            "--condition",
+            "class=C,speed=25",
+            "--condition",
+            "class=B,speed=35",
+            "--weights",
+            "0.3,0.5,0.2",
+        ],
+    ),
+    (
+        "quarter-car front, damping and spring, seat against travel, 10 designs",
+        &[
+            "pareto",
+            "fixtures/vehicles/quarter-car-maxwell.toml",
+            "--free",
+            "suspension.damping=300:6000",
+            "--free",
+            "suspension.stiffness=20000:80000",
+            "--objectives",
+            "seat_accel_rms,suspension_travel_rms",
+            "--designs",
+            "10",
+            "--class",
+            "C",
+            "--speed",
+            "20",
+        ],
+    ),
+];
 
 struct Case {
     name: &'static str,
@@ -87,7 +154,78 @@ pub fn run(root: &Path, args: &[String]) -> Result<(), String> {
         "\nMedians of {runs} runs each, whole processes (start-up, file reading and output included); \
          numpy's compute-only time is the script's own, after its imports and the file reading."
     );
+    let script = tools.root.join("bench/numpy/optimize.py");
+    println!(
+        "\n| optimisation | ride | scipy SLSQP | SLSQP, compute only | scipy ÷ ride | compute only ÷ ride |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for (name, args) in OPTIMA {
+        let m = compare_optimum(&tools, &script, args)?;
+        println!(
+            "| {name} | {:.3} s | {:.3} s | {:.3} s | {:.1}× | {:.1}× |",
+            m.ride,
+            m.scipy,
+            m.scipy_compute,
+            m.scipy / m.ride,
+            m.scipy_compute / m.ride
+        );
+    }
+    println!(
+        "\nMedians of {OPTIMISATION_RUNS} runs each, whole processes; SLSQP's compute-only time is \
+         the script's own, after its imports."
+    );
     Ok(())
+}
+
+/// Runs of each optimiser case.
+const OPTIMISATION_RUNS: usize = 3;
+
+/// Median times of one optimiser case, seconds.
+struct OptimumMedians {
+    ride: f64,
+    scipy: f64,
+    scipy_compute: f64,
+}
+
+/// Checks that ride and `optimize.py` agree on one optimiser case, then times them.
+fn compare_optimum(t: &Tools, script: &Path, args: &[&str]) -> Result<OptimumMedians, String> {
+    let ext = if args[0] == "pareto" { "csv" } else { "json" };
+    let out = t.scratch.join(format!("{}-{}.{ext}", args[0], args.len()));
+    let out = out.display().to_string();
+    let ride_args: Vec<&str> = args.iter().copied().chain(["--out", out.as_str()]).collect();
+    let scipy_args: Vec<String> = std::iter::once(script.display().to_string())
+        .chain(args.iter().map(|a| a.to_string()))
+        .chain(["--check-against".to_string(), out.clone()])
+        .collect();
+    time(Command::new(&t.ride).current_dir(&t.root).args(&ride_args))?;
+    let check = Command::new(&t.python)
+        .current_dir(&t.root)
+        .args(&scipy_args)
+        .stdout(Stdio::null())
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", t.python.display()))?;
+    let said = String::from_utf8_lossy(&check.stderr);
+    eprintln!(
+        "{}: {}",
+        args[0],
+        said.lines().find(|l| l.starts_with("agreement")).unwrap_or(&said)
+    );
+    if !check.status.success() {
+        return Err(format!("`ride {}`: ride and scipy disagree", args.join(" ")));
+    }
+    let (mut two, mut np, mut np_compute) = (vec![], vec![], vec![]);
+    for _ in 0..OPTIMISATION_RUNS {
+        two.push(time(Command::new(&t.ride).current_dir(&t.root).args(&ride_args))?.0);
+        let (wall, stderr) = time(Command::new(&t.python).current_dir(&t.root).args(&scipy_args))?;
+        np.push(wall);
+        np_compute.push(
+            stderr
+                .lines()
+                .find_map(|l| l.strip_prefix("compute_s=")?.trim().parse::<f64>().ok())
+                .ok_or("the scipy script did not report compute_s")?,
+        );
+    }
+    Ok(OptimumMedians { ride: median(two), scipy: median(np), scipy_compute: median(np_compute) })
 }
 
 /// `--runs N`, default 15 (medians of fewer runs move by ±15 % on this shared machine).
@@ -195,16 +333,17 @@ fn compare(t: &Tools, case: &Case, runs: usize) -> Result<Medians, String> {
     })
 }
 
-/// The virtual environment's python, with numpy installed in it (once).
+/// The virtual environment's python, with numpy and scipy installed in it (once).
 fn venv(dir: &Path) -> Result<PathBuf, String> {
     let python = dir.join("bin/python");
     if !python.exists() {
         status(Command::new("python3").args(["-m", "venv"]).arg(dir), "python3 -m venv")?;
     }
-    // the pinned version, not whatever an older venv holds
+    // the pinned versions, not whatever an older venv holds
     let pinned = format!(
-        "import numpy, sys; sys.exit(numpy.__version__ != '{}')",
-        NUMPY.trim_start_matches("numpy==")
+        "import numpy, scipy, sys; sys.exit((numpy.__version__, scipy.__version__) != ('{}', '{}'))",
+        NUMPY.trim_start_matches("numpy=="),
+        SCIPY.trim_start_matches("scipy==")
     );
     let has_numpy = Command::new(&python)
         .args(["-c", &pinned])
@@ -213,8 +352,8 @@ fn venv(dir: &Path) -> Result<PathBuf, String> {
         .is_ok_and(|s| s.success());
     if !has_numpy {
         status(
-            Command::new(&python).args(["-m", "pip", "install", "--quiet", NUMPY]),
-            "pip install numpy",
+            Command::new(&python).args(["-m", "pip", "install", "--quiet", NUMPY, SCIPY]),
+            "pip install numpy scipy",
         )?;
     }
     Ok(python)

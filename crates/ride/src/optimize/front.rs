@@ -27,7 +27,9 @@ pub struct FrontPoint {
 /// its value in every condition.
 ///
 /// ## Method
-/// The two ends minimise `a` and `b` alone. A first pass of the ε-constraint method minimises
+/// The two ends minimise `a` and `b` alone, each then the best in the other metric among the
+/// designs as good in its own (where a metric is flat, its minimum is a set of designs). A
+/// first pass of the ε-constraint method minimises
 /// `a` subject to `b` ≤ ε for ε spread evenly between the ends, each solve started from the
 /// previous design. Where the front is steep, evenly spaced ε leave wide gaps in `a`, so a
 /// second pass places ε at equal arc length along the first pass's front, in objectives
@@ -64,8 +66,19 @@ pub fn pareto_with_progress(
     let (opt_a, opt_b) = (optimize(&f.with(None))?, optimize(&f.problem(b, None))?);
     tick();
     tick();
-    let (end_a, end_b) = (f.point(&opt_a)?, f.point(&opt_b)?);
     let evaluations = AtomicUsize::new(opt_a.evaluations + opt_b.evaluations);
+    // an end where its metric is flat may lie anywhere along the flat part: of those designs
+    // the end is the best in the other metric (the lexicographic optimum), else it is dominated
+    let (end_b, n) = f.solve(f.point(&opt_b)?.metrics[1], &f.point(&opt_b)?)?;
+    evaluations.fetch_add(n, Ordering::Relaxed);
+    let end_a = f.point(&opt_a)?;
+    let end_a = if p.conditions.is_empty() {
+        let (pt, n) = f.solve_b(end_a.metrics[0], &end_a)?;
+        evaluations.fetch_add(n, Ordering::Relaxed);
+        pt
+    } else {
+        end_a
+    };
     let (b_lo, b_hi) = (end_b.metrics[1], end_a.metrics[1]);
     let mut first = vec![end_b.clone()];
     for k in 1..points - 1 {
@@ -129,6 +142,17 @@ impl Front<'_> {
     /// that fails), and the designs it evaluated.
     fn solve(&self, eps: f64, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
         let q = self.with(Some(eps));
+        let o = optimize_from(&q, Some(to_box(self.p, &start.values)), &|| {})
+            .or_else(|_| optimize(&q))?;
+        Ok((self.point(&o)?, o.evaluations))
+    }
+}
+
+impl Front<'_> {
+    /// The design minimising b with a ≤ `limit` (one road), started from `start`.
+    fn solve_b(&self, limit: f64, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
+        let mut q = self.problem(self.b, None);
+        q.constraints.push(Constraint { metric: self.a, limit });
         let o = optimize_from(&q, Some(to_box(self.p, &start.values)), &|| {})
             .or_else(|_| optimize(&q))?;
         Ok((self.point(&o)?, o.evaluations))
