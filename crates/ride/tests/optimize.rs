@@ -346,3 +346,25 @@ fn a_front_over_several_conditions_holds_its_second_metric_in_each() {
         assert!(front.iter().find(beaten).is_none(), "the grid's {m:?} dominates the front");
     }
 }
+
+#[test]
+fn each_end_of_a_front_is_the_best_in_the_other_metric_where_its_own_is_flat() {
+    // near its minimum a metric is flat to first order: the designs within the search's 1e-6
+    // of the least seat acceleration span several N·s/m of damping, whose load ratios differ
+    // by 5e-4; the front's end must be the best of them, or it is dominated
+    let (a, b): (ride::metrics::Metric, ride::metrics::Metric) =
+        ("seat_accel_rms".parse().unwrap(), "tyre_load_ratio".parse().unwrap());
+    let p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
+    let (front, _) = pareto(&p, a, b, 5).unwrap();
+    let (low_b, low_a) = (&front[0], front.last().unwrap());
+    // independently: the least b with a no worse than the comfort end's, and the reverse
+    let at_most = |objective: &str, m, limit: f64| {
+        let mut q = problem(300.0, 6000.0, objective, vec![Constraint { metric: m, limit }]);
+        q.method = Method::NelderMead;
+        optimize(&q).unwrap().objective.value
+    };
+    let best_b = at_most("tyre_load_ratio", a, low_a.metrics[0]);
+    assert!(low_a.metrics[1] <= best_b * (1.0 + 1e-5), "{low_a:?} against {best_b}");
+    let best_a = at_most("seat_accel_rms", b, low_b.metrics[1]);
+    assert!(low_b.metrics[0] <= best_a * (1.0 + 1e-5), "{low_b:?} against {best_a}");
+}
