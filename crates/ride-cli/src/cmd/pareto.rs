@@ -140,9 +140,10 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
     for o in [oa, ob] {
         units.insert(o.to_string(), o.unit().into());
     }
-    // the file's own design, for the plot to mark beside the front
+    // the file's own design, for the plot to mark beside the front (on its axes: over several
+    // conditions, A combined and B at its worst)
     let file_design = match &a.out.plot {
-        Some(_) => Some(p.evaluator.evaluate(&p.doc.build()?, &[oa, ob])?)
+        Some(_) => Some(p.metrics_of(&p.doc.build()?, &[oa, ob])?)
             .and_then(|m| <[f64; 2]>::try_from(m).ok()),
         None => None,
     };

@@ -3,10 +3,12 @@
 //!
 //! ## Method
 //! A problem is smooth when its objective is a road r.m.s. of one channel or corner, aggregated
-//! by weights over the conditions (not `mean_dci`, not `NAME.max`, not `--aggregate worst` over
-//! several conditions). Its constraints are made smooth by splitting them: `NAME.max ≤ L`
-//! becomes one constraint per corner, and a constraint over several conditions one per
-//! condition, which is the same feasible set.
+//! by weights over the conditions (not `mean_dci`, not `NAME.max`, not the worst of several
+//! conditions), and its constraints are road r.m.s. values (not `mean_dci`, whose prediction
+//! may be clipped). They are made smooth by splitting them: `NAME.max ≤ L` becomes one
+//! constraint per corner (a response point's `.max` is not split: the problem is not taken as
+//! smooth), and a constraint over several conditions one per condition, which is the same
+//! feasible set.
 //!
 //! Each iteration takes the objective's and every constraint's gradient by second-order finite
 //! differences in box coordinates (step 1e-5; one-sided three-point stencils at a bound), from
@@ -62,12 +64,14 @@ struct Point {
 }
 
 impl<'s, 'a> Smooth<'s, 'a> {
-    /// The smooth form of the search's problem, if it has one.
+    /// The smooth form of the search's problem, if it has one (module docs).
     pub(super) fn new(search: &'s Search<'a>, scale: f64) -> Option<Self> {
         let p = search.p;
         let o = p.objective;
         let worst = p.conditions.len() > 1 && p.aggregate == super::Aggregate::Worst;
-        if !o.quantity.is_road() || o.corner == Some(Corner::Max) || worst {
+        // mean_dci is not taken as smooth anywhere: its prediction may be clipped
+        let dci = p.constraints.iter().any(|c| !c.metric.quantity.is_road());
+        if !o.quantity.is_road() || o.corner == Some(Corner::Max) || worst || dci {
             return None;
         }
         let mut names = vec![o];

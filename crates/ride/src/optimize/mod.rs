@@ -15,7 +15,8 @@
 //!   the exact road metrics, a BFGS Hessian and an ℓ₁ merit line search, constraints split into
 //!   smooth parts (`NAME.max` per corner, several conditions each on its own); details in
 //!   `gradient.rs`'s "Method". It converges superlinearly, in tens of iterations.
-//! - **Nelder–Mead** (for `mean_dci`, `NAME.max` or the worst condition as the objective): a
+//! - **Nelder–Mead** (for `mean_dci`, `NAME.max` or the worst condition as the objective, or a
+//!   `mean_dci` or `point_accel_rms_wk.max` constraint): a
 //!   bounded Nelder–Mead (argmin's, on the box coordinates clamped to it) minimises the
 //!   objective plus an exterior penalty μ·Σ max(0, g/limit − 1)² for the constraints, with μ
 //!   raised 1e2 → 1e4 → 1e6 so that the result sits on an active constraint to about 1e-6
@@ -235,7 +236,7 @@ pub enum Method {
     Auto,
     /// Sequential quadratic programming with finite-difference gradients; refused for a problem
     /// that is not smooth (`mean_dci`, `NAME.max` or the worst of several conditions as the
-    /// objective).
+    /// objective; a `mean_dci` or `point_accel_rms_wk.max` constraint).
     Gradient,
     /// Bounded Nelder–Mead with an exterior penalty, for any metric.
     NelderMead,
@@ -268,8 +269,11 @@ impl Problem {
     }
 
     /// The metrics `names` of `v`: on the one road, or aggregated over the conditions
-    /// ([`Aggregate::combine`]).
-    fn metrics_of(&self, v: &Vehicle, names: &[Metric]) -> Result<Vec<f64>> {
+    /// ([`Aggregate::combine`]: the first combined, every other at its worst).
+    ///
+    /// # Errors
+    /// As [`Evaluator::evaluate`].
+    pub fn metrics_of(&self, v: &Vehicle, names: &[Metric]) -> Result<Vec<f64>> {
         if self.conditions.is_empty() {
             return self.evaluator.evaluate(v, names);
         }
@@ -574,8 +578,9 @@ pub(super) fn optimize_from(
     if p.method == Method::Gradient && smooth.is_none() {
         return Err(Error::Unsupported {
             what: format!("the gradient method on the objective `{}`", p.objective),
-            needs: "a smooth objective: a road r.m.s. of one channel or corner, not mean_dci, \
-                    NAME.max or the worst of several conditions (the Nelder–Mead method takes any)",
+            needs: "a smooth problem: a road r.m.s. objective of one channel or corner (not \
+                    mean_dci, NAME.max or the worst of several conditions) and no mean_dci or \
+                    point_accel_rms_wk.max constraint (the Nelder–Mead method takes any)",
             key: "method",
         });
     }
