@@ -412,7 +412,69 @@ fn subspace_minimum(
 
 #[cfg(test)]
 mod tests {
-    use super::box_qp;
+    use super::{Smooth, box_qp};
+    use crate::optimize::{Constraint, Evaluator, FreeKey, Problem, Search};
+    use crate::random_road::RoadSettings;
+    use crate::vehicle::VehicleDoc;
+    use ride_road::spectrum::{Iso8608, RoadClass};
+
+    /// A step along one key, and the scaled objective and constraint rows there.
+    type Sample = (f64, f64, Vec<f64>);
+
+    #[test]
+    fn the_gradients_equal_the_slope_of_a_polynomial_fit() {
+        // the Table 4 car's seat acceleration and worst travel against both dampers; the
+        // independent slope: a degree-8 least-squares polynomial through 17 designs over ±2 % of
+        // the box along each key (Richardson-free, and no finite-difference stencil), whose
+        // truncation error is about (0.02)^8 of the metric's scale; measured 2e-10 to 8e-9
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fixtures/vehicles/full-vehicle.toml");
+        let road = RoadSettings::new(Iso8608::class(RoadClass::C), 20.0);
+        let p = Problem::new(
+            VehicleDoc::read(&path).expect("fixture"),
+            vec![
+                FreeKey { key: "front.damping".into(), lo: 500.0, hi: 8000.0 },
+                FreeKey { key: "rear.damping".into(), lo: 500.0, hi: 8000.0 },
+            ],
+            "seat_accel_rms".parse().expect("metric"),
+            vec![Constraint::parse("suspension_travel_rms.max<=0.01").expect("constraint")],
+            Evaluator::new(road, None).expect("evaluator"),
+        );
+        let search = Search::new(&p);
+        let smooth = Smooth::new(&search, 1.0).expect("a smooth problem");
+        let t = vec![0.3, 0.6];
+        let (f, g) = smooth.eval(&t).expect("design");
+        let x = smooth.point(t.clone(), f, g).expect("gradients");
+        for k in 0..2 {
+            let samples: Vec<Sample> = (0..17)
+                .map(|i| {
+                    let h = 0.02 * (f64::from(i) - 8.0) / 8.0;
+                    let mut u = t.clone();
+                    u[k] += h;
+                    let (f, g) = smooth.eval(&u).expect("design");
+                    (h, f, g)
+                })
+                .collect();
+            let slope = |y: &dyn Fn(&Sample) -> f64| {
+                // in s = h/0.02 ∈ [−1, 1], where the powers are well conditioned
+                let a = ride_solver::Matrix::from_fn(17, 9, |i, j| {
+                    (samples[i].0 / 0.02).powi(j as i32)
+                });
+                let b: Vec<f64> = samples.iter().map(y).collect();
+                ride_solver::least_squares(&a, &b).expect("fit").x[1] / 0.02
+            };
+            let df = slope(&|s| s.1);
+            assert!((x.df[k] - df).abs() <= 1e-7 * df.abs(), "key {k}: {} against {df}", x.df[k]);
+            for (r, dg) in x.dg.iter().enumerate() {
+                let fit = slope(&|s| s.2[r]);
+                assert!(
+                    (dg[k] - fit).abs() <= 1e-7 * fit.abs().max(1e-3),
+                    "row {r}: {} against {fit}",
+                    dg[k]
+                );
+            }
+        }
+    }
 
     #[test]
     fn the_box_qp_finds_a_known_minimum() {
