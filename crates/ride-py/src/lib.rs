@@ -14,6 +14,7 @@ use std::path::PathBuf;
 
 mod chunks;
 mod iso2631;
+mod optimize;
 mod profile;
 mod study;
 
@@ -76,7 +77,7 @@ enum Param {
 /// A vehicle: a vehicle file with its overrides, checked and built.
 #[pyclass(module = "ride", frozen)]
 struct Vehicle {
-    doc: VehicleDoc,
+    pub(crate) doc: VehicleDoc,
     model: Model,
 }
 
@@ -610,6 +611,8 @@ fn decompose<'py>(
 #[pymodule]
 fn _ride(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Vehicle>()?;
+    m.add_function(wrap_pyfunction!(optimize::optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize::pareto, m)?)?;
     m.add_function(wrap_pyfunction!(fit_stevens, m)?)?;
     iso2631::register(m)?;
     profile::register(m)?;

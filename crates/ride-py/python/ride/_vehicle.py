@@ -129,6 +129,43 @@ def roughness(profile: Any) -> dict[str, Any]:
     return out
 
 
+def _problem(
+    free: Mapping[str, tuple[float, float]],
+    constraints: Optional[Mapping[str, float]],
+    road_class: str,
+    speed: float,
+    conditions: Optional[Sequence[Union[str, Mapping[str, Any]]]],
+    aggregate: str,
+    weights: Optional[Sequence[float]],
+    method: str,
+    points: int,
+) -> dict[str, Any]:
+    """The native problem of `Vehicle.optimize`'s arguments (the library checks the values)."""
+    if not isinstance(free, Mapping):
+        raise TypeError(f"free: expected a mapping of key to (lo, hi), got {_type_name(free)}")
+    bounds = []
+    for k, v in free.items():
+        try:
+            lo, hi = v
+        except (TypeError, ValueError):
+            raise TypeError(f"free[{k!r}]: expected (lo, hi), got {v!r}") from None
+        bounds.append((str(k), float(lo), float(hi)))
+    each = []
+    for c in conditions or []:
+        each.append(c if isinstance(c, str) else ",".join(f"{k}={v}" for k, v in c.items()))
+    return {
+        "free": bounds,
+        "constraints": [(str(m), float(x)) for m, x in (constraints or {}).items()],
+        "road_class": str(road_class),
+        "speed": float(speed),
+        "conditions": each,
+        "aggregate": str(aggregate),
+        "weights": [float(w) for w in (weights or [])],
+        "method": str(method),
+        "points": int(points),
+    }
+
+
 class Vehicle:
     """A vehicle: a TOML vehicle file with its overrides, checked and built
     (docs/model.md gives every key and its SI unit)."""
@@ -220,6 +257,62 @@ class Vehicle:
         `ride random-road` computes them; damper curves are linearised statistically."""
         d = self._native.random_road(road_class, speed, tracks, f_min, f_max, points)
         return RoadResult._from_native(dict(d), self.kind)
+
+    def optimize(
+        self,
+        free: Mapping[str, tuple[float, float]],
+        objective: str,
+        constraints: Optional[Mapping[str, float]] = None,
+        road_class: str = "C",
+        speed: float = 20.0,
+        conditions: Optional[Sequence[Union[str, Mapping[str, Any]]]] = None,
+        aggregate: str = "weighted",
+        weights: Optional[Sequence[float]] = None,
+        method: str = "auto",
+        points: int = 1000,
+    ) -> dict[str, Any]:
+        """The design minimising `objective` with each `constraints` metric at most its limit,
+        over the `free` keys' bounds (lo, hi), as `ride optimize` finds it: on one ISO 8608 road
+        (`road_class`, `speed` m/s) or over `conditions` ("class=C,speed=25" or
+        {"class": "C", "speed": 25}), combined by `aggregate` ("weighted" by `weights`, equal
+        without, or "worst") with every constraint held in each. `method` is "auto" (SQP where
+        the problem is smooth), "gradient" or "nelder-mead"; `points` sets the road quadrature
+        where no closed form applies. The keys of `ride optimize`'s JSON: `values` (a dict),
+        `objective`, `constraints`, `method`, `evaluations`, `skipped`, and over several
+        conditions `aggregate` and each condition's values in `conditions`."""
+        spec = _problem(free, constraints, road_class, speed, conditions, aggregate, weights,
+                        method, points)
+        out: dict[str, Any] = json.loads(_ride.optimize(self._native, spec, str(objective)))
+        out["values"] = dict(out["values"])
+        return out
+
+    def pareto(
+        self,
+        free: Mapping[str, tuple[float, float]],
+        objectives: tuple[str, str],
+        designs: int = 15,
+        constraints: Optional[Mapping[str, float]] = None,
+        road_class: str = "C",
+        speed: float = 20.0,
+        conditions: Optional[Sequence[Union[str, Mapping[str, Any]]]] = None,
+        aggregate: str = "weighted",
+        weights: Optional[Sequence[float]] = None,
+        method: str = "auto",
+        points: int = 1000,
+    ) -> dict[str, Any]:
+        """The trade-off front between the two `objectives` (A, B) over the `free` keys, as
+        `ride pareto` traces it (the other arguments as for `optimize`; over several conditions
+        A is combined and B held at its worst): `front`, a list of {"values": {key: value},
+        "metrics": [A, B]} sorted by B, and `evaluations`."""
+        a, b = objectives
+        spec = _problem(free, constraints, road_class, speed, conditions, aggregate, weights,
+                        method, points)
+        out: dict[str, Any] = json.loads(
+            _ride.pareto(self._native, spec, str(a), str(b), int(designs))
+        )
+        for pt in out["front"]:
+            pt["values"] = dict(pt["values"])
+        return out
 
     @overload
     def simulate(
