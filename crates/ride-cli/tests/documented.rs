@@ -122,7 +122,7 @@ fn the_documented_optima_and_quarter_car_front_are_the_committed_files() {
         }
         checked += 1;
     }
-    assert_eq!(checked, 4, "docs/design.md's three optima and quarter-car front");
+    assert_eq!(checked, 5, "docs/design.md's four optima and quarter-car front");
 }
 
 #[test]
