@@ -368,3 +368,18 @@ fn each_end_of_a_front_is_the_best_in_the_other_metric_where_its_own_is_flat() {
     let best_a = at_most("seat_accel_rms", b, low_b.metrics[1]);
     assert!(low_b.metrics[0] <= best_a * (1.0 + 1e-5), "{low_b:?} against {best_a}");
 }
+
+#[test]
+fn a_gradient_search_that_meets_a_failing_design_is_completed_by_nelder_mead() {
+    // seat masses ≤ 0 fail their check, and the least seat acceleration is at the lightest
+    // seat: the gradient search's differences step over the edge, and Nelder–Mead takes over
+    // from that start
+    let mut p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
+    p.free = vec![FreeKey { key: "seat.mass".into(), lo: -60.0, hi: 60.0 }];
+    let o = optimize(&p).unwrap();
+    assert_eq!(o.method, "gradient, and nelder-mead from a start where a design failed");
+    assert!(o.values[0].1 > 0.0 && o.objective.value.is_finite(), "{o:?}");
+    p.method = Method::NelderMead;
+    let n = optimize(&p).unwrap();
+    assert!(o.objective.value <= n.objective.value * (1.0 + 1e-9), "{o:?} against {n:?}");
+}

@@ -178,8 +178,10 @@ impl<'s, 'a> Smooth<'s, 'a> {
     }
 
     /// One SQP run from box point `start`, calling `tick` three times; every design it
-    /// evaluates is recorded in the search, which picks the best.
-    pub(super) fn sqp(&self, start: &[f64], tick: &(dyn Fn() + Sync)) {
+    /// evaluates is recorded in the search, which picks the best. False when a design it needed
+    /// (a finite-difference or line-search design) could not be built or solved, so that the
+    /// caller can search from the same start another way.
+    pub(super) fn sqp(&self, start: &[f64], tick: &(dyn Fn() + Sync)) -> bool {
         let mut ticks = 0;
         let mut tick_to = |k: usize| {
             while ticks < k {
@@ -187,12 +189,13 @@ impl<'s, 'a> Smooth<'s, 'a> {
                 ticks += 1;
             }
         };
-        self.run(start, &mut |iter| match iter {
+        let ran = self.run(start, &mut |iter| match iter {
             3 => tick_to(1),
             10 => tick_to(2),
             _ => {}
         });
         tick_to(3);
+        ran.is_some()
     }
 
     /// The iterations of [`Smooth::sqp`], calling `at` with each iteration's number.

@@ -24,7 +24,9 @@
 //!
 //! The best feasible design any search evaluated wins: multistart keeps a shallow local
 //! minimum from trapping it, and clamping lets it end on a bound. A design whose model cannot
-//! be built or solved is skipped and reported, never printed as NaN.
+//! be built or solved is skipped and reported, never printed as NaN; a gradient search that
+//! needs one (a finite difference over the edge of the valid designs) hands its start to
+//! Nelder–Mead, and [`Optimum::method`] says so.
 //!
 //! [`pareto`] traces the front between two metrics by the ε-constraint method, with its designs
 //! spread evenly along the front ([`pareto`]'s "Method").
@@ -321,7 +323,9 @@ pub struct Optimum {
     pub objective: ObjectiveValue,
     /// Each constraint at the optimum.
     pub constraints: Vec<ConstraintValue>,
-    /// The search that ran: `gradient` (SQP) or `nelder-mead`.
+    /// The search that ran: `gradient` (SQP) or `nelder-mead`, or both where the gradient
+    /// search met a design that could not be built or solved and Nelder–Mead searched from the
+    /// same start.
     pub method: &'static str,
     /// Designs evaluated (with the gradient search, its finite-difference designs too).
     pub evaluations: usize,
@@ -585,17 +589,28 @@ pub(super) fn optimize_from(
         });
     }
     let size = if starts.len() == 1 { 0.02 } else { 0.1 };
-    starts.par_iter().for_each(|s| match &smooth {
-        Some(sm) => sm.sqp(s, tick),
-        None => {
+    let fell_back = std::sync::atomic::AtomicBool::new(false);
+    starts.par_iter().for_each(|s| {
+        // a start whose gradient search met a design that fails is searched by Nelder–Mead too
+        let sqp = smooth.as_ref().map(|sm| sm.sqp(s, tick));
+        if sqp == Some(false) {
+            fell_back.store(true, Ordering::Relaxed);
+        }
+        if sqp != Some(true) {
             let mut t = s.clone();
             for mu in [1e2, 1e4, 1e6] {
                 t = nelder_mead(&search, &t, mu, scale, size);
-                tick();
+                if sqp.is_none() {
+                    tick();
+                }
             }
         }
     });
-    let method = if smooth.is_some() { "gradient" } else { "nelder-mead" };
+    let method = match (smooth.is_some(), fell_back.load(Ordering::Relaxed)) {
+        (true, false) => "gradient",
+        (true, true) => "gradient, and nelder-mead from a start where a design failed",
+        _ => "nelder-mead",
+    };
     best(&search, method)
 }
 
