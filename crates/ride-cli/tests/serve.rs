@@ -120,6 +120,33 @@ fn answers_are_the_clis_json_byte_for_byte() {
     let (status, body) = post(s.port, "/api/modes", &req);
     let want = cli(&["modes", QC, "--format", "json"]).replace(QC, "(the request's vehicle)");
     assert_eq!((status, body), (200, want));
+    // an optimisation: the repeated flags come from arrays
+    let (status, body) = post(
+        s.port,
+        "/api/optimize",
+        r#"{"vehicle": "full-vehicle.toml", "free": ["front.damping=500:8000", "rear.damping=500:8000"],
+            "objective": "seat_accel_rms", "constraint": ["suspension_travel_rms.max<=0.01"],
+            "class": "C", "speed": 20}"#,
+    );
+    let want = cli(&[
+        "optimize",
+        FV,
+        "--free",
+        "front.damping=500:8000",
+        "--free",
+        "rear.damping=500:8000",
+        "--objective",
+        "seat_accel_rms",
+        "--constraint",
+        "suspension_travel_rms.max<=0.01",
+        "--class",
+        "C",
+        "--speed",
+        "20",
+        "--format",
+        "json",
+    ]);
+    assert_eq!((status, body), (200, want));
 }
 
 #[test]

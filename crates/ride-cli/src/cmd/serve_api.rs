@@ -8,7 +8,12 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// The commands the API runs, by route (`/api/<name>`).
-pub(super) const COMMANDS: [&str; 5] = ["frf", "modes", "random-road", "predict", "simulate"];
+pub(super) const COMMANDS: [&str; 6] =
+    ["frf", "modes", "random-road", "predict", "simulate", "optimize"];
+
+/// Options whose flag repeats, one per item of an array (`free: ["a=1:2", "b=3:4"]` →
+/// `--free a=1:2 --free b=3:4`); any other array is one comma-separated value.
+const REPEATED: [&str; 3] = ["free", "constraint", "condition"];
 
 /// Options a request may not give: they name files to read or write, or the output form, which
 /// the server sets itself.
@@ -165,7 +170,8 @@ fn scalar(key: &str, v: &Value) -> Result<String, Answer> {
 }
 
 /// Option `key` as its flag: `f_min: 1` → `--f-min 1`, `linear_tyre: true` → `--linear-tyre`,
-/// `channels: ["a", "b"]` → `--channels a,b`.
+/// `channels: ["a", "b"]` → `--channels a,b`, `free: ["a=1:2", "b=3:4"]` → `--free a=1:2
+/// --free b=3:4` ([`REPEATED`]).
 fn flag(args: &mut Vec<String>, key: &str, value: &Value) -> Result<(), Answer> {
     let name = format!("--{}", key.replace('_', "-"));
     match value {
@@ -174,7 +180,11 @@ fn flag(args: &mut Vec<String>, key: &str, value: &Value) -> Result<(), Answer> 
         Value::Array(items) => {
             let parts: Vec<String> =
                 items.iter().map(|i| scalar(key, i)).collect::<Result<_, _>>()?;
-            args.extend([name, parts.join(",")]);
+            if REPEATED.contains(&key) {
+                args.extend(parts.into_iter().flat_map(|p| [name.clone(), p]));
+            } else {
+                args.extend([name, parts.join(",")]);
+            }
         }
         v => args.extend([name, scalar(key, v)?]),
     }

@@ -1,6 +1,7 @@
 // The explorer page in headless Chromium (docs/explorer.md): load it, move a slider, check that
 // the plotted FRF is `ride frf --format json` for the same --set to 1e-9, pin and overlay a
-// variant, download the edited TOML and load it back. Screenshots go to target/browser/.
+// variant, download the edited TOML and load it back, optimise two dampers and check the answer
+// is `ride optimize`'s. Screenshots go to target/browser/.
 //
 //   RIDE=target/debug/ride node crates/ride-cli/tests/browser/explorer.mjs
 //
@@ -73,6 +74,23 @@ try {
   if (+reloaded !== 3000) fail(`reloaded front.damping is ${reloaded}`);
   await page.screenshot({ path: "target/browser/reloaded.png", fullPage: true });
   console.log(`downloaded ${file} (${text.length} bytes, comments kept) and loaded it back: front.damping = ${reloaded}`);
+
+  // optimise the two dampers over their slider ranges: the answer is `ride optimize`'s, and the
+  // optimum is set on the sliders and shown
+  const m = await page.evaluate(() => window.explorer.refreshes);
+  await page.click("#optimise");
+  await page.waitForFunction((k) => window.explorer.optimum !== null && window.explorer.refreshes > k, m);
+  const opt = await page.evaluate(() => ({ o: window.explorer.optimum, set: window.explorer.set, text: document.getElementById("optimum").textContent, status: document.getElementById("status").textContent }));
+  if (opt.status) fail("status: " + opt.status);
+  const req = opt.o.request;
+  const args = ["optimize", file, ...req.free.flatMap((f) => ["--free", f]), "--objective", req.objective,
+    ...(req.constraint ?? []).flatMap((c) => ["--constraint", c]), "--class", req.class, "--speed", String(req.speed), "--format", "json"];
+  const want = JSON.parse(execFileSync(ride, args).toString());
+  if (JSON.stringify(want) !== JSON.stringify(opt.o.result)) fail("the page's optimum is not ride optimize's");
+  for (const [k, v] of Object.entries(want.values)) if (opt.set[k] !== v) fail(`slider ${k} shows ${opt.set[k]}, the optimum is ${v}`);
+  if (!want.constraints.every((c) => c.satisfied)) fail("the optimum violates its constraint");
+  await page.screenshot({ path: "target/browser/optimised.png", fullPage: true });
+  console.log(`optimised ${req.free.join(", ")}: ${opt.text}; equal to ride ${args.slice(0, -2).join(" ")}`);
 } finally {
   await browser.close();
   server.kill();
