@@ -198,7 +198,8 @@ impl<'s, 'a> Smooth<'s, 'a> {
         ran.is_some()
     }
 
-    /// The iterations of [`Smooth::sqp`], calling `at` with each iteration's number.
+    /// The iterations of [`Smooth::sqp`], calling `at` with each iteration's number; `None`
+    /// when a design it needed could not be built or solved.
     fn run(&self, start: &[f64], at: &mut dyn FnMut(usize)) -> Option<()> {
         let n = start.len();
         let t0: Vec<f64> = start.iter().map(|v| v.clamp(0.0, 1.0)).collect();
@@ -208,7 +209,8 @@ impl<'s, 'a> Smooth<'s, 'a> {
         let mut nu = 1.0_f64;
         for iter in 0..MAX_ITERS {
             at(iter);
-            let (d, mu) = step(&b, &x)?;
+            // a Hessian the checked inverse refuses ends the search where it is
+            let Some((d, mu)) = step(&b, &x) else { break };
             if d.iter().all(|v| v.abs() < 1e-9) {
                 break;
             }
@@ -233,7 +235,8 @@ impl<'s, 'a> Smooth<'s, 'a> {
                 }
                 alpha *= 0.5;
             }
-            let (t, f, g) = next?;
+            // no step lowers the merit: the end, within the differences' accuracy
+            let Some((t, f, g)) = next else { break };
             let fell = m0 - merit(f, &g);
             let y_new = self.point(t, f, g)?;
             bfgs(&mut b, &x, &y_new, &mu);
