@@ -15,7 +15,8 @@ use serde::Serialize;
 pub struct ParetoArgs {
     #[command(flatten)]
     common: Common,
-    /// The two metrics, A,B (each as for `optimize --objective`).
+    /// The two metrics, A,B (each as for `optimize --objective`); over several --condition, A is
+    /// combined as --aggregate says and B is its worst condition.
     #[arg(long, value_delimiter = ',', required = true)]
     objectives: Vec<String>,
     /// Designs on the front, spread at equal arc length along it.
