@@ -22,7 +22,7 @@
 use super::{RandomRoad, RoadSettings, band_limits, modal_receptance, road_metrics};
 use crate::Result;
 use crate::vehicle::Vehicle;
-use ride_model::{C64, ChannelForm, MaxwellForm};
+use ride_model::{C64, ChannelForm};
 use ride_psycho::iso2631::{Weighting, weighted_rms_from_psd};
 use ride_road::spectrum::Tracks;
 use ride_solver::{BandIntegrals, PoleForm, PoleSet};
@@ -192,8 +192,7 @@ impl Prepared {
     /// The design's forms, or `None` without a trusted pole–residue form or stable poles.
     fn new(vehicle: &Vehicle, stems: Option<&[&str]>) -> Result<Option<Self>> {
         let chans = vehicle.channels()?;
-        let sys = vehicle.system(MaxwellForm::Condensed)?;
-        let Some(modal) = modal_receptance(vehicle, &sys) else { return Ok(None) };
+        let Some(modal) = modal_receptance(vehicle) else { return Ok(None) };
         let weighting = Weighting::Wk.pole_residue();
         let lam = modal.poles();
         let mut poles = lam.to_vec();

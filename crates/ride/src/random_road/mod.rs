@@ -151,16 +151,15 @@ fn band(s: &RoadSettings) -> Result<FrequencyGrid> {
     FrequencyGrid::new(a, b, s.points, Spacing::Log)
 }
 
-/// The pole–residue receptance of `sys`'s physical DOFs (rows in `sys`'s order), or `None`
-/// when the design's decomposition cannot be trusted or the model has no first-order form.
-fn modal_receptance(
-    vehicle: &Vehicle,
-    sys: &ride_model::System,
-) -> Option<ride_model::ModalReceptance> {
+/// The pole–residue receptance of the vehicle's declared DOFs (rows in its condensed system's
+/// order), or `None` when the design's decomposition cannot be trusted or the model has no
+/// first-order form.
+fn modal_receptance(vehicle: &Vehicle) -> Option<ride_model::ModalReceptance> {
     let explicit = vehicle.system(MaxwellForm::Explicit).ok()?;
-    let dofs: Option<Vec<usize>> =
-        sys.dofs()[..sys.physical_dofs()].iter().map(|d| explicit.dof_index(&d.name)).collect();
-    ride_model::ModalReceptance::new(&explicit, &dofs?).ok().flatten()
+    // the explicit form lists the declared DOFs first, in the condensed form's order
+    // (`System::dofs`), then its Maxwell nodes
+    let dofs: Vec<usize> = (0..explicit.physical_dofs()).collect();
+    ride_model::ModalReceptance::new(&explicit, &dofs).ok().flatten()
 }
 
 /// Every channel's PSD and r.m.s. on the road of `s`, for either model, each frequency solved
@@ -198,7 +197,7 @@ fn road_response_in(vehicle: &Vehicle, s: &RoadSettings, form: Form) -> Result<R
     let grid = band(s)?;
     let chans = vehicle.channels()?;
     let sys = vehicle.system(MaxwellForm::Condensed)?;
-    let modal = if form == Form::Modal { modal_receptance(vehicle, &sys) } else { None };
+    let modal = if form == Form::Modal { modal_receptance(vehicle) } else { None };
     let nw = vehicle.wheels().len();
     // a footprint tyre sees the road averaged over its contact patch (ride_model::contact)
     let footprint = vehicle.footprint_length();
