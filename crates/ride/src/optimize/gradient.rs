@@ -482,6 +482,45 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(200))]
+        #[test]
+        fn the_box_qp_meets_its_optimality_conditions(
+            l in proptest::collection::vec(-2.0f64..2.0, 36),
+            q in proptest::collection::vec(-3.0f64..3.0, 6),
+            u in proptest::collection::vec(0.1f64..4.0, 6),
+            unbounded in proptest::collection::vec(proptest::bool::ANY, 6),
+            rank in 1usize..=6,
+        ) {
+            // H = L·Lᵀ of rank `rank` (semi-definite, as the dual's is with dependent rows), q
+            // and bounds at random; some variables have no upper bound
+            let n = 6;
+            let h: Vec<Vec<f64>> = (0..n)
+                .map(|i| (0..n).map(|j| (0..rank).map(|k| l[i * n + k] * l[j * n + k]).sum()).collect())
+                .collect();
+            let upper: Vec<f64> =
+                u.iter().zip(&unbounded).map(|(u, free)| if *free { f64::INFINITY } else { *u }).collect();
+            // a minimum exists if H is definite, or if no unbounded variable lowers the value by
+            // growing (q ≥ 0 on them: every ray of the box then has qᵀd ≥ 0)
+            let bounded = (0..n).all(|i| upper[i].is_finite() || q[i] >= 0.0);
+            proptest::prop_assume!(bounded || rank == n);
+            let mu = box_qp(&h, &q, &upper);
+            let grad: Vec<f64> = (0..n).map(|i| super::dot(&h[i], &mu) + q[i]).collect();
+            let tol = 1e-8 * (1.0 + h.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs())) * 4.0);
+            for i in 0..n {
+                proptest::prop_assert!(mu[i] >= 0.0 && mu[i] <= upper[i], "μ{i} = {} outside [0, {}]", mu[i], upper[i]);
+                // KKT: zero gradient inside, pointing out of the box at a bound
+                if mu[i] > 0.0 && mu[i] < upper[i] {
+                    proptest::prop_assert!(grad[i].abs() <= tol, "free μ{i} = {}: gradient {}", mu[i], grad[i]);
+                } else if mu[i] == 0.0 {
+                    proptest::prop_assert!(grad[i] >= -tol, "μ{i} at 0: gradient {}", grad[i]);
+                } else {
+                    proptest::prop_assert!(grad[i] <= tol, "μ{i} at its bound: gradient {}", grad[i]);
+                }
+            }
+        }
+    }
+
     #[test]
     fn the_box_qp_finds_a_known_minimum() {
         // min ½(μ₁² + μ₂²) + μ₁·(−2) + μ₂·(1) over 0 ≤ μ ≤ (1, ∞): μ = (1, 0), the first held at
