@@ -383,3 +383,32 @@ fn a_gradient_search_that_meets_a_failing_design_is_completed_by_nelder_mead() {
     let n = optimize(&p).unwrap();
     assert!(o.objective.value <= n.objective.value * (1.0 + 1e-9), "{o:?} against {n:?}");
 }
+
+#[test]
+fn on_four_keys_and_two_constraints_the_two_searches_agree() {
+    // the suspension and the seat of the Table 2 car, Wk-weighted seat acceleration, travel and
+    // road holding held: the optimum sits on a constraint and on two bounds
+    let mut p = problem(
+        300.0,
+        6000.0,
+        "seat_accel_rms_wk",
+        vec![
+            Constraint { metric: "suspension_travel_rms".parse().unwrap(), limit: 0.009 },
+            Constraint { metric: "tyre_load_ratio".parse().unwrap(), limit: 0.28 },
+        ],
+    );
+    for (key, lo, hi) in [
+        ("suspension.stiffness", 20000.0, 80000.0),
+        ("seat.damping", 100.0, 3000.0),
+        ("seat.stiffness", 10000.0, 80000.0),
+    ] {
+        p.free.push(FreeKey { key: key.into(), lo, hi });
+    }
+    let g = optimize(&p).unwrap();
+    p.method = Method::NelderMead;
+    let n = optimize(&p).unwrap();
+    assert_eq!(g.method, "gradient");
+    assert!((g.objective.value / n.objective.value - 1.0).abs() < 1e-5, "{g:?} against {n:?}");
+    assert!(g.constraints.iter().all(|c| c.satisfied), "{:?}", g.constraints);
+    assert!((g.constraints[0].value / 0.009 - 1.0).abs() < 1e-5, "travel is active");
+}
