@@ -31,181 +31,26 @@
 //! [`pareto`] traces the front between two metrics by the ε-constraint method, with its designs
 //! spread evenly along the front ([`pareto`]'s "Method").
 
-use crate::metrics::{Metric, Quantity};
-use crate::pipeline::{Settings, predict_patterns};
-use crate::random_road::{RoadSettings, road_rms_each};
+use crate::metrics::Metric;
+use crate::random_road::RoadSettings;
 use crate::vehicle::{Override, Vehicle, VehicleDoc};
 use crate::{Error, Result};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
-use ride_psycho::stevens::{Motion, StevensModel};
 use serde::Serialize;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod conditions;
+mod evaluator;
 mod front;
 mod gradient;
+mod spec;
 pub use conditions::{Aggregate, Condition, ConditionValues};
+pub use evaluator::{Evaluator, MEAN_DCI_GRID};
 pub use front::{FrontPoint, non_dominated, pareto, pareto_with_progress};
-
-/// A free key and its bounds, `KEY=LO:HI`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FreeKey {
-    /// Dotted key path, for example `front.damping`.
-    pub key: String,
-    /// Lower bound, in the key's unit.
-    pub lo: f64,
-    /// Upper bound.
-    pub hi: f64,
-}
-
-impl FreeKey {
-    /// Parses `KEY=LO:HI`.
-    ///
-    /// # Errors
-    /// [`Error::Override`] unless LO and HI are finite numbers with LO < HI.
-    pub fn parse(spec: &str) -> Result<Self> {
-        let bad = |m: &str| Error::Override { spec: spec.into(), message: m.into() };
-        let (key, range) = spec.split_once('=').ok_or_else(|| bad("expected KEY=LO:HI"))?;
-        let (lo, hi) = range.split_once(':').ok_or_else(|| bad("expected KEY=LO:HI"))?;
-        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-        let (lo, hi) =
-            num(lo).zip(num(hi)).ok_or_else(|| bad("LO and HI must be finite numbers"))?;
-        if lo >= hi {
-            return Err(bad("expected LO < HI"));
-        }
-        Ok(Self { key: key.trim().into(), lo, hi })
-    }
-}
-
-/// A constraint `METRIC<=LIMIT`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Constraint {
-    /// The metric.
-    pub metric: Metric,
-    /// Its upper limit, in the metric's unit.
-    pub limit: f64,
-}
-
-impl Constraint {
-    /// Parses `METRIC<=LIMIT`.
-    ///
-    /// # Errors
-    /// [`Error::InvalidSetting`] (`constraint`) unless the form is right and LIMIT is a finite
-    /// number > 0; [`Error::UnknownName`] for a METRIC that is no metric.
-    pub fn parse(spec: &str) -> Result<Self> {
-        let bad = || {
-            Error::setting(
-                "constraint",
-                spec,
-                "METRIC<=LIMIT with a finite LIMIT > 0, for example suspension_travel_rms<=0.01",
-            )
-        };
-        let (m, l) = spec.split_once("<=").ok_or_else(bad)?;
-        let limit: f64 = l.trim().parse().map_err(|_| bad())?;
-        if !(limit.is_finite() && limit > 0.0) || m.trim().is_empty() {
-            return Err(bad());
-        }
-        Ok(Self { metric: m.trim().parse()?, limit })
-    }
-}
-
-/// Computes metrics of a design's vehicle.
-#[derive(Debug, Clone)]
-pub struct Evaluator {
-    /// The random road of the road metrics.
-    pub road: RoadSettings,
-    /// Stevens parameters and prediction settings for `mean_dci`, if given.
-    pub stevens: Option<(StevensModel, Settings)>,
-}
-
-/// The grid `mean_dci` averages the predicted DCI over: 1–15 Hz in 0.25 Hz steps (57
-/// frequencies), heave input, at the pipeline's default velocity.
-pub const MEAN_DCI_GRID: (f64, f64, usize) = (1.0, 15.0, 57);
-
-impl Evaluator {
-    /// Road metrics on `road`, and `mean_dci` with `stevens` on [`MEAN_DCI_GRID`].
-    ///
-    /// # Errors
-    /// None for the fixed grid; the grid's check is kept as a guard.
-    pub fn new(road: RoadSettings, stevens: Option<StevensModel>) -> Result<Self> {
-        let (lo, hi, n) = MEAN_DCI_GRID;
-        let settings = || -> Result<Settings> {
-            Ok(Settings::new(crate::grid::FrequencyGrid::new(
-                lo,
-                hi,
-                n,
-                crate::grid::Spacing::Linear,
-            )?))
-        };
-        let stevens = match stevens {
-            Some(m) => Some((m, settings()?)),
-            None => None,
-        };
-        Ok(Self { road, stevens })
-    }
-
-    /// Checks that every name is a metric this evaluator can compute for `v`.
-    ///
-    /// # Errors
-    /// As [`Evaluator::evaluate`].
-    pub fn check(&self, v: &Vehicle, metrics: &[Metric]) -> Result<()> {
-        self.evaluate(v, metrics).map(|_| ())
-    }
-
-    /// The metrics `names` of vehicle `v`.
-    ///
-    /// # Errors
-    /// [`Error::Unsupported`] for `mean_dci` without Stevens parameters;
-    /// [`Error::UnknownName`] for a corner the model does not have; any error of the road
-    /// response or the prediction.
-    pub fn evaluate(&self, v: &Vehicle, metrics: &[Metric]) -> Result<Vec<f64>> {
-        let mut each = self.evaluate_on(v, metrics, std::slice::from_ref(&self.road))?;
-        each.pop().ok_or_else(|| Error::NotFinite { what: "a metric".into() })
-    }
-
-    /// The metrics `names` of vehicle `v` on each road of `roads` (the design's decomposition
-    /// is shared: [`crate::random_road::road_rms_each`]); `mean_dci` does not depend on the road.
-    ///
-    /// # Errors
-    /// As [`Evaluator::evaluate`].
-    pub fn evaluate_on(
-        &self,
-        v: &Vehicle,
-        metrics: &[Metric],
-        roads: &[RoadSettings],
-    ) -> Result<Vec<Vec<f64>>> {
-        let rms = if metrics.iter().any(|m| m.quantity.is_road()) {
-            let stems = crate::metrics::channel_stems(metrics);
-            road_rms_each(v, roads, Some(&stems))?
-        } else {
-            vec![]
-        };
-        let mut dci = None;
-        let mut value = |m: &Metric, road: Option<&crate::random_road::RoadRms>| match m.quantity {
-            Quantity::MeanDci => {
-                if let Some(d) = dci {
-                    return Ok(d);
-                }
-                let (model, s) = self.stevens.as_ref().ok_or_else(|| Error::Unsupported {
-                    what: format!("metric `{m}`"),
-                    needs: "Stevens parameters",
-                    key: "metric",
-                })?;
-                let d = predict_patterns(v, &[Motion::Heave], model, s)?.remove(0).mean_dci();
-                dci = Some(d);
-                Ok(d)
-            }
-            _ => match road {
-                Some(r) => m.of_rms(r),
-                None => Err(Error::unknown("metric", &m.to_string(), Vec::<String>::new())),
-            },
-        };
-        (0..roads.len()).map(|k| metrics.iter().map(|m| value(m, rms.get(k))).collect()).collect()
-    }
-}
+pub use spec::{Constraint, FreeKey, MAX_FREE_KEYS, Method, check_free};
 
 /// A design optimisation problem.
 #[derive(Debug, Clone)]
@@ -227,33 +72,6 @@ pub struct Problem {
     pub aggregate: Aggregate,
     /// The search method.
     pub method: Method,
-}
-
-/// How [`optimize`] searches (module docs, "Method").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Method {
-    /// The gradient search where the problem is smooth, else Nelder–Mead.
-    #[default]
-    Auto,
-    /// Sequential quadratic programming with finite-difference gradients; refused for a problem
-    /// that is not smooth (`mean_dci`, `NAME.max` or the worst of several conditions as the
-    /// objective; a `mean_dci` or `point_accel_rms_wk.max` constraint).
-    Gradient,
-    /// Bounded Nelder–Mead with an exterior penalty, for any metric.
-    NelderMead,
-}
-
-impl std::str::FromStr for Method {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "auto" => Ok(Self::Auto),
-            "gradient" => Ok(Self::Gradient),
-            "nelder-mead" => Ok(Self::NelderMead),
-            _ => Err(Error::setting("method", s, "auto, gradient or nelder-mead")),
-        }
-    }
 }
 
 impl Problem {
@@ -475,10 +293,6 @@ fn sample_size(n: usize) -> usize {
     u32::try_from(n).ok().and_then(|e| per_key(n).checked_pow(e)).unwrap_or(usize::MAX)
 }
 
-/// The most free keys of a problem: its first sample has 2^n designs above three keys, 4096 at
-/// twelve.
-pub const MAX_FREE_KEYS: usize = 12;
-
 /// A coarse sample of the unit box: 64 points for one key, 8 × 8 for two, 4³ for three, 2ⁿ above.
 fn sample(n: usize) -> Vec<Vec<f64>> {
     let per = per_key(n);
@@ -630,35 +444,6 @@ fn check(p: &Problem) -> Result<()> {
     names.extend(p.constraints.iter().map(|c| c.metric));
     p.aggregate.check(p.conditions.len())?;
     p.metrics_of(&p.doc.build()?, &names).map(|_| ())
-}
-
-/// Checks a problem's free keys: at least one, at most [`MAX_FREE_KEYS`], each key once.
-///
-/// # Errors
-/// [`Error::InvalidSetting`] (`free`) naming the count or the repeated key.
-pub fn check_free(free: &[FreeKey]) -> Result<()> {
-    if free.is_empty() {
-        return Err(Error::setting("free", "none", "at least one KEY=LO:HI"));
-    }
-    if free.len() > MAX_FREE_KEYS {
-        return Err(Error::setting(
-            "free",
-            format!("{} keys", free.len()),
-            format!(
-                "at most {MAX_FREE_KEYS} free keys: the first sample of the box has 2^n designs"
-            ),
-        ));
-    }
-    if let Some((i, f)) =
-        free.iter().enumerate().find(|(i, f)| free[..*i].iter().any(|g| g.key == f.key))
-    {
-        return Err(Error::setting(
-            "free",
-            &f.key,
-            format!("each key once (it is given again as free key {})", i + 1),
-        ));
-    }
-    Ok(())
 }
 
 /// The best feasible design seen, or the error that says how close the search came.

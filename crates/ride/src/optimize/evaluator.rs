@@ -1,0 +1,104 @@
+//! The metrics of a design's vehicle ([`Evaluator`]): the road metrics on one road or several,
+//! and `mean_dci` with Stevens parameters.
+
+use crate::metrics::{Metric, Quantity};
+use crate::pipeline::{Settings, predict_patterns};
+use crate::random_road::{RoadSettings, road_rms_each};
+use crate::vehicle::Vehicle;
+use crate::{Error, Result};
+use ride_psycho::stevens::{Motion, StevensModel};
+
+/// Computes metrics of a design's vehicle.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    /// The random road of the road metrics.
+    pub road: RoadSettings,
+    /// Stevens parameters and prediction settings for `mean_dci`, if given.
+    pub stevens: Option<(StevensModel, Settings)>,
+}
+
+/// The grid `mean_dci` averages the predicted DCI over: 1–15 Hz in 0.25 Hz steps (57
+/// frequencies), heave input, at the pipeline's default velocity.
+pub const MEAN_DCI_GRID: (f64, f64, usize) = (1.0, 15.0, 57);
+
+impl Evaluator {
+    /// Road metrics on `road`, and `mean_dci` with `stevens` on [`MEAN_DCI_GRID`].
+    ///
+    /// # Errors
+    /// None for the fixed grid; the grid's check is kept as a guard.
+    pub fn new(road: RoadSettings, stevens: Option<StevensModel>) -> Result<Self> {
+        let (lo, hi, n) = MEAN_DCI_GRID;
+        let settings = || -> Result<Settings> {
+            Ok(Settings::new(crate::grid::FrequencyGrid::new(
+                lo,
+                hi,
+                n,
+                crate::grid::Spacing::Linear,
+            )?))
+        };
+        let stevens = match stevens {
+            Some(m) => Some((m, settings()?)),
+            None => None,
+        };
+        Ok(Self { road, stevens })
+    }
+
+    /// Checks that every name is a metric this evaluator can compute for `v`.
+    ///
+    /// # Errors
+    /// As [`Evaluator::evaluate`].
+    pub fn check(&self, v: &Vehicle, metrics: &[Metric]) -> Result<()> {
+        self.evaluate(v, metrics).map(|_| ())
+    }
+
+    /// The metrics `names` of vehicle `v`.
+    ///
+    /// # Errors
+    /// [`Error::Unsupported`] for `mean_dci` without Stevens parameters;
+    /// [`Error::UnknownName`] for a corner the model does not have; any error of the road
+    /// response or the prediction.
+    pub fn evaluate(&self, v: &Vehicle, metrics: &[Metric]) -> Result<Vec<f64>> {
+        let mut each = self.evaluate_on(v, metrics, std::slice::from_ref(&self.road))?;
+        each.pop().ok_or_else(|| Error::NotFinite { what: "a metric".into() })
+    }
+
+    /// The metrics `names` of vehicle `v` on each road of `roads` (the design's decomposition
+    /// is shared: [`crate::random_road::road_rms_each`]); `mean_dci` does not depend on the road.
+    ///
+    /// # Errors
+    /// As [`Evaluator::evaluate`].
+    pub fn evaluate_on(
+        &self,
+        v: &Vehicle,
+        metrics: &[Metric],
+        roads: &[RoadSettings],
+    ) -> Result<Vec<Vec<f64>>> {
+        let rms = if metrics.iter().any(|m| m.quantity.is_road()) {
+            let stems = crate::metrics::channel_stems(metrics);
+            road_rms_each(v, roads, Some(&stems))?
+        } else {
+            vec![]
+        };
+        let mut dci = None;
+        let mut value = |m: &Metric, road: Option<&crate::random_road::RoadRms>| match m.quantity {
+            Quantity::MeanDci => {
+                if let Some(d) = dci {
+                    return Ok(d);
+                }
+                let (model, s) = self.stevens.as_ref().ok_or_else(|| Error::Unsupported {
+                    what: format!("metric `{m}`"),
+                    needs: "Stevens parameters",
+                    key: "metric",
+                })?;
+                let d = predict_patterns(v, &[Motion::Heave], model, s)?.remove(0).mean_dci();
+                dci = Some(d);
+                Ok(d)
+            }
+            _ => match road {
+                Some(r) => m.of_rms(r),
+                None => Err(Error::unknown("metric", &m.to_string(), Vec::<String>::new())),
+            },
+        };
+        (0..roads.len()).map(|k| metrics.iter().map(|m| value(m, rms.get(k))).collect()).collect()
+    }
+}
