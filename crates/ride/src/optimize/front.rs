@@ -69,7 +69,8 @@ pub fn pareto_with_progress(
     let evaluations = AtomicUsize::new(opt_a.evaluations + opt_b.evaluations);
     // an end where its metric is flat may lie anywhere along the flat part: of those designs
     // the end is the best in the other metric (the lexicographic optimum), else it is dominated
-    let (end_b, n) = f.solve(f.point(&opt_b)?.metrics[1], &f.point(&opt_b)?)?;
+    let least_b = f.point(&opt_b)?;
+    let (end_b, n) = f.solve(least_b.metrics[1], &least_b)?;
     evaluations.fetch_add(n, Ordering::Relaxed);
     let end_a = f.point(&opt_a)?;
     let end_a = if p.conditions.is_empty() {
@@ -141,20 +142,21 @@ impl Front<'_> {
     /// The design minimising a with b ≤ `eps`, started from `start` (or from a fresh sample if
     /// that fails), and the designs it evaluated.
     fn solve(&self, eps: f64, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
-        let q = self.with(Some(eps));
-        let o = optimize_from(&q, Some(to_box(self.p, &start.values)), &|| {})
-            .or_else(|_| optimize(&q))?;
-        Ok((self.point(&o)?, o.evaluations))
+        self.solve_from(&self.with(Some(eps)), start)
     }
-}
 
-impl Front<'_> {
-    /// The design minimising b with a ≤ `limit` (one road), started from `start`.
+    /// The design minimising b with a ≤ `limit` (one road), as [`Front::solve`].
     fn solve_b(&self, limit: f64, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
         let mut q = self.problem(self.b, None);
         q.constraints.push(Constraint { metric: self.a, limit });
-        let o = optimize_from(&q, Some(to_box(self.p, &start.values)), &|| {})
-            .or_else(|_| optimize(&q))?;
+        self.solve_from(&q, start)
+    }
+
+    /// The optimum of `q` started from `start` (or from a fresh sample if that fails) as a
+    /// point of the front, and the designs it evaluated.
+    fn solve_from(&self, q: &Problem, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
+        let o = optimize_from(q, Some(to_box(self.p, &start.values)), &|| {})
+            .or_else(|_| optimize(q))?;
         Ok((self.point(&o)?, o.evaluations))
     }
 }
