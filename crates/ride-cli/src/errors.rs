@@ -41,6 +41,7 @@ pub const FLAGS: &[(&str, &str, &str)] = &[
     ("*", "constraint", "--constraint"),
     ("*", "condition", "--condition"),
     ("*", "weights", "--weights"),
+    ("*", "aggregate", "--aggregate"),
     ("*", "method", "--method"),
     ("profile", "length", "--length"),
     ("profile", "dx", "--dx"),

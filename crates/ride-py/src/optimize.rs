@@ -49,16 +49,7 @@ fn problem(v: &Vehicle, spec: &Spec, objective: &str) -> Result<Problem, String>
     let evaluator = Evaluator::new(base.check().map_err(s)?, None).map_err(s)?;
     let objective = objective.parse().map_err(s)?;
     let mut p = Problem::new(v.doc.clone(), free, objective, constraints, evaluator);
-    p.aggregate = match spec.aggregate.as_str() {
-        "weighted" => Aggregate::Weighted(spec.weights.clone()),
-        "worst" if spec.weights.is_empty() => Aggregate::Worst,
-        "worst" => return Err("weights apply to aggregate=\"weighted\", not \"worst\"".into()),
-        other => return Err(format!("aggregate = {other:?}: expected \"weighted\" or \"worst\"")),
-    };
-    if conditions.is_empty() && (!spec.weights.is_empty() || spec.aggregate != "weighted") {
-        return Err("aggregate and weights combine several conditions".into());
-    }
-    p.aggregate.check(conditions.len()).map_err(s)?;
+    p.aggregate = Aggregate::named(&spec.aggregate, &spec.weights, conditions.len()).map_err(s)?;
     p.conditions = conditions;
     p.method = spec.method.parse().map_err(s)?;
     Ok(p)

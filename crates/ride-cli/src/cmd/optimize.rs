@@ -90,18 +90,8 @@ pub(super) fn problem(c: &Common, objective: Metric, road_points: usize) -> Resu
         _ => c.road.settings(road_points)?,
     };
     let evaluator = Evaluator::new(road, stevens)?;
-    if conditions.is_empty() && (!c.weights.is_empty() || c.aggregate != "weighted") {
-        return Err(usage("--aggregate", "--aggregate and --weights combine several --condition"));
-    }
     let mut p = Problem::new(c.model.linear_doc()?, free, objective, constraints, evaluator);
-    p.aggregate = match c.aggregate.as_str() {
-        "worst" if !c.weights.is_empty() => {
-            return Err(usage("--weights", "weights apply to --aggregate weighted, not worst"));
-        }
-        "worst" => Aggregate::Worst,
-        _ => Aggregate::Weighted(c.weights.clone()),
-    };
-    p.aggregate.check(conditions.len())?;
+    p.aggregate = Aggregate::named(&c.aggregate, &c.weights, conditions.len())?;
     p.conditions = conditions;
     p.method = c.method.parse().map_err(|e| usage("--method", e))?;
     Ok(p)

@@ -63,6 +63,34 @@ pub enum Aggregate {
 }
 
 impl Aggregate {
+    /// The aggregate called `name` (`weighted`, with `weights` or equal weights without, or
+    /// `worst`) over `n` conditions, checked ([`Aggregate::check`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`]: `aggregate` for another name, or for an aggregate or weights
+    /// given without conditions to combine; `weights` for weights with `worst`, or as
+    /// [`Aggregate::check`].
+    pub fn named(name: &str, weights: &[f64], n: usize) -> Result<Self> {
+        let shown = || weights.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(",");
+        let a = match name {
+            "weighted" => Aggregate::Weighted(weights.to_vec()),
+            "worst" if weights.is_empty() => Aggregate::Worst,
+            "worst" => {
+                return Err(Error::setting("weights", shown(), "weights for weighted, not worst"));
+            }
+            other => return Err(Error::setting("aggregate", other, "weighted or worst")),
+        };
+        if n == 0 && (!weights.is_empty() || a == Aggregate::Worst) {
+            return Err(Error::setting(
+                "aggregate",
+                name,
+                "several conditions to combine: an aggregate and its weights combine the objective over several conditions",
+            ));
+        }
+        a.check(n)?;
+        Ok(a)
+    }
+
     /// Checks the weights against `n` conditions: one each, finite, ≥ 0, summing to more than 0.
     ///
     /// # Errors
