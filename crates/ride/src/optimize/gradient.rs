@@ -99,11 +99,7 @@ impl<'s, 'a> Smooth<'s, 'a> {
     /// in turn) and the original metrics (objective, each constraint at its worst) of `v`.
     fn rows(&self, v: &Vehicle) -> Result<(Vec<f64>, Vec<f64>)> {
         let p = self.search.p;
-        let each = if p.conditions.is_empty() {
-            vec![p.evaluator.evaluate(v, &self.names)?]
-        } else {
-            p.each(v, &self.names)?
-        };
+        let each = p.each(v, &self.names)?;
         let objective = p.aggregate.combine(&each).first().copied().unwrap_or(f64::NAN);
         let mut original = vec![objective];
         original.extend(std::iter::repeat_n(f64::NEG_INFINITY, p.constraints.len()));
