@@ -64,7 +64,7 @@ pub use full_vehicle::{
 };
 pub use laws::{CornerLaws, DamperCurve, Law, LawKind, LawValue, Stop};
 pub use modal::{FirstOrder, ModalAnalysis, Mode, RealRoot, first_order, modes};
-pub use pole_residue::{ChannelForm, ModalReceptance, PoleResidue};
+pub use pole_residue::{ChannelForm, ModalReceptance, ModalTangent, PoleResidue};
 pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Suspension, Tyre};
 pub use ride_solver::{C64, Matrix};
 

@@ -21,7 +21,7 @@ use crate::assembly::System;
 use crate::channels::{Channel, Term};
 use crate::modal::first_order;
 use crate::{ModelError, Result};
-use ride_solver::{C64, Matrix, PoleSum, PoleSums, eigen, modulus, solve};
+use ride_solver::{C64, Dual, Matrix, PoleSum, PoleSums, Scalar, eigen, modulus, solve};
 
 /// The largest condition number of the eigenvectors accepted (‖V‖₁·‖V⁻¹‖₁).
 pub const MAX_CONDITION: f64 = 1e8;
@@ -30,20 +30,21 @@ pub const MAX_CONDITION: f64 = 1e8;
 pub const MAX_RECONSTRUCTION: f64 = 1e-11;
 
 /// A channel's receptance to one road input, t₀ + t₁s + t₂s² + Σ_k ρ_k/(s − λ_k) on the poles of
-/// its [`ModalReceptance`].
+/// its [`ModalReceptance`]; on [`Dual`] scalars ([`ModalTangent`]), with their derivatives.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ChannelForm {
+pub struct ChannelForm<T: Scalar = C64> {
     /// [t₀, t₁, t₂].
-    pub poly: [C64; 3],
+    pub poly: [T; 3],
     /// ρ_k, one per pole.
-    pub residues: Vec<C64>,
+    pub residues: Vec<T>,
 }
 
-impl ChannelForm {
+impl<T: Scalar> ChannelForm<T> {
     /// The receptance at `s` on `poles`.
-    pub fn eval(&self, poles: &[C64], s: C64) -> C64 {
+    pub fn eval(&self, poles: &[T], s: C64) -> T {
+        let s = T::from(s);
         let p = self.poly[0] + s * (self.poly[1] + s * self.poly[2]);
-        p + poles.iter().zip(&self.residues).map(|(l, r)| r / (s - l)).sum::<C64>()
+        p + poles.iter().zip(&self.residues).map(|(l, r)| *r / (s - *l)).sum::<T>()
     }
 }
 
@@ -68,11 +69,14 @@ fn norm1(m: &Matrix<C64>) -> f64 {
 }
 
 /// A first-order form's checked decomposition A = V·Λ·W with W = V⁻¹, and W·B_u, W·B_v.
+#[derive(Debug, Clone)]
 struct Decomposition {
     /// The massed DOF of each position state.
     q: Vec<usize>,
     poles: Vec<C64>,
     v: Matrix<C64>,
+    /// V⁻¹.
+    w: Matrix<C64>,
     wb_u: Matrix<C64>,
     wb_v: Matrix<C64>,
     condition: f64,
@@ -119,7 +123,7 @@ impl Decomposition {
             Matrix::from_fn(n, inputs, |k, j| (0..n).map(|m| w[(k, m)] * b[(m, j)]).sum())
         };
         let (wb_u, wb_v) = (wb(&fo.b_u), wb(&fo.b_v));
-        Ok(Some(Self { q: fo.q, poles: lam.to_vec(), v: v.clone(), wb_u, wb_v, condition }))
+        Ok(Some(Self { q: fo.q, poles: lam.to_vec(), v: v.clone(), w, wb_u, wb_v, condition }))
     }
 
     /// The state of massed DOF `dof`.
@@ -233,6 +237,9 @@ pub struct ModalReceptance {
     r: Vec<Vec<C64>>,
     s: Vec<Vec<C64>>,
     inputs: usize,
+    /// The decomposition and the state of each row, for [`ModalReceptance::tangent`].
+    decomposition: Decomposition,
+    states: Vec<usize>,
     /// The SIMD sums of [`ModalReceptance::receptance`], built on its first call: the closed
     /// forms of [`ModalReceptance::channel_form`] never need them.
     sums: Option<PoleSums>,
@@ -250,8 +257,9 @@ impl ModalReceptance {
         let Some(d) = Decomposition::new(sys)? else { return Ok(None) };
         let inputs = d.wb_u.ncols();
         let (mut rs, mut ss) = (Vec::new(), Vec::new());
-        for &dof in dofs {
-            let (r, s) = d.residues(d.state(dof)?);
+        let states = dofs.iter().map(|&dof| d.state(dof)).collect::<Result<Vec<_>>>()?;
+        for &state in &states {
+            let (r, s) = d.residues(state);
             for j in 0..inputs {
                 let col = |m: &[C64]| -> Vec<C64> {
                     m.iter().skip(j).step_by(inputs.max(1)).copied().collect()
@@ -261,7 +269,17 @@ impl ModalReceptance {
             }
         }
         let x = Matrix::zeros(dofs.len(), inputs);
-        Ok(Some(Self { poles: d.poles, r: rs, s: ss, inputs, sums: None, scratch: vec![], x }))
+        Ok(Some(Self {
+            poles: d.poles.clone(),
+            r: rs,
+            s: ss,
+            inputs,
+            decomposition: d,
+            states,
+            sums: None,
+            scratch: vec![],
+            x,
+        }))
     }
 
     /// The poles λ_k shared by every entry, 1/s.
@@ -275,38 +293,98 @@ impl ModalReceptance {
     /// c(s)·D + Σ_k a_k·(c₁ + c₂·(s + λ_k)), since c(s) − c(λ) = (s − λ)(c₁ + c₂(s + λ)).
     /// `None` for an input or row out of range.
     pub fn channel_form(&self, channel: &Channel, input: usize) -> Option<ChannelForm> {
-        if input >= self.inputs {
+        let terms = channel.terms.iter().map(|(t, c)| (*t, c.map(|c| C64::new(c, 0.0))));
+        form_of(&self.poles, &self.r, &self.s, self.inputs, terms, input)
+    }
+
+    /// This form's derivative along a change of its first-order form ṡ = A·s + B_u·u + B_v·u̇
+    /// ([`crate::first_order`]) whose derivatives are `da`, `db_u`, `db_v`: the poles' and
+    /// residues' derivatives by the eigen-sensitivities of the decomposition A = V·Λ·W. With
+    /// F = W·A′·V, λ_k′ = F_kk, V′ = V·Q with Q_lk = F_lk/(λ_k − λ_l) (l ≠ k, Q_kk = 0: the
+    /// residues V_ik·(W·B)_kj do not depend on how each eigenvector is scaled) and
+    /// (W·B)′ = −Q·W·B + W·B′. `None` for matrices of the wrong shape, or when two poles lie
+    /// within 1e-6 of the largest pole's modulus of each other, where these derivatives are not
+    /// defined or not accurate (the caller then differences the whole form instead).
+    pub fn tangent(
+        &self,
+        da: &Matrix<f64>,
+        db_u: &Matrix<f64>,
+        db_v: &Matrix<f64>,
+    ) -> Option<ModalTangent> {
+        let d = &self.decomposition;
+        let (n, inputs) = (self.poles.len(), self.inputs);
+        let shape = |m: &Matrix<f64>, c: usize| m.nrows() == n && m.ncols() == c;
+        if !(shape(da, n) && shape(db_u, inputs) && shape(db_v, inputs)) {
             return None;
         }
+        let lam = &self.poles;
+        let scale = lam.iter().fold(0.0_f64, |m, l| m.max(modulus(*l)));
         let zero = C64::new(0.0, 0.0);
-        let mut poly = [zero; 3];
-        let mut residues = vec![zero; self.poles.len()];
-        for (term, c) in &channel.terms {
-            match *term {
-                Term::Dof(i) => {
-                    let o = i.checked_mul(self.inputs)? + input;
-                    let (r, s) = (self.r.get(o)?, self.s.get(o)?);
-                    let d: C64 = s.iter().sum();
-                    let mut sum_a = zero;
-                    for (k, lam) in self.poles.iter().enumerate() {
-                        let a = r[k] + lam * s[k];
-                        residues[k] += a * (c[0] + lam * (c[1] + lam * c[2]));
-                        poly[0] += a * (c[1] + c[2] * lam);
-                        sum_a += a;
-                    }
-                    poly[0] += d * c[0];
-                    poly[1] += d * c[1] + sum_a * c[2];
-                    poly[2] += d * c[2];
-                }
-                Term::Road(w) if w == input => {
-                    for (p, ci) in poly.iter_mut().zip(c) {
-                        *p += ci;
+        // G = A′·V, then F = W·G, row-major
+        let mut g = vec![zero; n * n];
+        for i in 0..n {
+            for m in 0..n {
+                let a = da[(i, m)];
+                if a != 0.0 {
+                    for k in 0..n {
+                        g[i * n + k] += d.v[(m, k)] * a;
                     }
                 }
-                Term::Road(_) => {}
             }
         }
-        Some(ChannelForm { poly, residues })
+        let mut q = vec![zero; n * n];
+        for k in 0..n {
+            for i in 0..n {
+                let w = d.w[(k, i)];
+                for l in 0..n {
+                    q[k * n + l] += w * g[i * n + l];
+                }
+            }
+        }
+        let dlam: Vec<C64> = (0..n).map(|k| q[k * n + k]).collect();
+        for l in 0..n {
+            for k in 0..n {
+                let gap = lam[k] - lam[l];
+                q[l * n + k] = if l == k {
+                    zero
+                } else if modulus(gap) > 1e-6 * scale {
+                    q[l * n + k] / gap
+                } else {
+                    return None;
+                };
+            }
+        }
+        // (W·B)′ = −Q·(W·B) + W·B′
+        let wb_tangent = |wb: &Matrix<C64>, db: &Matrix<f64>| {
+            Matrix::from_fn(n, inputs, |k, j| {
+                let mut t = zero;
+                for l in 0..n {
+                    t += d.w[(k, l)] * db[(l, j)] - q[k * n + l] * wb[(l, j)];
+                }
+                t
+            })
+        };
+        let (dwb_u, dwb_v) = (wb_tangent(&d.wb_u, db_u), wb_tangent(&d.wb_v, db_v));
+        let (mut r, mut s) = (Vec::new(), Vec::new());
+        for &state in &self.states {
+            let dv: Vec<C64> = (0..n)
+                .map(|k| (0..n).map(|l| d.v[(state, l)] * q[l * n + k]).sum())
+                .collect();
+            for j in 0..inputs {
+                let res = |wb: &Matrix<C64>, dwb: &Matrix<C64>| -> Vec<Dual> {
+                    (0..n)
+                        .map(|k| {
+                            let v = d.v[(state, k)];
+                            Dual::new(v * wb[(k, j)], dv[k] * wb[(k, j)] + v * dwb[(k, j)])
+                        })
+                        .collect()
+                };
+                r.push(res(&d.wb_u, &dwb_u));
+                s.push(res(&d.wb_v, &dwb_v));
+            }
+        }
+        let poles = lam.iter().zip(&dlam).map(|(l, dl)| Dual::new(*l, *dl)).collect();
+        Some(ModalTangent { poles, r, s, inputs })
     }
 
     /// The receptance at `omega` (rad/s): entry (i, j) is DOF `dofs[i]`'s response to a unit
@@ -317,4 +395,82 @@ impl ModalReceptance {
         sums.eval_into(omega, &mut self.scratch, self.x.data_mut());
         &self.x
     }
+}
+
+/// A [`ModalReceptance`] with the derivatives of its poles and residues along one parameter
+/// ([`ModalReceptance::tangent`]).
+#[derive(Debug, Clone)]
+pub struct ModalTangent {
+    poles: Vec<Dual>,
+    r: Vec<Vec<Dual>>,
+    s: Vec<Vec<Dual>>,
+    inputs: usize,
+}
+
+impl ModalTangent {
+    /// The poles with their derivatives.
+    pub fn poles(&self) -> &[Dual] {
+        &self.poles
+    }
+
+    /// As [`ModalReceptance::channel_form`], with derivatives: `slopes[t]` is the derivative of
+    /// the coefficients of `channel`'s term t. `None` also when `slopes` has not one entry per
+    /// term.
+    pub fn channel_form(
+        &self,
+        channel: &Channel,
+        slopes: &[[f64; 3]],
+        input: usize,
+    ) -> Option<ChannelForm<Dual>> {
+        if slopes.len() != channel.terms.len() {
+            return None;
+        }
+        let terms = channel.terms.iter().zip(slopes).map(|((t, c), dc)| {
+            (*t, std::array::from_fn(|i| Dual::new(C64::new(c[i], 0.0), C64::new(dc[i], 0.0))))
+        });
+        form_of(&self.poles, &self.r, &self.s, self.inputs, terms, input)
+    }
+}
+
+/// [`ModalReceptance::channel_form`] on any scalar: the terms' coefficients given as `terms`.
+fn form_of<T: Scalar>(
+    poles: &[T],
+    r: &[Vec<T>],
+    s: &[Vec<T>],
+    inputs: usize,
+    terms: impl Iterator<Item = (Term, [T; 3])>,
+    input: usize,
+) -> Option<ChannelForm<T>> {
+    if input >= inputs {
+        return None;
+    }
+    let zero = T::from(C64::new(0.0, 0.0));
+    let mut poly = [zero; 3];
+    let mut residues = vec![zero; poles.len()];
+    for (term, c) in terms {
+        match term {
+            Term::Dof(i) => {
+                let o = i.checked_mul(inputs)? + input;
+                let (r, s) = (r.get(o)?, s.get(o)?);
+                let d: T = s.iter().copied().sum();
+                let mut sum_a = zero;
+                for (k, lam) in poles.iter().enumerate() {
+                    let a = r[k] + *lam * s[k];
+                    residues[k] += a * (c[0] + *lam * (c[1] + *lam * c[2]));
+                    poly[0] += a * (c[1] + c[2] * *lam);
+                    sum_a += a;
+                }
+                poly[0] += d * c[0];
+                poly[1] += d * c[1] + sum_a * c[2];
+                poly[2] += d * c[2];
+            }
+            Term::Road(w) if w == input => {
+                for (p, ci) in poly.iter_mut().zip(c) {
+                    *p += ci;
+                }
+            }
+            Term::Road(_) => {}
+        }
+    }
+    Some(ChannelForm { poly, residues })
 }

@@ -626,3 +626,67 @@ fn the_elements_survive_assembly_with_their_deflections() {
         assert!(d.abs() > 1e-6 && sp.abs() > 1e-6, "both parts move: {d}, {sp}");
     }
 }
+
+/// The derivative of a Table 4 channel's receptance along `set`, by the eigen-sensitivities of
+/// [`ModalReceptance::tangent`] (with A′, B′ and the channel's coefficients' derivatives by
+/// central differences of the assembly), against a central difference of the whole pole–residue
+/// form at 40 frequencies: the largest error relative to the derivative's largest value.
+fn tangent_error(set: fn(&mut FullVehicleParams, f64), p0: f64, h: f64) -> f64 {
+    let at = |p: f64| {
+        let mut v = FullVehicleParams::table4(0.2025662, 0.1682618);
+        set(&mut v, p);
+        let v = v.check().unwrap();
+        let expl = v.assemble(MaxwellForm::Explicit).unwrap();
+        let fo = first_order(&expl).unwrap();
+        let rows: Vec<usize> = (0..expl.physical_dofs()).collect();
+        let modal = ModalReceptance::new(&expl, &rows).unwrap().expect("trusted");
+        (fo, modal, v.channels().unwrap())
+    };
+    let ((fa, ma, ca), (fb, mb, cb), (_, m0, c0)) = (at(p0 + h), at(p0 - h), at(p0));
+    let diff = |a: &Matrix<f64>, b: &Matrix<f64>| {
+        Matrix::from_fn(a.nrows(), a.ncols(), |i, j| (a[(i, j)] - b[(i, j)]) / (2.0 * h))
+    };
+    let t = m0.tangent(&diff(&fa.a, &fb.a), &diff(&fa.b_u, &fb.b_u), &diff(&fa.b_v, &fb.b_v));
+    let t = t.expect("distinct poles");
+    let mut worst = 0.0_f64;
+    // every channel (seat, body, travel and tyre force per corner) to the rear-left wheel
+    for ((ch, a), b) in c0.iter().zip(&ca).zip(&cb) {
+        let slopes: Vec<[f64; 3]> = a
+            .terms
+            .iter()
+            .zip(&b.terms)
+            .map(|((_, x), (_, y))| std::array::from_fn(|i| (x[i] - y[i]) / (2.0 * h)))
+            .collect();
+        let form = t.channel_form(ch, &slopes, 1).unwrap();
+        let (fa, fb) = (ma.channel_form(a, 1).unwrap(), mb.channel_form(b, 1).unwrap());
+        let pairs: Vec<(C64, C64)> = (0..40)
+            .map(|k| C64::new(0.0, 2.0 * PI * 0.5 * 1.12f64.powi(k)))
+            .map(|s| {
+                let want = (fa.eval(ma.poles(), s) - fb.eval(mb.poles(), s)) / (2.0 * h);
+                (form.eval(t.poles(), s).d, want)
+            })
+            .collect();
+        let scale = pairs.iter().map(|(_, w)| w.norm()).fold(0.0, f64::max);
+        for (got, want) in pairs {
+            worst = worst.max((got - want).norm() / scale);
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_eigen_sensitivities_equal_central_differences_on_table_4() {
+    // a damper, a top mount (in series: its own Maxwell node), a mass and a tyre rate, which also
+    // moves the tyre-force channels' coefficients; the steps are ~1e-5 of each value, so the
+    // differences are good to ~1e-8 (measured: 2e-9 to 7e-8)
+    let cases: [(fn(&mut FullVehicleParams, f64), f64, f64); 4] = [
+        (|v, p| v.front.damping = Some(p), 1500.0, 0.015),
+        (|v, p| v.rear.top_mount_stiffness = Some(p), 1e5, 1.0),
+        (|v, p| v.front.hub_mass = p, 40.0, 4e-4),
+        (|v, p| v.rear.tyre_stiffness = p, 2e5, 2.0),
+    ];
+    for (k, (set, p0, h)) in cases.into_iter().enumerate() {
+        let e = tangent_error(set, p0, h);
+        assert!(e < 1e-6, "case {k}: {e:e}");
+    }
+}

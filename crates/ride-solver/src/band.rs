@@ -25,6 +25,7 @@
 //! whatever the band.
 
 use crate::C64;
+use crate::dual::Scalar;
 use std::f64::consts::PI;
 
 /// Euler–Mascheroni constant γ.
@@ -115,32 +116,35 @@ fn continued_fraction(z: C64) -> C64 {
 /// g on the branch continued across the negative real axis from above: for Re ζ < 0 and
 /// Im ζ < 0 it is the principal value minus 2πi·e^ζ, so that it is continuous on every vertical
 /// line of the left half-plane.
-fn exp_e1_left(z: C64) -> C64 {
+pub(crate) fn exp_e1_left(z: C64) -> C64 {
     let g = exp_e1(z);
     if z.re < 0.0 && z.im < 0.0 { g - C64::new(0.0, 2.0 * PI) * z.exp() } else { g }
 }
 
 /// Strictly stable poles shared by the functions of one design, with their mirrors'
 /// 1/(−p̄_k − p_l): what every [`PoleForm`] of the design is built on, whatever the band.
+///
+/// Generic over its [`Scalar`]: on [`crate::Dual`] poles every form and integral built on the set
+/// carries its derivative along the poles' own.
 #[derive(Debug, Clone)]
-pub struct PoleSet {
-    poles: Vec<C64>,
+pub struct PoleSet<T: Scalar = C64> {
+    poles: Vec<T>,
     /// 1/(−p̄_k − p_l), row-major N × N.
-    cauchy: Vec<C64>,
+    cauchy: Vec<T>,
 }
 
 /// The band integrals of a [`PoleSet`] over [ω_a, ω_b] with delay θ (module docs).
 #[derive(Debug, Clone)]
-pub struct BandIntegrals {
+pub struct BandIntegrals<T: Scalar = C64> {
     /// ω_a, ω_b, rad/s.
     band: (f64, f64),
     theta: f64,
     /// ∫ dω/(jω − p_k).
-    j0: Vec<C64>,
+    j0: Vec<T>,
     /// ∫ e^(jωθ)/(jω − p_k) dω.
-    jp: Vec<C64>,
+    jp: Vec<T>,
     /// ∫ e^(−jωθ)/(jω − p_k) dω.
-    jm: Vec<C64>,
+    jm: Vec<T>,
     /// [∫ dω/(jω), ∫ e^(jωθ)/(jω) dω, ∫ e^(−jωθ)/(jω) dω, ∫ e^(jωθ)/ω² dω]: the pole at 0.
     zero: [C64; 4],
 }
@@ -149,106 +153,111 @@ pub struct BandIntegrals {
 /// mirror conj(F′(−p̄_k)) of its stable part F′ = F − z/s at each pole and F′(0), ready for
 /// [`BandIntegrals::cross`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct PoleForm {
-    constant: C64,
-    zero: C64,
-    residues: Vec<C64>,
-    mirror: Vec<C64>,
+pub struct PoleForm<T: Scalar = C64> {
+    constant: T,
+    zero: T,
+    residues: Vec<T>,
+    mirror: Vec<T>,
     /// F′(0).
-    stable_at_zero: C64,
+    stable_at_zero: T,
     /// r_k/p_k.
-    over_pole: Vec<C64>,
+    over_pole: Vec<T>,
 }
 
-impl PoleSet {
+impl<T: Scalar> PoleSet<T> {
     /// The set of `poles`, or `None` when a pole is not strictly stable (Re p ≥ 0) or two
     /// poles' mirrors meet (p_k + p̄_l = 0).
-    pub fn new(poles: &[C64]) -> Option<Self> {
-        if poles.iter().any(|p| !(p.re < 0.0 && p.im.is_finite())) {
+    pub fn new(poles: &[T]) -> Option<Self> {
+        if poles.iter().any(|p| !(p.value().re < 0.0 && p.value().im.is_finite())) {
             return None;
         }
         let mut cauchy = Vec::with_capacity(poles.len() * poles.len());
+        let one = T::from(C64::new(1.0, 0.0));
         for pk in poles {
             for pl in poles {
-                let den = -pk.conj() - pl;
-                if den.norm() == 0.0 {
+                let den = -pk.conj() - *pl;
+                if den.value().norm() == 0.0 {
                     return None;
                 }
-                cauchy.push(1.0 / den);
+                cauchy.push(one / den);
             }
         }
         Some(Self { poles: poles.to_vec(), cauchy })
     }
 
     /// The poles.
-    pub fn poles(&self) -> &[C64] {
+    pub fn poles(&self) -> &[T] {
         &self.poles
     }
 
     /// The integrals of the poles over [`lo`, `hi`] rad/s with delay `theta` s, or `None` when
     /// the band is not 0 < lo < hi, θ < 0, or a value is not finite.
-    pub fn band(&self, lo: f64, hi: f64, theta: f64) -> Option<BandIntegrals> {
+    pub fn band(&self, lo: f64, hi: f64, theta: f64) -> Option<BandIntegrals<T>> {
         if !(lo > 0.0 && hi > lo && hi.is_finite() && theta >= 0.0 && theta.is_finite()) {
             return None;
         }
         let poles = &self.poles;
-        let j = C64::new(0.0, 1.0);
-        let at = |w: f64| C64::new(0.0, w);
-        let j0 = poles.iter().map(|p| -j * ((at(hi) - p).ln() - (at(lo) - p).ln())).collect();
+        let j = T::from(C64::new(0.0, 1.0));
+        let at = |w: f64| T::from(C64::new(0.0, w));
+        let j0 = poles.iter().map(|p| -j * ((at(hi) - *p).ln() - (at(lo) - *p).ln())).collect();
         let (jp, jm) = if theta > 0.0 {
-            let e = |w: f64, sign: f64| C64::from_polar(1.0, sign * w * theta);
-            let plus = |p: &C64| {
-                let zeta = |w: f64| -theta * (at(w) - p);
-                j * (e(hi, 1.0) * exp_e1_left(zeta(hi)) - e(lo, 1.0) * exp_e1_left(zeta(lo)))
+            let e = |w: f64, sign: f64| T::from(C64::from_polar(1.0, sign * w * theta));
+            let plus = |p: &T| {
+                let zeta = |w: f64| -(at(w) - *p) * theta;
+                j * (e(hi, 1.0) * zeta(hi).exp_e1_left() - e(lo, 1.0) * zeta(lo).exp_e1_left())
             };
-            let minus = |p: &C64| {
-                let eta = |w: f64| theta * (at(w) - p);
-                j * (e(hi, -1.0) * exp_e1(eta(hi)) - e(lo, -1.0) * exp_e1(eta(lo)))
+            let minus = |p: &T| {
+                let eta = |w: f64| (at(w) - *p) * theta;
+                j * (e(hi, -1.0) * eta(hi).exp_e1() - e(lo, -1.0) * eta(lo).exp_e1())
             };
             (poles.iter().map(plus).collect(), poles.iter().map(minus).collect())
         } else {
             (Vec::new(), Vec::new())
         };
         let zero = zero_integrals(lo, hi, theta);
-        let all_finite = |v: &[C64]| v.iter().all(|z| z.re.is_finite() && z.im.is_finite());
+        let finite = |z: &C64| z.re.is_finite() && z.im.is_finite();
+        let all_finite = |v: &[T]| v.iter().all(|z| finite(&z.value()));
         let out = BandIntegrals { band: (lo, hi), theta, j0, jp, jm, zero };
-        let finite = [&out.j0, &out.jp, &out.jm].iter().all(|v| all_finite(v));
-        (finite && all_finite(&out.zero)).then_some(out)
+        let finite_j = [&out.j0, &out.jp, &out.jm].iter().all(|v| all_finite(v));
+        (finite_j && out.zero.iter().all(finite)).then_some(out)
     }
 
     /// The function `constant` + `zero`/s + Σ_k `residues[k]`/(s − p_k) (missing residues are
     /// zero).
-    pub fn form(&self, constant: C64, zero: C64, residues: &[C64]) -> PoleForm {
+    pub fn form(&self, constant: T, zero: T, residues: &[T]) -> PoleForm<T> {
         let n = self.poles.len();
         let mut res = residues.to_vec();
-        res.resize(n, C64::new(0.0, 0.0));
+        res.resize(n, T::from(C64::new(0.0, 0.0)));
         let mirror = self
             .cauchy
             .chunks_exact(n.max(1))
             .take(n)
-            .map(|row| (constant + row.iter().zip(&res).map(|(k, r)| k * r).sum::<C64>()).conj())
+            .map(|row| (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj())
             .collect();
-        let over_pole: Vec<C64> = res.iter().zip(&self.poles).map(|(r, p)| r / p).collect();
-        let stable_at_zero = constant - over_pole.iter().sum::<C64>();
+        let over_pole: Vec<T> = res.iter().zip(&self.poles).map(|(r, p)| *r / *p).collect();
+        let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
         PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
     }
 }
 
-impl BandIntegrals {
+impl<T: Scalar> BandIntegrals<T> {
     /// The band (ω_a, ω_b), rad/s.
     pub fn band(&self) -> (f64, f64) {
         self.band
     }
 
     /// ∫_{ω_a}^{ω_b} Re[A(jω)·conj(B(jω))·e^(jωθ)] dω, with θ the delay of [`PoleSet::band`]
-    /// when `delayed` and 0 otherwise. ∫ |A|² dω is `cross(a, a, false)`.
-    pub fn cross(&self, a: &PoleForm, b: &PoleForm, delayed: bool) -> f64 {
+    /// when `delayed` and 0 otherwise. ∫ |A|² dω is `cross(a, a, false)`. The integral is real;
+    /// it is returned as a scalar with zero imaginary part, so that a [`crate::Dual`] carries
+    /// its derivative.
+    pub fn cross(&self, a: &PoleForm<T>, b: &PoleForm<T>, delayed: bool) -> T {
+        let c = T::from;
         let delayed = delayed && self.theta > 0.0;
         let (jp, jm) = if delayed { (&self.jp, &self.jm) } else { (&self.j0, &self.j0) };
         let [z0, zp, zm, z2] = self.zero;
         let (zp, zm) = if delayed { (zp, zm) } else { (z0, z0) };
         // the stable parts A′·B̄′
-        let mut s = C64::new(0.0, 0.0);
+        let mut s = c(C64::new(0.0, 0.0));
         for k in 0..self.j0.len() {
             s += a.residues[k] * b.mirror[k] * jp[k] + b.residues[k] * a.mirror[k] * jm[k];
         }
@@ -256,21 +265,23 @@ impl BandIntegrals {
         let dd = a.constant * b.constant.conj();
         s += if delayed {
             let t = self.theta;
-            dd * (C64::from_polar(1.0, hi * t) - C64::from_polar(1.0, lo * t)) / C64::new(0.0, t)
+            let e = (C64::from_polar(1.0, hi * t) - C64::from_polar(1.0, lo * t)) / C64::new(0.0, t);
+            dd * c(e)
         } else {
             dd * (hi - lo)
         };
         // the poles at 0: conj(B) = conj(B′) − z̄_B/(jω), A′(u)/u = A′(0)/u + Σ (r_k/p_k)/(u − p_k)
-        let dot = |w: &[C64], j: &[C64]| w.iter().zip(j).map(|(x, y)| x * y).sum::<C64>();
-        if b.zero != C64::new(0.0, 0.0) {
-            s -= b.zero.conj() * (a.stable_at_zero * zp + dot(&a.over_pole, jp));
+        let dot = |w: &[T], j: &[T]| w.iter().zip(j).map(|(x, y)| *x * *y).sum::<T>();
+        let nil = c(C64::new(0.0, 0.0));
+        if b.zero != nil {
+            s -= b.zero.conj() * (a.stable_at_zero * c(zp) + dot(&a.over_pole, jp));
         }
-        if a.zero != C64::new(0.0, 0.0) {
-            s -= a.zero.conj() * (b.stable_at_zero * zm + dot(&b.over_pole, jm));
+        if a.zero != nil {
+            s -= a.zero.conj() * (b.stable_at_zero * c(zm) + dot(&b.over_pole, jm));
             let k = if delayed { z2 } else { C64::new(1.0 / lo - 1.0 / hi, 0.0) };
-            s += a.zero * b.zero.conj() * k;
+            s += a.zero * b.zero.conj() * c(k);
         }
-        s.re
+        s.real_part()
     }
 }
 
@@ -292,10 +303,11 @@ fn zero_integrals(lo: f64, hi: f64, theta: f64) -> [C64; 4] {
     [j0, -j * over_w_plus, -j * over_w_minus, over_w2]
 }
 
-impl PoleForm {
+impl<T: Scalar> PoleForm<T> {
     /// The function's value at `s`.
-    pub fn eval(&self, poles: &[C64], s: C64) -> C64 {
-        let stable: C64 = poles.iter().zip(&self.residues).map(|(p, r)| r / (s - p)).sum();
+    pub fn eval(&self, poles: &[T], s: C64) -> T {
+        let s = T::from(s);
+        let stable: T = poles.iter().zip(&self.residues).map(|(p, r)| *r / (s - *p)).sum();
         self.constant + self.zero / s + stable
     }
 }
@@ -303,6 +315,7 @@ impl PoleForm {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Dual;
 
     /// Composite Simpson's rule of `f` over [a, b] on `n` (even) intervals.
     fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
@@ -408,8 +421,51 @@ mod tests {
                 (fa.eval(&poles, s) * fb.eval(&poles, s).conj() * C64::from_polar(1.0, w * t)).re
             };
             let want = simpson(f, lo, hi, 600_000);
-            let got = b.cross(&fa, &fb, delayed);
+            let got = b.cross(&fa, &fb, delayed).re;
             assert!((got - want).abs() < 1e-10 * want.abs().max(1.0), "{delayed}: {got} {want}");
+        }
+    }
+
+    #[test]
+    fn dual_forms_carry_the_derivative_of_the_cross_integral() {
+        // poles and residues moving along p; d/dp of ∫ Re[A·B̄·e^(jωθ)] dω against a central
+        // difference of the plain closed form
+        let at = |p: f64| {
+            let poles = [
+                C64::new(-2.0 - p, 7.5 + 3.0 * p),
+                C64::new(-2.0 - p, -7.5 - 3.0 * p),
+                C64::new(-40.0, 60.0 * (1.0 + p)),
+            ];
+            let res = [C64::new(3.0, p), C64::new(3.0, -p), C64::new(-1.0 + p * p, 8.0)];
+            (poles, res)
+        };
+        let lift = |v: &[C64], d: &[C64]| -> Vec<Dual> {
+            v.iter().zip(d).map(|(v, d)| Dual::new(*v, *d)).collect()
+        };
+        let (p0, h) = (0.3, 1e-6);
+        let plain = |p: f64, delayed: bool| {
+            let (poles, res) = at(p);
+            let set = PoleSet::new(&poles).unwrap();
+            let f = set.form(C64::new(0.02, 0.0), C64::new(0.3 * p, -0.1), &res);
+            set.band(3.0, 300.0, 0.17).unwrap().cross(&f, &f, delayed).re
+        };
+        let ((pa, ra), (pb, rb)) = (at(p0 + h), at(p0 - h));
+        let (poles, res) = at(p0);
+        let tangent = |a: &[C64], b: &[C64]| -> Vec<C64> {
+            a.iter().zip(b).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+        };
+        let set = PoleSet::new(&lift(&poles, &tangent(&pa, &pb))).unwrap();
+        let f = set.form(
+            Dual::from(C64::new(0.02, 0.0)),
+            Dual::new(C64::new(0.3 * p0, -0.1), C64::new(0.3, 0.0)),
+            &lift(&res, &tangent(&ra, &rb)),
+        );
+        let bands = set.band(3.0, 300.0, 0.17).unwrap();
+        for delayed in [false, true] {
+            let got = bands.cross(&f, &f, delayed);
+            assert!((got.v.re - plain(p0, delayed)).abs() < 1e-12 * got.v.re.abs());
+            let want = (plain(p0 + h, delayed) - plain(p0 - h, delayed)) / (2.0 * h);
+            assert!((got.d.re - want).abs() < 1e-6 * want.abs(), "{delayed}: {} {want}", got.d.re);
         }
     }
 

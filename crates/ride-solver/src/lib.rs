@@ -11,6 +11,7 @@
 //! | eigenvalues and eigenvectors of a real matrix | [`eigen`] | faer's dense EVD |
 //! | Σ_k (r_k + jω·s_k)/(jω − λ_k) at many ω, without allocation | [`PoleSum`] | SIMD chosen at run time (pulp) |
 //! | ∫ Re[A·B̄·e^(jωθ)] dω over a band, A and B rational (an exact r.m.s.) | [`BandIntegrals`] | pole–residue closed form, E₁ |
+//! | the same with exact derivatives along a parameter | [`Dual`] on [`Scalar`] | forward mode |
 //! | Moore-Penrose pseudo-inverse of a real matrix | [`pseudo_inverse`] | thin SVD |
 //! | least squares A x ≈ b | [`least_squares`] | Householder QR |
 //!
@@ -33,11 +34,13 @@
 #![warn(rustdoc::broken_intra_doc_links)]
 
 mod band;
+mod dual;
 mod matrix;
 mod pole_sum;
 mod sweep;
 
 pub use band::{BandIntegrals, PoleForm, PoleSet, exp_e1};
+pub use dual::{Dual, Scalar};
 pub use matrix::Matrix;
 pub use pole_sum::{PoleSum, PoleSums};
 pub use sweep::{Backend, SMALL_MAX, SweepSolver};
