@@ -367,9 +367,8 @@ impl ModalReceptance {
         let (dwb_u, dwb_v) = (wb_tangent(&d.wb_u, db_u), wb_tangent(&d.wb_v, db_v));
         let (mut r, mut s) = (Vec::new(), Vec::new());
         for &state in &self.states {
-            let dv: Vec<C64> = (0..n)
-                .map(|k| (0..n).map(|l| d.v[(state, l)] * q[l * n + k]).sum())
-                .collect();
+            let dv: Vec<C64> =
+                (0..n).map(|k| (0..n).map(|l| d.v[(state, l)] * q[l * n + k]).sum()).collect();
             for j in 0..inputs {
                 let res = |wb: &Matrix<C64>, dwb: &Matrix<C64>| -> Vec<Dual> {
                     (0..n)

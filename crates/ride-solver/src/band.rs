@@ -265,7 +265,8 @@ impl<T: Scalar> BandIntegrals<T> {
         let dd = a.constant * b.constant.conj();
         s += if delayed {
             let t = self.theta;
-            let e = (C64::from_polar(1.0, hi * t) - C64::from_polar(1.0, lo * t)) / C64::new(0.0, t);
+            let e =
+                (C64::from_polar(1.0, hi * t) - C64::from_polar(1.0, lo * t)) / C64::new(0.0, t);
             dd * c(e)
         } else {
             dd * (hi - lo)

@@ -203,12 +203,16 @@ mod tests {
             (y.ln() + x.exp_e1() * 2.0 - x.exp_e1_left()).real_part() + x.exp_e1()
         };
         let plain = |z: C64| f(Dual::from(z)).v;
-        for z in [C64::new(0.7, 0.3), C64::new(-3.0, -9.0), C64::new(12.0, 30.0), C64::new(45.0, 5.0)]
+        for z in
+            [C64::new(0.7, 0.3), C64::new(-3.0, -9.0), C64::new(12.0, 30.0), C64::new(45.0, 5.0)]
         {
             for dz in [C64::new(1.0, 0.0), C64::new(0.3, -0.8)] {
                 let got = f(Dual::new(z, dz)).d;
                 let want = central(plain, z, dz, 1e-5);
-                assert!((got - want).norm() < 1e-7 * want.norm().max(1.0), "{z} {dz}: {got} {want}");
+                assert!(
+                    (got - want).norm() < 1e-7 * want.norm().max(1.0),
+                    "{z} {dz}: {got} {want}"
+                );
             }
         }
     }

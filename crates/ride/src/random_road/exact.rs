@@ -22,10 +22,10 @@
 use super::{RandomRoad, RoadSettings, band_limits, modal_receptance, road_metrics};
 use crate::Result;
 use crate::vehicle::Vehicle;
-use ride_model::{C64, ChannelForm};
+use ride_model::{C64, ChannelForm, ModalReceptance};
 use ride_psycho::iso2631::{Weighting, weighted_rms_from_psd};
 use ride_road::spectrum::Tracks;
-use ride_solver::{BandIntegrals, PoleForm, PoleSet};
+use ride_solver::{BandIntegrals, PoleForm, PoleSet, Scalar};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -154,7 +154,7 @@ pub fn road_rms_each(
 }
 
 /// Whether channel `name` is the seat's or has one of `stems` (exactly, or before `_` or `.`).
-fn selected(name: &str, stems: Option<&[&str]>) -> bool {
+fn is_selected(name: &str, stems: Option<&[&str]>) -> bool {
     let has = |stem: &str| {
         name.strip_prefix(stem).is_some_and(|r| r.is_empty() || r.starts_with(['_', '.']))
     };
@@ -162,64 +162,77 @@ fn selected(name: &str, stems: Option<&[&str]>) -> bool {
 }
 
 /// Whether the closed form covers road `s` for `vehicle` (module docs).
-fn covered(vehicle: &Vehicle, s: &RoadSettings) -> bool {
+pub(super) fn covered(vehicle: &Vehicle, s: &RoadSettings) -> bool {
     // within 1e-12 of 2, f^(−w) is f^(−2) to 1e-11 over any band of ratio 1e4
     (s.road.waviness - 2.0).abs() <= 1e-12
         && vehicle.footprint_length().is_none()
         && !matches!(s.tracks.with_width(vehicle.track()), Tracks::Coherent { .. })
 }
 
-/// A form F and its dropped s coefficient.
-type Form = (PoleForm, C64);
+/// A form F and its dropped s coefficient (its value: the check that it is negligible).
+type Form<T> = (PoleForm<T>, C64);
 
 /// One channel's forms, one per wheel, unweighted and (for an acceleration) Wk-weighted.
-struct ChannelForms {
+struct ChannelForms<T: Scalar> {
     name: String,
     unit: &'static str,
     static_value: Option<f64>,
-    plain: Vec<Form>,
-    weighted: Option<Vec<Form>>,
+    plain: Vec<Form<T>>,
+    weighted: Option<Vec<Form<T>>>,
 }
 
 /// What the closed form needs of a design, whatever the road: the poles and every selected
-/// channel's forms on them.
-struct Prepared {
-    set: PoleSet,
-    channels: Vec<ChannelForms>,
+/// channel's forms on them; on [`ride_solver::Dual`] scalars, with their derivatives along one
+/// parameter ([`super::tangent`]).
+pub(super) struct Prepared<T: Scalar = C64> {
+    set: PoleSet<T>,
+    channels: Vec<ChannelForms<T>>,
 }
 
-impl Prepared {
-    /// The design's forms, or `None` without a trusted pole–residue form or stable poles.
-    fn new(vehicle: &Vehicle, stems: Option<&[&str]>) -> Result<Option<Self>> {
-        let chans = vehicle.channels()?;
-        let Some(modal) = modal_receptance(vehicle) else { return Ok(None) };
+/// One road's mean squares ∫ gain dω of each channel of a [`Prepared`], unweighted and
+/// Wk-weighted, with the band (Hz) and the road's c (module docs).
+pub(super) struct MeanSquares<T> {
+    pub band_hz: (f64, f64),
+    pub c: f64,
+    pub values: Vec<(T, Option<T>)>,
+}
+
+impl<T: Scalar> Prepared<T> {
+    /// The forms of `channels`, each given with its per-wheel receptance forms on the vehicle's
+    /// poles `lam`; `None` when the poles with the weighting's are not a [`PoleSet`].
+    pub(super) fn from_forms<'c>(
+        lam: &[T],
+        channels: impl Iterator<Item = (&'c ride_model::Channel, Vec<ChannelForm<T>>)>,
+    ) -> Option<Self> {
         let weighting = Weighting::Wk.pole_residue();
-        let lam = modal.poles();
         let mut poles = lam.to_vec();
-        poles.extend_from_slice(&weighting.0);
-        let Some(set) = PoleSet::new(&poles) else { return Ok(None) };
-        let mut channels = vec![];
-        for ch in chans.iter().filter(|c| selected(&c.name, stems)) {
-            let forms: Option<Vec<ChannelForm>> =
-                (0..vehicle.wheels().len()).map(|w| modal.channel_form(ch, w)).collect();
-            let Some(forms) = forms else { return Ok(None) };
-            let plain = forms.iter().map(|t| over_s(&set, &unweighted(t, weighting.0.len())));
-            let weighted = (ch.unit == "m/s²").then(|| {
-                forms.iter().map(|t| over_s(&set, &weighted(t, lam, &weighting))).collect()
-            });
-            channels.push(ChannelForms {
-                name: ch.name.clone(),
-                unit: ch.unit,
-                static_value: ch.static_value,
-                plain: plain.collect(),
-                weighted,
-            });
-        }
-        Ok(Some(Self { set, channels }))
+        poles.extend(weighting.0.iter().map(|m| T::from(*m)));
+        let set = PoleSet::new(&poles)?;
+        let channels = channels
+            .map(|(ch, forms)| {
+                let plain = forms.iter().map(|t| over_s(&set, &unweighted(t, weighting.0.len())));
+                let weighted = (ch.unit == "m/s²").then(|| {
+                    forms.iter().map(|t| over_s(&set, &weighted(t, lam, &weighting))).collect()
+                });
+                ChannelForms {
+                    name: ch.name.clone(),
+                    unit: ch.unit,
+                    static_value: ch.static_value,
+                    plain: plain.collect(),
+                    weighted,
+                }
+            })
+            .collect();
+        Some(Self { set, channels })
     }
 
-    /// The r.m.s. on road `s`, or `None` when a dropped part is not negligible.
-    fn rms(&self, vehicle: &Vehicle, s: &RoadSettings) -> Result<Option<RoadRms>> {
+    /// Each channel's mean squares on road `s`, or `None` when a dropped part is not
+    /// negligible.
+    pub(super) fn mean_squares(
+        &self,
+        vehicle: &Vehicle,
+        s: &RoadSettings,
+    ) -> Result<Option<MeanSquares<T>>> {
         let tau = vehicle.rear_delay(s.speed)?;
         let (fa, fb) = band_limits(s)?;
         let Some(bands) = self.set.band(2.0 * PI * fa, 2.0 * PI * fb, tau) else {
@@ -230,29 +243,70 @@ impl Prepared {
         let c = s.road.temporal_psd(fm, s.speed) * fm * fm;
         let rho = s.tracks.with_width(vehicle.track()).rho();
         let pair = Pair { bands: &bands, wheels: vehicle.wheels(), rho };
-        let rms = |ms: f64| (2.0 * PI * c * ms).max(0.0).sqrt();
-        let mut out = Vec::with_capacity(self.channels.len());
+        let mut values = Vec::with_capacity(self.channels.len());
         for ch in &self.channels {
             let Some(ms) = pair.mean_square(&ch.plain) else { return Ok(None) };
-            let rms_wk = match &ch.weighted {
+            let wk = match &ch.weighted {
                 Some(w) => match pair.mean_square(w) {
-                    Some(ms) => Some(rms(ms)),
+                    Some(ms) => Some(ms),
                     None => return Ok(None),
                 },
                 None => None,
             };
-            out.push(ChannelRms {
-                name: ch.name.clone(),
-                unit: ch.unit,
-                rms: rms(ms),
-                rms_wk,
-                static_value: ch.static_value,
-            });
+            values.push((ms, wk));
         }
+        Ok(Some(MeanSquares { band_hz: (fa, fb), c, values }))
+    }
+
+    /// The channels' names, units and static values, in the order of [`MeanSquares::values`].
+    pub(super) fn channels(&self) -> impl Iterator<Item = (&str, &'static str, Option<f64>)> {
+        self.channels.iter().map(|c| (c.name.as_str(), c.unit, c.static_value))
+    }
+}
+
+impl Prepared {
+    /// The design's forms, or `None` without a trusted pole–residue form or stable poles.
+    fn new(vehicle: &Vehicle, stems: Option<&[&str]>) -> Result<Option<Self>> {
+        let chans = vehicle.channels()?;
+        let Some(modal) = modal_receptance(vehicle) else { return Ok(None) };
+        Ok(Self::of(&modal, &chans, vehicle.wheels().len(), stems))
+    }
+
+    /// The forms of the channels of `chans` that `stems` selects, on `modal`.
+    pub(super) fn of(
+        modal: &ModalReceptance,
+        chans: &[ride_model::Channel],
+        wheels: usize,
+        stems: Option<&[&str]>,
+    ) -> Option<Self> {
+        let mut selected = vec![];
+        for ch in chans.iter().filter(|c| is_selected(&c.name, stems)) {
+            let forms: Option<Vec<ChannelForm>> =
+                (0..wheels).map(|w| modal.channel_form(ch, w)).collect();
+            selected.push((ch, forms?));
+        }
+        Self::from_forms(modal.poles(), selected.into_iter())
+    }
+
+    /// The r.m.s. on road `s`, or `None` when a dropped part is not negligible.
+    pub(super) fn rms(&self, vehicle: &Vehicle, s: &RoadSettings) -> Result<Option<RoadRms>> {
+        let Some(ms) = self.mean_squares(vehicle, s)? else { return Ok(None) };
+        let rms = |m: C64| (2.0 * PI * ms.c * m.re).max(0.0).sqrt();
+        let out: Vec<ChannelRms> = self
+            .channels()
+            .zip(&ms.values)
+            .map(|((name, unit, static_value), (m, wk))| ChannelRms {
+                name: name.to_string(),
+                unit,
+                rms: rms(*m),
+                rms_wk: wk.map(rms),
+                static_value,
+            })
+            .collect();
         let Some(seat) = out.iter().find(|c| c.name == "seat_accel") else { return Ok(None) };
         let (seat_accel_rms, seat_accel_rms_wk) = (seat.rms, seat.rms_wk.unwrap_or(f64::NAN));
         Ok(Some(RoadRms {
-            band_hz: (fa, fb),
+            band_hz: ms.band_hz,
             channels: out,
             seat_accel_rms,
             seat_accel_rms_wk,
@@ -263,50 +317,57 @@ impl Prepared {
 
 /// A rational function g₀ + g₁s + Σ_i r_i/(s − π_i) on the shared poles (the vehicle's, then the
 /// weighting's), with the s² coefficient a channel may carry, g₂.
-struct Rational {
-    poly: [C64; 3],
-    residues: Vec<C64>,
+struct Rational<T> {
+    poly: [T; 3],
+    residues: Vec<T>,
 }
 
 /// T on the shared poles: zero residues at the weighting's.
-fn unweighted(t: &ChannelForm, n_weighting: usize) -> Rational {
+fn unweighted<T: Scalar>(t: &ChannelForm<T>, n_weighting: usize) -> Rational<T> {
     let mut residues = t.residues.clone();
-    residues.resize(t.residues.len() + n_weighting, C64::new(0.0, 0.0));
+    residues.resize(t.residues.len() + n_weighting, T::from(C64::new(0.0, 0.0)));
     Rational { poly: t.poly, residues }
 }
 
 /// T·W with W = Σ_m σ_m/(s − μ_m) strictly proper: residue ρ_k·W(λ_k) at λ_k and σ_m·T(μ_m) at
 /// μ_m, and the polynomial Σ_m σ_m·(t₁ + t₂(s + μ_m)) that T's polynomial part leaves.
-fn weighted(t: &ChannelForm, lam: &[C64], (mu, sigma): &(Vec<C64>, Vec<C64>)) -> Rational {
-    let w_at = |s: C64| mu.iter().zip(sigma).map(|(m, r)| r / (s - m)).sum::<C64>();
-    let mut residues: Vec<C64> = t.residues.iter().zip(lam).map(|(r, l)| r * w_at(*l)).collect();
-    residues.extend(mu.iter().zip(sigma).map(|(m, r)| r * t.eval(lam, *m)));
+fn weighted<T: Scalar>(
+    t: &ChannelForm<T>,
+    lam: &[T],
+    (mu, sigma): &(Vec<C64>, Vec<C64>),
+) -> Rational<T> {
+    let (mu_t, sigma_t): (Vec<T>, Vec<T>) =
+        mu.iter().zip(sigma).map(|(m, r)| (T::from(*m), T::from(*r))).unzip();
+    let w_at = |s: T| mu_t.iter().zip(&sigma_t).map(|(m, r)| *r / (s - *m)).sum::<T>();
+    let mut residues: Vec<T> = t.residues.iter().zip(lam).map(|(r, l)| *r * w_at(*l)).collect();
+    residues.extend(mu.iter().zip(&sigma_t).map(|(m, r)| *r * t.eval(lam, *m)));
     let [_, t1, t2] = t.poly;
-    let sum_sigma: C64 = sigma.iter().sum();
-    let g0: C64 = mu.iter().zip(sigma).map(|(m, r)| r * (t1 + t2 * m)).sum();
-    Rational { poly: [g0, t2 * sum_sigma, C64::new(0.0, 0.0)], residues }
+    let sum_sigma: T = sigma_t.iter().copied().sum();
+    let g0: T = mu_t.iter().zip(&sigma_t).map(|(m, r)| *r * (t1 + t2 * *m)).sum();
+    let zero = T::from(C64::new(0.0, 0.0));
+    Rational { poly: [g0, t2 * sum_sigma, zero], residues }
 }
 
 /// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i), as a form without its s term, and that
 /// term's coefficient g₂ (module docs).
-fn over_s(set: &PoleSet, g: &Rational) -> Form {
-    let res: Vec<C64> = g.residues.iter().zip(set.poles()).map(|(r, p)| r / p).collect();
-    let at_zero = g.poly[0] - res.iter().sum::<C64>();
-    (set.form(g.poly[1], at_zero, &res), g.poly[2])
+fn over_s<T: Scalar>(set: &PoleSet<T>, g: &Rational<T>) -> Form<T> {
+    let res: Vec<T> = g.residues.iter().zip(set.poles()).map(|(r, p)| *r / *p).collect();
+    let at_zero = g.poly[0] - res.iter().copied().sum::<T>();
+    (set.form(g.poly[1], at_zero, &res), g.poly[2].value())
 }
 
 /// The wheels' pairs of one channel.
-struct Pair<'a> {
-    bands: &'a BandIntegrals,
+struct Pair<'a, T: Scalar> {
+    bands: &'a BandIntegrals<T>,
     wheels: &'static [ride_road::Wheel],
     rho: f64,
 }
 
-impl Pair<'_> {
+impl<T: Scalar> Pair<'_, T> {
     /// ∫ gain dω (module docs) over the wheels' forms, or `None` when what the forms dropped
     /// exceeds 1e-20 of it.
-    fn mean_square(&self, forms: &[Form]) -> Option<f64> {
-        let mut total = 0.0;
+    fn mean_square(&self, forms: &[Form<T>]) -> Option<T> {
+        let mut total = T::from(C64::new(0.0, 0.0));
         for (i, (fi, _)) in forms.iter().enumerate() {
             for (j, (fj, _)) in forms.iter().enumerate().skip(i) {
                 let (wi, wj) = (self.wheels[i], self.wheels[j]);
@@ -317,13 +378,13 @@ impl Pair<'_> {
                 let value = match (i == j, wi.is_rear(), wj.is_rear()) {
                     (true, ..) => self.bands.cross(fi, fi, false),
                     (false, false, false) | (false, true, true) => {
-                        2.0 * self.bands.cross(fi, fj, false)
+                        self.bands.cross(fi, fj, false) * 2.0
                     }
                     // F_i·F̄_j·e^(−jω(d_i − d_j)): the front one leads by τ
-                    (false, false, true) => 2.0 * self.bands.cross(fi, fj, true),
-                    (false, true, false) => 2.0 * self.bands.cross(fj, fi, true),
+                    (false, false, true) => self.bands.cross(fi, fj, true) * 2.0,
+                    (false, true, false) => self.bands.cross(fj, fi, true) * 2.0,
                 };
-                total += weight * value;
+                total += value * weight;
             }
         }
         // what the s terms would add: ∫ |g₂ω|² dω over the band, per wheel
@@ -331,6 +392,7 @@ impl Pair<'_> {
         let dropped: f64 =
             forms.iter().map(|f| f.1.norm_sqr()).sum::<f64>() * (hi.powi(3) - lo.powi(3)) / 3.0
                 * forms.len() as f64;
-        (dropped <= 1e-20 * total.abs() && total.is_finite()).then_some(total)
+        let t = total.value().re;
+        (dropped <= 1e-20 * t.abs() && t.is_finite()).then_some(total)
     }
 }
