@@ -627,11 +627,14 @@ fn the_elements_survive_assembly_with_their_deflections() {
     }
 }
 
+/// Sets one parameter of a full vehicle.
+type Setter = fn(&mut FullVehicleParams, f64);
+
 /// The derivative of a Table 4 channel's receptance along `set`, by the eigen-sensitivities of
 /// [`ModalReceptance::tangent`] (with A′, B′ and the channel's coefficients' derivatives by
 /// central differences of the assembly), against a central difference of the whole pole–residue
 /// form at 40 frequencies: the largest error relative to the derivative's largest value.
-fn tangent_error(set: fn(&mut FullVehicleParams, f64), p0: f64, h: f64) -> f64 {
+fn tangent_error(set: Setter, p0: f64, h: f64) -> f64 {
     let at = |p: f64| {
         let mut v = FullVehicleParams::table4(0.2025662, 0.1682618);
         set(&mut v, p);
@@ -679,7 +682,7 @@ fn the_eigen_sensitivities_equal_central_differences_on_table_4() {
     // a damper, a top mount (in series: its own Maxwell node), a mass and a tyre rate, which also
     // moves the tyre-force channels' coefficients; the steps are ~1e-5 of each value, so the
     // differences are good to ~1e-8 (measured: 2e-9 to 7e-8)
-    let cases: [(fn(&mut FullVehicleParams, f64), f64, f64); 4] = [
+    let cases: [(Setter, f64, f64); 4] = [
         (|v, p| v.front.damping = Some(p), 1500.0, 0.015),
         (|v, p| v.rear.top_mount_stiffness = Some(p), 1e5, 1.0),
         (|v, p| v.front.hub_mass = p, 40.0, 4e-4),

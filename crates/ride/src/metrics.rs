@@ -267,7 +267,51 @@ impl Metric {
     /// # Errors
     /// As [`Metric::of_road`].
     pub fn of_rms(&self, r: &RoadRms) -> Result<f64> {
-        match (value(self.quantity, r)?, self.corner) {
+        self.select(value(self.quantity, r)?)
+    }
+
+    /// The metric's derivative along a parameter, from a road's r.m.s. values `r` and their
+    /// derivatives `dr` ([`crate::random_road::road_rms_tangents`]): by the quotient rule for the
+    /// load ratio and the SEAT value, which are ratios, and as the value of `dr` for the others,
+    /// which are r.m.s. values themselves.
+    ///
+    /// # Errors
+    /// As [`Metric::of_road`], and [`Error::Unsupported`] for `NAME.max`, which has no
+    /// derivative where corners tie (the gradient search splits it into its corners).
+    pub fn slope_of_rms(&self, r: &RoadRms, dr: &RoadRms) -> Result<f64> {
+        if self.corner == Some(Corner::Max) {
+            return Err(Error::Unsupported {
+                what: format!("the derivative of `{self}`"),
+                needs: "one corner",
+                key: "metric",
+            });
+        }
+        let quotient = |a: f64, da: f64, b: f64, db: f64| (da * b - a * db) / (b * b);
+        match self.quantity {
+            Quantity::TyreLoadRatio => {
+                let force = Metric { quantity: Quantity::TyreForceRms, corner: self.corner };
+                let name = match self.corner {
+                    Some(Corner::Wheel(w)) => format!("tyre_force_{w}"),
+                    _ => "tyre_force".into(),
+                };
+                let stat = |x: &RoadRms| x.channel(&name).and_then(|c| c.static_value);
+                let (Some(s), Some(ds)) = (stat(r), stat(dr)) else {
+                    return Err(unknown(&self.to_string()));
+                };
+                Ok(quotient(force.of_rms(r)?, force.of_rms(dr)?, s, ds))
+            }
+            Quantity::SeatTransmissibility => {
+                let floor = Metric { quantity: Quantity::FloorAccelRmsWk, corner: None };
+                let (f, df) = (floor.of_rms(r)?, floor.of_rms(dr)?);
+                Ok(100.0 * quotient(r.seat_accel_rms_wk, dr.seat_accel_rms_wk, f, df))
+            }
+            _ => self.of_rms(dr),
+        }
+    }
+
+    /// The value at the corner this metric selects.
+    fn select(&self, value: MetricValue) -> Result<f64> {
+        match (value, self.corner) {
             (MetricValue::Value(v), None) => Ok(v),
             (MetricValue::Corners(c), Some(Corner::Max)) => {
                 Ok(c.values().copied().fold(f64::NEG_INFINITY, f64::max))

@@ -3,7 +3,7 @@
 
 use crate::metrics::{Metric, Quantity};
 use crate::pipeline::{Settings, predict_patterns};
-use crate::random_road::{RoadSettings, road_rms_each};
+use crate::random_road::{RoadSettings, Step, road_rms_each, road_rms_tangents};
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
 use ride_psycho::stevens::{Motion, StevensModel};
@@ -101,4 +101,49 @@ impl Evaluator {
         };
         (0..roads.len()).map(|k| metrics.iter().map(|m| value(m, rms.get(k))).collect()).collect()
     }
+
+    /// The road metrics `metrics` of `v` on each road of `roads` (`[road][metric]`), and their
+    /// derivatives along each parameter of `steps` (`[parameter][road][metric]`), by
+    /// [`road_rms_tangents`]; `None` for a metric that is not a road metric or where that
+    /// method does not apply.
+    ///
+    /// # Errors
+    /// As [`Evaluator::evaluate`].
+    pub fn slopes_on(
+        &self,
+        v: &Vehicle,
+        steps: &[Step<'_>],
+        metrics: &[Metric],
+        roads: &[RoadSettings],
+    ) -> Result<Option<Slopes>> {
+        if !metrics.iter().all(|m| m.quantity.is_road()) {
+            return Ok(None);
+        }
+        let stems = crate::metrics::channel_stems(metrics);
+        let Some((values, tangents)) = road_rms_tangents(v, steps, roads, Some(&stems))? else {
+            return Ok(None);
+        };
+        let rows = |r: &crate::random_road::RoadRms| -> Result<Vec<f64>> {
+            metrics.iter().map(|m| m.of_rms(r)).collect()
+        };
+        let each = values.iter().map(rows).collect::<Result<Vec<_>>>()?;
+        let mut slopes = Vec::with_capacity(tangents.len());
+        for per_road in &tangents {
+            let mut rows = Vec::with_capacity(per_road.len());
+            for (value, dr) in values.iter().zip(per_road) {
+                rows.push(
+                    metrics
+                        .iter()
+                        .map(|m| m.slope_of_rms(value, dr))
+                        .collect::<Result<Vec<_>>>()?,
+                );
+            }
+            slopes.push(rows);
+        }
+        Ok(Some((each, slopes)))
+    }
 }
+
+/// Metric values `[road][metric]` and their derivatives `[parameter][road][metric]`
+/// ([`Evaluator::slopes_on`]).
+pub type Slopes = (Vec<Vec<f64>>, Vec<Vec<Vec<f64>>>);

@@ -24,10 +24,12 @@
 use super::Search;
 use crate::Result;
 use crate::metrics::{Corner, Metric};
+use crate::random_road::Step;
 use crate::vehicle::Vehicle;
 use rayon::prelude::*;
 use ride_road::Wheel;
 use ride_solver::{Matrix, inverse};
+use std::sync::atomic::Ordering;
 
 /// The most SQP iterations of one start.
 pub(super) const MAX_ITERS: usize = 60;
@@ -37,6 +39,12 @@ pub(super) const LINE_SEARCH: usize = 20;
 
 /// The finite-difference step, in box coordinates.
 const STEP: f64 = 1e-5;
+
+/// The step over which the semi-analytic gradients difference the model's matrices, in box
+/// coordinates: the matrices are linear in a spring rate and rational in a mass or a Maxwell
+/// damper, so that the error is rounding (about 1e-16/1e-6 of an entry) plus a curvature of
+/// order (1e-6 · the box over the value)², each ~1e-10.
+const MODEL_STEP: f64 = 1e-6;
 
 /// The cost of a unit of violation of a linearised constraint in the elastic step.
 const ELASTIC: f64 = 1e4;
@@ -123,8 +131,61 @@ impl<'s, 'a> Smooth<'s, 'a> {
         })
     }
 
+    /// The gradients at box point `t` of the scaled objective and of the constraint rows of
+    /// [`Smooth::rows`], by the semi-analytic sensitivities of
+    /// [`crate::random_road::road_rms_tangents`] (the model's matrices differenced over
+    /// ±[`MODEL_STEP`] of the box, everything after the eigen-decomposition in forward mode);
+    /// `None` where they do not apply, and the caller differences whole designs.
+    fn slopes(&self, t: &[f64]) -> Option<(Vec<f64>, Vec<Vec<f64>>)> {
+        let search = self.search;
+        let p = search.p;
+        let x = search.values(t);
+        let v = search.vehicle(&x).ok()?;
+        let built: Vec<(Vehicle, Vehicle)> = (0..x.len())
+            .map(|k| {
+                let h = MODEL_STEP * (p.free[k].hi - p.free[k].lo);
+                let at = |s: f64| {
+                    let mut y = x.clone();
+                    y[k] += s * h;
+                    search.vehicle(&y).ok()
+                };
+                Some((at(1.0)?, at(-1.0)?))
+            })
+            .collect::<Option<_>>()?;
+        let steps: Vec<Step<'_>> =
+            built.iter().map(|(plus, minus)| Step { plus, minus, h: MODEL_STEP }).collect();
+        let (_, slopes) = p.evaluator.slopes_on(&v, &steps, &self.names, &p.roads()).ok()??;
+        search.evaluations.fetch_add(1, Ordering::Relaxed);
+        let mut df = Vec::with_capacity(x.len());
+        let mut dg: Vec<Vec<f64>> = vec![];
+        for per_road in &slopes {
+            df.push(p.aggregate.combine(per_road).first().copied()? / self.scale);
+            let column = per_road.iter().flat_map(|m| {
+                self.owner.iter().enumerate().map(|(j, c)| m[j + 1] / p.constraints[*c].limit)
+            });
+            for (r, d) in column.enumerate() {
+                if dg.len() <= r {
+                    dg.push(vec![]);
+                }
+                dg[r].push(d);
+            }
+        }
+        let finite = df.iter().chain(dg.iter().flatten()).all(|v| v.is_finite());
+        finite.then_some((df, dg))
+    }
+
     /// The point at `t` with its gradients, or `None` where a design fails.
     fn point(&self, t: Vec<f64>, f: f64, g: Vec<f64>) -> Option<Point> {
+        let (df, dg) = match self.slopes(&t) {
+            Some((df, dg)) if dg.len() == g.len() => (df, dg),
+            _ => self.differences(&t, f, &g)?,
+        };
+        Some(Point { t, f, g, df, dg })
+    }
+
+    /// The gradients at `t` by second-order differences of whole designs (module docs), given
+    /// the values `f`, `g` there.
+    fn differences(&self, t: &[f64], f: f64, g: &[f64]) -> Option<(Vec<f64>, Vec<Vec<f64>>)> {
         let n = t.len();
         // each key's step h (negative at the upper bound) and whether its stencil is central:
         // designs at ±h, or one-sided at h and 2h; both second order
@@ -148,7 +209,7 @@ impl<'s, 'a> Smooth<'s, 'a> {
         let values: Vec<(f64, Vec<f64>)> = offsets
             .par_iter()
             .map(|(k, h)| {
-                let mut u = t.clone();
+                let mut u = t.to_vec();
                 u[*k] += h;
                 self.eval(&u)
             })
@@ -170,7 +231,7 @@ impl<'s, 'a> Smooth<'s, 'a> {
                 dg[r][k] = d(g[r], ga[r], gb[r]);
             }
         }
-        Some(Point { t, f, g, df, dg })
+        Some((df, dg))
     }
 
     /// One SQP run from box point `start`, calling `tick` three times; every design it
@@ -428,7 +489,8 @@ mod tests {
         // the Table 4 car's seat acceleration and worst travel against both dampers; the
         // independent slope: a degree-8 least-squares polynomial through 17 designs over ±2 % of
         // the box along each key (Richardson-free, and no finite-difference stencil), whose
-        // truncation error is about (0.02)^8 of the metric's scale; measured 2e-10 to 8e-9
+        // truncation error is about (0.02)^8 of the metric's scale. Both the semi-analytic gradients and
+        // the whole-design differences are checked; measured 2e-10 to 8e-9 for the differences
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../fixtures/vehicles/full-vehicle.toml");
         let road = RoadSettings::new(Iso8608::class(RoadClass::C), 20.0);
@@ -446,8 +508,12 @@ mod tests {
         let smooth = Smooth::new(&search, 1.0).expect("a smooth problem");
         let t = vec![0.3, 0.6];
         let (f, g) = smooth.eval(&t).expect("design");
-        let x = smooth.point(t.clone(), f, g).expect("gradients");
-        for k in 0..2 {
+        let analytic = smooth.slopes(&t).expect("semi-analytic gradients");
+        let differences = smooth.differences(&t, f, &g).expect("differences");
+        for (k, (df_k, dg_k)) in [analytic, differences]
+            .iter()
+            .flat_map(|(df, dg)| (0..2).map(move |k| (k, (df[k], dg.iter().map(move |r| r[k])))))
+        {
             let samples: Vec<Sample> = (0..17)
                 .map(|i| {
                     let h = 0.02 * (f64::from(i) - 8.0) / 8.0;
@@ -466,13 +532,12 @@ mod tests {
                 ride_solver::least_squares(&a, &b).expect("fit").x[1] / 0.02
             };
             let df = slope(&|s| s.1);
-            assert!((x.df[k] - df).abs() <= 1e-7 * df.abs(), "key {k}: {} against {df}", x.df[k]);
-            for (r, dg) in x.dg.iter().enumerate() {
+            assert!((df_k - df).abs() <= 1e-7 * df.abs(), "key {k}: {df_k} against {df}");
+            for (r, dg) in dg_k.enumerate() {
                 let fit = slope(&|s| s.2[r]);
                 assert!(
-                    (dg[k] - fit).abs() <= 1e-7 * fit.abs().max(1e-3),
-                    "row {r}: {} against {fit}",
-                    dg[k]
+                    (dg - fit).abs() <= 1e-7 * fit.abs().max(1e-3),
+                    "row {r}: {dg} against {fit}"
                 );
             }
         }

@@ -100,6 +100,14 @@ impl Problem {
         Ok(self.aggregate.combine(&self.each(v, names)?))
     }
 
+    /// The roads of the conditions, or the evaluator's one road without conditions.
+    fn roads(&self) -> Vec<RoadSettings> {
+        if self.conditions.is_empty() {
+            return vec![self.evaluator.road.clone()];
+        }
+        self.conditions.iter().map(|c| c.road.clone()).collect()
+    }
+
     /// The metrics `names` of `v` in each condition, or on the evaluator's one road (one row)
     /// without conditions.
     fn each(&self, v: &Vehicle, names: &[Metric]) -> Result<Vec<Vec<f64>>> {
@@ -192,6 +200,15 @@ impl<'a> Search<'a> {
         self.p.free.iter().zip(t).map(|(f, t)| f.lo + t.clamp(0.0, 1.0) * (f.hi - f.lo)).collect()
     }
 
+    /// The vehicle with the free keys at `x` (their values, not box points; not clamped).
+    fn vehicle(&self, x: &[f64]) -> Result<Vehicle> {
+        let mut d = self.p.doc.clone();
+        for (f, v) in self.p.free.iter().zip(x) {
+            d.set(&Override::number(&f.key, *v))?;
+        }
+        d.build()
+    }
+
     /// The metrics at box point `t`, or `None` for a design that cannot be built or solved.
     fn metrics(&self, t: &[f64]) -> Option<Vec<f64>> {
         self.design(t, |v| {
@@ -207,11 +224,7 @@ impl<'a> Search<'a> {
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         let x = self.values(t);
         let run = || -> Result<(Vec<f64>, R)> {
-            let mut d = self.p.doc.clone();
-            for (f, v) in self.p.free.iter().zip(&x) {
-                d.set(&Override::number(&f.key, *v))?;
-            }
-            let (m, r) = f(&d.build()?)?;
+            let (m, r) = f(&self.vehicle(&x)?)?;
             if m.iter().all(|v| v.is_finite()) {
                 Ok((m, r))
             } else {

@@ -24,6 +24,7 @@ mod bands;
 pub mod exact;
 pub mod linearise;
 mod spec;
+pub mod tangent;
 
 pub use bands::{
     BandRating, check_rates_seat, rate_bands, third_octave_bands, third_octave_dci,
@@ -31,6 +32,7 @@ pub use bands::{
 };
 pub use exact::{ChannelRms, RmsMethod, RoadRms, road_rms, road_rms_each, road_rms_of};
 pub use spec::{RoadSpec, road_class};
+pub use tangent::{Step, Tangents, road_rms_tangents};
 
 use crate::grid::{FrequencyGrid, Spacing};
 use crate::metrics::MetricValue;
