@@ -288,11 +288,13 @@ impl FullVehicleParams {
         non_negative("roll_bar.stiffness", self.roll_bar.stiffness, "N·m/rad")?;
         self.check_seat()?;
         crate::points::check(&self.point)?;
-        let car = FullVehicle {
+        let mut car = FullVehicle {
             params: self.clone(),
             laws,
             linearise_velocity: crate::laws::LINEARISE_VELOCITY,
+            static_loads: [0.0; 4],
         };
+        car.static_loads = car.solve_static_loads()?;
         check_static_loads(&car, &self.geometry)?;
         Ok(car)
     }
@@ -348,6 +350,10 @@ pub struct FullVehicle {
     /// Front, rear.
     laws: [CornerLaws; 2],
     linearise_velocity: f64,
+    /// The static tyre loads, N, solved once when checked: they depend on the masses, the
+    /// stiffnesses and the geometry, which a checked model never changes, and not on the
+    /// damping, which [`FullVehicle::linearised_at`] may.
+    static_loads: [f64; 4],
 }
 
 /// A car rests on every wheel: the static load at each is finite and > 0 N.
@@ -507,11 +513,18 @@ impl FullVehicle {
     /// The static tyre loads (N, compression positive) at FL, RL, RR, FR under gravity
     /// ([`crate::GRAVITY`] on every mass), from the static equilibrium K·x = f of the whole
     /// model: the roll bar and the seat's position share the weight out as they would on scales.
-    /// Maxwell corners carry no static load (a damper in series), their springs do.
+    /// Maxwell corners carry no static load (a damper in series), their springs do. They are
+    /// solved once, by [`FullVehicleParams::check`].
     ///
     /// # Errors
-    /// [`crate::ModelError::Linear`] if the static stiffness is singular.
+    /// None: a singular static stiffness is refused by [`FullVehicleParams::check`]
+    /// ([`crate::ModelError::Linear`]), so a checked model always has its loads.
     pub fn static_tyre_loads(&self) -> Result<[f64; 4]> {
+        Ok(self.static_loads)
+    }
+
+    /// [`FullVehicle::static_tyre_loads`] from the static equilibrium.
+    fn solve_static_loads(&self) -> Result<[f64; 4]> {
         let x = self.assemble(MaxwellForm::Condensed)?.static_displacement()?;
         let p = &self.params;
         let kt = [

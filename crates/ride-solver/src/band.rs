@@ -176,7 +176,7 @@ impl<T: Scalar> PoleSet<T> {
         for pk in poles {
             for pl in poles {
                 let den = -pk.conj() - *pl;
-                if den.value().norm() == 0.0 {
+                if den.value().norm_sqr() == 0.0 {
                     return None;
                 }
                 cauchy.push(one / den);

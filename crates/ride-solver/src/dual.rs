@@ -48,21 +48,27 @@ pub trait Scalar:
 }
 
 impl Scalar for C64 {
+    #[inline]
     fn value(self) -> C64 {
         self
     }
+    #[inline]
     fn conj(self) -> Self {
         num_complex::Complex::conj(&self)
     }
+    #[inline]
     fn ln(self) -> Self {
         num_complex::Complex::ln(self)
     }
+    #[inline]
     fn exp_e1(self) -> Self {
         crate::band::exp_e1(self)
     }
+    #[inline]
     fn exp_e1_left(self) -> Self {
         crate::band::exp_e1_left(self)
     }
+    #[inline]
     fn real_part(self) -> Self {
         C64::new(self.re, 0.0)
     }
@@ -84,6 +90,7 @@ impl Dual {
     }
 
     /// The chain rule for an analytic function with value `f` and derivative `df` at `v`.
+    #[inline]
     fn chain(self, f: C64, df: C64) -> Self {
         Self { v: f, d: df * self.d }
     }
@@ -91,6 +98,7 @@ impl Dual {
 
 impl From<C64> for Dual {
     /// A constant: zero derivative.
+    #[inline]
     fn from(v: C64) -> Self {
         Self { v, d: C64::new(0.0, 0.0) }
     }
@@ -98,6 +106,7 @@ impl From<C64> for Dual {
 
 impl Add for Dual {
     type Output = Self;
+    #[inline]
     fn add(self, o: Self) -> Self {
         Self { v: self.v + o.v, d: self.d + o.d }
     }
@@ -105,6 +114,7 @@ impl Add for Dual {
 
 impl Sub for Dual {
     type Output = Self;
+    #[inline]
     fn sub(self, o: Self) -> Self {
         Self { v: self.v - o.v, d: self.d - o.d }
     }
@@ -112,6 +122,7 @@ impl Sub for Dual {
 
 impl Mul for Dual {
     type Output = Self;
+    #[inline]
     fn mul(self, o: Self) -> Self {
         Self { v: self.v * o.v, d: self.v * o.d + self.d * o.v }
     }
@@ -119,6 +130,7 @@ impl Mul for Dual {
 
 impl Div for Dual {
     type Output = Self;
+    #[inline]
     fn div(self, o: Self) -> Self {
         let v = self.v / o.v;
         Self { v, d: (self.d - v * o.d) / o.v }
@@ -127,6 +139,7 @@ impl Div for Dual {
 
 impl Neg for Dual {
     type Output = Self;
+    #[inline]
     fn neg(self) -> Self {
         Self { v: -self.v, d: -self.d }
     }
@@ -134,53 +147,64 @@ impl Neg for Dual {
 
 impl Mul<f64> for Dual {
     type Output = Self;
+    #[inline]
     fn mul(self, k: f64) -> Self {
         Self { v: self.v * k, d: self.d * k }
     }
 }
 
 impl AddAssign for Dual {
+    #[inline]
     fn add_assign(&mut self, o: Self) {
         *self = *self + o;
     }
 }
 
 impl SubAssign for Dual {
+    #[inline]
     fn sub_assign(&mut self, o: Self) {
         *self = *self - o;
     }
 }
 
 impl MulAssign for Dual {
+    #[inline]
     fn mul_assign(&mut self, o: Self) {
         *self = *self * o;
     }
 }
 
 impl Sum for Dual {
+    #[inline]
     fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
         iter.fold(Self::default(), |a, b| a + b)
     }
 }
 
 impl Scalar for Dual {
+    #[inline]
     fn value(self) -> C64 {
         self.v
     }
+    #[inline]
     fn conj(self) -> Self {
         Self { v: self.v.conj(), d: self.d.conj() }
     }
+    #[inline]
     fn ln(self) -> Self {
         self.chain(self.v.ln(), 1.0 / self.v)
     }
+    #[inline]
     fn exp_e1(self) -> Self {
         let g = crate::band::exp_e1(self.v);
         self.chain(g, g - 1.0 / self.v)
     }
+    #[inline]
     fn exp_e1_left(self) -> Self {
         let g = crate::band::exp_e1_left(self.v);
         self.chain(g, g - 1.0 / self.v)
     }
+    #[inline]
     fn real_part(self) -> Self {
         Self { v: C64::new(self.v.re, 0.0), d: C64::new(self.d.re, 0.0) }
     }

@@ -1,11 +1,14 @@
 //! The cost of one design's road metrics, the inner step of `optimize`, `pareto` and studies:
 //! the closed form ([`ride::random_road::road_rms`]) against the 1000-point quadrature it
-//! replaces, on a built vehicle, and the whole design step from the vehicle file's overrides.
+//! replaces, on a built vehicle, and the whole design step from the vehicle file's overrides;
+//! and one gradient along four keys, semi-analytic against central differences.
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ride::random_road::{RoadSettings, road_metrics, road_rms, road_rms_of};
+use ride::random_road::{
+    RoadSettings, Step, road_metrics, road_rms, road_rms_of, road_rms_tangents,
+};
 use ride::vehicle::{Override, VehicleDoc};
 use ride_road::spectrum::{Iso8608, RoadClass};
 use std::hint::black_box;
@@ -38,6 +41,48 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    g.finish();
+    // one gradient of seat acceleration and travel along the four keys of docs/design.md's
+    // four-key optimum: semi-analytic, against central differences of whole designs
+    let doc = VehicleDoc::read(&dir.join("full-vehicle.toml")).unwrap();
+    let keys = [
+        ("front.damping", 4000.0),
+        ("rear.damping", 2000.0),
+        ("front.spring_stiffness", 28000.0),
+        ("rear.spring_stiffness", 20000.0),
+    ];
+    let at = |key: &str, value: f64| {
+        let mut d = doc.clone();
+        d.set(&Override::number(key, value)).unwrap();
+        d.build().unwrap()
+    };
+    let stems = ["seat_accel", "suspension_travel"];
+    let mut g = c.benchmark_group("road metrics gradient, full vehicle, 4 keys");
+    g.bench_function("semi-analytic (road_rms_tangents), builds included", |b| {
+        b.iter(|| {
+            let v = doc.build().unwrap();
+            let built: Vec<_> = keys
+                .iter()
+                .map(|(k, x)| (at(k, x * (1.0 + 1e-6)), at(k, x * (1.0 - 1e-6))))
+                .collect();
+            let steps: Vec<Step<'_>> = built
+                .iter()
+                .zip(&keys)
+                .map(|((plus, minus), (_, x))| Step { plus, minus, h: x * 1e-6 })
+                .collect();
+            road_rms_tangents(&v, &steps, std::slice::from_ref(&road), Some(&stems))
+                .unwrap()
+                .unwrap()
+        })
+    });
+    g.bench_function("central differences, 8 designs", |b| {
+        b.iter(|| {
+            keys.iter()
+                .flat_map(|(k, x)| [1.0 + 1e-5, 1.0 - 1e-5].map(|f| (k, x * f)))
+                .map(|(k, x)| road_rms_of(&at(k, x), &road, Some(&stems)).unwrap())
+                .collect::<Vec<_>>()
+        })
+    });
     g.finish();
 }
 

@@ -10,10 +10,16 @@
 //! smooth), and a constraint over several conditions one per condition, which is the same
 //! feasible set.
 //!
-//! Each iteration takes the objective's and every constraint's gradient by second-order finite
-//! differences in box coordinates (step 1e-5; one-sided three-point stencils at a bound), from
-//! designs evaluated in parallel. The exact road metrics ([`crate::random_road::exact`]) carry
-//! about 1e-14 relative error, so the differences are good to about 1e-9. A quadratic model
+//! Each iteration takes the objective's and every constraint's gradient by the semi-analytic
+//! sensitivities of [`crate::random_road::tangent`]: the model's matrices differenced over
+//! ±1e-6 of the box on two cheap builds per key, the eigen-decomposition's derivatives and
+//! everything after them exact, in forward mode, on the design's one decomposition. They agree
+//! with central differences of the closed form to 5e-8 and cost about half a design per key.
+//! Where they do not apply (a key that moves an axle or the track, a road the closed form does
+//! not cover, nearly coincident poles) the gradients are second-order finite differences of
+//! whole designs in box coordinates (step 1e-5; one-sided three-point stencils at a bound),
+//! evaluated in parallel; the exact road metrics carry about 1e-14 relative error, so those
+//! differences are good to about 1e-9. A quadratic model
 //! with a damped BFGS Hessian of the Lagrangian (Powell) and the linearised constraints gives the
 //! step. Its elastic form (a linearisation that cannot be met costs 1e4 per unit of violation)
 //! always has a solution, found through its dual: a convex quadratic in the multipliers over a
