@@ -4,7 +4,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp)] // tests: a panic is the failure report; the fallback is bit for bit
 
 use proptest::prelude::*;
-use ride::random_road::{RmsMethod, RoadSettings, road_metrics, road_rms};
+use ride::random_road::{
+    RmsMethod, RoadSettings, Step, road_metrics, road_rms, road_rms_of, road_rms_tangents,
+};
 use ride::vehicle::{Override, Vehicle, VehicleDoc};
 use ride_psycho::iso2631::Weighting;
 use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
@@ -124,5 +126,62 @@ proptest! {
         };
         let w = worst_on(&v, &s, 40_001);
         prop_assert!(w < 1e-9, "{w:e}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
+
+    /// Random full vehicles as above, one random key of them: the semi-analytic derivative of
+    /// every channel's r.m.s. and Wk r.m.s. ([`ride::random_road::road_rms_tangents`], the
+    /// model differenced over 1e-6 of the key) equals a central difference of the closed form
+    /// over 1e-5 of it, to 1e-6 of the derivative, or of 0.01·value/key where the elasticity is
+    /// below 0.01 (a derivative that small is rounding on either side).
+    #[test]
+    fn the_derivatives_equal_central_differences_on_random_vehicles(
+        scale in proptest::collection::vec(0.5f64..2.0, 10),
+        key in 0usize..10,
+        speed in 5.0f64..40.0,
+        rho in 0.0f64..1.0,
+    ) {
+        let keys = [
+            "front.damping", "rear.damping", "front.spring_stiffness", "rear.spring_stiffness",
+            "front.top_mount_stiffness", "rear.tyre_stiffness", "front.hub_mass",
+            "seat.mount_stiffness", "seat.mount_damping", "body.pitch_inertia",
+        ];
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/full-vehicle.toml");
+        let mut doc = VehicleDoc::read(&p).unwrap();
+        for (k, f) in keys.iter().zip(&scale) {
+            let v = doc.number(k).unwrap();
+            doc.set(&Override::number(k, v * f)).unwrap();
+        }
+        let x = doc.number(keys[key]).unwrap();
+        let at = |f: f64| {
+            let mut d = doc.clone();
+            d.set(&Override::number(keys[key], x * f)).unwrap();
+            d.build().unwrap()
+        };
+        let s = RoadSettings {
+            tracks: Tracks::Correlated(rho),
+            ..RoadSettings::new(Iso8608::class(RoadClass::D), speed)
+        };
+        let (v, plus, minus) = (at(1.0), at(1.0 + 1e-6), at(1.0 - 1e-6));
+        let step = Step { plus: &plus, minus: &minus, h: x * 1e-6 };
+        let (values, tangents) = road_rms_tangents(&v, &[step], std::slice::from_ref(&s), None)
+            .unwrap()
+            .expect("the method applies");
+        let (a, b) = (road_rms_of(&at(1.0 + 1e-5), &s, None).unwrap(), road_rms_of(&at(1.0 - 1e-5), &s, None).unwrap());
+        let h = x * 1e-5;
+        let mut worst = 0.0_f64;
+        for (((c, ca), cb), dc) in values[0].channels.iter().zip(&a.channels).zip(&b.channels).zip(&tangents[0][0].channels) {
+            let pairs = [(Some(c.rms), Some(ca.rms), Some(cb.rms), Some(dc.rms)), (c.rms_wk, ca.rms_wk, cb.rms_wk, dc.rms_wk)];
+            for (value, va, vb, got) in pairs {
+                if let (Some(value), Some(va), Some(vb), Some(got)) = (value, va, vb, got) {
+                    let want = (va - vb) / (2.0 * h);
+                    worst = worst.max((got - want).abs() / want.abs().max(1e-2 * value / x));
+                }
+            }
+        }
+        prop_assert!(worst < 1e-6, "{}: {worst:e}", keys[key]);
     }
 }
