@@ -96,6 +96,31 @@ fn roads_the_closed_form_does_not_cover_fall_back_to_the_quadrature() {
     }
 }
 
+/// The keys the random vehicles scale.
+const SCALED: [&str; 10] = [
+    "front.damping",
+    "rear.damping",
+    "front.spring_stiffness",
+    "rear.spring_stiffness",
+    "front.top_mount_stiffness",
+    "rear.tyre_stiffness",
+    "front.hub_mass",
+    "seat.mount_stiffness",
+    "seat.mount_damping",
+    "body.pitch_inertia",
+];
+
+/// Table 4 with the keys of [`SCALED`] multiplied by `scale`.
+fn scaled(scale: &[f64]) -> VehicleDoc {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/full-vehicle.toml");
+    let mut doc = VehicleDoc::read(&p).unwrap();
+    for (k, f) in SCALED.iter().zip(scale) {
+        let v = doc.number(k).unwrap();
+        doc.set(&Override::number(k, v * f)).unwrap();
+    }
+    doc
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
 
@@ -108,18 +133,7 @@ proptest! {
         speed in 5.0f64..40.0,
         rho in 0.0f64..1.0,
     ) {
-        let keys = [
-            "front.damping", "rear.damping", "front.spring_stiffness", "rear.spring_stiffness",
-            "front.top_mount_stiffness", "rear.tyre_stiffness", "front.hub_mass",
-            "seat.mount_stiffness", "seat.mount_damping", "body.pitch_inertia",
-        ];
-        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/full-vehicle.toml");
-        let mut doc = VehicleDoc::read(&p).unwrap();
-        for (k, f) in keys.iter().zip(&scale) {
-            let v = doc.number(k).unwrap();
-            doc.set(&Override::number(k, v * f)).unwrap();
-        }
-        let v = doc.build().unwrap();
+        let v = scaled(&scale).build().unwrap();
         let s = RoadSettings {
             tracks: Tracks::Correlated(rho),
             ..RoadSettings::new(Iso8608::class(RoadClass::D), speed)
@@ -144,17 +158,7 @@ proptest! {
         speed in 5.0f64..40.0,
         rho in 0.0f64..1.0,
     ) {
-        let keys = [
-            "front.damping", "rear.damping", "front.spring_stiffness", "rear.spring_stiffness",
-            "front.top_mount_stiffness", "rear.tyre_stiffness", "front.hub_mass",
-            "seat.mount_stiffness", "seat.mount_damping", "body.pitch_inertia",
-        ];
-        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/full-vehicle.toml");
-        let mut doc = VehicleDoc::read(&p).unwrap();
-        for (k, f) in keys.iter().zip(&scale) {
-            let v = doc.number(k).unwrap();
-            doc.set(&Override::number(k, v * f)).unwrap();
-        }
+        let (keys, doc) = (SCALED, scaled(&scale));
         let x = doc.number(keys[key]).unwrap();
         let at = |f: f64| {
             let mut d = doc.clone();
