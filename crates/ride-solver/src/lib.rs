@@ -8,7 +8,7 @@
 //! |---|---|---|
 //! | D X = F, dense complex, one or several right-hand sides | [`solve`] | LU with partial pivoting |
 //! | the same, for many frequencies, without allocation | [`SweepSolver`] | in-place LU, reused scratch |
-//! | eigenvalues and eigenvectors of a real matrix | [`eigen`] | faer's dense EVD |
+//! | eigenvalues and eigenvectors of a real matrix | [`eigen`] | balanced; Hessenberg and Francis QR in-crate up to 32 states, faer's dense EVD beyond |
 //! | Σ_k (r_k + jω·s_k)/(jω − λ_k) at many ω, without allocation | [`PoleSum`] | SIMD chosen at run time (pulp) |
 //! | ∫ Re[A·B̄·e^(jωθ)] dω over a band, A and B rational (an exact r.m.s.) | [`BandIntegrals`] | pole–residue closed form, E₁ |
 //! | the same with exact derivatives along a parameter | [`Dual`] on [`Scalar`] | forward mode |
@@ -37,6 +37,7 @@ mod band;
 mod dual;
 mod matrix;
 mod pole_sum;
+mod small_eigen;
 mod sweep;
 
 pub use band::{BandIntegrals, PoleForm, PoleSet, exp_e1};
@@ -259,13 +260,19 @@ pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
     // columns of very different scale (k/m next to 1 in a first-order form) do not set the
     // rounding of the small eigenvalues; the eigenvectors of A are D times those of B
     let (b, d) = balance(a);
-    let evd = to_faer(&b)
-        .eigen()
-        .map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
-    let u = evd.U();
-    let s = evd.S();
-    let values: Vec<C64> = (0..n).map(|k| s[k]).collect();
-    let vectors = Matrix::from_fn(n, n, |i, j| u[(i, j)] * d[i]);
+    // small matrices by the in-crate QR (small_eigen.rs), faer beyond or if it does not converge
+    let small =
+        (n <= small_eigen::SMALL_EIGEN_MAX).then(|| small_eigen::eigen(b.data(), n)).flatten();
+    let (values, vectors) = match small {
+        Some((values, u)) => (values, Matrix::from_fn(n, n, |i, j| u[i * n + j] * d[i])),
+        None => {
+            let evd = to_faer(&b)
+                .eigen()
+                .map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
+            let (u, s) = (evd.U(), evd.S());
+            ((0..n).map(|k| s[k]).collect(), Matrix::from_fn(n, n, |i, j| u[(i, j)] * d[i]))
+        }
+    };
     // every pair must satisfy A·v = λ·v to near working precision relative to ‖A‖·‖v‖
     let norm_a =
         (0..n).map(|i| (0..n).map(|j| a[(i, j)].abs()).sum::<f64>()).fold(0.0_f64, f64::max);
