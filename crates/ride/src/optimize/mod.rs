@@ -157,7 +157,9 @@ pub struct Optimum {
     /// search met a design that could not be built or solved and Nelder–Mead searched from the
     /// same start.
     pub method: &'static str,
-    /// Designs evaluated (with the gradient search, its finite-difference designs too).
+    /// Designs evaluated: each design whose metrics were computed, and with the gradient search
+    /// each semi-analytic gradient (one more decomposition of its design; its keys' two builds
+    /// each are not solved) and each finite-difference design.
     pub evaluations: usize,
     /// Designs skipped because their model could not be built or solved, with the reason.
     pub skipped: Vec<String>,
