@@ -111,11 +111,7 @@ impl Problem {
     /// The metrics `names` of `v` in each condition, or on the evaluator's one road (one row)
     /// without conditions.
     fn each(&self, v: &Vehicle, names: &[Metric]) -> Result<Vec<Vec<f64>>> {
-        if self.conditions.is_empty() {
-            return Ok(vec![self.evaluator.evaluate(v, names)?]);
-        }
-        let roads: Vec<RoadSettings> = self.conditions.iter().map(|c| c.road.clone()).collect();
-        self.evaluator.evaluate_on(v, names, &roads)
+        self.evaluator.evaluate_on(v, names, &self.roads())
     }
 }
 
