@@ -232,12 +232,11 @@ impl PoleResidue {
 /// to that absolute error, and per-frequency outputs use the direct solve.
 #[derive(Debug, Clone)]
 pub struct ModalReceptance {
-    poles: Vec<C64>,
     /// `r[o]`, `s[o]`: the residues of output o = row·inputs + input ([`Decomposition::residues`]).
     r: Vec<Vec<C64>>,
     s: Vec<Vec<C64>>,
     inputs: usize,
-    /// The decomposition and the state of each row, for [`ModalReceptance::tangent`].
+    /// The decomposition (its poles are every entry's) and the state of each row.
     decomposition: Decomposition,
     states: Vec<usize>,
     /// The SIMD sums of [`ModalReceptance::receptance`], built on its first call: the closed
@@ -270,7 +269,6 @@ impl ModalReceptance {
         }
         let x = Matrix::zeros(dofs.len(), inputs);
         Ok(Some(Self {
-            poles: d.poles.clone(),
             r: rs,
             s: ss,
             inputs,
@@ -284,7 +282,7 @@ impl ModalReceptance {
 
     /// The poles λ_k shared by every entry, 1/s.
     pub fn poles(&self) -> &[C64] {
-        &self.poles
+        &self.decomposition.poles
     }
 
     /// `channel`'s receptance to road input `input` in pole–residue form (its terms' rows are
@@ -294,7 +292,7 @@ impl ModalReceptance {
     /// `None` for an input or row out of range.
     pub fn channel_form(&self, channel: &Channel, input: usize) -> Option<ChannelForm> {
         let terms = channel.terms.iter().map(|(t, c)| (*t, c.map(|c| C64::new(c, 0.0))));
-        form_of(&self.poles, &self.r, &self.s, self.inputs, terms, input)
+        form_of(&self.decomposition.poles, &self.r, &self.s, self.inputs, terms, input)
     }
 
     /// This form's derivative along a change of its first-order form ṡ = A·s + B_u·u + B_v·u̇
@@ -312,12 +310,12 @@ impl ModalReceptance {
         db_v: &Matrix<f64>,
     ) -> Option<ModalTangent> {
         let d = &self.decomposition;
-        let (n, inputs) = (self.poles.len(), self.inputs);
+        let (n, inputs) = (self.decomposition.poles.len(), self.inputs);
         let shape = |m: &Matrix<f64>, c: usize| m.nrows() == n && m.ncols() == c;
         if !(shape(da, n) && shape(db_u, inputs) && shape(db_v, inputs)) {
             return None;
         }
-        let lam = &self.poles;
+        let lam = &self.decomposition.poles;
         let scale = lam.iter().fold(0.0_f64, |m, l| m.max(modulus(*l)));
         let zero = C64::new(0.0, 0.0);
         // G = A′·V, then F = W·G, row-major
@@ -389,7 +387,9 @@ impl ModalReceptance {
     /// The receptance at `omega` (rad/s): entry (i, j) is DOF `dofs[i]`'s response to a unit
     /// displacement of road input j. Not finite only if ω sits exactly on an undamped pole.
     pub fn receptance(&mut self, omega: f64) -> &Matrix<C64> {
-        let sums = self.sums.get_or_insert_with(|| PoleSums::new(&self.poles, &self.r, &self.s));
+        let sums = self
+            .sums
+            .get_or_insert_with(|| PoleSums::new(&self.decomposition.poles, &self.r, &self.s));
         self.scratch.resize(sums.scratch_len(), 0.0);
         sums.eval_into(omega, &mut self.scratch, self.x.data_mut());
         &self.x
