@@ -131,6 +131,9 @@ pub struct PoleSet<T: Scalar = C64> {
     poles: Vec<T>,
     /// 1/(−p̄_k − p_l), row-major N × N.
     cauchy: Vec<T>,
+    /// The index of each pole's conjugate, when every pole is real or has a conjugate in the set
+    /// (in value, exactly): what [`PoleSet::real_form`] uses to compute half its mirrors.
+    partner: Option<Vec<usize>>,
 }
 
 /// The band integrals of a [`PoleSet`] over [ω_a, ω_b] with delay θ (module docs).
@@ -171,18 +174,28 @@ impl<T: Scalar> PoleSet<T> {
         if poles.iter().any(|p| !(p.value().re < 0.0 && p.value().im.is_finite())) {
             return None;
         }
-        let mut cauchy = Vec::with_capacity(poles.len() * poles.len());
+        let n = poles.len();
+        let partner = conjugates(poles);
+        let zero = T::from(C64::new(0.0, 0.0));
+        let mut cauchy = vec![zero; n * n];
         let one = T::from(C64::new(1.0, 0.0));
-        for pk in poles {
-            for pl in poles {
+        for (k, pk) in poles.iter().enumerate() {
+            // with p_k' = p̄_k and p_l' = p̄_l, 1/(−p̄_k' − p_l') = conj(1/(−p̄_k − p_l))
+            if let Some(c) = partner.as_ref().filter(|c| c[k] < k) {
+                for l in 0..n {
+                    cauchy[k * n + l] = cauchy[c[k] * n + c[l]].conj();
+                }
+                continue;
+            }
+            for (l, pl) in poles.iter().enumerate() {
                 let den = -pk.conj() - *pl;
                 if den.value().norm_sqr() == 0.0 {
                     return None;
                 }
-                cauchy.push(one / den);
+                cauchy[k * n + l] = one / den;
             }
         }
-        Some(Self { poles: poles.to_vec(), cauchy })
+        Some(Self { poles: poles.to_vec(), cauchy, partner })
     }
 
     /// The poles.
@@ -238,6 +251,62 @@ impl<T: Scalar> PoleSet<T> {
         let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
         PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
     }
+
+    /// As [`PoleSet::form`], for a function real on the real axis (F(s̄) = conj F(s)), as every
+    /// transfer function of a real system is: the constant and the residue at 0 are taken real,
+    /// and the residue of each pole's conjugate is taken as the conjugate of the pole's (the
+    /// one of the pair that comes first in the set), so that the form is exactly real. Then
+    /// conj F(−p_k) = F(−p̄_k), and each pair's second mirror is the conjugate of its first:
+    /// half the O(N²) work of [`PoleSet::form`], and residues known to be zero past the last
+    /// given one are skipped. On a set whose poles are not all real or paired it is
+    /// [`PoleSet::form`] of the real constant and residue at 0.
+    pub fn real_form(&self, constant: T, zero: T, residues: &[T]) -> PoleForm<T> {
+        let (constant, zero) = (constant.real_part(), zero.real_part());
+        let Some(partner) = &self.partner else { return self.form(constant, zero, residues) };
+        let n = self.poles.len();
+        let nil = T::from(C64::new(0.0, 0.0));
+        let mut res = residues.to_vec();
+        res.resize(n, nil);
+        for (k, &c) in partner.iter().enumerate() {
+            if c > k {
+                res[c] = res[k].conj();
+            }
+        }
+        // the columns past the last nonzero residue add nothing
+        let support = res.iter().rposition(|r| *r != nil).map_or(0, |k| k + 1);
+        let mut mirror = vec![nil; n];
+        for (k, &c) in partner.iter().enumerate() {
+            mirror[k] = if c < k {
+                mirror[c].conj()
+            } else {
+                let row = &self.cauchy[k * n..k * n + support];
+                (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj()
+            };
+        }
+        let over_pole: Vec<T> = res.iter().zip(&self.poles).map(|(r, p)| *r / *p).collect();
+        let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
+        PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
+    }
+}
+
+/// The index of each pole's conjugate (its own for a real pole), matched exactly in value, or
+/// `None` when a complex pole has no conjugate in the set.
+fn conjugates<T: Scalar>(poles: &[T]) -> Option<Vec<usize>> {
+    let mut partner = vec![usize::MAX; poles.len()];
+    for k in 0..poles.len() {
+        if partner[k] != usize::MAX {
+            continue;
+        }
+        let p = poles[k].value();
+        if p.im == 0.0 {
+            partner[k] = k;
+            continue;
+        }
+        let l = (k + 1..poles.len())
+            .find(|&l| partner[l] == usize::MAX && poles[l].value() == p.conj())?;
+        (partner[k], partner[l]) = (l, k);
+    }
+    Some(partner)
 }
 
 impl<T: Scalar> BandIntegrals<T> {
@@ -468,6 +537,52 @@ mod tests {
             let want = (plain(p0 + h, delayed) - plain(p0 - h, delayed)) / (2.0 * h);
             assert!((got.d.re - want).abs() < 1e-6 * want.abs(), "{delayed}: {} {want}", got.d.re);
         }
+    }
+
+    #[test]
+    fn a_real_form_equals_the_general_form_of_the_same_function() {
+        // a real function: conjugate poles (in no particular order) carry conjugate residues;
+        // the real form is given only the first of each pair's residues right, the others
+        // wrong, and a residue short: it must rebuild them from the first and agree with the
+        // general form of the true function, mirrors and cross integrals
+        let poles = [
+            C64::new(-2.0, 7.5),
+            C64::new(-15.0, 60.0),
+            C64::new(-120.0, 0.0),
+            C64::new(-2.0, -7.5),
+            C64::new(-15.0, -60.0),
+            C64::new(-3.0, 0.0),
+        ];
+        let truth = [
+            C64::new(3.0, 1.0),
+            C64::new(-1.0, 8.0),
+            C64::new(7.0, 0.0),
+            C64::new(3.0, -1.0),
+            C64::new(-1.0, -8.0),
+            C64::new(0.0, 0.0),
+        ];
+        let mut given = truth[..5].to_vec();
+        given[3] = C64::new(99.0, 0.0);
+        let set = PoleSet::new(&poles).unwrap();
+        assert_eq!(set.partner.as_deref(), Some(&[3, 4, 2, 0, 1, 5][..]));
+        let general = set.form(C64::new(0.02, 0.0), C64::new(0.3, 0.0), &truth);
+        let real = set.real_form(C64::new(0.02, 0.0), C64::new(0.3, 0.0), &given);
+        assert_eq!(real.residues, general.residues);
+        for (a, b) in real.mirror.iter().zip(&general.mirror) {
+            assert!((a - b).norm() < 1e-14 * b.norm(), "{a} {b}");
+        }
+        let b = set.band(2.0, 300.0, 0.2).unwrap();
+        for delayed in [false, true] {
+            let (x, y) =
+                (b.cross(&real, &real, delayed).re, b.cross(&general, &general, delayed).re);
+            assert!((x - y).abs() < 1e-13 * y.abs(), "{delayed}: {x} {y}");
+        }
+        // a set with an unpaired complex pole has no partners, and the real form is the
+        // general form of the real constant
+        let lone = PoleSet::new(&poles[..2]).unwrap();
+        assert!(lone.partner.is_none());
+        let f = lone.real_form(C64::new(0.02, 0.5), C64::new(0.3, 0.0), &truth[..2]);
+        assert_eq!(f, lone.form(C64::new(0.02, 0.0), C64::new(0.3, 0.0), &truth[..2]));
     }
 
     #[test]

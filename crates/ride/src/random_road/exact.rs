@@ -353,7 +353,7 @@ fn weighted<T: Scalar>(
 fn over_s<T: Scalar>(set: &PoleSet<T>, g: &Rational<T>) -> Form<T> {
     let res: Vec<T> = g.residues.iter().zip(set.poles()).map(|(r, p)| *r / *p).collect();
     let at_zero = g.poly[0] - res.iter().copied().sum::<T>();
-    (set.form(g.poly[1], at_zero, &res), g.poly[2].value())
+    (set.real_form(g.poly[1], at_zero, &res), g.poly[2].value())
 }
 
 /// The wheels' pairs of one channel.
