@@ -77,9 +77,23 @@ impl Matrix<f64> {
     #[track_caller]
     pub fn matmul(&self, rhs: &Matrix<f64>) -> Matrix<f64> {
         assert_eq!(self.ncols, rhs.nrows, "matmul: inner dimensions differ");
-        Matrix::from_fn(self.nrows, rhs.ncols, |i, j| {
-            (0..self.ncols).map(|k| self[(i, k)] * rhs[(k, j)]).sum()
-        })
+        let m = rhs.ncols;
+        let mut out = Matrix::zeros(self.nrows, m);
+        if m == 0 {
+            return out;
+        }
+        // row i of the product is Σ_k a_ik·(row k of rhs), summed in k's order as a dot product
+        // would be: contiguous rows, no bounds checks
+        for (row, a_row) in
+            out.data.chunks_exact_mut(m).zip(self.data.chunks_exact(self.ncols.max(1)))
+        {
+            for (a, b_row) in a_row.iter().zip(rhs.data.chunks_exact(m)) {
+                for (o, b) in row.iter_mut().zip(b_row) {
+                    *o += a * b;
+                }
+            }
+        }
+        out
     }
 }
 
@@ -107,5 +121,32 @@ impl<T> IndexMut<(usize, usize)> for Matrix<T> {
             self.ncols
         );
         &mut self.data[i * self.ncols + j]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_product_is_the_sum_of_each_row_times_each_column() {
+        // entries that round differently in other summation orders, checked bit for bit
+        // against the textbook Σ_k a_ik·b_kj in k's order
+        let a = Matrix::from_fn(3, 4, |i, j| 1.0 / (1.0 + i as f64 + 3.0 * j as f64) - 0.3);
+        let b =
+            Matrix::from_fn(4, 2, |i, j| (i as f64 + 0.1).sqrt() * if j == 0 { 1.0 } else { -7.0 });
+        let c = a.matmul(&b);
+        assert_eq!((c.nrows(), c.ncols()), (3, 2));
+        for i in 0..3 {
+            for j in 0..2 {
+                let want: f64 = (0..4).map(|k| a[(i, k)] * b[(k, j)]).sum();
+                assert_eq!(c[(i, j)].to_bits(), want.to_bits());
+            }
+        }
+        assert_eq!(Matrix::zeros(2, 0).matmul(&Matrix::zeros(0, 3)).data(), &[0.0; 6]);
+        assert!(
+            Matrix::zeros(2, 2).matmul(&Matrix::from_rows(2, 1, vec![f64::NAN, 1.0]))[(0, 0)]
+                .is_nan()
+        );
     }
 }
