@@ -14,14 +14,14 @@
 //!
 //! Accuracy: against the direct solve, relative to each DOF's largest response, 2.1e-14 on
 //! Table 4 and at worst 3.1e-13 on 400 random vehicles (`crates/ride-model/tests/models.rs`).
-//! That rests on [`ride_solver::eigen`] balancing the state matrix first: unbalanced, the
+//! That rests on [`ride_solver::diagonalize`] balancing the state matrix first: unbalanced, the
 //! eigenvalues' rounding of about ε·‖A‖ (‖A‖ ≈ k_t/m_u) gave up to 1.6e-10 on the slow modes.
 
 use crate::assembly::System;
 use crate::channels::{Channel, Term};
 use crate::modal::first_order;
 use crate::{ModelError, Result};
-use ride_solver::{C64, Dual, Matrix, PoleSum, PoleSums, Scalar, eigen, modulus, solve};
+use ride_solver::{C64, Dual, Matrix, PoleSum, PoleSums, Scalar, diagonalize, modulus};
 
 /// The largest condition number of the eigenvectors accepted (‖V‖₁·‖V⁻¹‖₁).
 pub const MAX_CONDITION: f64 = 1e8;
@@ -62,12 +62,6 @@ pub struct PoleResidue {
     sums: Vec<PoleSum>,
 }
 
-fn norm1(m: &Matrix<C64>) -> f64 {
-    (0..m.ncols())
-        .map(|j| (0..m.nrows()).map(|i| modulus(m[(i, j)])).sum::<f64>())
-        .fold(0.0, f64::max)
-}
-
 /// A first-order form's checked decomposition A = V·Λ·W with W = V⁻¹, and W·B_u, W·B_v.
 #[derive(Debug, Clone)]
 struct Decomposition {
@@ -86,44 +80,17 @@ impl Decomposition {
     /// The decomposition of `sys`'s first-order form, or `None` when it cannot be trusted.
     fn new(sys: &System) -> Result<Option<Self>> {
         let fo = first_order(sys)?;
-        let Ok(evd) = eigen(&fo.a) else { return Ok(None) };
-        let n = fo.a.nrows();
-        let v = evd.vectors();
-        let identity = Matrix::from_fn(n, n, |i, j| C64::new(f64::from(u8::from(i == j)), 0.0));
-        let Ok(w) = solve(v, &identity) else { return Ok(None) };
-        let condition = norm1(v) * norm1(&w);
-        if condition.is_nan() || condition > MAX_CONDITION {
+        let Ok(d) = diagonalize(&fo.a) else { return Ok(None) };
+        let condition = d.condition();
+        // NaN fails both comparisons
+        if !(condition <= MAX_CONDITION && d.reconstruction() <= MAX_RECONSTRUCTION) {
             return Ok(None);
         }
-        // V·Λ·W against A
-        let lam = evd.values();
-        let anorm =
-            (0..n).map(|j| (0..n).map(|i| fo.a[(i, j)].abs()).sum::<f64>()).fold(0.0, f64::max);
-        // row i of V·Λ·W, accumulated over contiguous rows of W
-        let mut worst = 0.0_f64;
-        let mut row = vec![C64::new(0.0, 0.0); n];
-        for (i, v_row) in v.data().chunks_exact(n).enumerate() {
-            row.fill(C64::new(0.0, 0.0));
-            for ((vk, lk), w_k) in v_row.iter().zip(lam).zip(w.data().chunks_exact(n)) {
-                let vl = vk * lk;
-                for (acc, x) in row.iter_mut().zip(w_k) {
-                    *acc += vl * x;
-                }
-            }
-            for (j, x) in row.iter().enumerate() {
-                let e = modulus(x - fo.a[(i, j)]);
-                worst = if e.is_nan() { f64::NAN } else { worst.max(e) };
-            }
-        }
-        if worst.is_nan() || worst > MAX_RECONSTRUCTION * anorm.max(f64::MIN_POSITIVE) {
+        let (Ok(wb_u), Ok(wb_v)) = (d.inverse_times(&fo.b_u), d.inverse_times(&fo.b_v)) else {
             return Ok(None);
-        }
-        let inputs = fo.b_u.ncols();
-        let wb = |b: &Matrix<f64>| {
-            Matrix::from_fn(n, inputs, |k, j| (0..n).map(|m| w[(k, m)] * b[(m, j)]).sum())
         };
-        let (wb_u, wb_v) = (wb(&fo.b_u), wb(&fo.b_v));
-        Ok(Some(Self { q: fo.q, poles: lam.to_vec(), v: v.clone(), w, wb_u, wb_v, condition }))
+        let (v, w) = (d.vectors().clone(), d.inverse().clone());
+        Ok(Some(Self { q: fo.q, poles: d.values().to_vec(), v, w, wb_u, wb_v, condition }))
     }
 
     /// The state of massed DOF `dof`.

@@ -9,6 +9,7 @@
 //! | D X = F, dense complex, one or several right-hand sides | [`solve`] | LU with partial pivoting |
 //! | the same, for many frequencies, without allocation | [`SweepSolver`] | in-place LU, reused scratch |
 //! | eigenvalues and eigenvectors of a real matrix | [`eigen`] | balanced; Hessenberg and Francis QR in-crate up to 32 states, faer's dense EVD beyond |
+//! | A = V·Λ·V⁻¹ with V⁻¹, and V⁻¹·B for real B | [`diagonalize`] | [`eigen`]'s pairs in real form, a real LU |
 //! | Σ_k (r_k + jω·s_k)/(jω − λ_k) at many ω, without allocation | [`PoleSum`] | SIMD chosen at run time (pulp) |
 //! | ∫ Re[A·B̄·e^(jωθ)] dω over a band, A and B rational (an exact r.m.s.) | [`BandIntegrals`] | pole–residue closed form, E₁ |
 //! | the same with exact derivatives along a parameter | [`Dual`] on [`Scalar`] | forward mode |
@@ -34,6 +35,7 @@
 #![warn(rustdoc::broken_intra_doc_links)]
 
 mod band;
+mod diagonal;
 mod dual;
 mod matrix;
 mod pole_sum;
@@ -41,6 +43,7 @@ mod small_eigen;
 mod sweep;
 
 pub use band::{BandIntegrals, PoleForm, PoleSet, exp_e1};
+pub use diagonal::{Diagonal, diagonalize};
 pub use dual::{Dual, Scalar};
 pub use matrix::Matrix;
 pub use pole_sum::{PoleSum, PoleSums};
@@ -241,6 +244,28 @@ impl Eigen {
     }
 }
 
+/// The eigenpairs of the square, finite `a`, unchecked: balanced first, so that rows and columns
+/// of very different scale (k/m next to 1 in a first-order form) do not set the rounding of the
+/// small eigenvalues (B = D⁻¹·A·D with D a diagonal of powers of two, exact; A's eigenvectors are
+/// D times B's), then by the in-crate QR (small_eigen.rs) up to its size, faer beyond or where it
+/// does not converge.
+fn eigenpairs(a: &Matrix<f64>) -> Result<(Vec<C64>, Matrix<C64>)> {
+    let n = a.nrows();
+    let (b, d) = balance(a);
+    let small =
+        (n <= small_eigen::SMALL_EIGEN_MAX).then(|| small_eigen::eigen(b.data(), n)).flatten();
+    Ok(match small {
+        Some((values, u)) => (values, Matrix::from_fn(n, n, |i, j| u[i * n + j] * d[i])),
+        None => {
+            let evd = to_faer(&b)
+                .eigen()
+                .map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
+            let (u, s) = (evd.U(), evd.S());
+            ((0..n).map(|k| s[k]).collect(), Matrix::from_fn(n, n, |i, j| u[(i, j)] * d[i]))
+        }
+    })
+}
+
 /// Eigen-decomposition A v = λ v of a general real square matrix.
 ///
 /// # Errors
@@ -256,23 +281,7 @@ pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
     }
     check_finite_r("matrix", a)?;
     let n = a.nrows();
-    // balance first: B = D⁻¹·A·D with D a diagonal of powers of two (exact), so that rows and
-    // columns of very different scale (k/m next to 1 in a first-order form) do not set the
-    // rounding of the small eigenvalues; the eigenvectors of A are D times those of B
-    let (b, d) = balance(a);
-    // small matrices by the in-crate QR (small_eigen.rs), faer beyond or if it does not converge
-    let small =
-        (n <= small_eigen::SMALL_EIGEN_MAX).then(|| small_eigen::eigen(b.data(), n)).flatten();
-    let (values, vectors) = match small {
-        Some((values, u)) => (values, Matrix::from_fn(n, n, |i, j| u[i * n + j] * d[i])),
-        None => {
-            let evd = to_faer(&b)
-                .eigen()
-                .map_err(|_| SolveError::NoConvergence { what: "eigen-decomposition" })?;
-            let (u, s) = (evd.U(), evd.S());
-            ((0..n).map(|k| s[k]).collect(), Matrix::from_fn(n, n, |i, j| u[(i, j)] * d[i]))
-        }
-    };
+    let (values, vectors) = eigenpairs(a)?;
     // every pair must satisfy A·v = λ·v to near working precision relative to ‖A‖·‖v‖
     let norm_a =
         (0..n).map(|i| (0..n).map(|j| a[(i, j)].abs()).sum::<f64>()).fold(0.0_f64, f64::max);
