@@ -134,6 +134,8 @@ pub struct PoleSet<T: Scalar = C64> {
     /// The index of each pole's conjugate, when every pole is real or has a conjugate in the set
     /// (in value, exactly): what [`PoleSet::real_form`] uses to compute half its mirrors.
     partner: Option<Vec<usize>>,
+    /// 1/p_k.
+    reciprocals: Vec<T>,
 }
 
 /// The band integrals of a [`PoleSet`] over [ω_a, ω_b] with delay θ (module docs).
@@ -195,7 +197,13 @@ impl<T: Scalar> PoleSet<T> {
                 cauchy[k * n + l] = one / den;
             }
         }
-        Some(Self { poles: poles.to_vec(), cauchy, partner })
+        let reciprocals = poles.iter().map(|p| one / *p).collect();
+        Some(Self { poles: poles.to_vec(), cauchy, partner, reciprocals })
+    }
+
+    /// 1/p_k for each pole: what dividing a form by s multiplies its residues by.
+    pub fn reciprocals(&self) -> &[T] {
+        &self.reciprocals
     }
 
     /// The poles.
@@ -247,7 +255,7 @@ impl<T: Scalar> PoleSet<T> {
             .take(n)
             .map(|row| (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj())
             .collect();
-        let over_pole: Vec<T> = res.iter().zip(&self.poles).map(|(r, p)| *r / *p).collect();
+        let over_pole: Vec<T> = res.iter().zip(&self.reciprocals).map(|(r, q)| *r * *q).collect();
         let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
         PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
     }
@@ -283,7 +291,7 @@ impl<T: Scalar> PoleSet<T> {
                 (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj()
             };
         }
-        let over_pole: Vec<T> = res.iter().zip(&self.poles).map(|(r, p)| *r / *p).collect();
+        let over_pole: Vec<T> = res.iter().zip(&self.reciprocals).map(|(r, q)| *r * *q).collect();
         let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
         PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
     }

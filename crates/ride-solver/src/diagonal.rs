@@ -172,7 +172,7 @@ fn real_vectors(values: &mut [C64], v: &Matrix<C64>) -> Result<(Vec<usize>, Matr
             .filter(|&l| partner[l] == usize::MAX)
             .map(|l| (l, modulus(values[l] - lam.conj())))
             .fold((usize::MAX, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
-        if l == usize::MAX || !(gap <= PAIR_TOL * modulus(lam)) {
+        if l == usize::MAX || gap.is_nan() || gap > PAIR_TOL * modulus(lam) {
             return Err(SolveError::Inaccurate {
                 what: "pairing of complex eigenvalues",
                 residual: gap / modulus(lam),
@@ -297,7 +297,7 @@ mod tests {
         // a Jordan block: its two eigenvectors are (nearly) parallel
         let a = Matrix::from_rows(2, 2, vec![-2.0, 1.0, 0.0, -2.0]);
         let d = diagonalize(&a).unwrap();
-        assert!(!(d.condition() < 1e8), "{}", d.condition());
+        assert!(d.condition().is_nan() || d.condition() >= 1e8, "{}", d.condition());
         let bad = Matrix::from_rows(1, 2, vec![1.0, 2.0]);
         assert!(matches!(diagonalize(&bad), Err(SolveError::Shape(_))));
     }

@@ -204,16 +204,15 @@ impl<T: Scalar> Prepared<T> {
         lam: &[T],
         channels: impl Iterator<Item = (&'c ride_model::Channel, Vec<ChannelForm<T>>)>,
     ) -> Option<Self> {
-        let weighting = Weighting::Wk.pole_residue();
+        let weighting = WeightingOn::new(lam);
         let mut poles = lam.to_vec();
-        poles.extend(weighting.0.iter().map(|m| T::from(*m)));
+        poles.extend(weighting.mu.iter().copied());
         let set = PoleSet::new(&poles)?;
         let channels = channels
             .map(|(ch, forms)| {
-                let plain = forms.iter().map(|t| over_s(&set, &unweighted(t, weighting.0.len())));
-                let weighted = (ch.unit == "m/s²").then(|| {
-                    forms.iter().map(|t| over_s(&set, &weighted(t, lam, &weighting))).collect()
-                });
+                let plain = forms.iter().map(|t| over_s(&set, &unweighted(t)));
+                let weighted = (ch.unit == "m/s²")
+                    .then(|| forms.iter().map(|t| over_s(&set, &weighting.times(t))).collect());
                 ChannelForms {
                     name: ch.name.clone(),
                     unit: ch.unit,
@@ -322,36 +321,56 @@ struct Rational<T> {
     residues: Vec<T>,
 }
 
-/// T on the shared poles: zero residues at the weighting's.
-fn unweighted<T: Scalar>(t: &ChannelForm<T>, n_weighting: usize) -> Rational<T> {
-    let mut residues = t.residues.clone();
-    residues.resize(t.residues.len() + n_weighting, T::from(C64::new(0.0, 0.0)));
-    Rational { poly: t.poly, residues }
+/// T on the shared poles: zero residues at the weighting's (left implicit: the residues past
+/// the vehicle's poles are zero).
+fn unweighted<T: Scalar>(t: &ChannelForm<T>) -> Rational<T> {
+    Rational { poly: t.poly, residues: t.residues.clone() }
 }
 
-/// T·W with W = Σ_m σ_m/(s − μ_m) strictly proper: residue ρ_k·W(λ_k) at λ_k and σ_m·T(μ_m) at
-/// μ_m, and the polynomial Σ_m σ_m·(t₁ + t₂(s + μ_m)) that T's polynomial part leaves.
-fn weighted<T: Scalar>(
-    t: &ChannelForm<T>,
-    lam: &[T],
-    (mu, sigma): &(Vec<C64>, Vec<C64>),
-) -> Rational<T> {
-    let (mu_t, sigma_t): (Vec<T>, Vec<T>) =
-        mu.iter().zip(sigma).map(|(m, r)| (T::from(*m), T::from(*r))).unzip();
-    let w_at = |s: T| mu_t.iter().zip(&sigma_t).map(|(m, r)| *r / (s - *m)).sum::<T>();
-    let mut residues: Vec<T> = t.residues.iter().zip(lam).map(|(r, l)| *r * w_at(*l)).collect();
-    residues.extend(mu.iter().zip(&sigma_t).map(|(m, r)| *r * t.eval(lam, *m)));
-    let [_, t1, t2] = t.poly;
-    let sum_sigma: T = sigma_t.iter().copied().sum();
-    let g0: T = mu_t.iter().zip(&sigma_t).map(|(m, r)| *r * (t1 + t2 * *m)).sum();
-    let zero = T::from(C64::new(0.0, 0.0));
-    Rational { poly: [g0, t2 * sum_sigma, zero], residues }
+/// The Wk weighting W = Σ_m σ_m/(s − μ_m) (strictly proper) against one design's poles λ_k:
+/// W(λ_k) and 1/(μ_m − λ_k), which every channel's weighted form shares.
+struct WeightingOn<T> {
+    mu: Vec<T>,
+    sigma: Vec<T>,
+    /// W(λ_k).
+    at_poles: Vec<T>,
+    /// 1/(μ_m − λ_k), row m.
+    gaps: Vec<Vec<T>>,
+}
+
+impl<T: Scalar> WeightingOn<T> {
+    fn new(lam: &[T]) -> Self {
+        let (mu, sigma) = Weighting::Wk.pole_residue();
+        let (mu, sigma): (Vec<T>, Vec<T>) =
+            mu.iter().zip(&sigma).map(|(m, r)| (T::from(*m), T::from(*r))).unzip();
+        let at_poles =
+            lam.iter().map(|l| mu.iter().zip(&sigma).map(|(m, r)| *r / (*l - *m)).sum()).collect();
+        let one = T::from(C64::new(1.0, 0.0));
+        let gaps = mu.iter().map(|m| lam.iter().map(|l| one / (*m - *l)).collect()).collect();
+        Self { mu, sigma, at_poles, gaps }
+    }
+
+    /// T·W: residue ρ_k·W(λ_k) at λ_k and σ_m·T(μ_m) at μ_m, and the polynomial
+    /// Σ_m σ_m·(t₁ + t₂(s + μ_m)) that T's polynomial part leaves.
+    fn times(&self, t: &ChannelForm<T>) -> Rational<T> {
+        let [t0, t1, t2] = t.poly;
+        let mut residues: Vec<T> =
+            t.residues.iter().zip(&self.at_poles).map(|(r, w)| *r * *w).collect();
+        residues.extend(self.mu.iter().zip(&self.sigma).zip(&self.gaps).map(|((m, r), gaps)| {
+            let stable: T = t.residues.iter().zip(gaps).map(|(rho, g)| *rho * *g).sum();
+            *r * (t0 + *m * (t1 + *m * t2) + stable)
+        }));
+        let sum_sigma: T = self.sigma.iter().copied().sum();
+        let g0: T = self.mu.iter().zip(&self.sigma).map(|(m, r)| *r * (t1 + t2 * *m)).sum();
+        let zero = T::from(C64::new(0.0, 0.0));
+        Rational { poly: [g0, t2 * sum_sigma, zero], residues }
+    }
 }
 
 /// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i), as a form without its s term, and that
 /// term's coefficient g₂ (module docs).
 fn over_s<T: Scalar>(set: &PoleSet<T>, g: &Rational<T>) -> Form<T> {
-    let res: Vec<T> = g.residues.iter().zip(set.poles()).map(|(r, p)| *r / *p).collect();
+    let res: Vec<T> = g.residues.iter().zip(set.reciprocals()).map(|(r, q)| *r * *q).collect();
     let at_zero = g.poly[0] - res.iter().copied().sum::<T>();
     (set.real_form(g.poly[1], at_zero, &res), g.poly[2].value())
 }
