@@ -15,7 +15,10 @@
 //! V_r·Λ_r·V_r⁻¹ reproduces A (Λ_r has the block [[σ, ω], [−ω, σ]] for σ ± jω, since
 //! A·[a b] = [a b]·[[σ, ω], [−ω, σ]]), and by the eigenvectors' condition number.
 
-use crate::{C64, Matrix, Result, SolveError, check_finite_r, eigenpairs, modulus, to_faer};
+use crate::{
+    C64, EIGEN_RESIDUAL_TOL, Matrix, Result, SolveError, check_finite_r, eigenpairs, modulus,
+    to_faer,
+};
 use faer::prelude::*;
 
 /// How far apart, relative to |λ|, two eigenvalues may be and still be taken as a conjugate
@@ -81,8 +84,8 @@ impl Diagonal {
         Ok(out)
     }
 
-    /// max_ij |(V·Λ·V⁻¹ − A)_ij| / ‖A‖₁: how well the decomposition reproduces A, NaN if it
-    /// does not at all.
+    /// max_ij |(V·Λ·V⁻¹ − A)_ij| / ‖A‖₁: how well the decomposition reproduces A, at most
+    /// [`EIGEN_RESIDUAL_TOL`].
     pub fn reconstruction(&self) -> f64 {
         self.reconstruction
     }
@@ -95,13 +98,15 @@ impl Diagonal {
 }
 
 /// The eigen-decomposition of the real square `a` with the inverse of its eigenvectors (module
-/// docs). The caller judges [`Diagonal::reconstruction`] and [`Diagonal::condition`] against
-/// what its use needs.
+/// docs), which reproduces A to [`EIGEN_RESIDUAL_TOL`]; the caller judges
+/// [`Diagonal::reconstruction`] and [`Diagonal::condition`] against what its use needs.
 ///
 /// # Errors
 /// [`SolveError::Shape`] for a matrix that is not square, [`SolveError::NonFinite`] for NaN or
 /// infinite entries, [`SolveError::NoConvergence`] when the QR iteration fails, and
-/// [`SolveError::Inaccurate`] when a complex eigenvalue has no conjugate among the others.
+/// [`SolveError::Inaccurate`] when a complex eigenvalue has no conjugate among the others or
+/// V·Λ·V⁻¹ does not reproduce A to [`EIGEN_RESIDUAL_TOL`] relative (a defective A, whose
+/// eigenvectors are singular).
 pub fn diagonalize(a: &Matrix<f64>) -> Result<Diagonal> {
     let n = a.nrows();
     if n != a.ncols() {
@@ -136,6 +141,14 @@ pub fn diagonalize(a: &Matrix<f64>) -> Result<Diagonal> {
         }
     }
     let reconstruction = reconstruction(a, &values, &partner, &vr, w);
+    // as `eigen` bounds its residual; the caller may ask for less
+    if reconstruction.is_nan() || reconstruction > EIGEN_RESIDUAL_TOL {
+        return Err(SolveError::Inaccurate {
+            what: "eigen-decomposition (V·Λ·V⁻¹)",
+            residual: reconstruction,
+            tolerance: EIGEN_RESIDUAL_TOL,
+        });
+    }
     let condition = norm1(&vectors) * norm1(&inverse);
     Ok(Diagonal { values, vectors, inverse, real_inverse, partner, reconstruction, condition })
 }
@@ -293,11 +306,14 @@ mod tests {
     }
 
     #[test]
-    fn a_defective_matrix_is_flagged_by_its_condition() {
+    fn a_defective_matrix_is_refused_or_flagged_by_its_condition() {
         // a Jordan block: its two eigenvectors are (nearly) parallel
         let a = Matrix::from_rows(2, 2, vec![-2.0, 1.0, 0.0, -2.0]);
-        let d = diagonalize(&a).unwrap();
-        assert!(d.condition().is_nan() || d.condition() >= 1e8, "{}", d.condition());
+        match diagonalize(&a) {
+            Err(SolveError::Inaccurate { .. }) => {}
+            Ok(d) => assert!(d.condition() >= 1e8, "{}", d.condition()),
+            Err(e) => panic!("{e}"),
+        }
         let bad = Matrix::from_rows(1, 2, vec![1.0, 2.0]);
         assert!(matches!(diagonalize(&bad), Err(SolveError::Shape(_))));
     }
