@@ -74,11 +74,7 @@ impl Diagonal {
         let mut out = Matrix::zeros(n, m);
         for (k, &l) in self.partner.iter().enumerate() {
             for j in 0..m {
-                out[(k, j)] = match l.cmp(&k) {
-                    std::cmp::Ordering::Equal => C64::new(x[(k, j)], 0.0),
-                    std::cmp::Ordering::Greater => 0.5 * C64::new(x[(k, j)], -x[(l, j)]),
-                    std::cmp::Ordering::Less => 0.5 * C64::new(x[(l, j)], x[(k, j)]),
-                };
+                out[(k, j)] = row_of_pair(k, l, x[(k, j)], x[(l, j)]);
             }
         }
         Ok(out)
@@ -127,17 +123,8 @@ pub fn diagonalize(a: &Matrix<f64>) -> Result<Diagonal> {
     let mut inverse = Matrix::zeros(n, n);
     for (k, &l) in partner.iter().enumerate() {
         for i in 0..n {
-            let (vc, wc) = match l.cmp(&k) {
-                std::cmp::Ordering::Equal => (C64::new(vr[(i, k)], 0.0), C64::new(w[(k, i)], 0.0)),
-                std::cmp::Ordering::Greater => {
-                    (C64::new(vr[(i, k)], vr[(i, l)]), 0.5 * C64::new(w[(k, i)], -w[(l, i)]))
-                }
-                std::cmp::Ordering::Less => {
-                    (C64::new(vr[(i, l)], -vr[(i, k)]), 0.5 * C64::new(w[(l, i)], w[(k, i)]))
-                }
-            };
-            vectors[(i, k)] = vc;
-            inverse[(k, i)] = wc;
+            vectors[(i, k)] = column_of_pair(k, l, vr[(i, k)], vr[(i, l)]);
+            inverse[(k, i)] = row_of_pair(k, l, w[(k, i)], w[(l, i)]);
         }
     }
     let reconstruction = reconstruction(a, &values, &partner, &vr, w);
@@ -151,6 +138,26 @@ pub fn diagonalize(a: &Matrix<f64>) -> Result<Diagonal> {
     }
     let condition = norm1(&vectors) * norm1(&inverse);
     Ok(Diagonal { values, vectors, inverse, real_inverse, partner, reconstruction, condition })
+}
+
+/// Entry k of V = V_r·T from entries k and l (its partner) of a row of V_r: v_k for a real
+/// eigenvalue, a + jb for a pair's first column (a in column k, b in l), a − jb for its second.
+fn column_of_pair(k: usize, l: usize, vk: f64, vl: f64) -> C64 {
+    match l.cmp(&k) {
+        std::cmp::Ordering::Equal => C64::new(vk, 0.0),
+        std::cmp::Ordering::Greater => C64::new(vk, vl),
+        std::cmp::Ordering::Less => C64::new(vl, -vk),
+    }
+}
+
+/// Row k of T⁻¹·X from rows k and l (its partner) of a real X: X_k for a real eigenvalue,
+/// ½(X_k − j·X_l) for a pair's first row and ½(X_l + j·X_k) for its second (module docs).
+fn row_of_pair(k: usize, l: usize, xk: f64, xl: f64) -> C64 {
+    match l.cmp(&k) {
+        std::cmp::Ordering::Equal => C64::new(xk, 0.0),
+        std::cmp::Ordering::Greater => 0.5 * C64::new(xk, -xl),
+        std::cmp::Ordering::Less => 0.5 * C64::new(xl, xk),
+    }
 }
 
 /// Pairs each complex eigenvalue with its conjugate (making the pair exact: the second's value
