@@ -210,9 +210,17 @@ impl<T: Scalar> Prepared<T> {
         let set = PoleSet::new(&poles)?;
         let channels = channels
             .map(|(ch, forms)| {
-                let plain = forms.iter().map(|t| over_s(&set, &unweighted(t)));
-                let weighted = (ch.unit == "m/s²")
-                    .then(|| forms.iter().map(|t| over_s(&set, &weighting.times(t))).collect());
+                // T on the shared poles: its residues past the vehicle's poles are zero
+                let plain = forms.iter().map(|t| over_s(&set, &t.poly, &t.residues));
+                let weighted = (ch.unit == "m/s²").then(|| {
+                    forms
+                        .iter()
+                        .map(|t| {
+                            let g = weighting.times(t);
+                            over_s(&set, &g.poly, &g.residues)
+                        })
+                        .collect()
+                });
                 ChannelForms {
                     name: ch.name.clone(),
                     unit: ch.unit,
@@ -321,12 +329,6 @@ struct Rational<T> {
     residues: Vec<T>,
 }
 
-/// T on the shared poles: zero residues at the weighting's (left implicit: the residues past
-/// the vehicle's poles are zero).
-fn unweighted<T: Scalar>(t: &ChannelForm<T>) -> Rational<T> {
-    Rational { poly: t.poly, residues: t.residues.clone() }
-}
-
 /// The Wk weighting W = Σ_m σ_m/(s − μ_m) (strictly proper) against one design's poles λ_k:
 /// W(λ_k) and 1/(μ_m − λ_k), which every channel's weighted form shares.
 struct WeightingOn<T> {
@@ -336,6 +338,8 @@ struct WeightingOn<T> {
     at_poles: Vec<T>,
     /// 1/(μ_m − λ_k), row m.
     gaps: Vec<Vec<T>>,
+    /// Σ_m σ_m.
+    sum_sigma: T,
 }
 
 impl<T: Scalar> WeightingOn<T> {
@@ -347,7 +351,8 @@ impl<T: Scalar> WeightingOn<T> {
             lam.iter().map(|l| mu.iter().zip(&sigma).map(|(m, r)| *r / (*l - *m)).sum()).collect();
         let one = T::from(C64::new(1.0, 0.0));
         let gaps = mu.iter().map(|m| lam.iter().map(|l| one / (*m - *l)).collect()).collect();
-        Self { mu, sigma, at_poles, gaps }
+        let sum_sigma = sigma.iter().copied().sum();
+        Self { mu, sigma, at_poles, gaps, sum_sigma }
     }
 
     /// T·W: residue ρ_k·W(λ_k) at λ_k and σ_m·T(μ_m) at μ_m, and the polynomial
@@ -360,19 +365,19 @@ impl<T: Scalar> WeightingOn<T> {
             let stable: T = t.residues.iter().zip(gaps).map(|(rho, g)| *rho * *g).sum();
             *r * (t0 + *m * (t1 + *m * t2) + stable)
         }));
-        let sum_sigma: T = self.sigma.iter().copied().sum();
         let g0: T = self.mu.iter().zip(&self.sigma).map(|(m, r)| *r * (t1 + t2 * *m)).sum();
         let zero = T::from(C64::new(0.0, 0.0));
-        Rational { poly: [g0, t2 * sum_sigma, zero], residues }
+        Rational { poly: [g0, t2 * self.sum_sigma, zero], residues }
     }
 }
 
-/// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i), as a form without its s term, and that
-/// term's coefficient g₂ (module docs).
-fn over_s<T: Scalar>(set: &PoleSet<T>, g: &Rational<T>) -> Form<T> {
-    let res: Vec<T> = g.residues.iter().zip(set.reciprocals()).map(|(r, q)| *r * *q).collect();
-    let at_zero = g.poly[0] - res.iter().copied().sum::<T>();
-    (set.real_form(g.poly[1], at_zero, &res), g.poly[2].value())
+/// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i) for G = `poly` + Σ_i `residues[i]`/(s −
+/// π_i) on the shared poles π_i (residues past the given ones zero), as a form without its s
+/// term, and that term's coefficient g₂ (module docs).
+fn over_s<T: Scalar>(set: &PoleSet<T>, poly: &[T; 3], residues: &[T]) -> Form<T> {
+    let res: Vec<T> = residues.iter().zip(set.reciprocals()).map(|(r, q)| *r * *q).collect();
+    let at_zero = poly[0] - res.iter().copied().sum::<T>();
+    (set.real_form(poly[1], at_zero, &res), poly[2].value())
 }
 
 /// The wheels' pairs of one channel.
