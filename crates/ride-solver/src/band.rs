@@ -255,6 +255,12 @@ impl<T: Scalar> PoleSet<T> {
             .take(n)
             .map(|row| (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj())
             .collect();
+        self.finish(constant, zero, res, mirror)
+    }
+
+    /// The form of `constant`, `zero` and the residues `res` (one per pole) with its mirrors:
+    /// what [`PoleSet::form`] and [`PoleSet::real_form`] share.
+    fn finish(&self, constant: T, zero: T, res: Vec<T>, mirror: Vec<T>) -> PoleForm<T> {
         let over_pole: Vec<T> = res.iter().zip(&self.reciprocals).map(|(r, q)| *r * *q).collect();
         let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
         PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
@@ -291,9 +297,7 @@ impl<T: Scalar> PoleSet<T> {
                 (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj()
             };
         }
-        let over_pole: Vec<T> = res.iter().zip(&self.reciprocals).map(|(r, q)| *r * *q).collect();
-        let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
-        PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
+        self.finish(constant, zero, res, mirror)
     }
 }
 
