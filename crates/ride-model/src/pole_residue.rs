@@ -89,8 +89,8 @@ impl Decomposition {
         let (Ok(wb_u), Ok(wb_v)) = (d.inverse_times(&fo.b_u), d.inverse_times(&fo.b_v)) else {
             return Ok(None);
         };
-        let (v, w) = (d.vectors().clone(), d.inverse().clone());
-        Ok(Some(Self { q: fo.q, poles: d.values().to_vec(), v, w, wb_u, wb_v, condition }))
+        let (poles, v, w) = d.into_parts();
+        Ok(Some(Self { q: fo.q, poles, v, w, wb_u, wb_v, condition }))
     }
 
     /// The state of massed DOF `dof`.

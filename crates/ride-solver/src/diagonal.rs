@@ -80,6 +80,11 @@ impl Diagonal {
         Ok(out)
     }
 
+    /// The eigenvalues, V and V⁻¹, moved out.
+    pub fn into_parts(self) -> (Vec<C64>, Matrix<C64>, Matrix<C64>) {
+        (self.values, self.vectors, self.inverse)
+    }
+
     /// max_ij |(V·Λ·V⁻¹ − A)_ij| / ‖A‖₁: how well the decomposition reproduces A, at most
     /// [`EIGEN_RESIDUAL_TOL`].
     pub fn reconstruction(&self) -> f64 {
