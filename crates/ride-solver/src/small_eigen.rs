@@ -27,13 +27,13 @@ const MAX_ITERS: usize = 200;
 /// row-major n × n matrix `a`, or `None` when the QR iteration does not converge.
 pub(crate) fn eigen(a: &[f64], n: usize) -> Option<(Vec<C64>, Vec<C64>)> {
     let mut h = a.to_vec();
-    let mut z = vec![0.0; n * n];
+    let mut zt = vec![0.0; n * n];
     for i in 0..n {
-        z[i * n + i] = 1.0;
+        zt[i * n + i] = 1.0;
     }
-    hessenberg(&mut h, &mut z, n);
-    schur(&mut h, &mut z, n)?;
-    Some(vectors(&h, &z, n))
+    hessenberg(&mut h, &mut zt, n);
+    schur(&mut h, &mut zt, n)?;
+    Some(vectors(&h, &zt, n))
 }
 
 /// A Householder vector v (v₀ = 1 implied by scaling) and β with (I − β·v·vᵀ)·x = ±‖x‖·e₁;
@@ -55,7 +55,20 @@ fn householder(x: &[f64], v: &mut [f64]) -> f64 {
 }
 
 /// Applies P = I − β·v·vᵀ on rows `r0..r0 + v.len()` of `m` (columns `c0..c1`) from the left.
+/// `v` has v₀ = 1 ([`householder`]); a 3-entry reflector, the Francis step's, is applied as
+/// LAPACK's `dlahqr` applies it, with β·v precomputed.
 fn left(m: &mut [f64], n: usize, v: &[f64], beta: f64, r0: usize, (c0, c1): (usize, usize)) {
+    if let &[_, v1, v2] = v {
+        let (t1, t2, t3) = (beta, beta * v1, beta * v2);
+        for j in c0..c1 {
+            let (a, b, c) = (m[r0 * n + j], m[(r0 + 1) * n + j], m[(r0 + 2) * n + j]);
+            let s = a + v1 * b + v2 * c;
+            m[r0 * n + j] = a - s * t1;
+            m[(r0 + 1) * n + j] = b - s * t2;
+            m[(r0 + 2) * n + j] = c - s * t3;
+        }
+        return;
+    }
     for j in c0..c1 {
         let s: f64 =
             v.iter().enumerate().map(|(i, vi)| vi * m[(r0 + i) * n + j]).sum::<f64>() * beta;
@@ -65,8 +78,20 @@ fn left(m: &mut [f64], n: usize, v: &[f64], beta: f64, r0: usize, (c0, c1): (usi
     }
 }
 
-/// Applies P on columns `c0..c0 + v.len()` of `m` (rows `r0..r1`) from the right.
+/// Applies P on columns `c0..c0 + v.len()` of `m` (rows `r0..r1`) from the right, a 3-entry
+/// reflector as in [`left`].
 fn right(m: &mut [f64], n: usize, v: &[f64], beta: f64, c0: usize, (r0, r1): (usize, usize)) {
+    if let &[_, v1, v2] = v {
+        let (t1, t2, t3) = (beta, beta * v1, beta * v2);
+        for row in m[r0 * n..r1 * n].chunks_exact_mut(n) {
+            let x = &mut row[c0..c0 + 3];
+            let s = x[0] + v1 * x[1] + v2 * x[2];
+            x[0] -= s * t1;
+            x[1] -= s * t2;
+            x[2] -= s * t3;
+        }
+        return;
+    }
     for i in r0..r1 {
         let row = &mut m[i * n + c0..i * n + c0 + v.len()];
         let s: f64 = v.iter().zip(row.iter()).map(|(a, b)| a * b).sum::<f64>() * beta;
@@ -76,8 +101,9 @@ fn right(m: &mut [f64], n: usize, v: &[f64], beta: f64, c0: usize, (r0, r1): (us
     }
 }
 
-/// H = Qᵀ·A·Q in place, Z ← Z·Q.
-fn hessenberg(h: &mut [f64], z: &mut [f64], n: usize) {
+/// H = Qᵀ·A·Q in place, Zᵀ ← Qᵀ·Zᵀ (`zt` holds Zᵀ row-major, so that its update runs along
+/// contiguous rows).
+fn hessenberg(h: &mut [f64], zt: &mut [f64], n: usize) {
     let mut x = vec![0.0; n];
     let mut v = vec![0.0; n];
     for k in 0..n.saturating_sub(2) {
@@ -91,16 +117,16 @@ fn hessenberg(h: &mut [f64], z: &mut [f64], n: usize) {
         }
         left(h, n, &v[..len], beta, k + 1, (k, n));
         right(h, n, &v[..len], beta, k + 1, (0, n));
-        right(z, n, &v[..len], beta, k + 1, (0, n));
+        left(zt, n, &v[..len], beta, k + 1, (0, n));
         for i in k + 2..n {
             h[i * n + k] = 0.0;
         }
     }
 }
 
-/// Francis double-shift QR on the Hessenberg `h` until it is quasi-triangular, Z ← Z·(the
-/// steps); `None` if a window takes more than [`MAX_ITERS`] steps.
-fn schur(h: &mut [f64], z: &mut [f64], n: usize) -> Option<()> {
+/// Francis double-shift QR on the Hessenberg `h` until it is quasi-triangular, Zᵀ ← (the
+/// steps)ᵀ·Zᵀ; `None` if a window takes more than [`MAX_ITERS`] steps.
+fn schur(h: &mut [f64], zt: &mut [f64], n: usize) -> Option<()> {
     let mut hi = n as isize - 1;
     let mut iters = 0;
     let mut v = [0.0; 3];
@@ -152,7 +178,7 @@ fn schur(h: &mut [f64], z: &mut [f64], n: usize) -> Option<()> {
                 left(h, n, &v, beta, k, (c0, n));
                 let r1 = (k + 4).min(u + 1);
                 right(h, n, &v, beta, k, (0, r1));
-                right(z, n, &v, beta, k, (0, n));
+                left(zt, n, &v, beta, k, (0, n));
             }
             x = at(h, k + 1, k);
             y = at(h, k + 2, k);
@@ -166,7 +192,7 @@ fn schur(h: &mut [f64], z: &mut [f64], n: usize) -> Option<()> {
         if beta != 0.0 {
             left(h, n, &v2, beta, u - 1, (u - 2, n));
             right(h, n, &v2, beta, u - 1, (0, u + 1));
-            right(z, n, &v2, beta, u - 1, (0, n));
+            left(zt, n, &v2, beta, u - 1, (0, n));
         }
         // the bulge is chased out: below the subdiagonal is zero to rounding
         for i in l + 2..=u {
@@ -243,8 +269,9 @@ fn back_substitute(
     }
 }
 
-/// The eigenpairs of the quasi-triangular `t` = Zᵀ·A·Z: values, and vectors Z·y (module docs).
-fn vectors(t: &[f64], z: &[f64], n: usize) -> (Vec<C64>, Vec<C64>) {
+/// The eigenpairs of the quasi-triangular `t` = Zᵀ·A·Z (`zt` holding Zᵀ): values, and vectors
+/// Z·y (module docs).
+fn vectors(t: &[f64], zt: &[f64], n: usize) -> (Vec<C64>, Vec<C64>) {
     let at = |i: usize, j: usize| t[i * n + j];
     let blocks = diagonal_blocks(t, n);
     let norm = t.iter().fold(0.0_f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
@@ -286,7 +313,7 @@ fn vectors(t: &[f64], z: &[f64], n: usize) -> (Vec<C64>, Vec<C64>) {
             // v = Z·y over the nonzero part of y, then unit 2-norm
             let mut len = 0.0;
             for r in 0..n {
-                let x: C64 = (0..end).map(|m| y[m] * z[r * n + m]).sum();
+                let x: C64 = (0..end).map(|m| y[m] * zt[m * n + r]).sum();
                 vecs[r * n + col] = x;
                 len += x.norm_sqr();
             }
