@@ -55,9 +55,9 @@ fn e1_series(z: C64) -> C64 {
     let mut term = C64::new(1.0, 0.0);
     let mut sum = C64::new(0.0, 0.0);
     for k in 1..400 {
-        let kf = k as f64;
-        term *= -z / kf;
-        let add = term / kf;
+        let inv = 1.0 / k as f64;
+        term *= -z * inv;
+        let add = term * inv;
         sum += add;
         if add.norm_sqr() <= 1e-34 * sum.norm_sqr() {
             break;
@@ -85,32 +85,35 @@ fn asymptotic(z: C64) -> C64 {
 }
 
 /// e^ζ·E₁(ζ) by the even continued fraction 1/T, T = b₁ + a₂/(b₂ + a₃/(b₃ + …)) with
-/// b_n = ζ + 2n − 1 and a_n = −(n − 1)², T evaluated by the modified Lentz method.
+/// b_n = ζ + 2n − 1 and a_n = −(n − 1)², T's convergents A_n/B_n by the fundamental (Wallis)
+/// recurrence A_n = b_n·A_{n−1} + a_n·A_{n−2} (and B_n alike), which needs no division per
+/// step, rescaled before it overflows. The convergents are those of the modified Lentz method;
+/// they are compared every second step and stop once they move by less than 1e-15 relative.
 fn continued_fraction(z: C64) -> C64 {
-    let tiny = C64::new(1e-150, 0.0);
-    let b1 = z + 1.0;
-    let mut f = if b1.norm_sqr() < 1e-300 { tiny } else { b1 };
-    let (mut c, mut d) = (f, C64::new(0.0, 0.0));
-    for n in 2..2000 {
-        let nf = n as f64;
-        let a = -(nf - 1.0) * (nf - 1.0);
-        let b = z + (2.0 * nf - 1.0);
-        d = b + a * d;
-        if d.norm_sqr() < 1e-300 {
-            d = tiny;
+    let (mut a_prev, mut a_cur) = (C64::new(1.0, 0.0), z + 1.0);
+    let (mut b_prev, mut b_cur) = (C64::new(0.0, 0.0), C64::new(1.0, 0.0));
+    let mut last = b_cur / a_cur;
+    let mut n = 2;
+    while n < 2000 {
+        for _ in 0..2 {
+            let nf = n as f64;
+            let (a, b) = (-(nf - 1.0) * (nf - 1.0), z + (2.0 * nf - 1.0));
+            (a_prev, a_cur) = (a_cur, b * a_cur + a_prev * a);
+            (b_prev, b_cur) = (b_cur, b * b_cur + b_prev * a);
+            n += 1;
         }
-        c = b + a / c;
-        if c.norm_sqr() < 1e-300 {
-            c = tiny;
+        let scale = a_cur.norm_sqr();
+        if scale > 1e200 {
+            let k = 1.0 / scale.sqrt();
+            (a_prev, a_cur, b_prev, b_cur) = (a_prev * k, a_cur * k, b_prev * k, b_cur * k);
         }
-        d = 1.0 / d;
-        let delta = c * d;
-        f *= delta;
-        if (delta - 1.0).norm_sqr() < 1e-32 {
-            break;
+        let f = b_cur / a_cur;
+        if (f - last).norm_sqr() <= 1e-30 * f.norm_sqr() {
+            return f;
         }
+        last = f;
     }
-    1.0 / f
+    last
 }
 
 /// g on the branch continued across the negative real axis from above: for Re ζ < 0 and
@@ -222,14 +225,15 @@ impl<T: Scalar> PoleSet<T> {
         let at = |w: f64| T::from(C64::new(0.0, w));
         let j0 = poles.iter().map(|p| -j * ((at(hi) - *p).ln() - (at(lo) - *p).ln())).collect();
         let (jp, jm) = if theta > 0.0 {
-            let e = |w: f64, sign: f64| T::from(C64::from_polar(1.0, sign * w * theta));
+            let e = |w: f64| T::from(C64::from_polar(1.0, w * theta));
+            let (e_hi, e_lo) = (e(hi), e(lo));
             let plus = |p: &T| {
                 let zeta = |w: f64| -(at(w) - *p) * theta;
-                j * (e(hi, 1.0) * zeta(hi).exp_e1_left() - e(lo, 1.0) * zeta(lo).exp_e1_left())
+                j * (e_hi * zeta(hi).exp_e1_left() - e_lo * zeta(lo).exp_e1_left())
             };
             let minus = |p: &T| {
                 let eta = |w: f64| (at(w) - *p) * theta;
-                j * (e(hi, -1.0) * eta(hi).exp_e1() - e(lo, -1.0) * eta(lo).exp_e1())
+                j * (e_hi.conj() * eta(hi).exp_e1() - e_lo.conj() * eta(lo).exp_e1())
             };
             (poles.iter().map(plus).collect(), poles.iter().map(minus).collect())
         } else {
