@@ -70,15 +70,20 @@ impl Lin {
         Self { dofs: vec![], road: vec![(w, 1.0)] }
     }
     fn dense(&self, n: usize, nr: usize) -> (Vec<f64>, Vec<f64>) {
-        let mut g = vec![0.0; n];
-        let mut gr = vec![0.0; nr];
+        let (mut g, mut gr) = (vec![0.0; n], vec![0.0; nr]);
+        self.add_dense(1.0, &mut g, &mut gr);
+        (g, gr)
+    }
+
+    /// Adds `scale` times this combination to the dense coefficients `g` (DOFs) and `gr` (road
+    /// inputs), each coefficient multiplied as `Lin * scale` multiplies it.
+    fn add_dense(&self, scale: f64, g: &mut [f64], gr: &mut [f64]) {
         for &(i, v) in &self.dofs {
-            g[i] += v;
+            g[i] += v * scale;
         }
         for &(w, v) in &self.road {
-            gr[w] += v;
+            gr[w] += v * scale;
         }
-        (g, gr)
     }
 }
 
@@ -425,23 +430,29 @@ impl ModelBuilder {
         };
         let mut node = self.dofs.len();
         for e in &self.elements {
-            let delta = e.a.clone() - e.b.clone();
-            let (g, gr) = delta.dense(n, nr);
+            let a = e.a.dense(n, nr);
+            // the deflection a − b, summed as `Lin`'s a + (−b) would be
+            let (mut g, mut gr) = a.clone();
+            e.b.add_dense(-1.0, &mut g, &mut gr);
             let mut at_node = None;
             match e.kind {
-                Kind::Spring(k) => stamp(&mut s.k, &mut s.kr, k, &delta, n, nr),
-                Kind::Damper(c) => stamp(&mut s.c, &mut s.cr, c, &delta, n, nr),
+                Kind::Spring(k) => stamp(&mut s.k, &mut s.kr, k, &g, &gr),
+                Kind::Damper(c) => stamp(&mut s.c, &mut s.cr, c, &g, &gr),
                 Kind::Maxwell { c, k } => match form {
                     MaxwellForm::Condensed => {
-                        let (g, gr) = delta.dense(n, nr);
-                        s.maxwell.push(MaxwellTerm { c, k, g, gr });
+                        s.maxwell.push(MaxwellTerm { c, k, g: g.clone(), gr: gr.clone() });
                     }
                     MaxwellForm::Explicit => {
-                        let r = Lin::dof(node);
                         at_node = Some(node);
+                        // the damper a − node, then the series spring node − b
+                        let (mut ga, gra) = a.clone();
+                        ga[node] -= 1.0;
+                        stamp(&mut s.c, &mut s.cr, c, &ga, &gra);
+                        let (mut gb, mut grb) = (vec![0.0; n], vec![0.0; nr]);
+                        gb[node] = 1.0;
+                        e.b.add_dense(-1.0, &mut gb, &mut grb);
+                        stamp(&mut s.k, &mut s.kr, k, &gb, &grb);
                         node += 1;
-                        stamp(&mut s.c, &mut s.cr, c, &(e.a.clone() - r.clone()), n, nr);
-                        stamp(&mut s.k, &mut s.kr, k, &(r - e.b.clone()), n, nr);
                     }
                 },
             }
@@ -450,7 +461,7 @@ impl ModelBuilder {
                 kind: e.kind,
                 g,
                 gr,
-                a: e.a.dense(n, nr),
+                a,
                 node: at_node,
             });
         }
@@ -458,18 +469,18 @@ impl ModelBuilder {
     }
 }
 
-/// Stamps `v·g·gᵀ` into the square matrix and `−v·g·grᵀ` into the road-input matrix.
-fn stamp(sq: &mut Matrix<f64>, road: &mut Matrix<f64>, v: f64, delta: &Lin, n: usize, nr: usize) {
-    let (g, gr) = delta.dense(n, nr);
-    for i in 0..n {
-        if g[i] == 0.0 {
+/// Adds v·g·gᵀ to `sq` and −v·g·grᵀ to `road` for an element of coefficient v and deflection
+/// coefficients `g` (DOFs) and `gr` (road inputs).
+fn stamp(sq: &mut Matrix<f64>, road: &mut Matrix<f64>, v: f64, g: &[f64], gr: &[f64]) {
+    for (i, gi) in g.iter().enumerate() {
+        if *gi == 0.0 {
             continue;
         }
-        for j in 0..n {
-            sq[(i, j)] += v * g[i] * g[j];
+        for (j, gj) in g.iter().enumerate() {
+            sq[(i, j)] += v * gi * gj;
         }
-        for w in 0..nr {
-            road[(i, w)] -= v * g[i] * gr[w];
+        for (w, gw) in gr.iter().enumerate() {
+            road[(i, w)] -= v * gi * gw;
         }
     }
 }
