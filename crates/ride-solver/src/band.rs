@@ -278,12 +278,14 @@ impl<T: Scalar> PoleSet<T> {
     /// half the O(N²) work of [`PoleSet::form`], and residues known to be zero past the last
     /// given one are skipped. On a set whose poles are not all real or paired it is
     /// [`PoleSet::form`] of the real constant and residue at 0.
-    pub fn real_form(&self, constant: T, zero: T, residues: &[T]) -> PoleForm<T> {
+    ///
+    /// The residues are taken by value (a `Vec` is used in place, a slice copied).
+    pub fn real_form(&self, constant: T, zero: T, residues: impl Into<Vec<T>>) -> PoleForm<T> {
         let (constant, zero) = (constant.real_part(), zero.real_part());
-        let Some(partner) = &self.partner else { return self.form(constant, zero, residues) };
+        let mut res = residues.into();
+        let Some(partner) = &self.partner else { return self.form(constant, zero, &res) };
         let n = self.poles.len();
         let nil = T::from(C64::new(0.0, 0.0));
-        let mut res = residues.to_vec();
         res.resize(n, nil);
         for (k, &c) in partner.iter().enumerate() {
             if c > k {

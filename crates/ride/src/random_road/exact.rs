@@ -210,17 +210,17 @@ impl<T: Scalar> Prepared<T> {
         let set = PoleSet::new(&poles)?;
         let channels = channels
             .map(|(ch, forms)| {
-                // T on the shared poles: its residues past the vehicle's poles are zero
-                let plain = forms.iter().map(|t| over_s(&set, &t.poly, &t.residues));
                 let weighted = (ch.unit == "m/s²").then(|| {
                     forms
                         .iter()
                         .map(|t| {
                             let g = weighting.times(t);
-                            over_s(&set, &g.poly, &g.residues)
+                            over_s(&set, &g.poly, g.residues)
                         })
                         .collect()
                 });
+                // T on the shared poles: its residues past the vehicle's poles are zero
+                let plain = forms.into_iter().map(|t| over_s(&set, &t.poly, t.residues));
                 ChannelForms {
                     name: ch.name.clone(),
                     unit: ch.unit,
@@ -359,8 +359,8 @@ impl<T: Scalar> WeightingOn<T> {
     /// Σ_m σ_m·(t₁ + t₂(s + μ_m)) that T's polynomial part leaves.
     fn times(&self, t: &ChannelForm<T>) -> Rational<T> {
         let [t0, t1, t2] = t.poly;
-        let mut residues: Vec<T> =
-            t.residues.iter().zip(&self.at_poles).map(|(r, w)| *r * *w).collect();
+        let mut residues = Vec::with_capacity(t.residues.len() + self.mu.len());
+        residues.extend(t.residues.iter().zip(&self.at_poles).map(|(r, w)| *r * *w));
         residues.extend(self.mu.iter().zip(&self.sigma).zip(&self.gaps).map(|((m, r), gaps)| {
             let stable: T = t.residues.iter().zip(gaps).map(|(rho, g)| *rho * *g).sum();
             *r * (t0 + *m * (t1 + *m * t2) + stable)
@@ -374,10 +374,12 @@ impl<T: Scalar> WeightingOn<T> {
 /// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i) for G = `poly` + Σ_i `residues[i]`/(s −
 /// π_i) on the shared poles π_i (residues past the given ones zero), as a form without its s
 /// term, and that term's coefficient g₂ (module docs).
-fn over_s<T: Scalar>(set: &PoleSet<T>, poly: &[T; 3], residues: &[T]) -> Form<T> {
-    let res: Vec<T> = residues.iter().zip(set.reciprocals()).map(|(r, q)| *r * *q).collect();
-    let at_zero = poly[0] - res.iter().copied().sum::<T>();
-    (set.real_form(poly[1], at_zero, &res), poly[2].value())
+fn over_s<T: Scalar>(set: &PoleSet<T>, poly: &[T; 3], mut residues: Vec<T>) -> Form<T> {
+    for (r, q) in residues.iter_mut().zip(set.reciprocals()) {
+        *r = *r * *q;
+    }
+    let at_zero = poly[0] - residues.iter().copied().sum::<T>();
+    (set.real_form(poly[1], at_zero, residues), poly[2].value())
 }
 
 /// The wheels' pairs of one channel.
