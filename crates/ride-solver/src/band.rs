@@ -584,7 +584,7 @@ mod tests {
         let set = PoleSet::new(&poles).unwrap();
         assert_eq!(set.partner.as_deref(), Some(&[3, 4, 2, 0, 1, 5][..]));
         let general = set.form(C64::new(0.02, 0.0), C64::new(0.3, 0.0), &truth);
-        let real = set.real_form(C64::new(0.02, 0.0), C64::new(0.3, 0.0), &given);
+        let real = set.real_form(C64::new(0.02, 0.0), C64::new(0.3, 0.0), given);
         assert_eq!(real.residues, general.residues);
         for (a, b) in real.mirror.iter().zip(&general.mirror) {
             assert!((a - b).norm() < 1e-14 * b.norm(), "{a} {b}");
