@@ -24,8 +24,12 @@ pub(crate) const SMALL_EIGEN_MAX: usize = 32;
 const MAX_ITERS: usize = 200;
 
 /// The eigenvalues and unit eigenvectors (column k for value k, row-major n × n) of the
-/// row-major n × n matrix `a`, or `None` when the QR iteration does not converge.
+/// row-major n × n matrix `a`, or `None` when the QR iteration does not converge or n exceeds
+/// [`SMALL_EIGEN_MAX`].
 pub(crate) fn eigen(a: &[f64], n: usize) -> Option<(Vec<C64>, Vec<C64>)> {
+    if n > SMALL_EIGEN_MAX {
+        return None;
+    }
     let mut h = a.to_vec();
     let mut zt = vec![0.0; n * n];
     for i in 0..n {
@@ -69,11 +73,23 @@ fn left(m: &mut [f64], n: usize, v: &[f64], beta: f64, r0: usize, (c0, c1): (usi
         }
         return;
     }
-    for j in c0..c1 {
-        let s: f64 =
-            v.iter().enumerate().map(|(i, vi)| vi * m[(r0 + i) * n + j]).sum::<f64>() * beta;
-        for (i, vi) in v.iter().enumerate() {
-            m[(r0 + i) * n + j] -= s * vi;
+    // a long reflector (the Hessenberg reduction's): s = β·vᵀ·M row by row, along contiguous
+    // memory, then M −= v·sᵀ
+    let mut buf = [0.0; SMALL_EIGEN_MAX];
+    let s = &mut buf[..c1 - c0];
+    for (i, vi) in v.iter().enumerate() {
+        let row = &m[(r0 + i) * n + c0..(r0 + i) * n + c1];
+        for (sj, x) in s.iter_mut().zip(row) {
+            *sj += vi * x;
+        }
+    }
+    for sj in s.iter_mut() {
+        *sj *= beta;
+    }
+    for (i, vi) in v.iter().enumerate() {
+        let row = &mut m[(r0 + i) * n + c0..(r0 + i) * n + c1];
+        for (x, sj) in row.iter_mut().zip(s.iter()) {
+            *x -= *sj * vi;
         }
     }
 }
