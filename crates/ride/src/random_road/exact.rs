@@ -376,7 +376,7 @@ impl<T: Scalar> WeightingOn<T> {
 /// term, and that term's coefficient g₂ (module docs).
 fn over_s<T: Scalar>(set: &PoleSet<T>, poly: &[T; 3], mut residues: Vec<T>) -> Form<T> {
     for (r, q) in residues.iter_mut().zip(set.reciprocals()) {
-        *r = *r * *q;
+        *r *= *q;
     }
     let at_zero = poly[0] - residues.iter().copied().sum::<T>();
     (set.real_form(poly[1], at_zero, residues), poly[2].value())
