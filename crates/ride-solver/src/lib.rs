@@ -186,9 +186,20 @@ fn balance(a: &Matrix<f64>) -> (Matrix<f64>, Vec<f64>) {
     // at most a few sweeps are ever needed; the bound only guards against cycling
     for _ in 0..64 {
         let mut done = true;
+        let m = b.data_mut();
         for i in 0..n {
-            let c: f64 = (0..n).filter(|&j| j != i).map(|j| b[(j, i)].abs()).sum();
-            let r: f64 = (0..n).filter(|&j| j != i).map(|j| b[(i, j)].abs()).sum();
+            // off-diagonal column and row 1-norms, summed in j order
+            let (mut c, mut r) = (0.0_f64, 0.0_f64);
+            for (j, row) in m.chunks_exact(n).enumerate() {
+                if j != i {
+                    c += row[i].abs();
+                }
+            }
+            for (j, x) in m[i * n..(i + 1) * n].iter().enumerate() {
+                if j != i {
+                    r += x.abs();
+                }
+            }
             if c == 0.0 || r == 0.0 {
                 continue;
             }
@@ -206,8 +217,8 @@ fn balance(a: &Matrix<f64>) -> (Matrix<f64>, Vec<f64>) {
                 done = false;
                 d[i] *= f;
                 for j in 0..n {
-                    b[(i, j)] /= f;
-                    b[(j, i)] *= f;
+                    m[i * n + j] /= f;
+                    m[j * n + i] *= f;
                 }
             }
         }
