@@ -202,6 +202,8 @@ pub struct ModalReceptance {
     /// `r[o]`, `s[o]`: the residues of output o = row·inputs + input ([`Decomposition::residues`]).
     r: Vec<Vec<C64>>,
     s: Vec<Vec<C64>>,
+    /// What [`ModalReceptance::channel_form`] reads of each entry.
+    entries: Entries<C64>,
     inputs: usize,
     /// The decomposition (its poles are every entry's) and the state of each row.
     decomposition: Decomposition,
@@ -224,20 +226,23 @@ impl ModalReceptance {
         let inputs = d.wb_u.ncols();
         let (mut rs, mut ss) = (Vec::new(), Vec::new());
         let states = dofs.iter().map(|&dof| d.state(dof)).collect::<Result<Vec<_>>>()?;
+        let n = d.poles.len();
+        // the entries of Decomposition::residues, one vector per (state, input)
         for &state in &states {
-            let (r, s) = d.residues(state);
             for j in 0..inputs {
-                let col = |m: &[C64]| -> Vec<C64> {
-                    m.iter().skip(j).step_by(inputs.max(1)).copied().collect()
+                let col = |wb: &Matrix<C64>| -> Vec<C64> {
+                    (0..n).map(|k| d.v[(state, k)] * wb[(k, j)]).collect()
                 };
-                rs.push(col(&r));
-                ss.push(col(&s));
+                rs.push(col(&d.wb_u));
+                ss.push(col(&d.wb_v));
             }
         }
         let x = Matrix::zeros(dofs.len(), inputs);
+        let entries = Entries::new(&d.poles, &rs, &ss);
         Ok(Some(Self {
             r: rs,
             s: ss,
+            entries,
             inputs,
             decomposition: d,
             states,
@@ -259,7 +264,7 @@ impl ModalReceptance {
     /// `None` for an input or row out of range.
     pub fn channel_form(&self, channel: &Channel, input: usize) -> Option<ChannelForm> {
         let terms = channel.terms.iter().map(|(t, c)| (*t, c.map(|c| C64::new(c, 0.0))));
-        form_of(&self.decomposition.poles, &self.r, &self.s, self.inputs, terms, input)
+        form_of(&self.decomposition.poles, &self.entries, self.inputs, terms, input)
     }
 
     /// This form's derivative along a change of its first-order form ṡ = A·s + B_u·u + B_v·u̇
@@ -347,8 +352,9 @@ impl ModalReceptance {
                 s.push(res(&d.wb_v, &dwb_v));
             }
         }
-        let poles = lam.iter().zip(&dlam).map(|(l, dl)| Dual::new(*l, *dl)).collect();
-        Some(ModalTangent { poles, r, s, inputs })
+        let poles: Vec<Dual> = lam.iter().zip(&dlam).map(|(l, dl)| Dual::new(*l, *dl)).collect();
+        let entries = Entries::new(&poles, &r, &s);
+        Some(ModalTangent { poles, entries, inputs })
     }
 
     /// The receptance at `omega` (rad/s): entry (i, j) is DOF `dofs[i]`'s response to a unit
@@ -368,8 +374,7 @@ impl ModalReceptance {
 #[derive(Debug, Clone)]
 pub struct ModalTangent {
     poles: Vec<Dual>,
-    r: Vec<Vec<Dual>>,
-    s: Vec<Vec<Dual>>,
+    entries: Entries<Dual>,
     inputs: usize,
 }
 
@@ -394,15 +399,43 @@ impl ModalTangent {
         let terms = channel.terms.iter().zip(slopes).map(|((t, c), dc)| {
             (*t, std::array::from_fn(|i| Dual::new(C64::new(c[i], 0.0), C64::new(dc[i], 0.0))))
         });
-        form_of(&self.poles, &self.r, &self.s, self.inputs, terms, input)
+        form_of(&self.poles, &self.entries, self.inputs, terms, input)
+    }
+}
+
+/// Each entry H(s) = D + Σ_k a_k/(s − λ_k) of a receptance with residues `r`, `s` (a_k = r_k +
+/// λ_k·s_k, D = Σ_k s_k), and Σ_k a_k: what [`form_of`] reads of an entry, formed once per entry
+/// rather than once per channel term.
+#[derive(Debug, Clone)]
+struct Entries<T> {
+    a: Vec<Vec<T>>,
+    d: Vec<T>,
+    sum_a: Vec<T>,
+}
+
+impl<T: Scalar> Entries<T> {
+    fn new(poles: &[T], r: &[Vec<T>], s: &[Vec<T>]) -> Self {
+        let zero = T::from(C64::new(0.0, 0.0));
+        let mut out = Self { a: vec![], d: vec![], sum_a: vec![] };
+        for (r, s) in r.iter().zip(s) {
+            let a: Vec<T> =
+                poles.iter().zip(r).zip(s).map(|((lam, r), s)| *r + *lam * *s).collect();
+            let mut sum_a = zero;
+            for x in &a {
+                sum_a += *x;
+            }
+            out.a.push(a);
+            out.d.push(s.iter().copied().sum());
+            out.sum_a.push(sum_a);
+        }
+        out
     }
 }
 
 /// [`ModalReceptance::channel_form`] on any scalar: the terms' coefficients given as `terms`.
 fn form_of<T: Scalar>(
     poles: &[T],
-    r: &[Vec<T>],
-    s: &[Vec<T>],
+    entries: &Entries<T>,
     inputs: usize,
     terms: impl Iterator<Item = (Term, [T; 3])>,
     input: usize,
@@ -417,14 +450,10 @@ fn form_of<T: Scalar>(
         match term {
             Term::Dof(i) => {
                 let o = i.checked_mul(inputs)? + input;
-                let (r, s) = (r.get(o)?, s.get(o)?);
-                let d: T = s.iter().copied().sum();
-                let mut sum_a = zero;
-                for (k, lam) in poles.iter().enumerate() {
-                    let a = r[k] + *lam * s[k];
-                    residues[k] += a * (c[0] + *lam * (c[1] + *lam * c[2]));
-                    poly[0] += a * (c[1] + c[2] * *lam);
-                    sum_a += a;
+                let (a, d, sum_a) = (entries.a.get(o)?, entries.d[o], entries.sum_a[o]);
+                for ((res, lam), a) in residues.iter_mut().zip(poles).zip(a) {
+                    *res += *a * (c[0] + *lam * (c[1] + *lam * c[2]));
+                    poly[0] += *a * (c[1] + c[2] * *lam);
                 }
                 poly[0] += d * c[0];
                 poly[1] += d * c[1] + sum_a * c[2];
