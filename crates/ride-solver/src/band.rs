@@ -170,6 +170,9 @@ pub struct PoleForm<T: Scalar = C64> {
     stable_at_zero: T,
     /// r_k/p_k.
     over_pole: Vec<T>,
+    /// One past the last nonzero residue: the terms of [`BandIntegrals::cross`] past both
+    /// forms' supports are zero.
+    support: usize,
 }
 
 impl<T: Scalar> PoleSet<T> {
@@ -267,7 +270,9 @@ impl<T: Scalar> PoleSet<T> {
     fn finish(&self, constant: T, zero: T, res: Vec<T>, mirror: Vec<T>) -> PoleForm<T> {
         let over_pole: Vec<T> = res.iter().zip(&self.reciprocals).map(|(r, q)| *r * *q).collect();
         let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
-        PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole }
+        let nil = T::from(C64::new(0.0, 0.0));
+        let support = res.iter().rposition(|r| *r != nil).map_or(0, |k| k + 1);
+        PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole, support }
     }
 
     /// As [`PoleSet::form`], for a function real on the real axis (F(s̄) = conj F(s)), as every
@@ -343,9 +348,9 @@ impl<T: Scalar> BandIntegrals<T> {
         let (jp, jm) = if delayed { (&self.jp, &self.jm) } else { (&self.j0, &self.j0) };
         let [z0, zp, zm, z2] = self.zero;
         let (zp, zm) = if delayed { (zp, zm) } else { (z0, z0) };
-        // the stable parts A′·B̄′
+        // the stable parts A′·B̄′ (past both supports every term is zero)
         let mut s = c(C64::new(0.0, 0.0));
-        for k in 0..self.j0.len() {
+        for k in 0..a.support.max(b.support).min(self.j0.len()) {
             s += a.residues[k] * b.mirror[k] * jp[k] + b.residues[k] * a.mirror[k] * jm[k];
         }
         let (lo, hi) = self.band;
