@@ -173,6 +173,10 @@ pub struct PoleForm<T: Scalar = C64> {
     /// One past the last nonzero residue: the terms of [`BandIntegrals::cross`] past both
     /// forms' supports are zero.
     support: usize,
+    /// The leading poles whose mirrors are computed (all, unless [`PoleSet::real_form_within`]
+    /// was told fewer): [`BandIntegrals::cross`] needs each form's mirrors over the other's
+    /// support.
+    mirrors: usize,
 }
 
 impl<T: Scalar> PoleSet<T> {
@@ -262,17 +266,33 @@ impl<T: Scalar> PoleSet<T> {
             .take(n)
             .map(|row| (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj())
             .collect();
-        self.finish(constant, zero, res, mirror)
+        self.finish(constant, zero, res, mirror, n)
     }
 
     /// The form of `constant`, `zero` and the residues `res` (one per pole) with its mirrors:
     /// what [`PoleSet::form`] and [`PoleSet::real_form`] share.
-    fn finish(&self, constant: T, zero: T, res: Vec<T>, mirror: Vec<T>) -> PoleForm<T> {
+    fn finish(
+        &self,
+        constant: T,
+        zero: T,
+        res: Vec<T>,
+        mirror: Vec<T>,
+        mirrors: usize,
+    ) -> PoleForm<T> {
         let over_pole: Vec<T> = res.iter().zip(&self.reciprocals).map(|(r, q)| *r * *q).collect();
         let stable_at_zero = constant - over_pole.iter().copied().sum::<T>();
         let nil = T::from(C64::new(0.0, 0.0));
         let support = res.iter().rposition(|r| *r != nil).map_or(0, |k| k + 1);
-        PoleForm { constant, zero, residues: res, mirror, stable_at_zero, over_pole, support }
+        PoleForm {
+            constant,
+            zero,
+            residues: res,
+            mirror,
+            stable_at_zero,
+            over_pole,
+            support,
+            mirrors,
+        }
     }
 
     /// As [`PoleSet::form`], for a function real on the real axis (F(s̄) = conj F(s)), as every
@@ -286,10 +306,25 @@ impl<T: Scalar> PoleSet<T> {
     ///
     /// The residues are taken by value (a `Vec` is used in place, a slice copied).
     pub fn real_form(&self, constant: T, zero: T, residues: impl Into<Vec<T>>) -> PoleForm<T> {
+        self.real_form_within(constant, zero, residues, self.poles.len())
+    }
+
+    /// As [`PoleSet::real_form`], with mirrors at the first `rows` poles only (and their
+    /// conjugates): what a form needs when it is only ever crossed with forms whose residues
+    /// vanish past `rows`, as a channel's plain forms vanish at the weighting's poles. A cross
+    /// with a form that has residues past `rows` is NaN ([`BandIntegrals::cross`]).
+    pub fn real_form_within(
+        &self,
+        constant: T,
+        zero: T,
+        residues: impl Into<Vec<T>>,
+        rows: usize,
+    ) -> PoleForm<T> {
         let (constant, zero) = (constant.real_part(), zero.real_part());
         let mut res = residues.into();
         let Some(partner) = &self.partner else { return self.form(constant, zero, &res) };
         let n = self.poles.len();
+        let rows = rows.min(n);
         let nil = T::from(C64::new(0.0, 0.0));
         res.resize(n, nil);
         for (k, &c) in partner.iter().enumerate() {
@@ -299,8 +334,10 @@ impl<T: Scalar> PoleSet<T> {
         }
         // the columns past the last nonzero residue add nothing
         let support = res.iter().rposition(|r| *r != nil).map_or(0, |k| k + 1);
+        // a pair that `rows` splits is taken whole
+        let rows = (0..rows).fold(rows, |m, k| m.max(partner[k] + 1));
         let mut mirror = vec![nil; n];
-        for (k, &c) in partner.iter().enumerate() {
+        for (k, &c) in partner.iter().enumerate().take(rows) {
             mirror[k] = if c < k {
                 mirror[c].conj()
             } else {
@@ -308,7 +345,7 @@ impl<T: Scalar> PoleSet<T> {
                 (constant + row.iter().zip(&res).map(|(k, r)| *k * *r).sum::<T>()).conj()
             };
         }
-        self.finish(constant, zero, res, mirror)
+        self.finish(constant, zero, res, mirror, rows)
     }
 }
 
@@ -348,6 +385,10 @@ impl<T: Scalar> BandIntegrals<T> {
         let (jp, jm) = if delayed { (&self.jp, &self.jm) } else { (&self.j0, &self.j0) };
         let [z0, zp, zm, z2] = self.zero;
         let (zp, zm) = if delayed { (zp, zm) } else { (z0, z0) };
+        // each form's mirrors are needed over the other's support
+        if a.support > b.mirrors || b.support > a.mirrors {
+            return c(C64::new(f64::NAN, 0.0));
+        }
         // the stable parts A′·B̄′ (past both supports every term is zero)
         let mut s = c(C64::new(0.0, 0.0));
         for k in 0..a.support.max(b.support).min(self.j0.len()) {
@@ -560,6 +601,45 @@ mod tests {
             let want = (plain(p0 + h, delayed) - plain(p0 - h, delayed)) / (2.0 * h);
             assert!((got.d.re - want).abs() < 1e-6 * want.abs(), "{delayed}: {} {want}", got.d.re);
         }
+    }
+
+    #[test]
+    fn mirrors_at_the_leading_poles_give_the_same_crosses_and_refuse_a_wider_partner() {
+        // a vehicle's poles (a pair and a real one) before a filter's (a pair and a real one);
+        // forms with residues on the first three only need their mirrors there
+        let poles = [
+            C64::new(-2.0, 7.5),
+            C64::new(-2.0, -7.5),
+            C64::new(-30.0, 0.0),
+            C64::new(-15.0, 60.0),
+            C64::new(-15.0, -60.0),
+            C64::new(-3.0, 0.0),
+        ];
+        let set = PoleSet::new(&poles).unwrap();
+        let ra = vec![C64::new(3.0, 1.0), C64::new(3.0, -1.0), C64::new(7.0, 0.0)];
+        let rb = vec![C64::new(-1.0, 2.0), C64::new(-1.0, -2.0), C64::new(0.5, 0.0)];
+        let (k, z) = (C64::new(0.02, 0.0), C64::new(0.3, 0.0));
+        let (fa, fb) = (set.real_form(k, z, ra.clone()), set.real_form(k, z, rb.clone()));
+        let (wa, wb) =
+            (set.real_form_within(k, z, ra.clone(), 3), set.real_form_within(k, z, rb, 3));
+        let b = set.band(2.0, 300.0, 0.2).unwrap();
+        for delayed in [false, true] {
+            // the same products in the same order: equal bit for bit
+            assert_eq!(b.cross(&wa, &wb, delayed), b.cross(&fa, &fb, delayed));
+            assert_eq!(b.cross(&wa, &wa, delayed), b.cross(&fa, &fa, delayed));
+        }
+        // rows = 1 splits the first pair, which is then taken whole
+        let split = set.real_form_within(k, z, ra.clone(), 1);
+        assert_eq!(split.mirrors, 2, "the pair that rows = 1 splits is taken whole");
+        assert_eq!(&split.mirror[..2], &fa.mirror[..2]);
+        // a form with a residue at the filter's real pole needs mirrors the limited one lacks
+        let mut rc = vec![C64::new(0.0, 0.0); 6];
+        rc[5] = C64::new(2.0, 0.0);
+        let fc = set.real_form(k, z, rc);
+        let limited = set.real_form_within(k, z, ra, 3);
+        assert!(b.cross(&limited, &fc, false).re.is_nan());
+        assert!(b.cross(&fc, &limited, true).re.is_nan());
+        assert!(b.cross(&fa, &fc, false).re.is_finite());
     }
 
     #[test]

@@ -215,12 +215,14 @@ impl<T: Scalar> Prepared<T> {
                         .iter()
                         .map(|t| {
                             let g = weighting.times(t);
-                            over_s(&set, &g.poly, g.residues)
+                            over_s(&set, &g.poly, g.residues, poles.len())
                         })
                         .collect()
                 });
-                // T on the shared poles: its residues past the vehicle's poles are zero
-                let plain = forms.into_iter().map(|t| over_s(&set, &t.poly, t.residues));
+                // T on the shared poles: its residues past the vehicle's poles are zero, and it
+                // is crossed only with the channel's other plain forms, so it needs its
+                // mirrors at the vehicle's poles alone
+                let plain = forms.into_iter().map(|t| over_s(&set, &t.poly, t.residues, lam.len()));
                 ChannelForms {
                     name: ch.name.clone(),
                     unit: ch.unit,
@@ -373,13 +375,19 @@ impl<T: Scalar> WeightingOn<T> {
 
 /// G(s)/s = g₁ + g₂s + G(0)/s + Σ_i (r_i/π_i)/(s − π_i) for G = `poly` + Σ_i `residues[i]`/(s −
 /// π_i) on the shared poles π_i (residues past the given ones zero), as a form without its s
-/// term, and that term's coefficient g₂ (module docs).
-fn over_s<T: Scalar>(set: &PoleSet<T>, poly: &[T; 3], mut residues: Vec<T>) -> Form<T> {
+/// term (with its mirrors at the first `rows` poles, [`PoleSet::real_form_within`]), and that
+/// term's coefficient g₂ (module docs).
+fn over_s<T: Scalar>(
+    set: &PoleSet<T>,
+    poly: &[T; 3],
+    mut residues: Vec<T>,
+    rows: usize,
+) -> Form<T> {
     for (r, q) in residues.iter_mut().zip(set.reciprocals()) {
         *r *= *q;
     }
     let at_zero = poly[0] - residues.iter().copied().sum::<T>();
-    (set.real_form(poly[1], at_zero, residues), poly[2].value())
+    (set.real_form_within(poly[1], at_zero, residues, rows), poly[2].value())
 }
 
 /// The wheels' pairs of one channel.
