@@ -451,9 +451,16 @@ fn form_of<T: Scalar>(
             Term::Dof(i) => {
                 let o = i.checked_mul(inputs)? + input;
                 let (a, d, sum_a) = (entries.a.get(o)?, entries.d[o], entries.sum_a[o]);
-                for ((res, lam), a) in residues.iter_mut().zip(poles).zip(a) {
-                    *res += *a * (c[0] + *lam * (c[1] + *lam * c[2]));
-                    poly[0] += *a * (c[1] + c[2] * *lam);
+                if c[1] == zero && c[2] == zero {
+                    // a displacement term: c(λ) = c₀, and the polynomial gains a·0
+                    for (res, a) in residues.iter_mut().zip(a) {
+                        *res += *a * c[0];
+                    }
+                } else {
+                    for ((res, lam), a) in residues.iter_mut().zip(poles).zip(a) {
+                        *res += *a * (c[0] + *lam * (c[1] + *lam * c[2]));
+                        poly[0] += *a * (c[1] + c[2] * *lam);
+                    }
                 }
                 poly[0] += d * c[0];
                 poly[1] += d * c[1] + sum_a * c[2];

@@ -391,8 +391,17 @@ impl<T: Scalar> BandIntegrals<T> {
         }
         // the stable parts A′·B̄′ (past both supports every term is zero)
         let mut s = c(C64::new(0.0, 0.0));
-        for k in 0..a.support.max(b.support).min(self.j0.len()) {
-            s += a.residues[k] * b.mirror[k] * jp[k] + b.residues[k] * a.mirror[k] * jm[k];
+        let end = a.support.max(b.support).min(self.j0.len());
+        if std::ptr::eq(a, b) && !delayed {
+            // ∫ |A|²: the two products are one, and x + x is 2x exactly
+            for ((r, m), j) in a.residues[..end].iter().zip(&a.mirror).zip(jp.iter()) {
+                let t = *r * *m * *j;
+                s += t + t;
+            }
+        } else {
+            for k in 0..end {
+                s += a.residues[k] * b.mirror[k] * jp[k] + b.residues[k] * a.mirror[k] * jm[k];
+            }
         }
         let (lo, hi) = self.band;
         let dd = a.constant * b.constant.conj();
