@@ -62,11 +62,11 @@ impl Scalar for C64 {
     }
     #[inline]
     fn exp_e1(self) -> Self {
-        crate::band::exp_e1(self)
+        crate::e1::exp_e1(self)
     }
     #[inline]
     fn exp_e1_left(self) -> Self {
-        crate::band::exp_e1_left(self)
+        crate::e1::exp_e1_left(self)
     }
     #[inline]
     fn real_part(self) -> Self {
@@ -196,12 +196,12 @@ impl Scalar for Dual {
     }
     #[inline]
     fn exp_e1(self) -> Self {
-        let g = crate::band::exp_e1(self.v);
+        let g = crate::e1::exp_e1(self.v);
         self.chain(g, g - 1.0 / self.v)
     }
     #[inline]
     fn exp_e1_left(self) -> Self {
-        let g = crate::band::exp_e1_left(self.v);
+        let g = crate::e1::exp_e1_left(self.v);
         self.chain(g, g - 1.0 / self.v)
     }
     #[inline]

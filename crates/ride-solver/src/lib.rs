@@ -37,14 +37,16 @@
 mod band;
 mod diagonal;
 mod dual;
+mod e1;
 mod matrix;
 mod pole_sum;
 mod small_eigen;
 mod sweep;
 
-pub use band::{BandIntegrals, PoleForm, PoleSet, exp_e1};
+pub use band::{BandIntegrals, PoleForm, PoleSet};
 pub use diagonal::{Diagonal, diagonalize};
 pub use dual::{Dual, Scalar};
+pub use e1::exp_e1;
 pub use matrix::Matrix;
 pub use pole_sum::{PoleSum, PoleSums};
 pub use sweep::{Backend, SMALL_MAX, SweepSolver};
