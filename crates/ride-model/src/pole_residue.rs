@@ -98,6 +98,50 @@ impl Decomposition {
         self.q.iter().position(|&d| d == dof).ok_or(ModelError::NotMassed { dof })
     }
 
+    /// The eigen-sensitivities along a change `da` of A: λ_k′ = F_kk and Q with
+    /// Q_lk = F_lk/(λ_k − λ_l) (Q_kk = 0), F = W·A′·V, both row-major; `None` when two poles lie
+    /// within 1e-6 of the largest pole's modulus of each other ([`ModalReceptance::tangent`]).
+    fn sensitivities(&self, da: &Matrix<f64>) -> Option<(Vec<C64>, Vec<C64>)> {
+        let (n, lam) = (self.poles.len(), &self.poles);
+        let scale = lam.iter().fold(0.0_f64, |m, l| m.max(modulus(*l)));
+        let zero = C64::new(0.0, 0.0);
+        // G = A′·V, then F = W·G, row-major
+        let mut g = vec![zero; n * n];
+        for i in 0..n {
+            for m in 0..n {
+                let a = da[(i, m)];
+                if a != 0.0 {
+                    for k in 0..n {
+                        g[i * n + k] += self.v[(m, k)] * a;
+                    }
+                }
+            }
+        }
+        let mut q = vec![zero; n * n];
+        for k in 0..n {
+            for i in 0..n {
+                let w = self.w[(k, i)];
+                for l in 0..n {
+                    q[k * n + l] += w * g[i * n + l];
+                }
+            }
+        }
+        let dlam: Vec<C64> = (0..n).map(|k| q[k * n + k]).collect();
+        for l in 0..n {
+            for k in 0..n {
+                let gap = lam[k] - lam[l];
+                q[l * n + k] = if l == k {
+                    zero
+                } else if modulus(gap) > 1e-6 * scale {
+                    q[l * n + k] / gap
+                } else {
+                    return None;
+                };
+            }
+        }
+        Some((dlam, q))
+    }
+
     /// The residues of `state`: `(r, s)` with `r[k * inputs + j] = V_state,k·(W·B_u)_kj`.
     fn residues(&self, state: usize) -> (Vec<C64>, Vec<C64>) {
         let (n, inputs) = (self.poles.len(), self.wb_u.ncols());
@@ -288,42 +332,8 @@ impl ModalReceptance {
             return None;
         }
         let lam = &self.decomposition.poles;
-        let scale = lam.iter().fold(0.0_f64, |m, l| m.max(modulus(*l)));
+        let (dlam, q) = d.sensitivities(da)?;
         let zero = C64::new(0.0, 0.0);
-        // G = A′·V, then F = W·G, row-major
-        let mut g = vec![zero; n * n];
-        for i in 0..n {
-            for m in 0..n {
-                let a = da[(i, m)];
-                if a != 0.0 {
-                    for k in 0..n {
-                        g[i * n + k] += d.v[(m, k)] * a;
-                    }
-                }
-            }
-        }
-        let mut q = vec![zero; n * n];
-        for k in 0..n {
-            for i in 0..n {
-                let w = d.w[(k, i)];
-                for l in 0..n {
-                    q[k * n + l] += w * g[i * n + l];
-                }
-            }
-        }
-        let dlam: Vec<C64> = (0..n).map(|k| q[k * n + k]).collect();
-        for l in 0..n {
-            for k in 0..n {
-                let gap = lam[k] - lam[l];
-                q[l * n + k] = if l == k {
-                    zero
-                } else if modulus(gap) > 1e-6 * scale {
-                    q[l * n + k] / gap
-                } else {
-                    return None;
-                };
-            }
-        }
         // (W·B)′ = −Q·(W·B) + W·B′
         let wb_tangent = |wb: &Matrix<C64>, db: &Matrix<f64>| {
             Matrix::from_fn(n, inputs, |k, j| {
