@@ -118,17 +118,17 @@ pub const ALL_FORMATS: &[Format] = &[Format::Csv, Format::Json, Format::Table];
 
 pub use crate::model_args::ModelArgs;
 
-/// A frequency grid.
+/// A frequency grid (its defaults are `ride frf`'s, [`ride::spec::GridSpec::FRF`]).
 #[derive(Debug, Args)]
 pub struct GridArgs {
     /// Lowest frequency, Hz.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = ride::spec::GridSpec::FRF.f_min)]
     pub f_min: f64,
     /// Highest frequency, Hz.
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(long, default_value_t = ride::spec::GridSpec::FRF.f_max)]
     pub f_max: f64,
     /// Number of frequencies.
-    #[arg(long, default_value_t = 300)]
+    #[arg(long, default_value_t = ride::spec::GridSpec::FRF.points)]
     pub points: usize,
     /// Grid spacing: linear or log.
     #[arg(long, value_parser = ["linear", "log"], default_value = "linear")]
@@ -141,7 +141,18 @@ pub struct GridArgs {
 impl GridArgs {
     /// The grid, or a usage error naming the flags.
     pub fn grid(&self) -> Result<FrequencyGrid> {
-        grid(self.f_min, self.f_max, self.points, &self.spacing, self.freqs.as_deref())
+        grid_of(&self.spec())
+    }
+
+    /// The flags as the library's grid spec.
+    pub fn spec(&self) -> ride::spec::GridSpec {
+        ride::spec::GridSpec {
+            f_min: self.f_min,
+            f_max: self.f_max,
+            points: self.points,
+            spacing: spacing(&self.spacing),
+            freqs: self.freqs.clone(),
+        }
     }
 }
 
@@ -150,17 +161,11 @@ pub fn spacing(s: &str) -> Spacing {
     if s == "log" { Spacing::Log } else { Spacing::Linear }
 }
 
-/// A grid from flag values, or a usage error naming the flags.
-pub fn grid(
-    f_min: f64,
-    f_max: f64,
-    points: usize,
-    spacing: &str,
-    freqs: Option<&[f64]>,
-) -> Result<FrequencyGrid> {
-    match freqs {
-        Some(f) => FrequencyGrid::from_list(f.to_vec()).map_err(|e| usage("--freqs", e)),
-        None => FrequencyGrid::new(f_min, f_max, points, self::spacing(spacing))
+/// The grid of a spec, or a usage error naming the flags.
+pub fn grid_of(g: &ride::spec::GridSpec) -> Result<FrequencyGrid> {
+    match &g.freqs {
+        Some(f) => FrequencyGrid::from_list(f.clone()).map_err(|e| usage("--freqs", e)),
+        None => FrequencyGrid::new(g.f_min, g.f_max, g.points, g.spacing)
             .map_err(|e| usage("--f-min, --f-max, --points", e)),
     }
 }

@@ -40,24 +40,46 @@ impl ModelArgs {
         Ok(doc)
     }
 
+    /// The vehicle file for a frequency-domain command that varies it (sweep, calibrate,
+    /// optimize, pareto), with [`Model::linear_vehicle`]'s note. An invalid file is left to the
+    /// command's own checks.
+    pub fn linear_doc(&self) -> Result<VehicleDoc> {
+        Ok(self.load()?.linear_doc())
+    }
+
+    /// The file, read once with its overrides, and the name a result gives it (its path).
+    pub fn load(&self) -> Result<Model> {
+        Ok(Model { label: self.model.clone(), doc: self.doc()? })
+    }
+}
+
+/// A vehicle file as a command computes on it: its document with the overrides applied, and the
+/// name a result gives it (`model` in the JSON: the path on the command line, or `(the
+/// request's vehicle)` for TOML text sent to `ride serve`).
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// What the result calls the file.
+    pub label: PathBuf,
+    /// The document, overrides applied.
+    pub doc: VehicleDoc,
+}
+
+impl Model {
     /// The vehicle for a frequency-domain command, with a note on stderr when it has damper
     /// curves or stops: the curves are linearised, the stops and lift-off left out.
     pub fn linear_vehicle(&self) -> Result<ride::vehicle::Vehicle> {
-        let v = self.doc()?.build()?;
+        let v = self.doc.build()?;
         if let Some(note) = v.linearisation_note() {
             eprintln!("note: {note}");
         }
         Ok(v)
     }
 
-    /// The vehicle file for a frequency-domain command that varies it (sweep, calibrate,
-    /// optimize, pareto), with [`ModelArgs::linear_vehicle`]'s note. An invalid file is left
-    /// to the command's own checks.
-    pub fn linear_doc(&self) -> Result<VehicleDoc> {
-        let doc = self.doc()?;
-        if let Some(note) = doc.build().ok().and_then(|v| v.linearisation_note()) {
+    /// The document for a command that varies it, with [`Model::linear_vehicle`]'s note.
+    pub fn linear_doc(&self) -> VehicleDoc {
+        if let Some(note) = self.doc.build().ok().and_then(|v| v.linearisation_note()) {
             eprintln!("note: {note}");
         }
-        Ok(doc)
+        self.doc.clone()
     }
 }

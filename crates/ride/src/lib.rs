@@ -19,6 +19,7 @@
 //! | [`metrics`] | the metric vocabulary: names, units, corner selectors, evaluation |
 //! | [`simulate`] | the time domain: profiles, integrators ([`simulate::Integrator`]), the run summary |
 //! | [`optimize`] | constrained design optimisation and comfort–road-holding fronts |
+//! | [`spec`] | typed request specifications that every face builds: frequency response, prediction, time domain, design problem |
 //! | [`table`] | tables and plot descriptions |
 //! | [`timeseries`] | measured time histories (CSV with `time_s`) |
 //!
@@ -63,6 +64,7 @@ pub mod random_road;
 pub mod response;
 pub mod roughness;
 pub mod simulate;
+pub mod spec;
 pub mod statics;
 pub mod study;
 pub mod sweep;

@@ -2,11 +2,13 @@
 
 use crate::cli::{ALL_FORMATS, Format, GridArgs, ModelArgs, OutArgs, formats, usage};
 use crate::csv_stream::CsvStream;
-use crate::output::{Report, Rows};
+use crate::model_args::Model;
+use crate::output::Report;
 use anyhow::Result;
 use ride::grid::FrequencyGrid;
 use ride::response::Frf;
-use ride::table::{Figure, Plot, Scale, Series, Table};
+use ride::spec::FrfSpec;
+use ride::table::Table;
 use ride::vehicle::{InputPattern, Vehicle};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -17,7 +19,7 @@ pub struct Args {
     #[command(flatten)]
     model: ModelArgs,
     /// Input pattern: heave (quarter car); heave, pitch, roll or wheel_fl/rl/rr/fr (full vehicle).
-    #[arg(long, default_value = "heave")]
+    #[arg(long, default_value = FrfSpec::DEFAULT_INPUT)]
     input: String,
     #[command(flatten)]
     grid: GridArgs,
@@ -40,30 +42,30 @@ pub struct Args {
 
 /// One DOF's response.
 #[derive(Debug, Serialize)]
-struct DofResponse {
-    name: String,
+pub(super) struct DofResponse {
+    pub(super) name: String,
     /// `m/m` or `rad/m`.
-    unit: String,
-    magnitude: Vec<f64>,
-    phase_deg: Vec<f64>,
+    pub(super) unit: String,
+    pub(super) magnitude: Vec<f64>,
+    pub(super) phase_deg: Vec<f64>,
 }
 
 /// The result of `ride frf`.
 #[derive(Debug, Serialize)]
-struct FrfReport {
+pub(crate) struct FrfReport {
     #[serde(skip)]
-    log_x: bool,
-    model: PathBuf,
+    pub(super) log_x: bool,
+    pub(super) model: PathBuf,
     /// The vehicle's name, for the plot's title.
     #[serde(skip)]
-    name: String,
-    input: String,
-    freq_hz: Vec<f64>,
-    dofs: Vec<DofResponse>,
+    pub(super) name: String,
+    pub(super) input: String,
+    pub(super) freq_hz: Vec<f64>,
+    pub(super) dofs: Vec<DofResponse>,
     /// The first response the plot draws: 0, or the first channel when --channels names some.
     #[serde(skip)]
-    plot_from: usize,
-    units: crate::output::Units,
+    pub(super) plot_from: usize,
+    pub(super) units: crate::output::Units,
 }
 
 impl FrfReport {
@@ -97,7 +99,7 @@ impl FrfReport {
         }
     }
 
-    fn table(&self) -> Table {
+    pub(super) fn table(&self) -> Table {
         let mut cols = vec!["freq_hz".to_string()];
         for d in &self.dofs {
             cols.push(format!("{}_mag", d.name));
@@ -115,129 +117,77 @@ impl FrfReport {
     }
 }
 
-impl Report for FrfReport {
-    fn rows(&self) -> Rows {
-        Rows::from(&self.table())
-    }
-    fn figure(&self) -> Option<Figure> {
-        // with --channels only they are drawn; one y axis per unit, the first on the left
-        let drawn = &self.dofs[self.plot_from..];
-        let units = plot_units(drawn.iter().map(|d| d.unit.as_str()));
-        let series = drawn
-            .iter()
-            .map(|d| Series {
-                right_axis: units.get(1) == Some(&d.unit.as_str()),
-                ..Series::line(&format!("{}_mag", d.name), &format!("{} ({})", d.name, d.unit))
-            })
-            .collect();
-        let plot = Plot::lines(
-            "freq_hz",
-            series,
-            "Frequency (Hz)",
-            axis_label(units.first().copied().unwrap_or("m/m")),
-            if self.log_x { Scale::Log } else { Scale::Linear },
-            Scale::Log,
-        );
-        Some(Figure {
-            id: "frf".into(),
-            title: format!("{}: response to {} input", self.name, self.input),
-            table: self.table(),
-            plot: match units.get(1) {
-                Some(unit) => plot.with_right_axis(axis_label(unit)),
-                None => plot,
-            },
-        })
-    }
-}
-
-/// The distinct units of the plotted responses, in their order.
-fn plot_units<'a>(units: impl Iterator<Item = &'a str>) -> Vec<&'a str> {
-    let mut out: Vec<&str> = vec![];
-    for u in units {
-        if !out.contains(&u) {
-            out.push(u);
-        }
-    }
-    out
-}
-
-/// The y-axis label of responses in `unit` (per metre of road displacement).
-fn axis_label(unit: &str) -> String {
-    let what = match unit {
-        "m/m" => "Translation",
-        "rad/m" => "Rotation",
-        "m/s²/m" => "Acceleration",
-        "N/m" => "Force",
-        _ => "Response",
-    };
-    format!("{what} per unit road displacement ({unit})")
-}
-
-/// Refuses, before any work, a `--plot` of channels in more than two units: the plot has a left
-/// and a right y axis, and drawing N/m and m/s² per m against one would mislabel one of them.
-fn check_plot_units(v: &Vehicle, channels: &[String]) -> Result<()> {
-    let all = v.channels()?;
-    let units: Vec<String> = channels
-        .iter()
-        .filter_map(|n| all.iter().find(|c| &c.name == n).map(|c| format!("{}/m", c.unit)))
-        .collect();
-    let distinct = plot_units(units.iter().map(String::as_str));
-    if distinct.len() > 2 {
-        return Err(usage(
-            "--plot",
-            format!(
-                "the channels {} are in {} units ({}): a plot has two y axes, so plot channels \
-                 of at most two units at a time (the CSV and JSON hold them all)",
-                channels.join(","),
-                distinct.len(),
-                distinct.join(", ")
-            ),
-        ));
-    }
-    Ok(())
-}
-
 /// Frequencies per block of a streamed FRF: about 20 MB of rows for the full vehicle.
 const BLOCK: usize = 1 << 16;
 
-/// Runs `ride frf`.
-pub fn run(a: Args) -> Result<()> {
-    let v = a.model.linear_vehicle()?;
-    let mut input = v.input(&a.input).map_err(|e| usage("--input", e))?;
-    if let Some(speed) = a.speed {
+impl Args {
+    /// The flags as the library's spec.
+    fn spec(&self) -> FrfSpec {
+        FrfSpec {
+            input: self.input.clone(),
+            grid: self.grid.spec(),
+            speed: self.speed,
+            channels: self.channels.clone(),
+        }
+    }
+}
+
+/// The vehicle and its input pattern at the spec's speed.
+fn vehicle_input(m: &Model, spec: &FrfSpec) -> Result<(Vehicle, InputPattern)> {
+    let v = m.linear_vehicle()?;
+    let mut input = v.input(&spec.input).map_err(|e| usage("--input", e))?;
+    if let Some(speed) = spec.speed {
         input = input.at_speed(&v, speed).map_err(|e| usage("--speed", e))?;
     }
+    Ok((v, input))
+}
+
+/// Runs `ride frf`.
+pub fn run(a: Args) -> Result<()> {
+    let (m, spec) = (a.model.load()?, a.spec());
     if a.format == Format::Csv && a.out.plot.is_none() {
-        return stream(&a, &v, &input);
+        let (v, input) = vehicle_input(&m, &spec)?;
+        return stream(&a, &m, &spec, &v, &input);
     }
     if a.out.plot.is_some() {
-        check_plot_units(&v, &a.channels)?;
+        super::frf_plot::check_plot_units(&m.doc.build()?, &spec.channels)?;
     }
-    if a.grid.freqs.is_none() && a.grid.points > ride::grid::MAX_POINTS {
+    a.out.write(a.format, &answer(&m, &spec)?)
+}
+
+/// The whole result of `spec` on `m`, as `ride frf --format json` and `ride serve` give it.
+pub(crate) fn answer(m: &Model, spec: &FrfSpec) -> Result<FrfReport> {
+    let (v, input) = vehicle_input(m, spec)?;
+    if spec.grid.freqs.is_none() && spec.grid.points > ride::grid::MAX_POINTS {
         return Err(usage(
             "--points",
             format!(
                 "{} points: JSON, the table view and --plot hold the whole result, at most {}; \
                  CSV without --plot streams up to {}",
-                a.grid.points,
+                spec.grid.points,
                 ride::grid::MAX_POINTS,
                 ride::grid::MAX_STREAMED_POINTS
             ),
         ));
     }
-    let report = report(&a, &v, &input, &a.grid.grid()?)?;
-    a.out.write(a.format, &report)
+    report(m, spec, &v, &input, &crate::cli::grid_of(&spec.grid)?)
 }
 
 /// The FRF of every DOF and of the asked channels over `grid`.
-fn report(a: &Args, v: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> Result<FrfReport> {
+fn report(
+    m: &Model,
+    spec: &FrfSpec,
+    v: &Vehicle,
+    input: &InputPattern,
+    grid: &FrequencyGrid,
+) -> Result<FrfReport> {
     let r = ride::response::frf(v, input, grid)?;
-    let mut report = FrfReport::new(a.model.model.clone(), a.input.clone(), &r);
-    report.name = a.model.doc()?.display_name();
+    let mut report = FrfReport::new(m.label.clone(), spec.input.clone(), &r);
+    report.name = m.doc.display_name();
     // a log-spaced grid gets a log frequency axis
-    report.log_x = a.grid.freqs.is_none() && a.grid.spacing == "log";
-    if !a.channels.is_empty() {
-        let ch = ride::response::channel_frf(v, input, grid, &a.channels)
+    report.log_x = spec.grid.freqs.is_none() && spec.grid.spacing == ride::grid::Spacing::Log;
+    if !spec.channels.is_empty() {
+        let ch = ride::response::channel_frf(v, input, grid, &spec.channels)
             .map_err(|e| usage("--channels", e))?;
         report.plot_from = report.dofs.len();
         report.dofs.extend(ch.iter().map(|c| DofResponse {
@@ -253,11 +203,11 @@ fn report(a: &Args, v: &Vehicle, input: &InputPattern, grid: &FrequencyGrid) -> 
 /// CSV without a plot: computed and written [`BLOCK`] frequencies at a time, so that memory stays
 /// flat however many frequencies are asked for (up to `ride::grid::MAX_STREAMED_POINTS`, within
 /// the work cap). The text is byte for byte that of the whole result.
-fn stream(a: &Args, v: &Vehicle, input: &InputPattern) -> Result<()> {
-    let g = &a.grid;
+fn stream(a: &Args, m: &Model, spec: &FrfSpec, v: &Vehicle, input: &InputPattern) -> Result<()> {
+    let g = &spec.grid;
     let (points, blocks): (usize, Box<dyn Iterator<Item = FrequencyGrid>>) = match &g.freqs {
         Some(_) => {
-            let whole = g.grid()?;
+            let whole = crate::cli::grid_of(g)?;
             let parts: Vec<FrequencyGrid> = whole
                 .freqs()
                 .chunks(BLOCK)
@@ -266,14 +216,8 @@ fn stream(a: &Args, v: &Vehicle, input: &InputPattern) -> Result<()> {
             (whole.freqs().len(), Box::new(parts.into_iter()))
         }
         None => {
-            let blocks = FrequencyGrid::blocks(
-                g.f_min,
-                g.f_max,
-                g.points,
-                crate::cli::spacing(&g.spacing),
-                BLOCK,
-            )
-            .map_err(|e| usage("--f-min, --f-max, --points", e))?;
+            let blocks = FrequencyGrid::blocks(g.f_min, g.f_max, g.points, g.spacing, BLOCK)
+                .map_err(|e| usage("--f-min, --f-max, --points", e))?;
             (g.points, Box::new(blocks))
         }
     };
@@ -283,7 +227,7 @@ fn stream(a: &Args, v: &Vehicle, input: &InputPattern) -> Result<()> {
     let mut csv = CsvStream::new(std::io::BufWriter::new(staged));
     let bar = crate::progress::Progress::new("frf", points, "frequencies");
     for grid in blocks {
-        csv.block(&report(a, v, input, &grid)?.rows())?;
+        csv.block(&report(m, spec, v, input, &grid)?.rows())?;
         bar.advance(grid.freqs().len());
     }
     bar.finish();

@@ -6,6 +6,7 @@ pub mod decompose;
 pub mod figures;
 pub mod fit_stevens;
 pub mod frf;
+mod frf_plot;
 mod http;
 pub mod iso2631;
 pub mod iso2631_evaluate;

@@ -48,7 +48,7 @@ struct ShapeOut {
 
 /// The result of `ride modes`.
 #[derive(Debug, Serialize)]
-struct ModesReport {
+pub(crate) struct ModesReport {
     /// The vehicle's name, for the plot's title.
     #[serde(skip)]
     name: String,
@@ -192,10 +192,14 @@ impl Report for ModesReport {
 
 /// Runs `ride modes`.
 pub fn run(a: Args) -> Result<()> {
-    let v = a.model.linear_vehicle()?;
-    let m = ride::modes::vehicle_modes(&v)?;
-    let report = ModesReport::new(a.model.doc()?.display_name(), &m, a.shapes);
-    a.out.write(a.format, &report)
+    a.out.write(a.format, &answer(&a.model.load()?, a.shapes)?)
+}
+
+/// The modes of `m`, with their shapes if `shapes`.
+pub(crate) fn answer(m: &crate::model_args::Model, shapes: bool) -> Result<ModesReport> {
+    let v = m.linear_vehicle()?;
+    let modes = ride::modes::vehicle_modes(&v)?;
+    Ok(ModesReport::new(m.doc.display_name(), &modes, shapes))
 }
 
 #[cfg(test)]

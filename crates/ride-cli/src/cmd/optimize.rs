@@ -6,7 +6,8 @@ use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::metrics::Metric;
-use ride::optimize::{Aggregate, Condition, Constraint, Evaluator, FreeKey, Optimum, Problem};
+use ride::optimize::{Constraint, FreeKey, Optimum, Problem};
+use ride::spec::{ConditionSpec, ProblemSpec};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -57,7 +58,7 @@ pub struct Args {
     objective: String,
     /// Number of log-spaced frequencies of the road integration, where it is one: on ISO 8608
     /// roads of waviness 2 the metrics are exact and need no frequencies (docs/design.md).
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = ride::spec::ProblemSpec::DEFAULT_POINTS)]
     points: usize,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "json")]
@@ -66,40 +67,55 @@ pub struct Args {
     out: OutArgs,
 }
 
+impl Common {
+    /// The flags as the library's spec, for `objective` on roads integrated over `road_points`
+    /// frequencies where a metric is a quadrature.
+    fn spec(&self, objective: Metric, road_points: usize) -> Result<ProblemSpec> {
+        let free = self
+            .free
+            .iter()
+            .map(|f| FreeKey::parse(f).map_err(|e| usage("--free", e)))
+            .collect::<Result<_>>()?;
+        let constraints = self
+            .constraint
+            .iter()
+            .map(|s| Constraint::parse(s).map_err(|e| usage("--constraint", e)))
+            .collect::<Result<_>>()?;
+        let road = self.road.spec(road_points);
+        // each condition checked as written, so that its error quotes it
+        let conditions = self
+            .condition
+            .iter()
+            .map(|s| {
+                let c = ConditionSpec::parse(s).map_err(|e| usage("--condition", e))?;
+                c.condition(&road, s.trim()).map_err(|e| usage("--condition", e))?;
+                Ok((s.trim().to_string(), c))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        if conditions.is_empty() && self.road.speed.is_none() {
+            return Err(usage("--speed", "the road's speed is required, m/s"));
+        }
+        Ok(ProblemSpec {
+            constraints,
+            conditions,
+            aggregate: self.aggregate.clone(),
+            weights: self.weights.clone(),
+            method: self.method.parse().map_err(|e| usage("--method", e))?,
+            ..ProblemSpec::new(free, objective, road)
+        })
+    }
+}
+
 /// The problem of the flags (the objective is filled in by each command).
 pub(super) fn problem(c: &Common, objective: Metric, road_points: usize) -> Result<Problem> {
-    let free = c
-        .free
-        .iter()
-        .map(|f| FreeKey::parse(f).map_err(|e| usage("--free", e)))
-        .collect::<Result<_>>()?;
-    let constraints = c
-        .constraint
-        .iter()
-        .map(|s| Constraint::parse(s).map_err(|e| usage("--constraint", e)))
-        .collect::<Result<_>>()?;
+    let spec = c.spec(objective, road_points)?;
     let stevens = c.stevens.as_deref().map(ride::perception::read_model).transpose()?;
-    let base = c.road.spec(road_points);
-    let conditions: Vec<Condition> = c
-        .condition
-        .iter()
-        .map(|s| Condition::parse(s, &base).map_err(|e| usage("--condition", e)))
-        .collect::<Result<_>>()?;
-    let road = match conditions.first() {
-        Some(first) if c.road.speed.is_none() => first.road.clone(),
-        _ => c.road.settings(road_points)?,
-    };
-    let evaluator = Evaluator::new(road, stevens)?;
-    let mut p = Problem::new(c.model.linear_doc()?, free, objective, constraints, evaluator);
-    p.aggregate = Aggregate::named(&c.aggregate, &c.weights, conditions.len())?;
-    p.conditions = conditions;
-    p.method = c.method.parse().map_err(|e| usage("--method", e))?;
-    Ok(p)
+    Ok(spec.problem(c.model.linear_doc()?, stevens)?)
 }
 
 /// The result of `ride optimize`.
 #[derive(Debug, Serialize)]
-struct OptimizeReport {
+pub(crate) struct OptimizeReport {
     values: BTreeMap<String, f64>,
     objective: ride::optimize::ObjectiveValue,
     constraints: Vec<ride::optimize::ConstraintValue>,
@@ -156,11 +172,17 @@ pub fn run(a: Args) -> Result<()> {
     a.out.refuse_plot("`ride optimize` has nothing to plot: its result is one design (`ride pareto` plots a front)")?;
     let objective: Metric = a.objective.parse()?;
     let p = problem(&a.common, objective, a.points)?;
+    a.out.write(a.format, &answer(&p, a.points)?)
+}
+
+/// The optimum of `p`, its road metrics integrated over `points` frequencies where they are a
+/// quadrature.
+pub(crate) fn answer(p: &Problem, points: usize) -> Result<OptimizeReport> {
     ride::optimize::check_free(&p.free)?;
     let designs = ride::optimize::max_evaluations(p.free.len());
-    crate::cli::check_work("optimize (designs at most)", designs, a.points)?;
+    crate::cli::check_work("optimize (designs at most)", designs, points)?;
     let bar = crate::progress::Progress::new("optimize", ride::optimize::OPTIMIZE_STEPS, "steps");
-    let o: Optimum = ride::optimize::optimize_with_progress(&p, &|| bar.tick())?;
+    let o: Optimum = ride::optimize::optimize_with_progress(p, &|| bar.tick())?;
     bar.finish();
     for s in o.skipped.iter().take(5) {
         eprintln!("warning: skipped the design {s}");
@@ -181,5 +203,5 @@ pub fn run(a: Args) -> Result<()> {
         aggregate: o.aggregate,
         conditions: o.conditions,
     };
-    a.out.write(a.format, &report)
+    Ok(report)
 }

@@ -24,7 +24,7 @@ pub struct ParetoArgs {
     designs: usize,
     /// Number of log-spaced frequencies of the road integration, where it is one (as for
     /// `optimize`).
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = ride::spec::ProblemSpec::DEFAULT_POINTS)]
     points: usize,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]

@@ -1,10 +1,12 @@
 //! `ride predict`: seat acceleration and predicted DCI per frequency for heave, pitch, roll or all
 //! input at constant velocity amplitude.
 
-use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, grid, usage};
+use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
+use crate::model_args::Model;
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::pipeline::{Curve, Settings, Stimulus, predict_patterns, resolve_stimulus};
+use ride::spec::{GridSpec, PredictSpec};
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use ride_psycho::stevens::Motion;
 use serde::Serialize;
@@ -19,7 +21,7 @@ pub struct Args {
     #[arg(long)]
     stevens: PathBuf,
     /// heave, pitch, roll or all (a quarter car: heave, which all means there).
-    #[arg(long, default_value = "all")]
+    #[arg(long, default_value = PredictSpec::DEFAULT_INPUT)]
     input: String,
     /// Velocity amplitude at each wheel, m/s.
     #[arg(long, default_value_t = ride::pipeline::DEFAULT_VELOCITY, allow_negative_numbers = true)]
@@ -37,13 +39,13 @@ pub struct Args {
     #[arg(long, allow_negative_numbers = true)]
     speed: Option<f64>,
     /// Lowest frequency, Hz.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = GridSpec::PREDICT.f_min)]
     f_min: f64,
     /// Highest frequency, Hz.
-    #[arg(long, default_value_t = 15.0)]
+    #[arg(long, default_value_t = GridSpec::PREDICT.f_max)]
     f_max: f64,
     /// Number of frequencies.
-    #[arg(long, default_value_t = 281)]
+    #[arg(long, default_value_t = GridSpec::PREDICT.points)]
     points: usize,
     /// Explicit frequencies, Hz, comma separated.
     #[arg(long, value_delimiter = ',', conflicts_with_all = ["f_min", "f_max", "points"])]
@@ -78,7 +80,7 @@ struct CurveOut {
 
 /// The result of `ride predict`.
 #[derive(Debug, Serialize)]
-struct PredictReport {
+pub(crate) struct PredictReport {
     model: PathBuf,
     stevens: PathBuf,
     velocity_mps: f64,
@@ -196,11 +198,39 @@ impl Report for PredictReport {
     }
 }
 
+impl Args {
+    /// The flags as the library's spec.
+    fn spec(&self) -> PredictSpec {
+        PredictSpec {
+            input: self.input.clone(),
+            velocity: self.velocity,
+            stimulus: self.stimulus.clone(),
+            extrapolate: self.extrapolate,
+            speed: self.speed,
+            grid: GridSpec {
+                freqs: self.freqs.clone(),
+                ..GridSpec::linear(self.f_min, self.f_max, self.points)
+            },
+        }
+    }
+}
+
 /// Runs `ride predict`.
 pub fn run(a: Args) -> Result<()> {
-    let vm = a.model.linear_vehicle()?;
-    let v = &vm;
+    let m = a.model.load()?;
     let model = ride::perception::read_model(&a.stevens)?;
+    a.out.write(a.format, &answer(&m, &a.spec(), &model, &a.stevens)?)
+}
+
+/// The result of `spec` on `m` with the Stevens parameters `model` read from `stevens`.
+pub(crate) fn answer(
+    m: &Model,
+    a: &PredictSpec,
+    model: &ride_psycho::stevens::StevensModel,
+    stevens: &std::path::Path,
+) -> Result<PredictReport> {
+    let vm = m.linear_vehicle()?;
+    let v = &vm;
     let quarter = matches!(vm, ride::vehicle::Vehicle::QuarterCar(_));
     let inputs: Vec<Motion> = match a.input.as_str() {
         // a quarter car's one wheel takes heave only
@@ -214,9 +244,9 @@ pub fn run(a: Args) -> Result<()> {
             format!("{}: expected a finite velocity amplitude > 0 m/s", a.velocity),
         ));
     }
-    let grid = grid(a.f_min, a.f_max, a.points, "linear", a.freqs.as_deref())?;
+    let grid = crate::cli::grid_of(&a.grid)?;
     let stimulus = a.stimulus.clone().map_or(Stimulus::SeatVertical, Stimulus::Dof);
-    let stim = resolve_stimulus(v, &stimulus, &model)?;
+    let stim = resolve_stimulus(v, &stimulus, model)?;
     let rear_delay_s = match a.speed {
         Some(v) => {
             vm.as_full_vehicle("a speed (the rear wheels' delay)", "speed")?;
@@ -226,15 +256,15 @@ pub fn run(a: Args) -> Result<()> {
     };
     let s =
         Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate, rear_delay_s };
-    let curves = predict_patterns(v, &inputs, &model, &s).map_err(|e| {
+    let curves = predict_patterns(v, &inputs, model, &s).map_err(|e| {
         let hint = crate::errors::needs_extrapolation(&e);
         let e = anyhow::Error::from(e);
         if hint { e.context("--extrapolate predicts there, flagged") } else { e }
     })?;
     let report = PredictReport {
-        name: a.model.doc()?.display_name(),
-        model: a.model.model.clone(),
-        stevens: a.stevens.clone(),
+        name: m.doc.display_name(),
+        model: m.label.clone(),
+        stevens: stevens.to_path_buf(),
         velocity_mps: a.velocity,
         stimulus: stim.dof.clone(),
         stimulus_measure: model.stimulus().to_string(),
@@ -252,5 +282,5 @@ pub fn run(a: Args) -> Result<()> {
         .into(),
         curves: curves.iter().map(PredictReport::curve).collect(),
     };
-    a.out.write(a.format, &report)
+    Ok(report)
 }

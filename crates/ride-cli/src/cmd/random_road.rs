@@ -2,6 +2,7 @@
 //! and r.m.s. of every channel, the Wk-weighted seat a_w, and the tyre load ratio per corner.
 
 use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats};
+use crate::model_args::Model;
 use crate::output::{Report, Rows};
 use anyhow::Result;
 use ride::metrics::MetricValue;
@@ -43,7 +44,7 @@ struct RoadOut {
 
 /// The result of `ride random-road`: the r.m.s. values in JSON, the PSD as a table.
 #[derive(Debug, Serialize)]
-struct RoadReport {
+pub(crate) struct RoadReport {
     model: PathBuf,
     road: RoadOut,
     speed_mps: f64,
@@ -128,13 +129,26 @@ impl Report for RoadReport {
 /// Runs `ride random-road`.
 pub fn run(a: Args) -> Result<()> {
     let rs = a.road.settings(a.points)?;
+    let m = a.model.load()?;
+    let stevens = a.stevens.as_deref().map(ride::perception::read_model).transpose()?;
+    let report = answer(&m, &rs, &a.road.tracks, stevens.as_ref())?;
+    a.out.write(a.format, &report)
+}
+
+/// The result on the road `rs` (its tracks named `tracks`) of `m`, with the heave DCI per
+/// one-third-octave band where `stevens` is given.
+pub(crate) fn answer(
+    m: &Model,
+    rs: &ride::random_road::RoadSettings,
+    tracks: &str,
+    stevens: Option<&ride_psycho::stevens::StevensModel>,
+) -> Result<RoadReport> {
     // damper curves: the statistical linearisation, unless a secant velocity is asked for
-    let (r, linearisation) = if a.model.linearise_velocity.is_some() {
-        let v = a.model.linear_vehicle()?;
-        (road_response(&v, &rs)?, None)
+    let (r, linearisation) = if m.doc.linearise_velocity().is_some() {
+        (road_response(&m.linear_vehicle()?, rs)?, None)
     } else {
-        let v = a.model.doc()?.build()?;
-        match ride::random_road::linearise::statistical(&v, &rs)? {
+        let v = m.doc.build()?;
+        match ride::random_road::linearise::statistical(&v, rs)? {
             Some((r, lin)) => {
                 let c: Vec<String> =
                     lin.c_eq.iter().map(|(k, c)| format!("{k} {c:.0} N·s/m")).collect();
@@ -150,18 +164,16 @@ pub fn run(a: Args) -> Result<()> {
                 if let Some(note) = v.linearisation_note() {
                     eprintln!("note: {note}");
                 }
-                (road_response(&v, &rs)?, None)
+                (road_response(&v, rs)?, None)
             }
         }
     };
-    let dci = match &a.stevens {
-        Some(p) => {
-            Some(third_octave_dci(&r, &ride::perception::read_model(p)?, Motion::Heave, 1.0, 15.0)?)
-        }
+    let dci = match stevens {
+        Some(model) => Some(third_octave_dci(&r, model, Motion::Heave, 1.0, 15.0)?),
         None => None,
     };
     let report = RoadReport {
-        model: a.model.model.clone(),
+        model: m.label.clone(),
         road: RoadOut {
             gd_n0_m3: rs.road.gd_n0,
             n0_cycles_per_m: rs.road.n0,
@@ -169,7 +181,7 @@ pub fn run(a: Args) -> Result<()> {
             band_cycles_per_m: [rs.road.n_min, rs.road.n_max],
         },
         speed_mps: rs.speed,
-        tracks: a.road.tracks.clone(),
+        tracks: tracks.to_string(),
         band_hz: [r.band_hz.0, r.band_hz.1],
         points: r.freq_hz.len(),
         metrics: r.metrics()?,
@@ -191,7 +203,7 @@ pub fn run(a: Args) -> Result<()> {
         dci_third_octave_heave: dci,
         linearisation,
         psd: r,
-        name: a.model.doc()?.display_name(),
+        name: m.doc.display_name(),
     };
-    a.out.write(a.format, &report)
+    Ok(report)
 }

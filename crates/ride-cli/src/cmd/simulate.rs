@@ -31,7 +31,7 @@ pub struct Args {
     #[arg(long, value_name = "FILE.csv", conflicts_with = "speed")]
     speed_profile: Option<PathBuf>,
     /// Time step, s (at most 0.005: 200 Hz for the ISO 2631-1 weightings).
-    #[arg(long, default_value_t = 0.001)]
+    #[arg(long, default_value_t = ride::spec::SimSpec::DEFAULT_DT)]
     dt: f64,
     /// Duration, s (default: until the rear axle leaves the profile).
     #[arg(long)]
@@ -55,7 +55,7 @@ pub struct Args {
 }
 
 /// Where the CSV goes: a file put in place at the end, or stdout.
-enum Sink {
+pub(super) enum Sink {
     File(csv::Writer<StagedWriter>),
     Stdout(csv::Writer<std::io::StdoutLock<'static>>),
     None,
@@ -74,12 +74,24 @@ fn progress(steps: usize) -> (indicatif::ProgressBar, std::time::Instant, bool) 
     (bar, std::time::Instant::now(), std::io::stderr().is_terminal())
 }
 
+impl Args {
+    /// The flags as the library's spec (the road and the speed profile are read apart).
+    fn spec(&self) -> ride::spec::SimSpec {
+        ride::spec::SimSpec {
+            speed: self.speed,
+            dt: self.dt,
+            duration: self.duration,
+            linear_tyre: self.linear_tyre,
+        }
+    }
+}
+
 /// Runs `ride simulate`: prepare the run, stream its samples, summarise, commit the outputs.
 pub fn run(a: Args) -> Result<()> {
     a.out.check_plot_name()?;
     let window = a.window.as_deref().map(super::simulate_plot::parse_window).transpose()?;
-    let doc = a.model.doc()?;
-    let v = doc.build()?;
+    let m = a.model.load()?;
+    let v = m.doc.build()?;
     let profile = super::profile::read_road(&a.profile, &a.crg, v.track_offsets(), false)?;
     let speed_profile = a
         .speed_profile
@@ -87,17 +99,29 @@ pub fn run(a: Args) -> Result<()> {
         .map(ride::simulate::SpeedProfile::read)
         .transpose()?
         .map(std::sync::Arc::new);
-    let s = SimSettings {
-        linear_tyre: a.linear_tyre,
-        speed_profile,
-        ..SimSettings::new(a.speed.unwrap_or(f64::NAN), a.dt, a.duration)
-    };
+    let s = a.spec().settings(speed_profile);
     // every input is read before any work: a bad parameters file fails before a row is written
     let stevens = a.stevens.as_deref().map(ride::perception::read_model).transpose()?;
-    if let Some(m) = &stevens {
+    let (plot, sink, report) =
+        simulate(&v, &profile, &s, stevens.as_ref(), window, || open_sink(&a))?;
+    commit(&a, plot.figure(&m.doc.display_name()), sink, &report)
+}
+
+/// Runs `v` over `profile`: the run's summary, with the plot's decimated copy of `window` and
+/// every sample written into the sink `open` gives once the run is checked (no CSV:
+/// [`Sink::None`], as `ride serve` asks).
+pub(super) fn simulate(
+    v: &ride::vehicle::Vehicle,
+    profile: &ride::simulate::Profile,
+    s: &SimSettings,
+    stevens: Option<&ride_psycho::stevens::StevensModel>,
+    window: Option<(f64, f64)>,
+    open: impl FnOnce() -> Result<Sink>,
+) -> Result<(Decimated, Sink, SimSummary)> {
+    if let Some(m) = stevens {
         ride::random_road::check_rates_seat(m)?;
     }
-    let run = prepare(&v, &profile, &s)?;
+    let run = prepare(v, profile, s)?;
     let duration = run.steps() as f64 * run.dt();
     if let Some((t0, _)) = window.filter(|w| w.0 >= duration) {
         return Err(crate::cli::usage(
@@ -107,14 +131,14 @@ pub fn run(a: Args) -> Result<()> {
     }
     let mut sum = Summary::new(run.channels(), run.dt(), stevens.is_some())?;
     let mut plot = Decimated::new(&run, window);
-    let mut sink = open_sink(&a)?;
+    let mut sink = open()?;
     let mut header = vec!["time_s".to_string()];
     header.extend(run.dof_names());
     header.extend(run.channels().iter().map(|c| c.name.clone()));
     sink.write(&header)?;
     stream_samples(&run, &mut sum, &mut plot, &mut sink)?;
-    let report = sum.finish(stevens.as_ref())?;
-    commit(&a, plot.figure(&doc.display_name()), sink, &report)
+    let report = sum.finish(stevens)?;
+    Ok((plot, sink, report))
 }
 
 impl Sink {

@@ -23,32 +23,7 @@ impl Condition {
     /// [`Error::InvalidSetting`] (`condition`) for a malformed pair or an unknown key; the road's
     /// own errors ([`RoadSpec::check`]) for its values.
     pub fn parse(spec: &str, base: &RoadSpec) -> Result<Self> {
-        let bad = |why: &str| {
-            Error::setting(
-                "condition",
-                spec,
-                format!(
-                    "{why}: KEY=VALUE pairs separated by commas, KEY one of class, speed, gd_n0, tracks (for example class=C,speed=25)"
-                ),
-            )
-        };
-        let mut road = base.clone();
-        for pair in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-            let (k, v) = pair.split_once('=').ok_or_else(|| bad("a pair without `=`"))?;
-            let num =
-                || v.trim().parse::<f64>().map_err(|_| bad(&format!("`{k}` is not a number")));
-            match k.trim() {
-                "class" => road.class = v.trim().into(),
-                "speed" => road.speed = num()?,
-                "gd_n0" => road.gd_n0 = Some(num()?),
-                "tracks" => road.tracks = v.trim().into(),
-                other => return Err(bad(&format!("unknown key `{other}`"))),
-            }
-        }
-        if !road.speed.is_finite() {
-            return Err(bad("no speed: give speed= here or a base speed"));
-        }
-        Ok(Self { name: spec.trim().into(), road: road.check()? })
+        crate::spec::ConditionSpec::parse(spec)?.condition(base, spec.trim())
     }
 }
 

@@ -3,7 +3,7 @@
 
 use crate::metrics::Metric;
 use crate::{Error, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A free key and its bounds, `KEY=LO:HI`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -25,13 +25,26 @@ impl FreeKey {
         let bad = |m: &str| Error::Override { spec: spec.into(), message: m.into() };
         let (key, range) = spec.split_once('=').ok_or_else(|| bad("expected KEY=LO:HI"))?;
         let (lo, hi) = range.split_once(':').ok_or_else(|| bad("expected KEY=LO:HI"))?;
-        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-        let (lo, hi) =
-            num(lo).zip(num(hi)).ok_or_else(|| bad("LO and HI must be finite numbers"))?;
+        let num = |s: &str| s.trim().parse::<f64>().unwrap_or(f64::NAN);
+        Self::new(key.trim(), num(lo), num(hi)).map_err(|e| match e {
+            Error::Override { message, .. } => bad(&message),
+            other => other,
+        })
+    }
+
+    /// The key `key` free between `lo` and `hi`.
+    ///
+    /// # Errors
+    /// [`Error::Override`] unless LO and HI are finite numbers with LO < HI.
+    pub fn new(key: &str, lo: f64, hi: f64) -> Result<Self> {
+        let bad = |m: &str| Error::Override { spec: format!("{key}={lo}:{hi}"), message: m.into() };
+        if !(lo.is_finite() && hi.is_finite()) {
+            return Err(bad("LO and HI must be finite numbers"));
+        }
         if lo >= hi {
             return Err(bad("expected LO < HI"));
         }
-        Ok(Self { key: key.trim().into(), lo, hi })
+        Ok(Self { key: key.into(), lo, hi })
     }
 }
 
@@ -65,10 +78,25 @@ impl Constraint {
         }
         Ok(Self { metric: m.trim().parse()?, limit })
     }
+
+    /// `metric` at most `limit`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (`constraint`) unless `limit` is a finite number > 0.
+    pub fn new(metric: Metric, limit: f64) -> Result<Self> {
+        if !(limit.is_finite() && limit > 0.0) {
+            return Err(Error::setting(
+                "constraint",
+                format!("{metric}<={limit}"),
+                "a finite LIMIT > 0, for example suspension_travel_rms<=0.01",
+            ));
+        }
+        Ok(Self { metric, limit })
+    }
 }
 
 /// How [`super::optimize`] searches (its module docs, "Method").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
     /// The gradient search where the problem is smooth, else Nelder–Mead.

@@ -376,6 +376,12 @@ impl VehicleDoc {
         Ok(())
     }
 
+    /// The secant velocity the frequency domain linearises damper curves at, m/s, where one
+    /// was asked for ([`VehicleDoc::linearise_at`]); `None`: the file's own (or the default).
+    pub fn linearise_velocity(&self) -> Option<f64> {
+        self.linearise_velocity
+    }
+
     /// The file the document came from.
     pub fn path(&self) -> &Path {
         &self.path
