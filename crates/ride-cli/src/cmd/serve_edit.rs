@@ -1,10 +1,31 @@
-//! The explorer's editing routes of `ride serve` (docs/explorer.md): `/api/toml` writes the
-//! edited vehicle file with its comments kept, `/api/keys` lists a pasted file's keys, and
-//! `/api/vehicles` uses [`key_list`].
+//! The explorer's editing routes of `ride serve` (docs/explorer.md): `/api/toml` answers the
+//! edited vehicle file with its comments kept (the browser saves it; the server writes nothing),
+//! `/api/keys` lists a pasted file's keys, and `/api/vehicles` uses [`key_list`].
 
-use super::serve_api::{Answer, Served, Source, object, source};
+use super::serve_api::{Answer, Served, Source, TEXT_LABEL, parse, source};
+use super::serve_requests::Set;
+use serde::Deserialize;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
+
+/// `POST /api/keys`: TOML text.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct KeysRequest {
+    /// The text of a vehicle TOML file.
+    vehicle: String,
+}
+
+/// `POST /api/toml`: a vehicle and the values to set in its file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlRequest {
+    /// A served file by its file name, or the text of a vehicle TOML file.
+    vehicle: String,
+    /// The values to set, dotted key path → value.
+    #[serde(default)]
+    set: Set,
+}
 
 /// Every numeric key of a vehicle with its value and SI unit, for the page's sliders.
 pub(super) fn key_list(doc: &ride::vehicle::VehicleDoc) -> Vec<Value> {
@@ -16,30 +37,40 @@ pub(super) fn key_list(doc: &ride::vehicle::VehicleDoc) -> Vec<Value> {
         .collect()
 }
 
+/// `GET /api/vehicles`: each served vehicle's numeric keys with their values and units.
+pub(super) fn vehicles(served: &Served) -> Answer {
+    let list: Vec<Value> = served
+        .vehicles
+        .iter()
+        .filter_map(|(name, p)| {
+            let doc = ride::vehicle::VehicleDoc::read(p).ok()?;
+            let keys = key_list(&doc);
+            Some(serde_json::json!({"name": name, "title": doc.display_name(), "keys": keys}))
+        })
+        .collect();
+    Answer { status: 200, body: Value::Array(list).to_string() }
+}
+
 /// The request's vehicle as text with its path (a served file's, or a stand-in for TOML text).
-fn vehicle_text(
-    served: &Served,
-    request: &serde_json::Map<String, Value>,
-) -> Result<(String, PathBuf), Answer> {
-    match source(served, request)? {
+fn vehicle_text(served: &Served, vehicle: &str) -> Result<(String, PathBuf), Answer> {
+    match source(served, vehicle)? {
         Source::Served(p) => std::fs::read_to_string(p)
             .map(|t| (t, p.to_path_buf()))
             .map_err(|e| Answer::error(500, format!("{}: {e}", p.display()))),
-        Source::Text(text) => Ok((text.to_string(), PathBuf::from("(the request's vehicle)"))),
+        Source::Text(text) => Ok((text.to_string(), PathBuf::from(TEXT_LABEL))),
     }
 }
 
 /// `POST /api/keys`: the numeric keys of TOML text, checked as a vehicle.
 pub(super) fn keys(body: &[u8]) -> Answer {
-    let request = match object(body) {
+    let request: KeysRequest = match parse(body) {
         Ok(r) => r,
         Err(a) => return a,
     };
-    let Some(Value::String(text)) = request.get("vehicle") else {
-        return Answer::error(400, "`vehicle`: expected TOML text");
-    };
-    let path = Path::new("(the request's vehicle)");
-    match ride::vehicle::VehicleDoc::parse(text, path).and_then(|d| d.build().map(|_| d)) {
+    let path = Path::new(TEXT_LABEL);
+    match ride::vehicle::VehicleDoc::parse(&request.vehicle, path)
+        .and_then(|d| d.build().map(|_| d))
+    {
         Ok(doc) => {
             Answer { status: 200, body: serde_json::json!({"keys": key_list(&doc)}).to_string() }
         }
@@ -47,32 +78,19 @@ pub(super) fn keys(body: &[u8]) -> Answer {
     }
 }
 
-/// A `set` value as TOML.
-fn toml_value(key: &str, v: &Value) -> Result<toml::Value, Answer> {
-    match v {
-        Value::Number(n) => n.as_f64().map(toml::Value::Float),
-        Value::String(s) => Some(toml::Value::String(s.clone())),
-        Value::Bool(b) => Some(toml::Value::Boolean(*b)),
-        _ => None,
-    }
-    .ok_or_else(|| {
-        Answer::error(400, format!("`set.{key}`: expected a number, a string or a boolean"))
-    })
-}
-
 /// `POST /api/toml`: the vehicle's file with `set` applied, every comment kept (as `ride
 /// calibrate --write` writes it) and checked as a vehicle: `{"name": …, "toml": …}`.
 pub(super) fn edited(served: &Served, body: &[u8]) -> Answer {
     let run = || -> Result<String, Answer> {
-        let request = object(body)?;
-        let (text, path) = vehicle_text(served, &request)?;
-        let values: Vec<(String, toml::Value)> = match request.get("set") {
-            Some(Value::Object(set)) => set
-                .iter()
-                .map(|(k, v)| Ok((k.clone(), toml_value(k, v)?)))
-                .collect::<Result<_, _>>()?,
-            _ => vec![],
+        let request: TomlRequest = parse(body)?;
+        let (text, path) = vehicle_text(served, &request.vehicle)?;
+        // a number is written as a float, as the file's own values are
+        let value = |v: toml::Value| match v {
+            toml::Value::Integer(i) => toml::Value::Float(i as f64),
+            other => other,
         };
+        let values: Vec<(String, toml::Value)> =
+            request.set.0.iter().map(|(k, v)| (k.0.clone(), value(v.toml()))).collect();
         let note: Vec<String> = values.iter().map(|(k, v)| format!("{k} = {v}")).collect();
         let note = format!("set in the ride serve explorer: {}", note.join(", "));
         let out = ride::vehicle::edit_text(&text, &path, &values, "explorer", &note)
