@@ -83,14 +83,15 @@ try {
   const opt = await page.evaluate(() => ({ o: window.explorer.optimum, set: window.explorer.set, text: document.getElementById("optimum").textContent, status: document.getElementById("status").textContent }));
   if (opt.status) fail("status: " + opt.status);
   const req = opt.o.request;
-  const args = ["optimize", file, ...req.free.flatMap((f) => ["--free", f]), "--objective", req.objective,
-    ...(req.constraint ?? []).flatMap((c) => ["--constraint", c]), "--class", req.class, "--speed", String(req.speed), "--format", "json"];
+  // the page sends typed free keys and constraints; the command line spells them as text
+  const args = ["optimize", file, ...req.free.flatMap((f) => ["--free", `${f.key}=${f.lo}:${f.hi}`]), "--objective", req.objective,
+    ...(req.constraints ?? []).flatMap((c) => ["--constraint", `${c.metric}<=${c.limit}`]), "--class", req.class, "--speed", String(req.speed), "--format", "json"];
   const want = JSON.parse(execFileSync(ride, args).toString());
   if (JSON.stringify(want) !== JSON.stringify(opt.o.result)) fail("the page's optimum is not ride optimize's");
   for (const [k, v] of Object.entries(want.values)) if (opt.set[k] !== v) fail(`slider ${k} shows ${opt.set[k]}, the optimum is ${v}`);
   if (!want.constraints.every((c) => c.satisfied)) fail("the optimum violates its constraint");
   await page.screenshot({ path: "target/browser/optimised.png", fullPage: true });
-  console.log(`optimised ${req.free.join(", ")}: ${opt.text}; equal to ride ${args.slice(0, -2).join(" ")}`);
+  console.log(`optimised ${req.free.map((f) => f.key).join(", ")}: ${opt.text}; equal to ride ${args.slice(0, -2).join(" ")}`);
 } finally {
   await browser.close();
   server.kill();
