@@ -129,6 +129,9 @@ def roughness(profile: Any) -> dict[str, Any]:
     return out
 
 
+_CONDITION_KEYS = ("class", "speed", "gd_n0", "tracks")
+
+
 def _problem(
     free: Mapping[str, tuple[float, float]],
     constraints: Optional[Mapping[str, float]],
@@ -150,9 +153,25 @@ def _problem(
         except (TypeError, ValueError):
             raise TypeError(f"free[{k!r}]: expected (lo, hi), got {v!r}") from None
         bounds.append((str(k), float(lo), float(hi)))
-    each = []
+    each: list[Any] = []
     for c in conditions or []:
-        each.append(c if isinstance(c, str) else ",".join(f"{k}={v}" for k, v in c.items()))
+        if isinstance(c, str):
+            each.append(c)
+            continue
+        if not isinstance(c, Mapping):
+            raise TypeError(f"conditions: expected a string or a mapping, got {_type_name(c)}")
+        unknown = [k for k in c if k not in _CONDITION_KEYS]
+        if unknown:
+            raise _ride.RideError(
+                f"condition {dict(c)!r}: unknown key `{unknown[0]}`: KEY one of class, speed, gd_n0, tracks"
+            )
+        field = {k: c.get(k) for k in _CONDITION_KEYS}
+        each.append((
+            None if field["class"] is None else str(field["class"]),
+            None if field["speed"] is None else float(field["speed"]),
+            None if field["gd_n0"] is None else float(field["gd_n0"]),
+            None if field["tracks"] is None else str(field["tracks"]),
+        ))
     return {
         "free": bounds,
         "constraints": [(str(m), float(x)) for m, x in (constraints or {}).items()],
