@@ -314,3 +314,109 @@ fn the_corner_damper_rule_has_one_owner() {
         }
     }
 }
+
+/// The top-level module of `path` in the crate whose sources are under `src`: `metrics` for
+/// `src/metrics.rs`, `random_road` for `src/random_road/exact.rs`; `None` for `lib.rs`.
+fn top_module(src: &Path, path: &Path) -> Option<String> {
+    let rel = path.strip_prefix(src).ok()?;
+    let first = rel.components().next()?.as_os_str().to_string_lossy().into_owned();
+    let name = first.strip_suffix(".rs").unwrap_or(&first).to_string();
+    (name != "lib" && name != "main").then_some(name)
+}
+
+/// The top-level modules a crate's module `code` names through `crate::NAME`.
+fn named_modules(code: &str, modules: &[String]) -> Vec<String> {
+    let mut out: Vec<String> = code
+        .match_indices("crate::")
+        .filter(|(i, _)| {
+            // `ride_crate::` or `$crate::` are not this crate's paths
+            !code[..*i].chars().next_back().is_some_and(|c| c.is_alphanumeric() || "_$".contains(c))
+        })
+        .flat_map(|(i, m)| {
+            let rest = &code[i + m.len()..];
+            match rest.strip_prefix('{') {
+                // a group: `crate::{a::X, b}` names `a` and `b`
+                Some(g) => g
+                    .split('}')
+                    .next()
+                    .unwrap_or("")
+                    .split(',')
+                    .map(|p| p.trim().split("::").next().unwrap_or("").to_string())
+                    .collect::<Vec<_>>(),
+                None => {
+                    vec![rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect()]
+                }
+            }
+        })
+        .filter(|n| modules.contains(n))
+        .collect();
+    out.sort();
+    out.dedup();
+    out
+}
+
+#[test]
+fn no_module_cycle_in_a_crate() {
+    // each crate's top-level modules form a DAG over their `crate::` paths (tests aside), so
+    // that a module can become a crate of its own without a back-edge
+    let crates: Vec<String> = std::fs::read_dir(root().join("crates"))
+        .unwrap()
+        .flatten()
+        .filter(|e| e.path().join("src").is_dir())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    for krate in crates {
+        let src = root().join("crates").join(&krate).join("src");
+        let files = sources(&src);
+        let mut modules: Vec<String> =
+            files.iter().filter_map(|(p, _)| top_module(&src, p)).collect();
+        modules.sort();
+        modules.dedup();
+        let mut edges: std::collections::BTreeMap<String, Vec<String>> = Default::default();
+        for (p, code) in &files {
+            let Some(m) = top_module(&src, p) else { continue };
+            let e = edges.entry(m.clone()).or_default();
+            e.extend(named_modules(code, &modules).into_iter().filter(|n| *n != m));
+            e.sort();
+            e.dedup();
+        }
+        // depth-first search for a back-edge, reporting the cycle it closes
+        fn visit(
+            m: &str,
+            edges: &std::collections::BTreeMap<String, Vec<String>>,
+            path: &mut Vec<String>,
+            done: &mut Vec<String>,
+        ) -> Option<Vec<String>> {
+            if let Some(i) = path.iter().position(|p| p == m) {
+                let mut cycle = path[i..].to_vec();
+                cycle.push(m.to_string());
+                return Some(cycle);
+            }
+            if done.iter().any(|d| d == m) {
+                return None;
+            }
+            path.push(m.to_string());
+            for n in edges.get(m).into_iter().flatten() {
+                if let Some(c) = visit(n, edges, path, done) {
+                    return Some(c);
+                }
+            }
+            path.pop();
+            done.push(m.to_string());
+            None
+        }
+        let mut done = vec![];
+        for m in &modules {
+            if let Some(c) = visit(m, &edges, &mut vec![], &mut done) {
+                panic!("{krate}: the modules {} form a cycle", c.join(" → "));
+            }
+        }
+    }
+}
+
+#[test]
+fn the_module_cycle_check_sees_paths_and_groups() {
+    let modules: Vec<String> = ["metrics", "random_road", "simulate"].map(String::from).to_vec();
+    let code = "use crate::metrics::Metric;\nuse crate::{random_road::RoadRms, Error};\nlet x = ride_crate::simulate::X;";
+    assert_eq!(named_modules(code, &modules), ["metrics", "random_road"]);
+}

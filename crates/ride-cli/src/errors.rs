@@ -3,7 +3,22 @@
 //! ([`ride::Error::setting_key`]: `speed`, `metric`, `override`, …); this module alone maps that
 //! key, per command, to a flag. No command inspects an error's message.
 
-use crate::cli::Usage;
+/// A flag whose value cannot be used: printed like any error, but exit code 2.
+#[derive(Debug)]
+pub struct Usage(pub String);
+
+impl std::fmt::Display for Usage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Usage {}
+
+/// The usage error of `flag` with the library's reason.
+pub fn usage(flag: &str, reason: impl std::fmt::Display) -> anyhow::Error {
+    Usage(format!("{flag}: {reason}")).into()
+}
 
 /// (command, library key, flag): an error about `key` while `command` runs is a usage error of
 /// `flag`. `*` is every command; the first row that matches wins. A key with no row stays an

@@ -5,9 +5,9 @@
 //! be used), 1 for an input or numerical error (a file that cannot be read or is invalid, a
 //! parameter out of range, a singular system).
 
+mod args;
 mod cli;
 mod cmd;
-mod csv_stream;
 mod errors;
 mod model_args;
 mod output;
@@ -42,7 +42,7 @@ fn main() {
     // clap prints usage errors and exits 2 (help and version exit 0)
     let cli = cli::Cli::parse();
     outputs::install_signal_cleanup();
-    if let Err(e) = cmd::run(cli) {
+    if let Err(e) = cli::run(cli) {
         // a closed pipe (`ride frf … | head -1`) is the reader's choice, not an error
         let pipe = |io: &std::io::Error| io.kind() == std::io::ErrorKind::BrokenPipe;
         let broken_pipe = e.chain().any(|c| {
@@ -55,7 +55,7 @@ fn main() {
         }
         // the whole chain: "<context>: <cause>: …"
         eprintln!("error: {e:#}");
-        let usage = e.chain().any(|c| c.downcast_ref::<cli::Usage>().is_some());
+        let usage = e.chain().any(|c| c.downcast_ref::<errors::Usage>().is_some());
         std::process::exit(if usage { 2 } else { 1 });
     }
 }

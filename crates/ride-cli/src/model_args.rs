@@ -1,7 +1,7 @@
 //! The vehicle-file arguments every model command shares: the file, its `--set` overrides and
 //! the damper curves' linearisation for the frequency domain.
 
-use crate::cli::usage;
+use crate::errors::usage;
 use anyhow::Result;
 use clap::Args;
 use ride::vehicle::{Override, VehicleDoc};

@@ -633,3 +633,22 @@ fn five_hundred_connections_get_answers_or_503s_and_no_worker_stalls() {
     assert!(ok >= 100, "only {ok} of 500 answered");
     assert!(frf_time(port) < 2.0, "the server is slow after the burst");
 }
+
+#[test]
+fn a_non_loopback_address_needs_the_origin_a_browser_opens_it_by() {
+    let o = Command::new(env!("CARGO_BIN_EXE_ride"))
+        .current_dir(root())
+        .args(["serve", QC, "--host", "0.0.0.0", "--port", "0"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--allow-origin"), "{err}");
+    let bad = Command::new(env!("CARGO_BIN_EXE_ride"))
+        .current_dir(root())
+        .args(["serve", QC, "--host", "0.0.0.0", "--port", "0", "--allow-origin", "ride-box/x"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(bad.status.code() == Some(2) && err.contains("`ride-box/x`"), "{err}");
+}

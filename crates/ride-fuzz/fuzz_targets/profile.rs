@@ -6,5 +6,5 @@ use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let _ = ride::simulate::Profile::parse(text, Path::new("fuzz.csv"));
+    let _ = ride::simulate::parse_profile(text, Path::new("fuzz.csv"));
 });

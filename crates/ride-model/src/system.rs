@@ -1,7 +1,7 @@
 //! The assembled system M ẍ + C ẋ + K x (+ condensed Maxwell terms) = K_r u + C_r u̇, and its
 //! harmonic response frequency after frequency.
 
-use crate::assembly::{AssembledElement, Dof};
+use crate::element::{AssembledElement, Dof};
 use crate::{ModelError, Result};
 use ride_solver::{C64, Matrix, SweepSolver};
 

@@ -38,6 +38,7 @@
 //! ```
 #![warn(rustdoc::broken_intra_doc_links)]
 
+pub mod bands;
 pub mod iso2631;
 mod stats;
 pub mod stevens;

@@ -258,8 +258,8 @@ impl Vehicle {
         let metrics = guard(|| r.metrics().map_err(|e| e.to_string()))?;
         for (k, m) in metrics {
             match m {
-                ride::metrics::MetricValue::Value(v) => d.set_item(k, v)?,
-                ride::metrics::MetricValue::Corners(c) => d.set_item(k, c)?,
+                ride::random_road::MetricValue::Value(v) => d.set_item(k, v)?,
+                ride::random_road::MetricValue::Corners(c) => d.set_item(k, c)?,
             }
         }
         d.set_item("band_hz", (r.band_hz.0, r.band_hz.1))?;
@@ -410,8 +410,10 @@ fn sim_inputs(
         ride::random_road::check_rates_seat(m).map_err(|e| e.to_string())?;
     }
     let p = match (profile, columns) {
-        (Some(path), None) => ride::simulate::Profile::read(&path),
-        (None, Some((d, l, r))) => ride::simulate::Profile::from_columns(d, l, r),
+        (Some(path), None) => ride::simulate::read_profile(&path),
+        (None, Some((d, l, r))) => {
+            ride::simulate::Profile::from_columns(d, l, r).map_err(ride::Error::from)
+        }
         _ => return Err("profile: expected a path or the profile's columns".into()),
     }
     .map_err(|e| e.to_string())?;

@@ -64,10 +64,10 @@ fn roughness(
             let (p, name) = match (profile, columns) {
                 (Some(path), None) => {
                     let name = path.display().to_string();
-                    (ride::simulate::Profile::read(&path), name)
+                    (ride::simulate::read_profile(&path), name)
                 }
                 (None, Some((d, l, r))) => {
-                    (ride::simulate::Profile::from_columns(d, l, r), "profile".into())
+                    (ride::simulate::Profile::from_columns(d, l, r).map_err(ride::Error::from), "profile".into())
                 }
                 _ => return Err("profile: expected a path or the profile's columns".into()),
             };
@@ -91,7 +91,7 @@ fn read_crg<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let t = ride::simulate::CrgTracks { centre: track_offset, left, right };
     let (p, filled) = py.allow_threads(|| {
-        guard(|| ride::simulate::Profile::from_crg(&path, t).map_err(|e| e.to_string()))
+        guard(|| ride::simulate::profile_from_crg(&path, t).map_err(|e| e.to_string()))
     })?;
     let d = PyDict::new(py);
     d.set_item("distance_m", PyArray1::from_vec(py, p.distance))?;

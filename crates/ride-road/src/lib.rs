@@ -41,6 +41,7 @@ pub mod pattern;
 pub mod profile;
 pub mod roughness;
 pub mod spectrum;
+pub mod track;
 pub mod wheel_map;
 
 pub use pattern::{Pattern, Side, Wheel};
@@ -68,6 +69,16 @@ pub enum RoadError {
         name: String,
         /// The valid names, or forms (`correlated=RHO with 0 ≤ RHO ≤ 1`).
         known: Vec<String>,
+    },
+    /// A setting out of range, named by its key in the library's vocabulary (`profile`).
+    #[error("{key} = {value}: expected {expected}")]
+    Setting {
+        /// The setting.
+        key: &'static str,
+        /// Its value, as given.
+        value: String,
+        /// What was expected, with the unit.
+        expected: String,
     },
     /// An unknown road class.
     #[error("road class `{0}`: expected one of A, B, C, D, E, F, G, H")]

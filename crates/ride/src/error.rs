@@ -207,6 +207,7 @@ impl Error {
             Self::Override { .. } => Some("override"),
             Self::TooMuchWork { .. } => Some("work"),
             Self::Road(ride_road::RoadError::UnknownName { kind, .. }) => Some(kind),
+            Self::Road(ride_road::RoadError::Setting { key, .. }) => Some(key),
             Self::Psycho(p) => p.setting_key(),
             _ => None,
         }

@@ -10,6 +10,7 @@
 //! | [`vehicle`] | TOML vehicle files, `KEY=VALUE` overrides on dotted paths, input patterns |
 //! | [`perception`] | ratings and Stevens-parameter files |
 //! | [`grid`] | checked frequency grids |
+//! | [`road`] | road names (the ISO 8608 classes) shared by the random road and the time domain |
 //! | [`response`] | frequency responses in parallel over frequencies, refined resonance peaks |
 //! | [`study`] | parametric studies: variants, sweeps, full-factorial grids, summaries |
 //! | [`sweep`] | one-factor parameter sweeps in parallel over values |
@@ -62,6 +63,7 @@ pub mod perception;
 pub mod pipeline;
 pub mod random_road;
 pub mod response;
+pub mod road;
 pub mod roughness;
 pub mod simulate;
 pub mod spec;

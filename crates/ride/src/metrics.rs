@@ -1,7 +1,8 @@
 //! The metric vocabulary: every number a design is reduced to, by `random-road`, `sweep
 //! --reduce`, `optimize`, `pareto`, studies, the CLI's renderer and Python. A [`Metric`] owns its
-//! name, its parsing (an unknown name lists the valid ones), its unit, its corner selector and
-//! its evaluation.
+//! name, its parsing (an unknown name lists the valid ones), its unit and its corner selector;
+//! its evaluation on a road's response is beside the random road
+//! ([`crate::random_road::MetricValue`], [`Metric::of_rms`]).
 //!
 //! | name | unit | what |
 //! |---|---|---|
@@ -20,11 +21,9 @@
 //! `NAME.max`, the worst corner; the quarter car's one corner is `NAME`. A per-point metric is
 //! read as `NAME.POINT` (`point_accel_rms_wk.rear_bench`) or `NAME.max`, the worst point.
 
-use crate::random_road::{ChannelRms, RandomRoad, RoadRms};
 use crate::{Error, Result};
 use ride_road::Wheel;
 use serde::Serialize;
-use std::collections::BTreeMap;
 use std::fmt;
 use std::str::FromStr;
 
@@ -200,7 +199,7 @@ pub struct Metric {
 }
 
 /// The error for a name that is no metric: every valid form.
-fn unknown(name: &str) -> Error {
+pub(crate) fn unknown(name: &str) -> Error {
     let mut known: Vec<String> = Quantity::ALL.iter().map(|q| q.name().to_string()).collect();
     known.push("NAME.fl, .rl, .rr, .fr or .max for a corner metric of the full vehicle".into());
     known.push("point_accel_rms_wk.POINT or .max for a [[point]] of the vehicle file".into());
@@ -251,171 +250,6 @@ impl Metric {
     pub fn unit(&self) -> &'static str {
         self.quantity.unit()
     }
-
-    /// The metric's value on a random-road response.
-    ///
-    /// # Errors
-    /// [`Error::Unsupported`] for `mean_dci` (not a road metric); [`Error::UnknownName`] for a
-    /// corner selector on the quarter car, or a per-corner metric of the full vehicle without
-    /// one.
-    pub fn of_road(&self, r: &RandomRoad) -> Result<f64> {
-        self.of_rms(&r.rms())
-    }
-
-    /// The metric's value from a road's r.m.s. values ([`crate::random_road::road_rms`]).
-    ///
-    /// # Errors
-    /// As [`Metric::of_road`].
-    pub fn of_rms(&self, r: &RoadRms) -> Result<f64> {
-        self.select(value(self.quantity, r)?)
-    }
-
-    /// The metric's derivative along a parameter, from a road's r.m.s. values `r` and their
-    /// derivatives `dr` ([`crate::random_road::road_rms_tangents`]): by the quotient rule for the
-    /// load ratio and the SEAT value, which are ratios, and as the value of `dr` for the others,
-    /// which are r.m.s. values themselves.
-    ///
-    /// # Errors
-    /// As [`Metric::of_road`], and [`Error::Unsupported`] for `NAME.max`, which has no
-    /// derivative where corners tie (the gradient search splits it into its corners).
-    pub fn slope_of_rms(&self, r: &RoadRms, dr: &RoadRms) -> Result<f64> {
-        if self.corner == Some(Corner::Max) {
-            return Err(Error::Unsupported {
-                what: format!("the derivative of `{self}`"),
-                needs: "one corner",
-                key: "metric",
-            });
-        }
-        let quotient = |a: f64, da: f64, b: f64, db: f64| (da * b - a * db) / (b * b);
-        match self.quantity {
-            Quantity::TyreLoadRatio => {
-                let force = Metric { quantity: Quantity::TyreForceRms, corner: self.corner };
-                let name = match self.corner {
-                    Some(Corner::Wheel(w)) => format!("tyre_force_{w}"),
-                    _ => "tyre_force".into(),
-                };
-                let stat = |x: &RoadRms| x.channel(&name).and_then(|c| c.static_value);
-                let (Some(s), Some(ds)) = (stat(r), stat(dr)) else {
-                    return Err(unknown(&self.to_string()));
-                };
-                Ok(quotient(force.of_rms(r)?, force.of_rms(dr)?, s, ds))
-            }
-            Quantity::SeatTransmissibility => {
-                let floor = Metric { quantity: Quantity::FloorAccelRmsWk, corner: None };
-                let (f, df) = (floor.of_rms(r)?, floor.of_rms(dr)?);
-                Ok(100.0 * quotient(r.seat_accel_rms_wk, dr.seat_accel_rms_wk, f, df))
-            }
-            _ => self.of_rms(dr),
-        }
-    }
-
-    /// The value at the corner this metric selects.
-    fn select(&self, value: MetricValue) -> Result<f64> {
-        match (value, self.corner) {
-            (MetricValue::Value(v), None) => Ok(v),
-            (MetricValue::Corners(c), Some(Corner::Max)) => {
-                Ok(c.values().copied().fold(f64::NEG_INFINITY, f64::max))
-            }
-            (MetricValue::Corners(c), Some(Corner::Wheel(w))) => {
-                c.get(w.name()).copied().ok_or_else(|| unknown(&self.to_string()))
-            }
-            (MetricValue::Corners(c), Some(Corner::Point(p))) => c
-                .get(p.as_str())
-                .copied()
-                .ok_or_else(|| Error::unknown("point", p.as_str(), c.keys().map(|k| k.as_str()))),
-            _ => Err(unknown(&self.to_string())),
-        }
-    }
-}
-
-/// A metric's value: one number, or one per corner of the full vehicle.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-#[serde(untagged)]
-pub enum MetricValue {
-    /// One value.
-    Value(f64),
-    /// One value per corner (`fl`, `rl`, `rr`, `fr`).
-    Corners(BTreeMap<String, f64>),
-}
-
-/// The value of a road quantity on `r`, per corner where the full vehicle has corners.
-fn value(q: Quantity, r: &RoadRms) -> Result<MetricValue> {
-    let rms = |c: &ChannelRms| c.rms;
-    let ratio = |c: &ChannelRms| c.static_value.map_or(f64::NAN, |s| c.rms / s);
-    let floor_wk = |c: &ChannelRms| c.rms_wk.unwrap_or(f64::NAN);
-    let one = |n: &str, f: &dyn Fn(&ChannelRms) -> f64| -> Result<MetricValue> {
-        r.channel(n)
-            .map(|c| MetricValue::Value(f(c)))
-            .ok_or_else(|| Error::unknown("channel", n, r.channels.iter().map(|c| &c.name)))
-    };
-    let corners = |stem: &str, f: &dyn Fn(&ChannelRms) -> f64| -> Result<MetricValue> {
-        if r.channel(stem).is_some() {
-            return one(stem, f);
-        }
-        Ok(MetricValue::Corners(
-            Wheel::ALL
-                .iter()
-                .filter_map(|w| r.channel(&format!("{stem}_{w}")).map(|c| (w.to_string(), f(c))))
-                .collect(),
-        ))
-    };
-    match q {
-        Quantity::SeatAccelRms => Ok(MetricValue::Value(r.seat_accel_rms)),
-        Quantity::SeatAccelRmsWk => Ok(MetricValue::Value(r.seat_accel_rms_wk)),
-        Quantity::BodyAccelRms => one("body_accel", &rms),
-        Quantity::FloorAccelRmsWk => one("floor_accel", &floor_wk),
-        Quantity::SeatTransmissibility => {
-            let floor = r.channel("floor_accel").map(floor_wk).ok_or_else(|| {
-                Error::unknown("channel", "floor_accel", r.channels.iter().map(|c| &c.name))
-            })?;
-            Ok(MetricValue::Value(100.0 * r.seat_accel_rms_wk / floor))
-        }
-        Quantity::PointAccelRmsWk => {
-            let prefix = format!("{}.", ride_model::Quantity::PointAccel.name());
-            Ok(MetricValue::Corners(
-                r.channels
-                    .iter()
-                    .filter_map(|c| {
-                        c.name.strip_prefix(&prefix).map(|p| (p.to_string(), floor_wk(c)))
-                    })
-                    .collect(),
-            ))
-        }
-        Quantity::SuspensionTravelRms => corners("suspension_travel", &rms),
-        Quantity::TyreForceRms => corners("tyre_force", &rms),
-        Quantity::TyreLoadRatio => corners("tyre_force", &ratio),
-        Quantity::MeanDci => Err(Error::Unsupported {
-            what: "metric `mean_dci`".into(),
-            needs: "Stevens parameters and a prediction, not a road response",
-            key: "metric",
-        }),
-    }
-}
-
-/// Every road metric of `r`, by name: one value, or one per corner of the full vehicle (or per
-/// response point, for a vehicle that has points).
-///
-/// # Errors
-/// [`Error::UnknownName`] if `r` lacks a channel a metric needs.
-pub fn road_metrics(r: &RandomRoad) -> Result<BTreeMap<&'static str, MetricValue>> {
-    rms_metrics(&r.rms())
-}
-
-/// [`road_metrics`] from a road's r.m.s. values.
-///
-/// # Errors
-/// As [`road_metrics`].
-pub fn rms_metrics(r: &RoadRms) -> Result<BTreeMap<&'static str, MetricValue>> {
-    let mut out = BTreeMap::new();
-    for q in Quantity::ALL.iter().filter(|q| q.is_road()) {
-        match value(*q, r)? {
-            MetricValue::Corners(c) if c.is_empty() && q.per_point() => {}
-            v => {
-                out.insert(q.name(), v);
-            }
-        }
-    }
-    Ok(out)
 }
 
 /// The unit of a metric or of another reported quantity by name (`peak_dci` and `mean_dci` are

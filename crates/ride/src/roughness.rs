@@ -5,9 +5,9 @@
 //! 0.1 % of the median step) is resampled at its median step by linear interpolation, and the
 //! result says so.
 
-use crate::simulate::Profile;
 use crate::{Error, Result};
 use ride_road::roughness::{PsdFit, iri, psd_fit};
+use ride_road::track::Profile;
 use serde::Serialize;
 
 /// One track's roughness.

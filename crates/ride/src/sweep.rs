@@ -112,7 +112,7 @@ pub fn sweep_peak_with_progress(
         .collect()
 }
 
-/// For each value of `range`, the metric `metric` of the design ([`crate::optimize::Evaluator`]:
+/// For each value of `range`, the metric `metric` of the design ([`crate::random_road::Evaluator`]:
 /// a random-road metric, or `mean_dci`). Runs in parallel over the values.
 ///
 /// # Errors
@@ -121,7 +121,7 @@ pub fn sweep_peak_with_progress(
 pub fn sweep_metric(
     doc: &VehicleDoc,
     range: &ParamRange,
-    evaluator: &crate::optimize::Evaluator,
+    evaluator: &crate::random_road::Evaluator,
     metric: crate::metrics::Metric,
 ) -> Result<Vec<(f64, f64)>> {
     sweep_metric_with_progress(doc, range, evaluator, metric, &|| {})
@@ -134,7 +134,7 @@ pub fn sweep_metric(
 pub fn sweep_metric_with_progress(
     doc: &VehicleDoc,
     range: &ParamRange,
-    evaluator: &crate::optimize::Evaluator,
+    evaluator: &crate::random_road::Evaluator,
     metric: crate::metrics::Metric,
     tick: &(dyn Fn() + Sync),
 ) -> Result<Vec<(f64, f64)>> {

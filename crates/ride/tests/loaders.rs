@@ -4,7 +4,6 @@
 
 use proptest::prelude::*;
 use ride::grid::FrequencyGrid;
-use ride::simulate::Profile;
 use ride::vehicle::VehicleDoc;
 use ride_psycho::stevens::{Motion, StevensModel, fit, parse_params, parse_ratings};
 use std::path::{Path, PathBuf};
@@ -83,7 +82,7 @@ proptest! {
                     }
                 }
             }
-        if let Ok(p) = Profile::parse(&text, Path::new("p.csv")) {
+        if let Ok(p) = ride::simulate::parse_profile(&text, Path::new("p.csv")) {
             prop_assert!(p.at(false, 0.5).is_finite() && p.at(true, 0.5).is_finite());
         }
     }

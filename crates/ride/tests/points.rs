@@ -59,7 +59,7 @@ fn points_are_metrics_of_a_random_road() {
     // a vehicle without points reports no per-point metric, so its outputs are as before
     let plain = VehicleDoc::read(Path::new(FIXTURE)).unwrap().build().unwrap();
     let r = road_response(&plain, &RoadSettings::new(Iso8608::class(RoadClass::C), 20.0)).unwrap();
-    assert!(!ride::metrics::road_metrics(&r).unwrap().contains_key("point_accel_rms_wk"));
+    assert!(!ride::random_road::metrics_of_road(&r).unwrap().contains_key("point_accel_rms_wk"));
 }
 
 #[test]

@@ -189,7 +189,7 @@ fn time_domain_metrics_of_a_sample_equal_its_own_simulation() {
     std::fs::write(&p, &text).unwrap();
     let st = Study::read(&p).unwrap();
     let out = run(&st, Shard::WHOLE);
-    let profile = ride::simulate::Profile::read(&f.join("../docs/time-domain/bump.csv")).unwrap();
+    let profile = ride::simulate::read_profile(&f.join("../docs/time-domain/bump.csv")).unwrap();
     let settings = ride::simulate::SimSettings::new(10.0, 0.002, None);
     for s in &out.samples {
         let mut d = st.vehicle.clone();

@@ -1,7 +1,10 @@
 //! `ride calibrate`: parameter values that meet targets (mode frequencies, damping ratios of named
 //! modes, per-axle ride frequencies), and `--write`, a copy of the vehicle file with them.
 
-use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
+use crate::model_args::ModelArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use crate::outputs::Outputs;
 use anyhow::Result;

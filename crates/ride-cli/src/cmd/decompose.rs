@@ -1,6 +1,8 @@
 //! `ride decompose`: heave, pitch, roll and the warp residual of four wheel inputs (eq. 10).
 
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Report, Rows};
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series, Table};

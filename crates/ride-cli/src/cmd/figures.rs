@@ -33,26 +33,26 @@ pub struct Args {
 /// Runs `ride figures`.
 pub fn run(a: Args) -> Result<()> {
     if a.old_out.is_some() {
-        return Err(crate::cli::usage(
+        return Err(crate::errors::usage(
             "--out",
             "`ride figures` writes a folder: use --out-dir DIR",
         ));
     }
     if !(a.tolerance.is_finite() && a.tolerance > 0.0) {
-        return Err(crate::cli::usage(
+        return Err(crate::errors::usage(
             "--tolerance",
             format!("{}: expected a finite relative tolerance > 0", a.tolerance),
         ));
     }
     if !a.fixtures.join("stevens").is_dir() {
-        return Err(crate::cli::usage(
+        return Err(crate::errors::usage(
             &format!("--fixtures {}", a.fixtures.display()),
             "no fixtures folder here (it holds vehicles/ and stevens/): run from the repository's \
              root or give --fixtures DIR",
         ));
     }
     let set = figures(&Fixtures::new(&a.fixtures), a.only.as_deref()).map_err(|e| match e {
-        ride_paper::Error::UnknownFigure { .. } => crate::cli::usage("--only", e),
+        ride_paper::Error::UnknownFigure { .. } => crate::errors::usage("--only", e),
         other => other.into(),
     })?;
     if let Some(dir) = &a.check {

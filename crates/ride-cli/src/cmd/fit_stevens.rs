@@ -1,7 +1,8 @@
 //! `ride fit-stevens`: Stevens power-law parameters per motion and frequency, with 95 %
 //! intervals, from a ratings CSV.
 
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats};
+use crate::args::OutArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series, Table};

@@ -1,9 +1,12 @@
 //! `ride frf`: the response of every DOF to an input pattern, per unit road displacement.
 
-use crate::cli::{ALL_FORMATS, Format, GridArgs, ModelArgs, OutArgs, formats, usage};
-use crate::csv_stream::CsvStream;
+use crate::args::{GridArgs, OutArgs};
+use crate::errors::usage;
 use crate::model_args::Model;
+use crate::model_args::ModelArgs;
 use crate::output::Report;
+use crate::output::csv_stream::CsvStream;
+use crate::output::{ALL_FORMATS, Format, formats};
 use anyhow::Result;
 use ride::grid::FrequencyGrid;
 use ride::response::Frf;
@@ -170,7 +173,7 @@ pub(crate) fn answer(m: &Model, spec: &FrfSpec) -> Result<FrfReport> {
             ),
         ));
     }
-    report(m, spec, &v, &input, &crate::cli::grid_of(&spec.grid)?)
+    report(m, spec, &v, &input, &crate::args::grid_of(&spec.grid)?)
 }
 
 /// The FRF of every DOF and of the asked channels over `grid`.
@@ -207,7 +210,7 @@ fn stream(a: &Args, m: &Model, spec: &FrfSpec, v: &Vehicle, input: &InputPattern
     let g = &spec.grid;
     let (points, blocks): (usize, Box<dyn Iterator<Item = FrequencyGrid>>) = match &g.freqs {
         Some(_) => {
-            let whole = crate::cli::grid_of(g)?;
+            let whole = crate::args::grid_of(g)?;
             let parts: Vec<FrequencyGrid> = whole
                 .freqs()
                 .chunks(BLOCK)
@@ -221,7 +224,7 @@ fn stream(a: &Args, m: &Model, spec: &FrfSpec, v: &Vehicle, input: &InputPattern
             (g.points, Box::new(blocks))
         }
     };
-    crate::cli::check_work("frf", 1, points)?;
+    crate::args::check_work("frf", 1, points)?;
     let path = a.out.output.as_deref().unwrap_or(std::path::Path::new("-"));
     let staged = crate::outputs::StagedWriter::create(path)?;
     let mut csv = CsvStream::new(std::io::BufWriter::new(staged));

@@ -1,7 +1,7 @@
 //! The plot of `ride frf`: the drawn responses, one y axis per unit (at most two).
 
 use super::frf::FrfReport;
-use crate::cli::usage;
+use crate::errors::usage;
 use crate::output::{Report, Rows};
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series};

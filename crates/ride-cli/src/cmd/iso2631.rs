@@ -1,6 +1,8 @@
 //! `ride iso2631`: the ISO 2631-1 frequency weightings.
 
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Report, Rows};
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series, Table};
@@ -29,7 +31,7 @@ pub struct WeightingArgs {
     curve: String,
     /// The frequencies: --freqs F1,F2,… or --f-min, --f-max, --points [--spacing log].
     #[command(flatten)]
-    grid: crate::cli::GridArgs,
+    grid: crate::args::GridArgs,
     /// Output format.
     #[arg(long, value_parser = formats(ALL_FORMATS), default_value = "csv")]
     format: Format,

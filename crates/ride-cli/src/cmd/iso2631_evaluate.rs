@@ -1,7 +1,9 @@
 //! `ride iso2631 evaluate`: the ISO 2631-1 time-domain evaluation of measured accelerations,
 //! streamed from the file in memory that does not grow with the record.
 
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride_psycho::iso2631::{

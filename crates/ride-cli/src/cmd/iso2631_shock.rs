@@ -1,7 +1,8 @@
 //! `ride iso2631 shock`: the ISO 2631-5:2018 multiple-shock assessment of a measured seat
 //! acceleration.
 
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats};
+use crate::args::OutArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride_psycho::iso2631::shock::{Exposure, Sex, ShockAssessment, assess};

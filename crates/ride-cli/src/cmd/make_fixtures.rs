@@ -21,7 +21,7 @@ pub struct Args {
 /// Runs `ride make-fixtures`.
 pub fn run(a: Args) -> Result<()> {
     if a.old_out.is_some() {
-        return Err(crate::cli::usage(
+        return Err(crate::errors::usage(
             "--out",
             "`ride make-fixtures` writes a folder: use --out-dir DIR",
         ));

@@ -1,6 +1,8 @@
 //! `ride modes`: natural and damped frequencies, damping ratios and dominant DOFs.
 
-use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats};
+use crate::args::OutArgs;
+use crate::model_args::ModelArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series, Table};

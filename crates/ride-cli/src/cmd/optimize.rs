@@ -2,7 +2,10 @@
 //! (`ride::optimize`), and the flags it shares with `ride pareto`.
 
 use super::road_args::RoadArgs;
-use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
+use crate::model_args::ModelArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::metrics::Metric;
@@ -180,7 +183,7 @@ pub fn run(a: Args) -> Result<()> {
 pub(crate) fn answer(p: &Problem, points: usize) -> Result<OptimizeReport> {
     ride::optimize::check_free(&p.free)?;
     let designs = ride::optimize::max_evaluations(p.free.len());
-    crate::cli::check_work("optimize (designs at most)", designs, points)?;
+    crate::args::check_work("optimize (designs at most)", designs, points)?;
     let bar = crate::progress::Progress::new("optimize", ride::optimize::OPTIMIZE_STEPS, "steps");
     let o: Optimum = ride::optimize::optimize_with_progress(p, &|| bar.tick())?;
     bar.finish();

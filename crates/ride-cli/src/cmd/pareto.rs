@@ -2,7 +2,9 @@
 //! (`ride::optimize::pareto`).
 
 use super::optimize::{Common, problem};
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Report, Rows};
 use anyhow::Result;
 use ride::metrics::Metric;
@@ -131,7 +133,7 @@ pub fn run_pareto(a: ParetoArgs) -> Result<()> {
     let p = problem(&a.common, oa, a.points)?;
     ride::optimize::check_free(&p.free)?;
     let designs = ride::optimize::max_evaluations(p.free.len()).saturating_mul(a.designs);
-    crate::cli::check_work("pareto (designs at most)", designs, a.points)?;
+    crate::args::check_work("pareto (designs at most)", designs, a.points)?;
     let steps = 2 + 2 * a.designs.saturating_sub(2);
     let bar = crate::progress::Progress::new("pareto", steps, "designs");
     let (front, evaluations) = pareto_with_progress(&p, oa, ob, a.designs, &|| bar.tick())?;

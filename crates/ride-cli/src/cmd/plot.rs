@@ -1,7 +1,7 @@
 //! `ride plot`: overlays columns of earlier runs' CSV results in one SVG, for comparing runs,
 //! speeds or variants without another plotting tool.
 
-use crate::cli::usage;
+use crate::errors::usage;
 use anyhow::Result;
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use std::path::PathBuf;

@@ -1,8 +1,11 @@
 //! `ride predict`: seat acceleration and predicted DCI per frequency for heave, pitch, roll or all
 //! input at constant velocity amplitude.
 
-use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
 use crate::model_args::Model;
+use crate::model_args::ModelArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::pipeline::{Curve, Settings, Stimulus, predict_patterns, resolve_stimulus};
@@ -244,7 +247,7 @@ pub(crate) fn answer(
             format!("{}: expected a finite velocity amplitude > 0 m/s", a.velocity),
         ));
     }
-    let grid = crate::cli::grid_of(&a.grid)?;
+    let grid = crate::args::grid_of(&a.grid)?;
     let stimulus = a.stimulus.clone().map_or(Stimulus::SeatVertical, Stimulus::Dof);
     let stim = resolve_stimulus(v, &stimulus, model)?;
     let rear_delay_s = match a.speed {

@@ -1,11 +1,13 @@
 //! `ride random-road`: comfort, suspension travel and road holding on an ISO 8608 road: the PSD
 //! and r.m.s. of every channel, the Wk-weighted seat a_w, and the tyre load ratio per corner.
 
-use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats};
+use crate::args::OutArgs;
 use crate::model_args::Model;
+use crate::model_args::ModelArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Report, Rows};
 use anyhow::Result;
-use ride::metrics::MetricValue;
+use ride::random_road::MetricValue;
 use ride::random_road::linearise::Linearisation;
 use ride::random_road::{BandRating, RandomRoad, road_response, third_octave_dci};
 use ride::table::{Figure, Plot, Scale, Series, Table};

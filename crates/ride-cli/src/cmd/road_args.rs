@@ -58,7 +58,7 @@ impl RoadArgs {
     /// The checked road (an error names its flag through [`crate::errors`]).
     pub fn settings(&self, points: usize) -> Result<RoadSettings> {
         if self.speed.is_none() {
-            return Err(crate::cli::usage("--speed", "the road's speed is required, m/s"));
+            return Err(crate::errors::usage("--speed", "the road's speed is required, m/s"));
         }
         Ok(self.spec(points).check()?)
     }

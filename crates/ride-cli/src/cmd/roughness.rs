@@ -1,7 +1,8 @@
 //! `ride roughness`: a road profile's International Roughness Index and ISO 8608 PSD, fit and
 //! class, track by track (`ride::roughness`).
 
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats};
+use crate::args::OutArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::roughness::{Roughness, Track};

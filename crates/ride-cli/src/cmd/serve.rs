@@ -12,7 +12,7 @@ use super::serve_api::Served;
 use super::serve_guard::Origins;
 use super::serve_http::{State, TIMEOUT, handle};
 use super::serve_io::{Clock, Deadline};
-use crate::cli::usage;
+use crate::errors::usage;
 use anyhow::{Context, Result};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -73,6 +73,9 @@ pub fn run(a: Args) -> Result<()> {
             a.host
         );
     }
+    // the origins are checked before anything listens
+    let at = std::net::SocketAddr::new(a.host, a.port);
+    Origins::new(at, &a.allow_origin).map_err(|e| usage("--allow-origin", e))?;
     let workers = a
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()))
@@ -84,7 +87,7 @@ pub fn run(a: Args) -> Result<()> {
         .build()
         .context("the server's runtime")?;
     let listener = runtime
-        .block_on(async { listen(std::net::SocketAddr::new(a.host, a.port)) })
+        .block_on(async { listen(at) })
         .map_err(|e| usage("--port", format!("cannot listen on {}:{}: {e}", a.host, a.port)))?;
     let addr = listener.local_addr().context("the server has no address")?;
     let origins = Origins::new(addr, &a.allow_origin).map_err(|e| usage("--allow-origin", e))?;

@@ -116,14 +116,14 @@ pub(super) fn answer(served: &Served, command: &str, body: &[u8]) -> Answer {
 /// The JSON of `report`, as `--format json` writes it.
 fn json(report: &impl Report) -> Result<String> {
     let mut out = Vec::new();
-    crate::output::render_into(crate::cli::Format::Json, report, &mut out)?;
+    crate::output::render_into(crate::output::Format::Json, report, &mut out)?;
     Ok(String::from_utf8(out)?)
 }
 
 /// A command's error as the CLI words it: 400 for a usage error (exit 2), else 422 (exit 1).
 fn failed(command: &str, e: anyhow::Error) -> Answer {
     let e = crate::errors::with_flag(command, e);
-    let usage = e.chain().any(|c| c.downcast_ref::<crate::cli::Usage>().is_some());
+    let usage = e.chain().any(|c| c.downcast_ref::<crate::errors::Usage>().is_some());
     Answer::error(if usage { 400 } else { 422 }, format!("{e:#}"))
 }
 
@@ -180,7 +180,7 @@ fn simulate(m: &Model, r: &SimulateRequest) -> Result<String> {
     use ride::simulate::generate::{EventTrack, ProfileSpec, Shape};
     let b = &r.bump;
     if !(b.length.is_finite() && b.length <= super::serve_requests::MAX_ROAD_M) {
-        return Err(crate::cli::usage(
+        return Err(crate::errors::usage(
             "bump.length",
             format!(
                 "{} m: expected at most {} m of road",

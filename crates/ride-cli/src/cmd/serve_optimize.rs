@@ -2,7 +2,7 @@
 //! (`ride::spec::ProblemSpec`), built from its fields and never from `KEY=LO:HI` text.
 
 use super::serve_requests::OptimizeRequest;
-use crate::cli::usage;
+use crate::errors::usage;
 use crate::model_args::Model;
 use anyhow::Result;
 use ride::optimize::{Constraint, FreeKey, Method};
@@ -45,6 +45,6 @@ pub(super) fn answer(m: &Model, r: OptimizeRequest) -> Result<String> {
     let problem = spec.problem(m.linear_doc(), None)?;
     let report = super::optimize::answer(&problem, points)?;
     let mut out = Vec::new();
-    crate::output::render_into(crate::cli::Format::Json, &report, &mut out)?;
+    crate::output::render_into(crate::output::Format::Json, &report, &mut out)?;
     Ok(String::from_utf8(out)?)
 }

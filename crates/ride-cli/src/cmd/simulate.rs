@@ -4,7 +4,9 @@
 //! bands of `--stevens` keep the seat acceleration alone, and the plot a decimated copy).
 
 use super::simulate_plot::Decimated;
-use crate::cli::{Format, ModelArgs, OutArgs, formats};
+use crate::args::OutArgs;
+use crate::model_args::ModelArgs;
+use crate::output::{Format, formats};
 use crate::outputs::{Outputs, StagedWriter};
 use anyhow::Result;
 use ride::simulate::{SimSettings, SimSummary, Summary, prepare, stream};
@@ -124,7 +126,7 @@ pub(super) fn simulate(
     let run = prepare(v, profile, s)?;
     let duration = run.steps() as f64 * run.dt();
     if let Some((t0, _)) = window.filter(|w| w.0 >= duration) {
-        return Err(crate::cli::usage(
+        return Err(crate::errors::usage(
             "--window",
             format!("starts at {t0} s, after the run's end at {duration} s"),
         ));

@@ -2,7 +2,7 @@
 //! body acceleration, the suspension travel and the tyre force of every corner, over the whole
 //! run or over `--window T0:T1`.
 
-use crate::cli::usage;
+use crate::errors::usage;
 use anyhow::Result;
 use ride::table::{Figure, Panel, Plot, Scale, Series, Table};
 use ride_model::Quantity;

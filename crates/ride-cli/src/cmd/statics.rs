@@ -2,7 +2,9 @@
 //! load, sag, wheel rate, ride frequency and the clearance to each stop, with a warning on
 //! stderr for what no car has.
 
-use crate::cli::{ALL_FORMATS, Format, ModelArgs, OutArgs, formats};
+use crate::args::OutArgs;
+use crate::model_args::ModelArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
 use ride::statics::Statics;

@@ -2,7 +2,9 @@
 //! samples, run in parallel, whole or as one shard, and compared; `ride study merge` puts the
 //! shards back together.
 
-use crate::cli::{ALL_FORMATS, Format, OutArgs, formats, usage};
+use crate::args::OutArgs;
+use crate::errors::usage;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows, json_text};
 use crate::outputs::Outputs;
 use anyhow::Result;
@@ -161,7 +163,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let st = Study::read(path)?;
     let evaluations = st.evaluations();
-    crate::cli::check_work(
+    crate::args::check_work(
         &path.display().to_string(),
         evaluations,
         st.settings.grid.freqs().len(),

@@ -1,7 +1,10 @@
 //! `ride sweep`: one parameter varied, and per value the peak of one DOF's response or a
 //! random-road metric.
 
-use crate::cli::{ALL_FORMATS, Format, GridArgs, ModelArgs, OutArgs, formats, usage};
+use crate::args::{GridArgs, OutArgs};
+use crate::errors::usage;
+use crate::model_args::ModelArgs;
+use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Report, Rows};
 use anyhow::Result;
 use ride::sweep::{ParamRange, SweepPoint, sweep_peak_with_progress};
@@ -228,7 +231,7 @@ fn file_value(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
 pub fn run(a: Args) -> Result<()> {
     let doc = a.model.linear_doc()?;
     let range = ParamRange::parse(&a.param).map_err(|e| usage("--param", e))?;
-    crate::cli::check_work("sweep", range.values.len(), a.grid.grid()?.freqs().len())?;
+    crate::args::check_work("sweep", range.values.len(), a.grid.grid()?.freqs().len())?;
     if a.reduce != "peak" {
         return run_metric(&a, &doc, &range);
     }

@@ -4,11 +4,47 @@
 //! committed together ([`crate::outputs`]), so that a failed run never leaves a half-written
 //! output.
 
-use crate::cli::Format;
+pub mod csv_stream;
+
 use anyhow::Result;
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use ride::table::{Figure, Table, format_number};
 use serde::Serialize;
 use std::io::Write;
+
+/// An output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// Comma-separated values with a header.
+    Csv,
+    /// JSON.
+    Json,
+    /// Aligned columns for a terminal.
+    Table,
+}
+
+impl Format {
+    fn name(self) -> &'static str {
+        match self {
+            Format::Csv => "csv",
+            Format::Json => "json",
+            Format::Table => "table",
+        }
+    }
+}
+
+/// A `--format` parser that offers only `formats`.
+pub fn formats(formats: &'static [Format]) -> impl TypedValueParser<Value = Format> {
+    PossibleValuesParser::new(formats.iter().map(|f| f.name())).map(|s| {
+        [Format::Csv, Format::Json, Format::Table]
+            .into_iter()
+            .find(|f| f.name() == s)
+            .unwrap_or(Format::Csv)
+    })
+}
+
+/// Every format.
+pub const ALL_FORMATS: &[Format] = &[Format::Csv, Format::Json, Format::Table];
 
 /// One cell of a tabular result.
 #[derive(Debug, Clone, PartialEq)]
@@ -122,7 +158,7 @@ pub fn render_into(format: Format, r: &impl Report, w: &mut impl Write) -> Resul
     }
     match format {
         Format::Csv => {
-            let mut c = crate::csv_stream::CsvStream::new(&mut *w);
+            let mut c = crate::output::csv_stream::CsvStream::new(&mut *w);
             c.block(&rows)?;
             c.finish()?;
         }

@@ -23,7 +23,103 @@ impl Condition {
     /// [`Error::InvalidSetting`] (`condition`) for a malformed pair or an unknown key; the road's
     /// own errors ([`RoadSpec::check`]) for its values.
     pub fn parse(spec: &str, base: &RoadSpec) -> Result<Self> {
-        crate::spec::ConditionSpec::parse(spec)?.condition(base, spec.trim())
+        ConditionSpec::parse(spec)?.condition(base, spec.trim())
+    }
+}
+
+/// One road condition of a problem over its base road: each given field replaces the base's.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ConditionSpec {
+    /// ISO 8608 class A–H.
+    pub class: Option<String>,
+    /// Speed, m/s.
+    pub speed: Option<f64>,
+    /// G_d(n₀), m³.
+    pub gd_n0: Option<f64>,
+    /// `independent`, `identical`, `correlated=RHO` or `coherent=isotropic[:WIDTH]`.
+    pub tracks: Option<String>,
+}
+
+/// The error of a condition `spec` that is not right, and `why`.
+fn condition_error(spec: &str, why: &str) -> Error {
+    Error::setting(
+        "condition",
+        spec,
+        format!(
+            "{why}: KEY=VALUE pairs separated by commas, KEY one of class, speed, gd_n0, tracks \
+             (for example class=C,speed=25)"
+        ),
+    )
+}
+
+impl ConditionSpec {
+    /// Parses `KEY=VALUE[,KEY=VALUE…]`, KEY one of `class` (A–H), `speed` (m/s), `gd_n0` (m³)
+    /// and `tracks` (as a road's).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (`condition`) for a malformed pair or an unknown key.
+    pub fn parse(spec: &str) -> Result<Self> {
+        let mut c = Self::default();
+        for pair in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            let (k, v) =
+                pair.split_once('=').ok_or_else(|| condition_error(spec, "a pair without `=`"))?;
+            let num = || {
+                v.trim()
+                    .parse::<f64>()
+                    .map_err(|_| condition_error(spec, &format!("`{k}` is not a number")))
+            };
+            match k.trim() {
+                "class" => c.class = Some(v.trim().into()),
+                "speed" => c.speed = Some(num()?),
+                "gd_n0" => c.gd_n0 = Some(num()?),
+                "tracks" => c.tracks = Some(v.trim().into()),
+                other => return Err(condition_error(spec, &format!("unknown key `{other}`"))),
+            }
+        }
+        Ok(c)
+    }
+
+    /// Its name, the fields given in the order class, speed, gd_n0, tracks: `class=C,speed=25`.
+    pub fn name(&self) -> String {
+        let mut parts = vec![];
+        if let Some(c) = &self.class {
+            parts.push(format!("class={c}"));
+        }
+        if let Some(s) = self.speed {
+            parts.push(format!("speed={s}"));
+        }
+        if let Some(g) = self.gd_n0 {
+            parts.push(format!("gd_n0={g}"));
+        }
+        if let Some(t) = &self.tracks {
+            parts.push(format!("tracks={t}"));
+        }
+        parts.join(",")
+    }
+
+    /// The checked condition over `base`, named `name`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (`condition`) without a speed here or in `base`; the road's
+    /// own errors ([`RoadSpec::check`]).
+    pub fn condition(&self, base: &RoadSpec, name: &str) -> Result<Condition> {
+        let mut road = base.clone();
+        if let Some(c) = &self.class {
+            road.class.clone_from(c);
+        }
+        if let Some(s) = self.speed {
+            road.speed = s;
+        }
+        if self.gd_n0.is_some() {
+            road.gd_n0 = self.gd_n0;
+        }
+        if let Some(t) = &self.tracks {
+            road.tracks.clone_from(t);
+        }
+        if !road.speed.is_finite() {
+            return Err(condition_error(name, "no speed: give speed= here or a base speed"));
+        }
+        Ok(Condition { name: name.into(), road: road.check()? })
     }
 }
 

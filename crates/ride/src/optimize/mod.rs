@@ -43,12 +43,11 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod conditions;
-mod evaluator;
 mod front;
 mod gradient;
 mod spec;
-pub use conditions::{Aggregate, Condition, ConditionValues};
-pub use evaluator::{Evaluator, MEAN_DCI_GRID};
+pub use crate::random_road::{Evaluator, MEAN_DCI_GRID};
+pub use conditions::{Aggregate, Condition, ConditionSpec, ConditionValues};
 pub use front::{FrontPoint, non_dominated, pareto, pareto_with_progress};
 pub use spec::{Constraint, FreeKey, MAX_FREE_KEYS, Method, check_free};
 

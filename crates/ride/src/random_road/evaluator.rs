@@ -1,9 +1,9 @@
 //! The metrics of a design's vehicle ([`Evaluator`]): the road metrics on one road or several,
 //! and `mean_dci` with Stevens parameters.
 
+use super::{RoadSettings, Step, road_rms_each, road_rms_tangents};
 use crate::metrics::{Metric, Quantity};
 use crate::pipeline::{Settings, predict_patterns};
-use crate::random_road::{RoadSettings, Step, road_rms_each, road_rms_tangents};
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
 use ride_psycho::stevens::{Motion, StevensModel};

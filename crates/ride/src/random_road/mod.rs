@@ -21,21 +21,25 @@
 //! 10⁵-point Simpson quadrature, with no grid.
 
 mod bands;
+mod evaluate;
+mod evaluator;
 pub mod exact;
 pub mod linearise;
 mod spec;
 pub mod tangent;
 
+pub use crate::road::road_class;
 pub use bands::{
     BandRating, check_rates_seat, rate_bands, third_octave_bands, third_octave_dci,
     third_octave_rms,
 };
+pub use evaluate::{MetricValue, metrics_of_road, rms_metrics};
+pub use evaluator::{Evaluator, MEAN_DCI_GRID};
 pub use exact::{ChannelRms, RmsMethod, RoadRms, road_rms, road_rms_each, road_rms_of};
-pub use spec::{RoadSpec, road_class};
+pub use spec::RoadSpec;
 pub use tangent::{Step, Tangents, road_rms_tangents};
 
 use crate::grid::{FrequencyGrid, Spacing};
-use crate::metrics::MetricValue;
 use crate::parallel::par_map_with;
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
@@ -120,12 +124,12 @@ impl RandomRoad {
         self.channels.iter().find(|c| c.name == name)
     }
 
-    /// Every road metric ([`crate::metrics::road_metrics`]).
+    /// Every road metric ([`metrics_of_road`]).
     ///
     /// # Errors
-    /// As [`crate::metrics::road_metrics`].
+    /// As [`metrics_of_road`].
     pub fn metrics(&self) -> Result<BTreeMap<&'static str, MetricValue>> {
-        crate::metrics::road_metrics(self)
+        metrics_of_road(self)
     }
 }
 

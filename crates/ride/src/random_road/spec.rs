@@ -2,9 +2,10 @@
 //! keyword arguments), checked once into [`RoadSettings`].
 
 use super::{DEFAULT_POINTS, RoadSettings};
+use crate::road::road_class;
 use crate::{Error, Result};
 use ride_road::RoadError;
-use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+use ride_road::spectrum::{Iso8608, Tracks};
 use serde::{Deserialize, Serialize};
 
 /// An ISO 8608 road at a speed and the band to integrate over, before it is checked. Every field
@@ -132,15 +133,6 @@ impl RoadSpec {
             points: self.points,
         })
     }
-}
-
-/// The ISO 8608 class named `name` (A–H).
-///
-/// # Errors
-/// [`Error::UnknownName`] (`class`) listing the classes.
-pub fn road_class(name: &str) -> Result<RoadClass> {
-    RoadClass::parse(name)
-        .map_err(|_| Error::unknown("class", name, ["A", "B", "C", "D", "E", "F", "G", "H"]))
 }
 
 #[cfg(test)]

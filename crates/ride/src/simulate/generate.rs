@@ -102,7 +102,7 @@ impl ShapeSettings {
         let (height, width, at) = (self.height, self.width, self.at);
         Ok(match kind {
             "iso8608" => Shape::Iso8608 {
-                class: crate::random_road::road_class(&self.class)?,
+                class: crate::road::road_class(&self.class)?,
                 tracks: self.tracks.parse()?,
                 seed: self.seed,
             },

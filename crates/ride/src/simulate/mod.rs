@@ -29,7 +29,7 @@ pub mod summary;
 
 pub use integrator::{ExactHold, Integrator};
 pub use nonlinear::NonlinearHold;
-pub use profile::{CrgTracks, Profile};
+pub use profile::{CrgTracks, Profile, parse_profile, profile_from_crg, read_profile};
 pub use speed::SpeedProfile;
 pub use summary::{SimSummary, Summary};
 

@@ -17,8 +17,8 @@
 //!   ([`band_dci`]).
 
 use crate::Result;
-use crate::random_road::BandRating;
 use ride_model::{Channel, Quantity};
+use ride_psycho::bands::BandRating;
 use ride_psycho::iso2631::shock::{Exposure, ShockAssessment, StreamingShock};
 use ride_psycho::iso2631::{Integration, StreamingEvaluation, Weighting};
 use ride_psycho::stevens::{Motion, StevensModel};
@@ -413,7 +413,7 @@ fn accel(a: Option<AccelSums>, n: usize) -> Result<Option<Accel>> {
 
 /// The heave DCI of each one-third-octave band (1–15 Hz) of a seat acceleration record sampled
 /// every `dt` s: its Welch PSD (segments of a power of two samples, up to 16 s), the bands' r.m.s.
-/// ([`crate::random_road::third_octave_bands`]) and their ratings, never extrapolated.
+/// (`ride_psycho::bands::third_octave_bands`) and their ratings, never extrapolated.
 ///
 /// # Errors
 /// [`crate::Error::Road`] if the record is too short for a PSD.
@@ -425,6 +425,6 @@ pub fn band_dci(seat: &[f64], dt: f64, model: &StevensModel) -> Result<Vec<BandR
     }
     let (f, psd) = ride_road::profile::welch(seat, dt, segment)?;
     let band = (f.get(1).copied().unwrap_or(f64::INFINITY), f.last().copied().unwrap_or(0.0));
-    let bands = crate::random_road::third_octave_bands(&f, &psd, band, 1.0, 15.0);
-    crate::random_road::rate_bands(bands, model, Motion::Heave)
+    let bands = ride_psycho::bands::third_octave_bands(&f, &psd, band, 1.0, 15.0);
+    Ok(ride_psycho::bands::rate_bands(bands, model, Motion::Heave)?)
 }

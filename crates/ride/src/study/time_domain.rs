@@ -54,7 +54,7 @@ impl TimeDomain {
     pub(super) fn new(study: &Path, spec: &SimulateSpec, baseline: &Vehicle) -> Result<Self> {
         let dir = study.parent().unwrap_or(Path::new("."));
         let profile_path = dir.join(&spec.profile);
-        let profile = Profile::read(&profile_path)?;
+        let profile = crate::simulate::read_profile(&profile_path)?;
         let settings = SimSettings {
             linear_tyre: spec.linear_tyre,
             ..SimSettings::new(spec.speed, spec.dt, spec.duration)

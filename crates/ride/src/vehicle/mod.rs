@@ -121,7 +121,7 @@ impl Vehicle {
     /// left wheels on the left track.
     pub fn road_under_wheels(
         &self,
-        profile: &crate::simulate::Profile,
+        profile: &ride_road::track::Profile,
         front_x: f64,
         out: &mut [f64],
     ) {
