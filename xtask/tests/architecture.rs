@@ -9,8 +9,8 @@ fn root() -> PathBuf {
 }
 
 /// The library crates, lowest layer first, as `docs/architecture.md` lists them.
-const LAYERS: [&str; 6] =
-    ["ride-solver", "ride-model", "ride-psycho", "ride-road", "ride", "ride-paper"];
+const LAYERS: [&str; 7] =
+    ["ride-solver", "ride-model", "ride-psycho", "ride-road", "ride-core", "ride", "ride-paper"];
 
 /// The `[dependencies]` section of a crate's manifest (not its dev-dependencies).
 fn dependencies(krate: &str) -> Vec<String> {
@@ -65,7 +65,8 @@ fn each_crate_depends_only_on_lower_layers() {
     // perception and road inputs know nothing of vehicles
     for krate in ["ride-psycho", "ride-road"] {
         let deps = dependencies(krate);
-        assert!(!deps.iter().any(|d| d == "ride-model" || d == "ride"), "{krate}: {deps:?}");
+        let vehicles = ["ride-model", "ride-core", "ride"];
+        assert!(!deps.iter().any(|d| vehicles.contains(&d.as_str())), "{krate}: {deps:?}");
     }
 }
 
@@ -141,10 +142,19 @@ fn no_file_of_the_cli_is_over_300_lines() {
 /// The sources of every crate that is not the model crate: the library layers above it, the
 /// CLI and the Python face.
 fn above_the_model() -> Vec<(PathBuf, String)> {
-    ["ride-solver", "ride-psycho", "ride-road", "ride", "ride-paper", "ride-cli", "ride-py"]
-        .iter()
-        .flat_map(|k| sources(&root().join("crates").join(k).join("src")))
-        .collect()
+    [
+        "ride-solver",
+        "ride-psycho",
+        "ride-road",
+        "ride-core",
+        "ride",
+        "ride-paper",
+        "ride-cli",
+        "ride-py",
+    ]
+    .iter()
+    .flat_map(|k| sources(&root().join("crates").join(k).join("src")))
+    .collect()
 }
 
 #[test]
@@ -157,7 +167,7 @@ fn only_vehicle_computes_a_wheelbase() {
         {
             assert!(!code.contains(field), "{} reads geometry.{field}", p.display());
         }
-        if !p.ends_with("ride/src/vehicle/mod.rs") {
+        if !p.ends_with("ride-core/src/vehicle/mod.rs") {
             assert!(!code.contains("geometry.wheelbase()"), "{} computes a wheelbase", p.display());
             assert!(!code.contains("geometry.track()"), "{} computes a track", p.display());
         }

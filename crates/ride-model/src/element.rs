@@ -180,7 +180,7 @@ pub struct AssembledElement {
     /// element's damper is attached).
     pub a: (Vec<f64>, Vec<f64>),
     /// The massless node between damper and spring of a Maxwell element in
-    /// [`MaxwellForm::Explicit`] (its DOF index); `None` otherwise.
+    /// [`crate::MaxwellForm::Explicit`] (its DOF index); `None` otherwise.
     pub node: Option<usize>,
 }
 

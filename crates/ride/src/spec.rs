@@ -51,7 +51,7 @@ impl GridSpec {
     /// The grid.
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] naming `frequencies`, `f_min`, `f_max` or `points`.
+    /// [`crate::Error::InvalidSetting`] naming `frequencies`, `f_min`, `f_max` or `points`.
     pub fn grid(&self) -> Result<FrequencyGrid> {
         match &self.freqs {
             Some(f) => FrequencyGrid::from_list(f.clone()),

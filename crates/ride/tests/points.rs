@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use ride::metrics::Metric;
+use ride::random_road::RoadMetric;
 use ride::random_road::{RoadSettings, road_response};
 use ride::vehicle::{Vehicle, VehicleDoc};
 use ride_road::spectrum::{Iso8608, RoadClass};

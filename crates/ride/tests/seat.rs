@@ -4,6 +4,7 @@
 
 use ride::grid::{FrequencyGrid, Spacing};
 use ride::metrics::Metric;
+use ride::random_road::RoadMetric;
 use ride::random_road::{RoadSettings, road_response};
 use ride::simulate::{Profile, SimSettings, simulate};
 use ride::vehicle::{Vehicle, VehicleDoc};

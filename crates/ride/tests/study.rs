@@ -2,6 +2,7 @@
 
 #![allow(clippy::float_cmp, clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
+use ride::random_road::RoadMetric;
 use ride::study::{Shard, Study, StudyOutput, merge};
 use ride::vehicle::{Override, VehicleDoc};
 use std::path::{Path, PathBuf};

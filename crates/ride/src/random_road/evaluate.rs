@@ -4,39 +4,49 @@
 
 use super::{ChannelRms, RandomRoad, RoadRms};
 use crate::metrics::{Corner, Metric, Quantity, unknown};
+
 use crate::{Error, Result};
 use ride_road::Wheel;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-impl Metric {
+/// A [`Metric`]'s value, and its derivative, on a road's response.
+pub trait RoadMetric {
     /// The metric's value on a random-road response.
     ///
     /// # Errors
     /// [`Error::Unsupported`] for `mean_dci` (not a road metric); [`Error::UnknownName`] for a
     /// corner selector on the quarter car, or a per-corner metric of the full vehicle without
     /// one.
-    pub fn of_road(&self, r: &RandomRoad) -> Result<f64> {
+    fn of_road(&self, r: &RandomRoad) -> Result<f64>;
+
+    /// The metric's value from a road's r.m.s. values ([`super::road_rms`]).
+    ///
+    /// # Errors
+    /// As [`RoadMetric::of_road`].
+    fn of_rms(&self, r: &RoadRms) -> Result<f64>;
+
+    /// The metric's derivative along a parameter, from a road's r.m.s. values `r` and their
+    /// derivatives `dr` ([`super::road_rms_tangents`]): by the quotient rule for the load ratio
+    /// and the SEAT value, which are ratios, and as the value of `dr` for the others, which are
+    /// r.m.s. values themselves.
+    ///
+    /// # Errors
+    /// As [`RoadMetric::of_road`], and [`Error::Unsupported`] for `NAME.max`, which has no
+    /// derivative where corners tie (the gradient search splits it into its corners).
+    fn slope_of_rms(&self, r: &RoadRms, dr: &RoadRms) -> Result<f64>;
+}
+
+impl RoadMetric for Metric {
+    fn of_road(&self, r: &RandomRoad) -> Result<f64> {
         self.of_rms(&r.rms())
     }
 
-    /// The metric's value from a road's r.m.s. values ([`crate::random_road::road_rms`]).
-    ///
-    /// # Errors
-    /// As [`Metric::of_road`].
-    pub fn of_rms(&self, r: &RoadRms) -> Result<f64> {
-        self.select(value(self.quantity, r)?)
+    fn of_rms(&self, r: &RoadRms) -> Result<f64> {
+        select(self, value(self.quantity, r)?)
     }
 
-    /// The metric's derivative along a parameter, from a road's r.m.s. values `r` and their
-    /// derivatives `dr` ([`crate::random_road::road_rms_tangents`]): by the quotient rule for the
-    /// load ratio and the SEAT value, which are ratios, and as the value of `dr` for the others,
-    /// which are r.m.s. values themselves.
-    ///
-    /// # Errors
-    /// As [`Metric::of_road`], and [`Error::Unsupported`] for `NAME.max`, which has no
-    /// derivative where corners tie (the gradient search splits it into its corners).
-    pub fn slope_of_rms(&self, r: &RoadRms, dr: &RoadRms) -> Result<f64> {
+    fn slope_of_rms(&self, r: &RoadRms, dr: &RoadRms) -> Result<f64> {
         if self.corner == Some(Corner::Max) {
             return Err(Error::Unsupported {
                 what: format!("the derivative of `{self}`"),
@@ -66,23 +76,23 @@ impl Metric {
             _ => self.of_rms(dr),
         }
     }
+}
 
-    /// The value at the corner this metric selects.
-    fn select(&self, value: MetricValue) -> Result<f64> {
-        match (value, self.corner) {
-            (MetricValue::Value(v), None) => Ok(v),
-            (MetricValue::Corners(c), Some(Corner::Max)) => {
-                Ok(c.values().copied().fold(f64::NEG_INFINITY, f64::max))
-            }
-            (MetricValue::Corners(c), Some(Corner::Wheel(w))) => {
-                c.get(w.name()).copied().ok_or_else(|| unknown(&self.to_string()))
-            }
-            (MetricValue::Corners(c), Some(Corner::Point(p))) => c
-                .get(p.as_str())
-                .copied()
-                .ok_or_else(|| Error::unknown("point", p.as_str(), c.keys().map(|k| k.as_str()))),
-            _ => Err(unknown(&self.to_string())),
+/// The value at the corner this metric selects.
+fn select(m: &Metric, value: MetricValue) -> Result<f64> {
+    match (value, m.corner) {
+        (MetricValue::Value(v), None) => Ok(v),
+        (MetricValue::Corners(c), Some(Corner::Max)) => {
+            Ok(c.values().copied().fold(f64::NEG_INFINITY, f64::max))
         }
+        (MetricValue::Corners(c), Some(Corner::Wheel(w))) => {
+            c.get(w.name()).copied().ok_or_else(|| unknown(&m.to_string()))
+        }
+        (MetricValue::Corners(c), Some(Corner::Point(p))) => c
+            .get(p.as_str())
+            .copied()
+            .ok_or_else(|| Error::unknown("point", p.as_str(), c.keys().map(|k| k.as_str()))),
+        _ => Err(unknown(&m.to_string())),
     }
 }
 

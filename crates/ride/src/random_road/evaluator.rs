@@ -1,6 +1,7 @@
 //! The metrics of a design's vehicle ([`Evaluator`]): the road metrics on one road or several,
 //! and `mean_dci` with Stevens parameters.
 
+use super::RoadMetric;
 use super::{RoadSettings, Step, road_rms_each, road_rms_tangents};
 use crate::metrics::{Metric, Quantity};
 use crate::pipeline::{Settings, predict_patterns};

@@ -33,7 +33,7 @@ pub use bands::{
     BandRating, check_rates_seat, rate_bands, third_octave_bands, third_octave_dci,
     third_octave_rms,
 };
-pub use evaluate::{MetricValue, metrics_of_road, rms_metrics};
+pub use evaluate::{MetricValue, RoadMetric, metrics_of_road, rms_metrics};
 pub use evaluator::{Evaluator, MEAN_DCI_GRID};
 pub use exact::{ChannelRms, RmsMethod, RoadRms, road_rms, road_rms_each, road_rms_of};
 pub use spec::RoadSpec;

@@ -181,7 +181,7 @@ fn derivative(value: &RoadRms, ms: &MeanSquares<Dual>, statics: &[Option<f64>]) 
 mod tests {
     use super::*;
     use crate::metrics::Metric;
-    use crate::random_road::road_rms_of;
+    use crate::random_road::{RoadMetric, road_rms_of};
     use crate::vehicle::{Override, VehicleDoc};
     use ride_road::spectrum::{Iso8608, RoadClass};
 

@@ -4,6 +4,7 @@
 use super::{Distribution, MAX_VARIANTS, MonteCarlo, Tolerance, study_err, time_domain};
 use crate::Result;
 use crate::metrics::Metric;
+use crate::random_road::RoadMetric;
 use crate::random_road::{RoadSettings, RoadSpec};
 use crate::vehicle::{Override, VehicleDoc, as_number};
 use serde::Deserialize;

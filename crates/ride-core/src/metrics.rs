@@ -2,7 +2,7 @@
 //! --reduce`, `optimize`, `pareto`, studies, the CLI's renderer and Python. A [`Metric`] owns its
 //! name, its parsing (an unknown name lists the valid ones), its unit and its corner selector;
 //! its evaluation on a road's response is beside the random road
-//! ([`crate::random_road::MetricValue`], [`Metric::of_rms`]).
+//! (`ride::random_road::MetricValue`, `ride::random_road::RoadMetric`).
 //!
 //! | name | unit | what |
 //! |---|---|---|
@@ -117,7 +117,7 @@ impl Quantity {
         self != Quantity::MeanDci
     }
 
-    /// The stems of the output channels it is computed from ([`crate::random_road::road_rms_of`]).
+    /// The stems of the output channels it is computed from (`ride::random_road::road_rms_of`).
     pub fn channels(self) -> &'static [&'static str] {
         match self {
             Quantity::SeatAccelRms | Quantity::SeatAccelRmsWk => &["seat_accel"],
@@ -199,7 +199,7 @@ pub struct Metric {
 }
 
 /// The error for a name that is no metric: every valid form.
-pub(crate) fn unknown(name: &str) -> Error {
+pub fn unknown(name: &str) -> Error {
     let mut known: Vec<String> = Quantity::ALL.iter().map(|q| q.name().to_string()).collect();
     known.push("NAME.fl, .rl, .rr, .fr or .max for a corner metric of the full vehicle".into());
     known.push("point_accel_rms_wk.POINT or .max for a [[point]] of the vehicle file".into());

@@ -41,7 +41,7 @@ impl Override {
 }
 
 /// A TOML integer or float as f64.
-pub(crate) fn as_number(v: &toml::Value) -> Option<f64> {
+pub fn as_number(v: &toml::Value) -> Option<f64> {
     match v {
         toml::Value::Float(f) => Some(*f),
         toml::Value::Integer(i) => Some(*i as f64),

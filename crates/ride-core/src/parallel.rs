@@ -7,7 +7,7 @@ use ride_model::{Harmonic, System};
 
 /// Evaluates `f(harmonic, freq)` over the grid in parallel, one [`Harmonic`] (and so one set of
 /// buffers) per chunk of frequencies: nothing is allocated per frequency inside the solve.
-pub(crate) fn par_map_freqs<T: Send>(
+pub fn par_map_freqs<T: Send>(
     sys: &System,
     freqs: &[f64],
     f: impl Fn(&mut Harmonic<'_>, f64) -> Result<T> + Sync,
@@ -17,7 +17,7 @@ pub(crate) fn par_map_freqs<T: Send>(
 
 /// Evaluates `f(state, freq)` over the grid in parallel, with one `state` (buffers, a solver) made
 /// by `init` per chunk of frequencies. The chunks depend on the thread count, the values do not.
-pub(crate) fn par_map_with<S, T: Send>(
+pub fn par_map_with<S, T: Send>(
     freqs: &[f64],
     init: impl Fn() -> S + Sync,
     f: impl Fn(&mut S, f64) -> Result<T> + Sync,

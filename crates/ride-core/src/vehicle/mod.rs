@@ -13,7 +13,7 @@ mod overrides;
 
 pub use key_units::key_unit;
 pub use overrides::Override;
-pub(crate) use overrides::as_number;
+pub use overrides::as_number;
 
 /// The model held by a vehicle file.
 #[derive(Debug, Clone, PartialEq)]
