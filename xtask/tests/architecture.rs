@@ -9,8 +9,19 @@ fn root() -> PathBuf {
 }
 
 /// The library crates, lowest layer first, as `docs/architecture.md` lists them.
-const LAYERS: [&str; 7] =
-    ["ride-solver", "ride-model", "ride-psycho", "ride-road", "ride-core", "ride", "ride-paper"];
+const LAYERS: [&str; 11] = [
+    "ride-solver",
+    "ride-model",
+    "ride-psycho",
+    "ride-road",
+    "ride-core",
+    "ride-spectral",
+    "ride-time",
+    "ride-optimize",
+    "ride-study",
+    "ride",
+    "ride-paper",
+];
 
 /// The `[dependencies]` section of a crate's manifest (not its dev-dependencies).
 fn dependencies(krate: &str) -> Vec<String> {
@@ -147,6 +158,10 @@ fn above_the_model() -> Vec<(PathBuf, String)> {
         "ride-psycho",
         "ride-road",
         "ride-core",
+        "ride-spectral",
+        "ride-time",
+        "ride-optimize",
+        "ride-study",
         "ride",
         "ride-paper",
         "ride-cli",
@@ -429,4 +444,35 @@ fn the_module_cycle_check_sees_paths_and_groups() {
     let modules: Vec<String> = ["metrics", "random_road", "simulate"].map(String::from).to_vec();
     let code = "use crate::metrics::Metric;\nuse crate::{random_road::RoadRms, Error};\nlet x = ride_crate::simulate::X;";
     assert_eq!(named_modules(code, &modules), ["metrics", "random_road"]);
+}
+
+#[test]
+fn ride_holds_only_the_glue() {
+    // the features are crates of their own; `ride` keeps the typed request specs and the
+    // re-exports that let every face keep its paths
+    let lines: usize = sources(&root().join("crates/ride/src"))
+        .iter()
+        .map(|(_, code)| code.lines().filter(|l| !l.trim().is_empty()).count())
+        .sum();
+    assert!(lines <= 1500, "crates/ride has {lines} lines of code outside its tests");
+    for (p, _) in sources(&root().join("crates/ride/src")) {
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        assert!(["lib.rs", "spec.rs"].contains(&name.as_str()), "{} is not glue", p.display());
+    }
+}
+
+#[test]
+fn only_ride_optimize_depends_on_argmin_and_only_the_samplers_on_rand() {
+    // the optimiser's dependency stays with the optimiser, and rand with the three seeded
+    // generators: synthetic ratings (ride-psycho), road profiles (ride-road) and tolerance
+    // samples (ride-study)
+    for krate in LAYERS {
+        let deps = dependencies(krate);
+        if krate != "ride-optimize" {
+            assert!(!deps.iter().any(|d| d.starts_with("argmin")), "{krate} depends on argmin");
+        }
+        if !["ride-psycho", "ride-road", "ride-study"].contains(&krate) {
+            assert!(!deps.iter().any(|d| d.starts_with("rand")), "{krate} depends on rand");
+        }
+    }
 }

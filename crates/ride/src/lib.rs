@@ -49,15 +49,15 @@
 //! ```
 #![warn(rustdoc::broken_intra_doc_links)]
 
-pub mod optimize;
-pub mod random_road;
-pub mod simulate;
 pub mod spec;
-pub mod study;
-pub mod sweep;
+
+pub use ride_optimize as optimize;
+pub use ride_spectral as random_road;
+pub use ride_study as study;
+pub use ride_study::sweep;
+pub use ride_time as simulate;
 
 pub use ride_core::{
     Error, MAX_INPUT_BYTES, Result, grid, metrics, modes, perception, pipeline, response, road,
     roughness, statics, table, timeseries, vehicle,
 };
-pub(crate) use ride_core::{parallel, read_text, toml_error};
