@@ -153,23 +153,12 @@ fn no_file_of_the_cli_is_over_300_lines() {
 /// The sources of every crate that is not the model crate: the library layers above it, the
 /// CLI and the Python face.
 fn above_the_model() -> Vec<(PathBuf, String)> {
-    [
-        "ride-solver",
-        "ride-psycho",
-        "ride-road",
-        "ride-core",
-        "ride-spectral",
-        "ride-time",
-        "ride-optimize",
-        "ride-study",
-        "ride",
-        "ride-paper",
-        "ride-cli",
-        "ride-py",
-    ]
-    .iter()
-    .flat_map(|k| sources(&root().join("crates").join(k).join("src")))
-    .collect()
+    LAYERS
+        .iter()
+        .filter(|k| **k != "ride-model")
+        .chain(&["ride-cli", "ride-py"])
+        .flat_map(|k| sources(&root().join("crates").join(k).join("src")))
+        .collect()
 }
 
 #[test]
