@@ -50,12 +50,7 @@ fn iso2631_evaluate<'py>(
                 ));
             }
             let dt = ride::timeseries::sampling_interval(&t).map_err(|e| format!("t: {e}"))?;
-            if 1.0 / dt < 200.0 {
-                return Err(format!(
-                    "t: sampled at {} Hz: at least 200 Hz is needed for the weightings",
-                    1.0 / dt
-                ));
-            }
+            ride_psycho::iso2631::check_rate(1.0 / dt).map_err(|e| format!("t: {e}"))?;
             evaluate(w, &a, 1.0 / dt, tau, Integration::Linear).map_err(|e| e.to_string())
         })
     })?;
@@ -180,7 +175,7 @@ fn iso2631_health<'py>(
                     "z" => ('z', Weighting::Wk),
                     other => return Err(format!("axes: `{other}`: expected x, y or z")),
                 };
-                let fs = rate(&t, a.len(), 200.0)?;
+                let fs = rate(&t, a.len(), ride_psycho::iso2631::MIN_RATE_HZ)?;
                 let e = evaluate(w, a, fs, 1.0, Integration::Linear)
                     .map_err(|e| format!("{name}: {e}"))?;
                 evaluated.push((axis, e));
@@ -203,8 +198,8 @@ fn iso2631_seat(
     use ride_psycho::iso2631::{Integration, Weighting, evaluate};
     let (t, s, f) = (floats("t", t)?, floats("seat", seat)?, floats("floor", floor)?);
     guard(|| {
-        let fs = rate(&t, s.len(), 200.0)?;
-        rate(&t, f.len(), 200.0)?;
+        let fs = rate(&t, s.len(), ride_psycho::iso2631::MIN_RATE_HZ)?;
+        rate(&t, f.len(), ride_psycho::iso2631::MIN_RATE_HZ)?;
         let a_w = |x: &[f64], name: &str| {
             evaluate(Weighting::Wk, x, fs, 1.0, Integration::Linear)
                 .map(|e| e.a_w)

@@ -66,9 +66,10 @@ fn roughness(
                     let name = path.display().to_string();
                     (ride::simulate::read_profile(&path), name)
                 }
-                (None, Some((d, l, r))) => {
-                    (ride::simulate::Profile::from_columns(d, l, r).map_err(ride::Error::from), "profile".into())
-                }
+                (None, Some((d, l, r))) => (
+                    ride::simulate::Profile::from_columns(d, l, r).map_err(ride::Error::from),
+                    "profile".into(),
+                ),
                 _ => return Err("profile: expected a path or the profile's columns".into()),
             };
             let p = p.map_err(|e| e.to_string())?;

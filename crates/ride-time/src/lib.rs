@@ -174,7 +174,7 @@ fn sample_count(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result
     if s.speed_profile.is_none() && !(s.speed.is_finite() && s.speed > 0.0) {
         return Err(Error::setting("speed", s.speed, "a finite value > 0 m/s"));
     }
-    if !(s.dt.is_finite() && s.dt > 0.0 && s.dt <= 1.0 / 200.0) {
+    if !(s.dt.is_finite() && s.dt > 0.0 && s.dt <= 1.0 / ride_psycho::iso2631::MIN_RATE_HZ) {
         return Err(Error::setting(
             "dt",
             format!("{} s", s.dt),

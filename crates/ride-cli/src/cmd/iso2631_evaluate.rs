@@ -212,12 +212,8 @@ pub fn run(a: Args) -> Result<()> {
     // streamed twice (the sampling, then the evaluation): memory does not grow with the record
     let (dt, _) = ride::timeseries::stream_sampling(&a.file, &names)?;
     let fs = 1.0 / dt;
-    if fs < 200.0 {
-        anyhow::bail!(
-            "{}: sampled at {fs} Hz: at least 200 Hz is needed for the ISO 2631-1 weightings",
-            a.file.display()
-        );
-    }
+    ride_psycho::iso2631::check_rate(fs)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", a.file.display()))?;
     let how =
         if a.integration == "exponential" { Integration::Exponential } else { Integration::Linear };
     let context = |column: &str| format!("{}: column `{column}`", a.file.display());

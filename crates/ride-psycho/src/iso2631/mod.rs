@@ -358,6 +358,27 @@ pub fn vibration_total_value(axes: &[(f64, f64)]) -> Result<f64> {
     Ok(axes.iter().map(|(k, a)| (k * a).powi(2)).sum::<f64>().sqrt())
 }
 
+/// The lowest sampling rate a record is weighted at, Hz: the digital weightings hold ±0.1 dB up
+/// to min(80 Hz, fs/2.5), so 200 Hz covers Wk, Wd and the other curves' 80 Hz band edge. The
+/// time domain's largest step is its reciprocal (5 ms).
+pub const MIN_RATE_HZ: f64 = 200.0;
+
+/// Checks that a record sampled at `fs` Hz can be weighted ([`MIN_RATE_HZ`]).
+///
+/// # Errors
+/// [`PsychoError::Setting`] (`rate`) below it, or for a rate that is not finite.
+pub fn check_rate(fs: f64) -> Result<()> {
+    if fs.is_finite() && fs >= MIN_RATE_HZ {
+        return Ok(());
+    }
+    Err(PsychoError::Setting {
+        key: "rate",
+        message: format!(
+            "sampled at {fs} Hz: at least {MIN_RATE_HZ} Hz is needed for the ISO 2631-1 weightings"
+        ),
+    })
+}
+
 /// Applies a weighting to a time series sampled at `fs` Hz by the digital cascade of
 /// [`WeightingFilter`]: within ±0.1 dB of the analog magnitude up to min(80 Hz, fs/2.5) (a test
 /// checks every curve's one-third-octave centres at 200, 250, 400, 500 Hz and 1 kHz).
@@ -417,6 +438,17 @@ impl WeightingFilter {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_rate_floor_is_200_hz_inclusive() {
+        // MIN_RATE_HZ: the digital weightings' ±0.1 dB reach 80 Hz at fs/2.5 = 80 Hz
+        assert!(check_rate(200.0).is_ok() && check_rate(1000.0).is_ok());
+        for bad in [199.9, 0.0, f64::NAN, f64::INFINITY] {
+            let e = check_rate(bad).unwrap_err();
+            assert_eq!(e.setting_key(), Some("rate"));
+            assert!(e.to_string().contains("at least 200 Hz"), "{e}");
+        }
+    }
 
     #[test]
     fn the_pole_residue_form_is_the_weighting() {
