@@ -94,6 +94,13 @@ pub struct ShapeSettings {
 }
 
 impl ShapeSettings {
+    /// The default height of a bump, pothole (its depth), step or ramp, m.
+    pub const DEFAULT_HEIGHT: f64 = 0.05;
+    /// The default length of a bump, pothole or ramp along the road, m.
+    pub const DEFAULT_WIDTH: f64 = 1.0;
+    /// The default start of an event, m.
+    pub const DEFAULT_AT: f64 = 10.0;
+
     /// The shape of the kind named `kind`: iso8608, bump, pothole, step, ramp or sine.
     ///
     /// # Errors
@@ -158,6 +165,9 @@ pub struct ProfileSpec {
 }
 
 impl ProfileSpec {
+    /// The default spacing of a generated profile, m.
+    pub const DEFAULT_DX: f64 = 0.05;
+
     /// The profile.
     ///
     /// # Errors

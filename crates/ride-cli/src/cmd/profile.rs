@@ -26,7 +26,7 @@ pub struct Args {
     #[command(flatten)]
     crg: CrgArgs,
     /// Spacing, m.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = ProfileSpec::DEFAULT_DX)]
     dx: f64,
     /// ISO 8608 class A–H (iso8608).
     #[arg(long, default_value = "C")]
@@ -39,13 +39,13 @@ pub struct Args {
     #[arg(long, default_value = "independent")]
     tracks: String,
     /// Height of a bump, pothole (depth), step or ramp, m.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = ShapeSettings::DEFAULT_HEIGHT)]
     height: f64,
     /// Length of a bump, pothole or ramp along the road, m.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = ShapeSettings::DEFAULT_WIDTH)]
     width: f64,
     /// Where the event starts, m.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = ShapeSettings::DEFAULT_AT)]
     at: f64,
     /// Amplitude of a sine, m.
     #[arg(long, default_value_t = 0.01)]

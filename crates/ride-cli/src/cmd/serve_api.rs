@@ -114,7 +114,7 @@ pub(super) fn answer(served: &Served, command: &str, body: &[u8]) -> Answer {
 }
 
 /// The JSON of `report`, as `--format json` writes it.
-fn json(report: &impl Report) -> Result<String> {
+pub(super) fn json(report: &impl Report) -> Result<String> {
     let mut out = Vec::new();
     crate::output::render_into(crate::output::Format::Json, report, &mut out)?;
     Ok(String::from_utf8(out)?)
@@ -177,7 +177,7 @@ fn random_road(m: &Model, spec: &ride::random_road::RoadSpec) -> Result<String> 
 
 /// `simulate` over the request's bump: the summary `--format json` writes.
 fn simulate(m: &Model, r: &SimulateRequest) -> Result<String> {
-    use ride::simulate::generate::{EventTrack, ProfileSpec, Shape};
+    use ride::simulate::generate::{EventTrack, ProfileSpec, Shape, ShapeSettings};
     let b = &r.bump;
     if !(b.length.is_finite() && b.length <= super::serve_requests::MAX_ROAD_M) {
         return Err(crate::errors::usage(
@@ -189,13 +189,18 @@ fn simulate(m: &Model, r: &SimulateRequest) -> Result<String> {
             ),
         ));
     }
+    // the defaults of `ride profile --kind bump`
     let shape = Shape::Bump {
-        height: b.height.unwrap_or(0.05),
-        width: b.width.unwrap_or(1.0),
-        at: b.at.unwrap_or(10.0),
+        height: b.height.unwrap_or(ShapeSettings::DEFAULT_HEIGHT),
+        width: b.width.unwrap_or(ShapeSettings::DEFAULT_WIDTH),
+        at: b.at.unwrap_or(ShapeSettings::DEFAULT_AT),
     };
-    let spec =
-        ProfileSpec { shape, length: b.length, dx: b.dx.unwrap_or(0.05), track: EventTrack::Both };
+    let spec = ProfileSpec {
+        shape,
+        length: b.length,
+        dx: b.dx.unwrap_or(ProfileSpec::DEFAULT_DX),
+        track: EventTrack::Both,
+    };
     let profile = spec.generate().map_err(|e| crate::errors::with_flag("profile", e.into()))?;
     let v = m.doc.build()?;
     let s = r.spec().settings(None);

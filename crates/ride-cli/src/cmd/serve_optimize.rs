@@ -43,8 +43,5 @@ pub(super) fn answer(m: &Model, r: OptimizeRequest) -> Result<String> {
     let spec = spec(r)?;
     let points = spec.road.points;
     let problem = spec.problem(m.linear_doc(), None)?;
-    let report = super::optimize::answer(&problem, points)?;
-    let mut out = Vec::new();
-    crate::output::render_into(crate::output::Format::Json, &report, &mut out)?;
-    Ok(String::from_utf8(out)?)
+    super::serve_api::json(&super::optimize::answer(&problem, points)?)
 }
