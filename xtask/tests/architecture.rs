@@ -196,9 +196,7 @@ fn no_cli_module_matches_on_error_text() {
     // the CLI reads an error's message to decide what it means
     for (p, code) in sources(&root().join("crates/ride-cli/src")) {
         let flat: String = code.split_whitespace().collect();
-        for text_match in
-            ["to_string().contains(", "to_string().starts_with(", "Error::Settings", "refm)ifm."]
-        {
+        for text_match in ["Error::Settings", "refm)ifm."] {
             assert!(
                 !flat.contains(text_match),
                 "{} inspects error text ({text_match})",
@@ -215,6 +213,34 @@ fn no_cli_module_matches_on_error_text() {
                 "{} matches on library errors outside errors.rs",
                 p.display()
             );
+        }
+    }
+}
+
+#[test]
+fn no_code_reads_an_error_text() {
+    // what an error means is its type or its typed fields (a key path, a variant), never a
+    // search of its message: in every crate, the faces' and the libraries' alike
+    for dir in std::fs::read_dir(root().join("crates")).unwrap() {
+        let src = dir.unwrap().path().join("src");
+        if !src.is_dir() {
+            continue;
+        }
+        for (p, code) in sources(&src).into_iter().filter(|(p, _)| !p.ends_with("tests.rs")) {
+            let flat: String = code.split_whitespace().collect();
+            for text_match in [
+                "to_string().contains(",
+                "to_string().starts_with(",
+                "message.contains(",
+                "message.starts_with(",
+                "\"unknownfield",
+            ] {
+                assert!(
+                    !flat.contains(text_match),
+                    "{} inspects error text ({text_match})",
+                    p.display()
+                );
+            }
         }
     }
 }

@@ -481,11 +481,12 @@ impl VehicleDoc {
         };
         let is_new = t.insert(leaf.into(), value).is_none();
         if is_new {
-            // a key the file leaves out: fine if the model knows it, an error naming it if not
-            if let Err(Error::File { message, .. }) = self.build()
-                && message.contains(&format!("unknown field `{leaf}`"))
+            // a key the file leaves out: fine if the model reads it, an error naming it if the
+            // model's deserializer stops at this very key (unknown, or of the wrong type)
+            if let Err(Built::Key(e)) = self.try_build()
+                && e.is_at(&o.key)
             {
-                return Err(Error::Override { spec, message: format!("no such key: {message}") });
+                return Err(Error::Override { spec, message: format!("not accepted: {e}") });
             }
         }
         Ok(())
@@ -511,6 +512,13 @@ impl VehicleDoc {
     /// [`Error::File`] for a missing or unknown `kind`, a missing or unknown key, or a value of
     /// the wrong type (each naming the key path); [`Error::Param`] for a value out of range.
     pub fn build(&self) -> Result<Vehicle> {
+        self.try_build().map_err(|e| match e {
+            Built::Key(k) => Error::File { path: self.path.clone(), message: k.to_string() },
+            Built::Other(e) => e,
+        })
+    }
+
+    fn try_build(&self) -> std::result::Result<Vehicle, Built> {
         let file_err = |m: String| Error::File { path: self.path.clone(), message: m };
         let mut t = self.table.clone();
         let kind = match t.remove("kind") {
@@ -518,12 +526,14 @@ impl VehicleDoc {
             Some(v) => {
                 return Err(file_err(format!(
                     "kind = {v}: expected \"quarter_car\" or \"full_vehicle\""
-                )));
+                ))
+                .into());
             }
             None => {
                 return Err(file_err(
                     "missing key `kind` (expected \"quarter_car\" or \"full_vehicle\")".into(),
-                ));
+                )
+                .into());
             }
         };
         if let Some(meta) = t.remove("meta") {
@@ -532,23 +542,24 @@ impl VehicleDoc {
         let param = |reason| Error::Param { path: self.path.clone(), reason };
         let v = match kind.as_str() {
             "quarter_car" => {
-                let p: QuarterCarParams = deserialize(t).map_err(file_err)?;
+                let p: QuarterCarParams = deserialize(t).map_err(Built::Key)?;
                 Vehicle::QuarterCar(p.check().map_err(param)?)
             }
             "full_vehicle" => {
-                let p: FullVehicleParams = deserialize(t).map_err(file_err)?;
+                let p: FullVehicleParams = deserialize(t).map_err(Built::Key)?;
                 Vehicle::FullVehicle(p.check().map_err(param)?)
             }
             other => {
                 return Err(file_err(format!(
                     "kind = \"{other}\": expected \"quarter_car\" or \"full_vehicle\""
-                )));
+                ))
+                .into());
             }
         };
-        match self.linearise_velocity {
-            Some(lv) => v.linearised_at(lv),
-            None => Ok(v),
-        }
+        Ok(match self.linearise_velocity {
+            Some(lv) => v.linearised_at(lv)?,
+            None => v,
+        })
     }
 }
 
@@ -562,17 +573,63 @@ fn check_meta(meta: &toml::Value) -> std::result::Result<(), String> {
     Ok(())
 }
 
-fn deserialize<T: serde::de::DeserializeOwned>(t: toml::Table) -> std::result::Result<T, String> {
+/// Why [`VehicleDoc::try_build`] failed: at a key the parameters' deserializer names, or
+/// otherwise (the `kind`, the `meta` table, a value out of range).
+enum Built {
+    Key(KeyError),
+    Other(Error),
+}
+
+impl From<Error> for Built {
+    fn from(e: Error) -> Self {
+        Built::Other(e)
+    }
+}
+
+/// Where the parameters' deserializer stopped, as the key path it walked, and its message.
+struct KeyError {
+    /// The path's segments: keys, and indices of arrays.
+    path: Vec<String>,
+    /// The path as serde_path_to_error writes it (`front.damper.force[0]`).
+    shown: String,
+    message: String,
+}
+
+impl KeyError {
+    /// Whether the deserializer stopped at the dotted `key` itself.
+    fn is_at(&self, key: &str) -> bool {
+        self.path.iter().map(String::as_str).eq(key.split('.'))
+    }
+}
+
+impl std::fmt::Display for KeyError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.path.is_empty() {
+            f.write_str(&self.message)
+        } else {
+            write!(f, "key `{}`: {}", self.shown, self.message)
+        }
+    }
+}
+
+fn deserialize<T: serde::de::DeserializeOwned>(t: toml::Table) -> std::result::Result<T, KeyError> {
     serde_path_to_error::deserialize(toml::Value::Table(t)).map_err(|e| {
-        let path = e.path().to_string();
+        use serde_path_to_error::Segment;
+        let shown = e.path().to_string();
+        let path = e
+            .path()
+            .iter()
+            .map(|s| match s {
+                Segment::Seq { index } => index.to_string(),
+                Segment::Map { key } => key.clone(),
+                Segment::Enum { variant } => variant.clone(),
+                Segment::Unknown => "?".to_string(),
+            })
+            .collect();
         let inner = e.into_inner().to_string();
         // toml appends "in `table`" on a second line; the path already says where
-        let inner = inner.lines().next().unwrap_or("").trim_end();
-        if path == "." || path.is_empty() {
-            inner.to_string()
-        } else {
-            format!("key `{path}`: {inner}")
-        }
+        let message = inner.lines().next().unwrap_or("").trim_end().to_string();
+        KeyError { path, shown, message }
     })
 }
 
@@ -630,4 +687,55 @@ pub fn edit_text(
     // the result must still be a valid vehicle file
     VehicleDoc::parse(&out, path)?.build()?;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn doc(name: &str) -> VehicleDoc {
+        let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../../fixtures/vehicles/{name}.toml"));
+        VehicleDoc::read(&p).unwrap()
+    }
+
+    #[test]
+    fn a_new_key_the_model_reads_is_accepted() {
+        // quarter-car-kelvin-voigt.toml leaves the optional top mount out
+        let mut d = doc("quarter-car-kelvin-voigt");
+        d.set(&Override::number("suspension.top_mount_stiffness", 1.6e5)).unwrap();
+        assert!(matches!(d.build().unwrap(), Vehicle::QuarterCar(_)));
+    }
+
+    #[test]
+    fn a_new_key_the_model_does_not_read_is_refused_by_name() {
+        let mut d = doc("quarter-car-kelvin-voigt");
+        let e = d.set(&Override::number("suspension.top_mount", 1.6e5)).unwrap_err().to_string();
+        assert!(e.contains("suspension.top_mount=160000"), "{e}");
+        assert!(e.contains("key `suspension.top_mount`"), "{e}");
+    }
+
+    #[test]
+    fn a_new_key_of_the_wrong_type_is_refused_where_it_is_set() {
+        let mut d = doc("quarter-car-kelvin-voigt");
+        let o = Override {
+            key: "suspension.top_mount_stiffness".into(),
+            value: toml::Value::String("stiff".into()),
+        };
+        let e = d.set(&o).unwrap_err().to_string();
+        assert!(e.contains("key `suspension.top_mount_stiffness`"), "{e}");
+    }
+
+    #[test]
+    fn an_error_elsewhere_in_the_file_is_left_to_build() {
+        // a key already in the file is replaced: set does not judge it, build does
+        let mut d = doc("quarter-car-kelvin-voigt");
+        let o = Override {
+            key: "suspension.damping".into(),
+            value: toml::Value::String("soft".into()),
+        };
+        d.set(&o).unwrap();
+        let e = d.build().unwrap_err().to_string();
+        assert!(e.contains("key `suspension.damping`"), "{e}");
+    }
 }
