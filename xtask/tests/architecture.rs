@@ -23,21 +23,37 @@ const LAYERS: [&str; 11] = [
     "ride-paper",
 ];
 
-/// The `[dependencies]` section of a crate's manifest (not its dev-dependencies).
-fn dependencies(krate: &str) -> Vec<String> {
-    let text =
-        std::fs::read_to_string(root().join("crates").join(krate).join("Cargo.toml")).unwrap();
-    let mut deps = vec![];
-    let mut on = false;
-    for line in text.lines() {
-        let l = line.trim();
-        if l.starts_with('[') {
-            on = l == "[dependencies]";
-        } else if on && !l.is_empty() && !l.starts_with('#') {
-            deps.push(l.split(['.', '=', ' ']).next().unwrap_or("").to_string());
+/// The normal dependencies (not dev- or build-) of every workspace package, as `cargo metadata`
+/// resolves them, by package name: what cargo builds, not a reading of the manifests' lines.
+fn metadata() -> &'static std::collections::HashMap<String, Vec<String>> {
+    static DEPS: std::sync::OnceLock<std::collections::HashMap<String, Vec<String>>> =
+        std::sync::OnceLock::new();
+    DEPS.get_or_init(|| {
+        let out = std::process::Command::new(env!("CARGO"))
+            .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+            .current_dir(root())
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let mut deps = std::collections::HashMap::new();
+        for p in json["packages"].as_array().unwrap() {
+            let normal = p["dependencies"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .filter(|d| d["kind"].is_null())
+                .map(|d| d["name"].as_str().unwrap().to_string())
+                .collect();
+            deps.insert(p["name"].as_str().unwrap().to_string(), normal);
         }
-    }
-    deps
+        deps
+    })
+}
+
+/// The normal dependencies of a workspace crate (not its dev-dependencies).
+fn dependencies(krate: &str) -> Vec<String> {
+    metadata().get(krate).unwrap_or_else(|| panic!("{krate} is not in the workspace")).clone()
 }
 
 /// The Rust sources under `dir`, without their `#[cfg(test)]` modules, and with comments dropped.
@@ -240,6 +256,41 @@ fn no_code_reads_an_error_text() {
                     "{} inspects error text ({text_match})",
                     p.display()
                 );
+            }
+        }
+    }
+}
+
+/// Whether a string literal of a face builds another face's syntax: a `KEY=LO:HI` range or a
+/// `--flag` from a format argument.
+fn builds_face_syntax(lit: &str) -> bool {
+    let range = lit.match_indices("}:{").any(|(i, _)| lit[..i].contains("={"));
+    range || lit.contains("--{")
+}
+
+#[test]
+fn the_faces_build_specs_not_each_others_text() {
+    // the CLI's flags, Python's keywords and the server's JSON each build a ride::spec value;
+    // none formats a command line or a `KEY=LO:HI` string for another face to parse
+    assert!(builds_face_syntax("{k}={lo}:{hi}") && builds_face_syntax("--{}"));
+    assert!(!builds_face_syntax("{k}={}") && !builds_face_syntax("{a}:{b}"));
+    let rust = ["crates/ride-cli/src", "crates/ride-py/src"].map(|d| sources(&root().join(d)));
+    for (p, code) in rust.into_iter().flatten() {
+        for lit in code.split('"').skip(1).step_by(2) {
+            assert!(!builds_face_syntax(lit), "{}: \"{lit}\"", p.display());
+        }
+    }
+    let mut stack = vec![root().join("crates/ride-py/python")];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "py") {
+                let text = std::fs::read_to_string(&p).unwrap();
+                for lit in text.split('"').skip(1).step_by(2) {
+                    assert!(!builds_face_syntax(lit), "{}: \"{lit}\"", p.display());
+                }
             }
         }
     }
