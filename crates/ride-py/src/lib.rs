@@ -8,6 +8,7 @@ use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use ride::random_road::RoadSpec;
 use ride::vehicle::{Override, Vehicle as Model, VehicleDoc};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
@@ -134,7 +135,7 @@ impl Vehicle {
     /// Complex responses per unit road displacement at `freqs` (Hz): a list of (name, unit,
     /// complex128 array) for every DOF and the asked channels. One call runs on one core, with
     /// the GIL released: call from several threads to use more.
-    #[pyo3(signature = (freqs, input = "heave", channels = None))]
+    #[pyo3(signature = (freqs, input = ride::spec::FrfSpec::DEFAULT_INPUT, channels = None))]
     fn frf<'py>(
         &self,
         py: Python<'py>,
@@ -176,7 +177,7 @@ impl Vehicle {
     /// at velocity amplitude `velocity` (m/s), with the Stevens parameters of the file
     /// `stevens` or of the CSV text `stevens_csv`: the columns of `ride predict`. Outside the
     /// fitted frequencies a prediction is an error unless `extrapolate` (then it is flagged).
-    #[pyo3(signature = (stevens = None, input = "heave", freqs = None, velocity = 0.05, extrapolate = false, stevens_csv = None))]
+    #[pyo3(signature = (stevens = None, input = ride::spec::PredictSpec::DEFAULT_INPUT, freqs = None, velocity = ride::pipeline::DEFAULT_VELOCITY, extrapolate = false, stevens_csv = None))]
     fn predict<'py>(
         &self,
         py: Python<'py>,
@@ -210,7 +211,7 @@ impl Vehicle {
     /// Comfort, travel and road holding on an ISO 8608 road: the keys of `ride random-road`'s
     /// JSON (corner metrics of the full vehicle as dicts; `linearisation` for damper curves,
     /// statistically linearised), plus `freq_hz` and `psd` (a dict of channel to PSD array).
-    #[pyo3(signature = (road_class = "C", speed = 20.0, tracks = "independent", f_min = 0.5, f_max = 80.0, points = 4000))]
+    #[pyo3(signature = (road_class, speed, tracks = RoadSpec::DEFAULT_TRACKS, f_min = RoadSpec::DEFAULT_BAND_HZ.0, f_max = RoadSpec::DEFAULT_BAND_HZ.1, points = RoadSpec::DEFAULT_POINTS as i64))]
     fn random_road<'py>(
         &self,
         py: Python<'py>,
@@ -227,12 +228,12 @@ impl Vehicle {
                 let points = usize::try_from(points).map_err(|_| {
                     format!("points = {points}: expected a number of frequencies ≥ 2")
                 })?;
-                let s = ride::random_road::RoadSpec {
+                let s = RoadSpec {
                     tracks: tracks.into(),
                     f_min,
                     f_max,
                     points,
-                    ..ride::random_road::RoadSpec::new(road_class, speed)
+                    ..RoadSpec::new(road_class, speed)
                 }
                 .check()
                 .map_err(|e| e.to_string())?;
@@ -283,13 +284,13 @@ impl Vehicle {
     /// (`stevens`, a path, or `stevens_csv`, their CSV text). The tyre leaves the road (with
     /// `contact…` channels) unless `linear_tyre`; damper curves and stops act as the vehicle
     /// file gives them (`damper_force…`, `bump_stop_force…`, `rebound_stop_force…`).
-    #[pyo3(signature = (profile = None, speed = 20.0, dt = 0.001, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None, speed_profile = None))]
+    #[pyo3(signature = (profile = None, speed = None, dt = ride::spec::SimSpec::DEFAULT_DT, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None, speed_profile = None))]
     #[allow(clippy::too_many_arguments)] // Python keyword arguments, each documented
     fn simulate<'py>(
         &self,
         py: Python<'py>,
         profile: Option<PathBuf>,
-        speed: f64,
+        speed: Option<f64>,
         dt: f64,
         duration: Option<f64>,
         stevens: Option<PathBuf>,
@@ -307,11 +308,9 @@ impl Vehicle {
                     columns,
                     stevens.as_deref(),
                     stevens_csv.as_deref(),
-                    ride::simulate::SimSettings {
-                        linear_tyre,
-                        speed_profile,
-                        ..ride::simulate::SimSettings::new(speed, dt, duration)
-                    },
+                    ride::spec::SimSpec { speed, dt, duration, linear_tyre }
+                        .settings(speed_profile)
+                        .map_err(|e| e.to_string())?,
                 )?;
                 let sim =
                     ride::simulate::simulate(&self.model, &p, &s).map_err(|e| e.to_string())?;
@@ -335,14 +334,14 @@ impl Vehicle {
     /// The time domain as `simulate`, streamed: an iterator of chunks of at most `chunk`
     /// samples each (a dict of arrays), computed ahead by one worker thread, so that a run of
     /// any length stays in constant memory; its summary is read after the last chunk.
-    #[pyo3(signature = (chunk, profile = None, speed = 20.0, dt = 0.001, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None, speed_profile = None))]
+    #[pyo3(signature = (chunk, profile = None, speed = None, dt = ride::spec::SimSpec::DEFAULT_DT, duration = None, stevens = None, linear_tyre = false, columns = None, stevens_csv = None, speed_profile = None))]
     #[allow(clippy::too_many_arguments)] // Python keyword arguments, each documented
     fn simulate_chunks<'py>(
         &self,
         py: Python<'py>,
         chunk: usize,
         profile: Option<PathBuf>,
-        speed: f64,
+        speed: Option<f64>,
         dt: f64,
         duration: Option<f64>,
         stevens: Option<PathBuf>,
@@ -353,13 +352,10 @@ impl Vehicle {
     ) -> PyResult<chunks::SimChunks> {
         let speed_profile = speed_columns(speed_profile)?;
         let columns = profile_columns(columns)?;
-        let settings = ride::simulate::SimSettings {
-            linear_tyre,
-            speed_profile,
-            ..ride::simulate::SimSettings::new(speed, dt, duration)
-        };
+        let spec = ride::spec::SimSpec { speed, dt, duration, linear_tyre };
         let (p, s, model) = py.allow_threads(|| {
             guard(|| {
+                let settings = spec.settings(speed_profile).map_err(|e| e.to_string())?;
                 sim_inputs(profile, columns, stevens.as_deref(), stevens_csv.as_deref(), settings)
             })
         })?;

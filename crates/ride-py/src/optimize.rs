@@ -26,7 +26,8 @@ pub struct Spec {
     free: Vec<(String, f64, f64)>,
     constraints: Vec<(String, f64)>,
     road_class: String,
-    speed: f64,
+    /// None: every condition gives its own.
+    speed: Option<f64>,
     conditions: Vec<ConditionArg>,
     aggregate: String,
     weights: Vec<f64>,
@@ -50,7 +51,8 @@ fn problem_spec(spec: &Spec, objective: &str) -> ride::Result<ProblemSpec> {
         .collect::<ride::Result<Vec<_>>>()?;
     let points = usize::try_from(spec.points)
         .map_err(|_| ride::Error::setting("points", spec.points, "a number of frequencies ≥ 2"))?;
-    let road = RoadSpec { points, ..RoadSpec::new(&spec.road_class, spec.speed) };
+    let road =
+        RoadSpec { points, ..RoadSpec::new(&spec.road_class, spec.speed.unwrap_or(f64::NAN)) };
     let conditions = spec
         .conditions
         .iter()

@@ -51,7 +51,8 @@ def test_several_conditions_are_the_clis_in_either_spelling():
 
 def test_the_front_is_the_clis():
     got = ride.Vehicle.load(QC).pareto(
-        {"suspension.damping": (300, 6000)}, ("seat_accel_rms", "tyre_load_ratio"), designs=6
+        {"suspension.damping": (300, 6000)}, ("seat_accel_rms", "tyre_load_ratio"), designs=6,
+        speed=20,
     )
     rows = list(csv.DictReader(io.StringIO(run(
         "pareto", QC, "--free", "suspension.damping=300:6000",
@@ -70,16 +71,20 @@ def test_the_front_is_the_clis():
 def test_bad_problems_raise_ride_errors_naming_what_is_wrong():
     v = ride.Vehicle.load(FV)
     with pytest.raises(ride.RideError, match="front.dampng"):
-        v.optimize({"front.dampng": (500, 8000)}, "seat_accel_rms")
+        v.optimize({"front.dampng": (500, 8000)}, "seat_accel_rms", speed=20)
     with pytest.raises(ride.RideError, match="LO < HI"):
-        v.optimize({"front.damping": (8000, 500)}, "seat_accel_rms")
+        v.optimize({"front.damping": (8000, 500)}, "seat_accel_rms", speed=20)
     with pytest.raises(ride.RideError, match="metric `comfort`"):
         v.optimize({"front.damping": (500, 8000)}, "comfort")
     with pytest.raises(ride.RideError, match="gradient method"):
         v.optimize({"front.damping": (500, 8000)}, "suspension_travel_rms.max",
-                   method="gradient")
+                   method="gradient", speed=20)
     with pytest.raises(ride.RideError, match="several conditions"):
-        v.optimize({"front.damping": (500, 8000)}, "seat_accel_rms", aggregate="worst")
+        v.optimize({"front.damping": (500, 8000)}, "seat_accel_rms", aggregate="worst",
+                   speed=20)
+    # as `ride optimize` requires --speed unless every condition gives its own
+    with pytest.raises(ride.RideError, match="speed = \\(none\\): expected the road's speed"):
+        v.optimize({"front.damping": (500, 8000)}, "seat_accel_rms")
     with pytest.raises(ride.RideError, match="one weight per condition"):
         v.optimize({"front.damping": (500, 8000)}, "seat_accel_rms",
                    conditions=["class=C,speed=20"], weights=[1, 2])

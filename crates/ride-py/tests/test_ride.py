@@ -220,7 +220,7 @@ def test_evaluate_agrees_with_the_cli(tmp_path):
         (lambda: ride.Vehicle.load(QC).frf(np.array([1.0]), channels=["grip"]), "channel `grip`"),
         (lambda: ride.Vehicle.load(QC).with_params({"suspension.dampng": 1.0}), "dampng"),
         (lambda: ride.Vehicle.load(QC).with_params({"seat.mass": -1.0}), "seat.mass = -1"),
-        (lambda: ride.Vehicle.load(FV).random_road(road_class="Q"), "class `Q`: expected one of A, B"),
+        (lambda: ride.Vehicle.load(FV).random_road(road_class="Q", speed=20.0), "class `Q`: expected one of A, B"),
         (lambda: ride.Vehicle.load(FV).predict("nowhere.csv"), "nowhere.csv"),
         (lambda: ride.iso2631.weighting("Wz", np.array([1.0])), "curve `Wz`"),
         (lambda: ride.decompose(0.0, 2.6, np.zeros(4)), "track = 0"),
@@ -314,7 +314,7 @@ def test_counts_and_caps_raise_ride_error():
     # documented 10⁶ held in memory
     car = ride.Vehicle.load(QC)
     with pytest.raises(ride.RideError, match="points = -1"):
-        car.random_road("C", points=-1)
+        car.random_road("C", speed=20.0, points=-1)
     with pytest.raises(ride.RideError, match="at most 1000000"):
         car.frf(np.linspace(0.5, 30.0, 1_000_001))
     t = np.arange(1000) / 500.0

@@ -45,11 +45,11 @@ pub struct RoadSpec {
 }
 
 /// Default waviness.
-pub const WAVINESS: f64 = 2.0;
+const WAVINESS: f64 = 2.0;
 /// Default spatial band, cycles/m (ISO 8608's 0.011–2.83).
-pub const SPATIAL_BAND: (f64, f64) = ride_road::spectrum::DEFAULT_BAND;
+const SPATIAL_BAND: (f64, f64) = ride_road::spectrum::DEFAULT_BAND;
 /// Default frequency band, Hz.
-pub const BAND_HZ: (f64, f64) = (0.5, 80.0);
+const BAND_HZ: (f64, f64) = (0.5, 80.0);
 
 fn default_waviness() -> f64 {
     WAVINESS
@@ -61,7 +61,7 @@ fn default_n_max() -> f64 {
     SPATIAL_BAND.1
 }
 fn default_tracks() -> String {
-    "independent".into()
+    RoadSpec::DEFAULT_TRACKS.into()
 }
 fn default_f_min() -> f64 {
     BAND_HZ.0
@@ -74,6 +74,19 @@ fn default_points() -> usize {
 }
 
 impl RoadSpec {
+    /// The class of a road where none is given (the CLI's `--class`, Python's `road_class`).
+    pub const DEFAULT_CLASS: &'static str = "C";
+    /// Default waviness w (2: white road velocity).
+    pub const DEFAULT_WAVINESS: f64 = WAVINESS;
+    /// Default spatial band, cycles/m: ISO 8608's 0.011–2.83.
+    pub const DEFAULT_SPATIAL_BAND: (f64, f64) = SPATIAL_BAND;
+    /// Default frequency band of the integration, Hz.
+    pub const DEFAULT_BAND_HZ: (f64, f64) = BAND_HZ;
+    /// Default tracks: the same PSD, uncorrelated.
+    pub const DEFAULT_TRACKS: &'static str = "independent";
+    /// Default number of log-spaced frequencies.
+    pub const DEFAULT_POINTS: usize = DEFAULT_POINTS;
+
     /// Class `class` at `speed` (m/s) with every default.
     pub fn new(class: &str, speed: f64) -> Self {
         Self {

@@ -153,19 +153,31 @@ impl SimSpec {
     pub const DEFAULT_DT: f64 = 0.001;
 
     /// The library's settings, with `speed_profile` instead of the speed where given.
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidSetting`] naming `speed` where neither a speed nor a speed
+    /// profile is given (the settings check every other value when a run starts).
     pub fn settings(
         &self,
         speed_profile: Option<std::sync::Arc<crate::simulate::SpeedProfile>>,
-    ) -> crate::simulate::SimSettings {
-        crate::simulate::SimSettings {
+    ) -> Result<crate::simulate::SimSettings> {
+        let speed = match (self.speed, &speed_profile) {
+            (Some(v), _) => v,
+            // the profile gives the speed at every step
+            (None, Some(_)) => f64::NAN,
+            (None, None) => {
+                return Err(crate::Error::setting(
+                    "speed",
+                    "(none)",
+                    "the speed, m/s, or a speed profile",
+                ));
+            }
+        };
+        Ok(crate::simulate::SimSettings {
             linear_tyre: self.linear_tyre,
             speed_profile,
-            ..crate::simulate::SimSettings::new(
-                self.speed.unwrap_or(f64::NAN),
-                self.dt,
-                self.duration,
-            )
-        }
+            ..crate::simulate::SimSettings::new(speed, self.dt, self.duration)
+        })
     }
 }
 
@@ -184,7 +196,7 @@ pub struct ProblemSpec {
     pub objective: Metric,
     /// The constraints, each held in every condition.
     pub constraints: Vec<Constraint>,
-    /// The base road (its speed NaN where every condition gives one).
+    /// The base road (its speed NaN where none is given: then every condition must give one).
     pub road: RoadSpec,
     /// Road conditions evaluated together, each with its name (none: the base road alone).
     pub conditions: Vec<(String, ConditionSpec)>,
@@ -227,14 +239,22 @@ impl ProblemSpec {
     /// The problem on the vehicle file `doc`, with `stevens` for the metric `mean_dci`.
     ///
     /// # Errors
-    /// The road's ([`RoadSpec::check`]), the conditions' ([`ConditionSpec::condition`]) and
-    /// the aggregate's ([`Aggregate::named`]) errors.
+    /// [`crate::Error::InvalidSetting`] naming `speed` where the road has none and no condition
+    /// gives one; the road's ([`RoadSpec::check`]), the conditions'
+    /// ([`ConditionSpec::condition`]) and the aggregate's ([`Aggregate::named`]) errors.
     pub fn problem(
         &self,
         doc: crate::vehicle::VehicleDoc,
         stevens: Option<ride_psycho::stevens::StevensModel>,
     ) -> Result<crate::optimize::Problem> {
         let conditions = self.checked_conditions()?;
+        if conditions.is_empty() && self.road.speed.is_nan() {
+            return Err(crate::Error::setting(
+                "speed",
+                "(none)",
+                "the road's speed, m/s (required unless every condition gives its own)",
+            ));
+        }
         let road = match conditions.first() {
             Some(first) if !self.road.speed.is_finite() => first.road.clone(),
             _ => self.road.check()?,

@@ -95,9 +95,6 @@ impl Common {
                 Ok((s.trim().to_string(), c))
             })
             .collect::<Result<Vec<_>>>()?;
-        if conditions.is_empty() && self.road.speed.is_none() {
-            return Err(usage("--speed", "the road's speed is required, m/s"));
-        }
         Ok(ProblemSpec {
             constraints,
             conditions,

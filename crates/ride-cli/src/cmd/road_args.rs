@@ -7,19 +7,19 @@ use ride::random_road::{RoadSettings, RoadSpec};
 #[derive(Debug, clap::Args)]
 pub struct RoadArgs {
     /// ISO 8608 class A–H (geometric mean of the class).
-    #[arg(long, default_value = "C")]
+    #[arg(long, default_value = RoadSpec::DEFAULT_CLASS)]
     class: String,
     /// G_d(n0) in m³ instead of a class (n0 = 0.1 cycles/m).
     #[arg(long)]
     gd_n0: Option<f64>,
     /// Waviness w.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_WAVINESS)]
     waviness: f64,
     /// Spatial band, cycles/m: lower end.
-    #[arg(long, default_value_t = 0.011)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_SPATIAL_BAND.0)]
     n_min: f64,
     /// Spatial band, cycles/m: upper end.
-    #[arg(long, default_value_t = 2.83)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_SPATIAL_BAND.1)]
     n_max: f64,
     /// Speed, m/s (required, unless every `--condition` gives its own).
     #[arg(long, allow_negative_numbers = true)]
@@ -27,13 +27,13 @@ pub struct RoadArgs {
     /// Left and right tracks: independent (same PSD, uncorrelated), identical, correlated=RHO
     /// (cross-spectrum RHO·G, 0 ≤ RHO ≤ 1), or coherent=isotropic[:WIDTH] (the isotropic
     /// coherence x·K₁(x), x = 2π·n·WIDTH, WIDTH the vehicle's track unless given; docs/model.md).
-    #[arg(long, default_value = "independent")]
+    #[arg(long, default_value = RoadSpec::DEFAULT_TRACKS)]
     pub tracks: String,
     /// Lowest frequency, Hz (the band is also limited to the road's band at this speed).
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_BAND_HZ.0)]
     f_min: f64,
     /// Highest frequency, Hz.
-    #[arg(long, default_value_t = 80.0)]
+    #[arg(long, default_value_t = RoadSpec::DEFAULT_BAND_HZ.1)]
     f_max: f64,
 }
 

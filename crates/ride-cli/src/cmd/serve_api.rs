@@ -203,7 +203,7 @@ fn simulate(m: &Model, r: &SimulateRequest) -> Result<String> {
     };
     let profile = spec.generate().map_err(|e| crate::errors::with_flag("profile", e.into()))?;
     let v = m.doc.build()?;
-    let s = r.spec().settings(None);
+    let s = r.spec().settings(None)?;
     let (_, _, summary) = super::simulate::simulate(&v, &profile, &s, None, None, || {
         Ok(super::simulate::Sink::None)
     })?;

@@ -101,7 +101,7 @@ pub fn run(a: Args) -> Result<()> {
         .map(ride::simulate::SpeedProfile::read)
         .transpose()?
         .map(std::sync::Arc::new);
-    let s = a.spec().settings(speed_profile);
+    let s = a.spec().settings(speed_profile)?;
     // every input is read before any work: a bad parameters file fails before a row is written
     let stevens = a.stevens.as_deref().map(ride::perception::read_model).transpose()?;
     let (plot, sink, report) =

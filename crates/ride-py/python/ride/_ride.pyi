@@ -25,7 +25,7 @@ class Vehicle:
     def predict(
         self,
         stevens: Any = None,
-        input: str = "heave",
+        input: str = "all",
         freqs: Any = None,
         velocity: float = 0.05,
         extrapolate: bool = False,
@@ -33,8 +33,8 @@ class Vehicle:
     ) -> dict[str, Any]: ...
     def random_road(
         self,
-        road_class: str = "C",
-        speed: float = 20.0,
+        road_class: str,
+        speed: float,
         tracks: str = "independent",
         f_min: float = 0.5,
         f_max: float = 80.0,
@@ -43,7 +43,7 @@ class Vehicle:
     def simulate(
         self,
         profile: Any = None,
-        speed: float = 20.0,
+        speed: Optional[float] = None,
         dt: float = 0.001,
         duration: Optional[float] = None,
         stevens: Any = None,
@@ -56,7 +56,7 @@ class Vehicle:
         self,
         chunk: int,
         profile: Any = None,
-        speed: float = 20.0,
+        speed: Optional[float] = None,
         dt: float = 0.001,
         duration: Optional[float] = None,
         stevens: Any = None,

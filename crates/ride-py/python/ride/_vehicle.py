@@ -136,7 +136,7 @@ def _problem(
     free: Mapping[str, tuple[float, float]],
     constraints: Optional[Mapping[str, float]],
     road_class: str,
-    speed: float,
+    speed: Optional[float],
     conditions: Optional[Sequence[Union[str, Mapping[str, Any]]]],
     aggregate: str,
     weights: Optional[Sequence[float]],
@@ -176,7 +176,7 @@ def _problem(
         "free": bounds,
         "constraints": [(str(m), float(x)) for m, x in (constraints or {}).items()],
         "road_class": str(road_class),
-        "speed": float(speed),
+        "speed": None if speed is None else float(speed),
         "conditions": each,
         "aggregate": str(aggregate),
         "weights": [float(w) for w in (weights or [])],
@@ -244,7 +244,7 @@ class Vehicle:
     def predict(
         self,
         stevens: Any,
-        input: str = "heave",
+        input: str = "all",
         freqs: Any = None,
         velocity: float = 0.05,
         extrapolate: bool = False,
@@ -266,14 +266,16 @@ class Vehicle:
     def random_road(
         self,
         road_class: str = "C",
-        speed: float = 20.0,
+        *,
+        speed: float,
         tracks: str = "independent",
         f_min: float = 0.5,
         f_max: float = 80.0,
         points: int = 4000,
     ) -> RoadResult:
-        """Comfort, travel and road holding on an ISO 8608 road at `speed` (m/s), as
-        `ride random-road` computes them; damper curves are linearised statistically."""
+        """Comfort, travel and road holding on an ISO 8608 road at `speed` (m/s, required, as
+        `--speed` is), as `ride random-road` computes them; damper curves are linearised
+        statistically."""
         d = self._native.random_road(road_class, speed, tracks, f_min, f_max, points)
         return RoadResult._from_native(dict(d), self.kind)
 
@@ -283,7 +285,7 @@ class Vehicle:
         objective: str,
         constraints: Optional[Mapping[str, float]] = None,
         road_class: str = "C",
-        speed: float = 20.0,
+        speed: Optional[float] = None,
         conditions: Optional[Sequence[Union[str, Mapping[str, Any]]]] = None,
         aggregate: str = "weighted",
         weights: Optional[Sequence[float]] = None,
@@ -292,7 +294,8 @@ class Vehicle:
     ) -> dict[str, Any]:
         """The design minimising `objective` with each `constraints` metric at most its limit,
         over the `free` keys' bounds (lo, hi), as `ride optimize` finds it: on one ISO 8608 road
-        (`road_class`, `speed` m/s) or over `conditions` ("class=C,speed=25" or
+        (`road_class`, `speed` m/s, required unless every condition gives its own) or over
+        `conditions` ("class=C,speed=25" or
         {"class": "C", "speed": 25}), combined by `aggregate` ("weighted" by `weights`, equal
         without, or "worst") with every constraint held in each. `method` is "auto" (SQP where
         the problem is smooth), "gradient" or "nelder-mead"; `points` sets the road quadrature
@@ -312,7 +315,7 @@ class Vehicle:
         designs: int = 15,
         constraints: Optional[Mapping[str, float]] = None,
         road_class: str = "C",
-        speed: float = 20.0,
+        speed: Optional[float] = None,
         conditions: Optional[Sequence[Union[str, Mapping[str, Any]]]] = None,
         aggregate: str = "weighted",
         weights: Optional[Sequence[float]] = None,
