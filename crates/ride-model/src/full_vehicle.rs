@@ -374,12 +374,20 @@ fn check_static_loads(car: &FullVehicle, g: &Geometry) -> Result<()> {
     Ok(())
 }
 
+/// The four corners in eq. (10)'s order FL, RL, RR, FR, the order of every four-wheel array
+/// (`ride_road::Wheel::ALL`, which a test holds equal): name, whether front, whether left.
+/// The one place this crate writes the order.
+pub const CORNERS: [(&str, bool, bool); 4] =
+    [("fl", true, true), ("rl", false, true), ("rr", false, false), ("fr", true, false)];
+
 /// The corners in input order: name, longitudinal and lateral position (m, ISO 8855) and
 /// axle (0 front, 1 rear).
 fn corners(g: &Geometry) -> [(&'static str, f64, f64, usize); 4] {
-    let (l1, l2, bl, br) =
-        (g.cg_to_front_axle, -g.cg_to_rear_axle, g.cg_to_left_wheels, -g.cg_to_right_wheels);
-    [("fl", l1, bl, 0), ("rl", l2, bl, 1), ("rr", l2, br, 1), ("fr", l1, br, 0)]
+    CORNERS.map(|(name, front, left)| {
+        let x = if front { g.cg_to_front_axle } else { -g.cg_to_rear_axle };
+        let y = if left { g.cg_to_left_wheels } else { -g.cg_to_right_wheels };
+        (name, x, y, usize::from(!front))
+    })
 }
 
 impl FullVehicle {
@@ -552,12 +560,8 @@ impl FullVehicle {
         let g = &p.geometry;
         let loads = self.static_tyre_loads()?;
         // DOF order of `builder`: seat 0–2, body heave 3, pitch 4, roll 5, wheels 6–9
-        let corners = [
-            ("fl", g.cg_to_front_axle, g.cg_to_left_wheels, &p.front),
-            ("rl", -g.cg_to_rear_axle, g.cg_to_left_wheels, &p.rear),
-            ("rr", -g.cg_to_rear_axle, -g.cg_to_right_wheels, &p.rear),
-            ("fr", g.cg_to_front_axle, -g.cg_to_right_wheels, &p.front),
-        ];
+        let axles = [&p.front, &p.rear];
+        let corners = corners(g).map(|(name, x, y, axle)| (name, x, y, axles[axle]));
         // ISO 8855: the body point at (x, y) moves by heave − x·pitch + y·roll
         let (sx, sy) = (p.seat.x, p.seat.y);
         let floor = point_accel(Quantity::FloorAccel, &[(3, 1.0), (4, -sx), (5, sy)]);
@@ -591,7 +595,8 @@ impl FullVehicle {
 /// Four vertical mounts at (x ± r_p, y ± r_r) plus the rotational pitch and roll elements.
 fn seat_mounts(b: &mut ModelBuilder, seat: &RigidBody, body: &RigidBody, s: &Seat) {
     let (rp, rr) = (s.mount_half_spacing_x, s.mount_half_spacing_y);
-    for (name, dx, dy) in [("fl", rp, rr), ("rl", -rp, rr), ("rr", -rp, -rr), ("fr", rp, -rr)] {
+    for (name, front, left) in CORNERS {
+        let (dx, dy) = (if front { rp } else { -rp }, if left { rr } else { -rr });
         let (x, y) = (s.x + dx, s.y + dy);
         b.spring(
             &format!("seat_mount_{name}"),
@@ -614,5 +619,32 @@ fn seat_mounts(b: &mut ModelBuilder, seat: &RigidBody, body: &RigidBody, s: &Sea
     if let (Some(sr), Some(br)) = (seat.roll, body.roll) {
         b.spring("seat_roll", s.roll_stiffness, Lin::dof(sr), Lin::dof(br));
         b.damper("seat_roll", s.roll_damping, Lin::dof(sr), Lin::dof(br));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_corner_order_is_the_roads_wheel_order() {
+        // ride_road::Wheel owns the order of every four-wheel array (eq. 10: FL, RL, RR, FR)
+        let wheels = ride_road::Wheel::ALL;
+        assert_eq!(CORNERS.map(|c| c.0), wheels.map(|w| w.name()));
+        assert_eq!(CORNERS.map(|c| !c.1), wheels.map(|w| w.is_rear()));
+        let left = wheels.map(|w| w.side() == ride_road::pattern::Side::Left);
+        assert_eq!(CORNERS.map(|c| c.2), left);
+    }
+
+    #[test]
+    fn the_corners_sit_where_the_geometry_puts_them() {
+        // Table 4: a = 0.89 m, b = 1.57 m, half tracks 1.1 m (ISO 8855: x forward, y left)
+        let g = FullVehicleParams::table4(0.2, 0.2).geometry;
+        let c = corners(&g);
+        assert_eq!(c.map(|c| c.0), ["fl", "rl", "rr", "fr"]);
+        assert_eq!(
+            c.map(|c| (c.1, c.2, c.3)),
+            [(0.89, 1.1, 0), (-1.57, 1.1, 1), (-1.57, -1.1, 1), (0.89, -1.1, 0)]
+        );
     }
 }
