@@ -297,6 +297,22 @@ fn the_faces_build_specs_not_each_others_text() {
 }
 
 #[test]
+fn each_library_crate_has_one_integration_test_binary() {
+    // tests/it/main.rs and its modules (as matklad and nalgebra do): one link per crate, and the
+    // tests sit beside the code they test
+    for krate in LAYERS {
+        let tests = root().join("crates").join(krate).join("tests");
+        let Ok(entries) = std::fs::read_dir(&tests) else { continue };
+        for e in entries {
+            let p = e.unwrap().path();
+            let stray = p.extension().is_some_and(|x| x == "rs");
+            assert!(!stray, "{} is a test binary of its own: move it to tests/it/", p.display());
+        }
+        assert!(tests.join("it/main.rs").is_file(), "{krate} has tests but no tests/it/main.rs");
+    }
+}
+
+#[test]
 fn no_library_file_is_over_600_lines() {
     // one job per module
     for krate in LAYERS {

@@ -13,7 +13,7 @@
 //! reproduce A to [`MAX_RECONSTRUCTION`] relative.
 //!
 //! Accuracy: against the direct solve, relative to each DOF's largest response, 2.1e-14 on
-//! Table 4 and at worst 3.1e-13 on 400 random vehicles (`crates/ride-model/tests/models.rs`).
+//! Table 4 and at worst 3.1e-13 on 400 random vehicles (`crates/ride-model/tests/it/models.rs`).
 //! That rests on [`ride_solver::diagonalize`] balancing the state matrix first: unbalanced, the
 //! eigenvalues' rounding of about ε·‖A‖ (‖A‖ ≈ k_t/m_u) gave up to 1.6e-10 on the slow modes.
 

@@ -325,7 +325,7 @@ mod tests {
     #[test]
     fn the_temporal_bands_ends_are_in_it() {
         // V·n_max / V rounds above n_max at 24.03641490830623 m/s (the proptest case of
-        // crates/ride/tests/exact_road.rs that found it): both ends must still carry the PSD
+        // crates/ride-spectral/tests/it/exact_road.rs that found it): both ends must still carry the PSD
         let road = Iso8608::class(RoadClass::D);
         for speed in [24.03641490830623, 20.0, 7.3, 35.0] {
             let (lo, hi) = road.temporal_band(speed);

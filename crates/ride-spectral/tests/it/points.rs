@@ -2,18 +2,18 @@
 //! place of the user's choosing, in every face that takes channels and as a metric.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::metrics::Metric;
-use ride::random_road::RoadMetric;
-use ride::random_road::{RoadSettings, road_response};
-use ride::vehicle::{Vehicle, VehicleDoc};
+use ride_core::metrics::Metric;
+use ride_core::vehicle::{Vehicle, VehicleDoc};
 use ride_road::spectrum::{Iso8608, RoadClass};
+use ride_spectral::RoadMetric;
+use ride_spectral::{RoadSettings, road_response};
 use std::path::Path;
 
 const FIXTURE: &str =
     concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/vehicles/full-vehicle.toml");
 
 /// The fixture with `points` appended as `[[point]]` tables.
-fn with_points(points: &str) -> ride::Result<Vehicle> {
+fn with_points(points: &str) -> ride_core::Result<Vehicle> {
     let text = std::fs::read_to_string(FIXTURE).unwrap() + points;
     VehicleDoc::parse(&text, Path::new("points.toml"))?.build()
 }
@@ -60,7 +60,7 @@ fn points_are_metrics_of_a_random_road() {
     // a vehicle without points reports no per-point metric, so its outputs are as before
     let plain = VehicleDoc::read(Path::new(FIXTURE)).unwrap().build().unwrap();
     let r = road_response(&plain, &RoadSettings::new(Iso8608::class(RoadClass::C), 20.0)).unwrap();
-    assert!(!ride::random_road::metrics_of_road(&r).unwrap().contains_key("point_accel_rms_wk"));
+    assert!(!ride_spectral::metrics_of_road(&r).unwrap().contains_key("point_accel_rms_wk"));
 }
 
 #[test]

@@ -2,9 +2,9 @@
 
 #![allow(clippy::float_cmp, clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::random_road::RoadMetric;
-use ride::study::{Shard, Study, StudyOutput, merge};
-use ride::vehicle::{Override, VehicleDoc};
+use ride_core::vehicle::{Override, VehicleDoc};
+use ride_spectral::RoadMetric;
+use ride_study::{Shard, Study, StudyOutput, merge};
 use std::path::{Path, PathBuf};
 
 fn fixtures() -> PathBuf {
@@ -87,8 +87,8 @@ fn sensitivities_of_a_near_linear_metric_match_its_gradient() {
         for (k, v) in over {
             d.set(&Override::number(k, *v)).unwrap();
         }
-        let r = ride::random_road::road_metrics(&d.build().unwrap(), road).unwrap();
-        metric.parse::<ride::metrics::Metric>().unwrap().of_road(&r).unwrap()
+        let r = ride_spectral::road_metrics(&d.build().unwrap(), road).unwrap();
+        metric.parse::<ride_core::metrics::Metric>().unwrap().of_road(&r).unwrap()
     };
     let nominal: Vec<f64> = mc.tolerances.iter().map(|t| t.nominal).collect();
     let keys: Vec<&str> = mc.tolerances.iter().map(|t| t.key.as_str()).collect();
@@ -190,13 +190,13 @@ fn time_domain_metrics_of_a_sample_equal_its_own_simulation() {
     std::fs::write(&p, &text).unwrap();
     let st = Study::read(&p).unwrap();
     let out = run(&st, Shard::WHOLE);
-    let profile = ride::simulate::read_profile(&f.join("../docs/time-domain/bump.csv")).unwrap();
-    let settings = ride::simulate::SimSettings::new(10.0, 0.002, None);
+    let profile = ride_time::read_profile(&f.join("../docs/time-domain/bump.csv")).unwrap();
+    let settings = ride_time::SimSettings::new(10.0, 0.002, None);
     for s in &out.samples {
         let mut d = st.vehicle.clone();
         d.set(&Override::number("suspension.stiffness", s.values[0])).unwrap();
         // the kept run, summarised after the fact: the other formulation of the streamed one
-        let sim = ride::simulate::simulate(&d.build().unwrap(), &profile, &settings).unwrap();
+        let sim = ride_time::simulate(&d.build().unwrap(), &profile, &settings).unwrap();
         let sum = sim.summary(None).unwrap();
         assert_eq!(s.metrics["seat_accel.a_w"], sum.seat_accel.as_ref().unwrap().a_w);
         let travel = sum.suspension_travel_max_abs.values().copied().fold(0.0, f64::max);
@@ -264,8 +264,8 @@ fn study_conditions_report_each_metric_per_road() {
     let m = &out.variants[0].metrics;
     let v = st.vehicle.build().unwrap();
     for (name, class, speed) in [("town", "C", 12.0), ("motorway", "B", 33.0)] {
-        let road = ride::random_road::RoadSpec::new(class, speed).check().unwrap();
-        let alone = ride::random_road::road_rms(&v, &road).unwrap().seat_accel_rms_wk;
+        let road = ride_spectral::RoadSpec::new(class, speed).check().unwrap();
+        let alone = ride_spectral::road_rms(&v, &road).unwrap().seat_accel_rms_wk;
         assert_eq!(m[&format!("seat_accel_rms_wk@{name}")], alone, "{name}");
     }
     // a condition without a name, and both forms at once, are refused

@@ -1,15 +1,15 @@
-//! The closed-form road r.m.s. ([`ride::random_road::road_rms`]) against an independent
+//! The closed-form road r.m.s. ([`ride_spectral::road_rms`]) against an independent
 //! quadrature: Simpson's rule in ln f on 10⁵ + 1 points of the pole–residue PSD, for both models,
 //! every channel, unweighted and Wk-weighted, on the three track models it covers.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp)] // tests: a panic is the failure report; the fallback is bit for bit
 
 use proptest::prelude::*;
-use ride::random_road::{
-    RmsMethod, RoadSettings, Step, road_metrics, road_rms, road_rms_of, road_rms_tangents,
-};
-use ride::vehicle::{Override, Vehicle, VehicleDoc};
+use ride_core::vehicle::{Override, Vehicle, VehicleDoc};
 use ride_psycho::iso2631::Weighting;
 use ride_road::spectrum::{Iso8608, RoadClass, Tracks};
+use ride_spectral::{
+    RmsMethod, RoadSettings, Step, road_metrics, road_rms, road_rms_of, road_rms_tangents,
+};
 use std::path::Path;
 
 fn vehicle(name: &str) -> Vehicle {
@@ -147,7 +147,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
 
     /// Random full vehicles as above, one random key of them: the semi-analytic derivative of
-    /// every channel's r.m.s. and Wk r.m.s. ([`ride::random_road::road_rms_tangents`], the
+    /// every channel's r.m.s. and Wk r.m.s. ([`ride_spectral::road_rms_tangents`], the
     /// model differenced over 1e-6 of the key) equals a central difference of the closed form
     /// over 1e-5 of it, to 1e-6 of the derivative, or of 0.01·value/key where the elasticity is
     /// below 0.01 (a derivative that small is rounding on either side).

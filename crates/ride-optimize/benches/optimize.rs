@@ -5,10 +5,10 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ride::optimize::{Constraint, Evaluator, FreeKey, Method, Problem, optimize};
-use ride::random_road::RoadSettings;
-use ride::vehicle::VehicleDoc;
+use ride_core::vehicle::VehicleDoc;
+use ride_optimize::{Constraint, Evaluator, FreeKey, Method, Problem, optimize};
 use ride_road::spectrum::{Iso8608, RoadClass};
+use ride_spectral::RoadSettings;
 use std::path::Path;
 
 fn problem(file: &str, free: &[(&str, f64, f64)], constraint: &str) -> Problem {

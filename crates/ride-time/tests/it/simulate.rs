@@ -2,9 +2,9 @@
 //! against itself (halving the step).
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::grid::FrequencyGrid;
-use ride::simulate::{Profile, SimSettings, simulate};
-use ride::vehicle::{Vehicle, VehicleDoc};
+use ride_core::grid::FrequencyGrid;
+use ride_core::vehicle::{Vehicle, VehicleDoc};
+use ride_time::{Profile, SimSettings, simulate};
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -29,7 +29,7 @@ fn a_sinusoidal_profile_reaches_the_frf_amplitude_and_phase() {
     let v = vehicle("quarter-car-maxwell");
     let p = profile(600.0, speed * dt, |x| amp * (2.0 * PI * x / wavelength).sin());
     let sim = simulate(&v, &p, &SimSettings::new(speed, dt, Some(25.0))).unwrap();
-    let h = ride::response::frf(
+    let h = ride_core::response::frf(
         &v,
         &v.input("heave").unwrap(),
         &FrequencyGrid::from_list(vec![f]).unwrap(),
@@ -126,7 +126,7 @@ fn a_raised_road_moves_the_car_not_the_ride() {
 
 /// The sample of the largest jump of channel `name` between consecutive samples: a wheel
 /// striking a 2 cm step.
-fn largest_jump(sim: &ride::simulate::Simulation, name: &str) -> f64 {
+fn largest_jump(sim: &ride_time::Simulation, name: &str) -> f64 {
     let c = &sim.channels.iter().find(|c| c.0 == name).unwrap().2;
     let k = (1..c.len())
         .max_by(|a, b| (c[*a] - c[*a - 1]).abs().total_cmp(&(c[*b] - c[*b - 1]).abs()))
@@ -136,7 +136,7 @@ fn largest_jump(sim: &ride::simulate::Simulation, name: &str) -> f64 {
 
 #[test]
 fn along_a_speed_profile_the_rear_wheels_follow_by_the_wheelbase_in_distance() {
-    use ride::simulate::SpeedProfile;
+    use ride_time::SpeedProfile;
     use std::sync::Arc;
     let doc = VehicleDoc::read(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles/full-vehicle.toml"),
@@ -179,8 +179,9 @@ fn with_footprint(l: Option<f64>) -> Vehicle {
     let mut d = VehicleDoc::read(&p).unwrap();
     if let Some(l) = l {
         let envelope = toml::Value::String("footprint".into());
-        d.set(&ride::vehicle::Override { key: "tyre.envelope".into(), value: envelope }).unwrap();
-        d.set(&ride::vehicle::Override::number("tyre.footprint_length", l)).unwrap();
+        d.set(&ride_core::vehicle::Override { key: "tyre.envelope".into(), value: envelope })
+            .unwrap();
+        d.set(&ride_core::vehicle::Override::number("tyre.footprint_length", l)).unwrap();
     }
     d.build().unwrap()
 }

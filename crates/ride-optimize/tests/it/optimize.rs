@@ -1,15 +1,15 @@
-//! `ride::optimize` against brute force on the Maxwell quarter car (Table 2) on a class C road at
+//! `ride_optimize` against brute force on the Maxwell quarter car (Table 2) on a class C road at
 //! 20 m/s: an optimum on an active constraint, an optimum on a bound, an infeasible problem, and
 //! the trade-off front against a dense grid of designs.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::optimize::{
+use ride_core::vehicle::{Override, VehicleDoc};
+use ride_optimize::{
     Aggregate, Condition, Constraint, Evaluator, FreeKey, Method, Problem, optimize, pareto,
 };
-use ride::random_road::RoadSettings;
-use ride::random_road::{RoadSpec, road_rms_each, road_rms_of};
-use ride::vehicle::{Override, VehicleDoc};
 use ride_road::spectrum::{Iso8608, RoadClass};
+use ride_spectral::RoadSettings;
+use ride_spectral::{RoadSpec, road_rms_each, road_rms_of};
 use std::path::Path;
 
 fn doc() -> VehicleDoc {
@@ -113,7 +113,7 @@ fn bad_keys_and_metrics_are_errors_naming_them() {
     p.free[0].key = "suspension.dampng".into();
     assert!(optimize(&p).unwrap_err().to_string().contains("suspension.dampng"));
     // an unknown metric is refused where it is named, listing the valid ones
-    let e = "comfort".parse::<ride::metrics::Metric>().unwrap_err().to_string();
+    let e = "comfort".parse::<ride_core::metrics::Metric>().unwrap_err().to_string();
     assert!(e.contains("metric `comfort`") && e.contains("tyre_load_ratio"), "{e}");
     // a corner selector on the quarter car's one corner is refused on the base design
     let p = problem(300.0, 6000.0, "suspension_travel_rms.fl", vec![]);
@@ -190,7 +190,7 @@ fn the_default_front_covers_a_dense_reference_front_within_2_percent() {
         let mut d = doc();
         d.set(&Override::number("suspension.damping", c)).unwrap();
         let m = e.evaluate(&d.build().unwrap(), &names).unwrap();
-        let near = |f: &ride::optimize::FrontPoint| {
+        let near = |f: &ride_optimize::FrontPoint| {
             (f.metrics[0] / m[0] - 1.0).abs() <= 0.02 && (f.metrics[1] / m[1] - 1.0).abs() <= 0.02
         };
         assert!(front.iter().any(near), "no design within 2 % of {c} N·s/m: {m:?}");
@@ -218,7 +218,7 @@ fn several_roads_at_once_equal_each_road_alone() {
 
 #[test]
 fn a_multi_condition_optimum_beats_every_feasible_grid_design_and_holds_in_each_condition() {
-    let travel: ride::metrics::Metric = "suspension_travel_rms".parse().unwrap();
+    let travel: ride_core::metrics::Metric = "suspension_travel_rms".parse().unwrap();
     let mut p =
         problem(300.0, 6000.0, "seat_accel_rms", vec![Constraint { metric: travel, limit: 0.01 }]);
     p.conditions = conditions();
@@ -230,7 +230,7 @@ fn a_multi_condition_optimum_beats_every_feasible_grid_design_and_holds_in_each_
     for i in 0..400 {
         let c = 300.0 + 5700.0 * i as f64 / 399.0;
         let mut d = doc();
-        d.set(&ride::vehicle::Override::number("suspension.damping", c)).unwrap();
+        d.set(&ride_core::vehicle::Override::number("suspension.damping", c)).unwrap();
         let v = d.build().unwrap();
         let m: Vec<Vec<f64>> = p
             .conditions
@@ -268,7 +268,7 @@ fn a_multi_condition_optimum_beats_every_feasible_grid_design_and_holds_in_each_
 
 /// The Table 2 car's damping and spring rate, travel ≤ 10 mm: a two-key problem whose optimum
 /// lies on the constraint.
-fn two_keys(method: Method) -> ride::optimize::Optimum {
+fn two_keys(method: Method) -> ride_optimize::Optimum {
     let mut p = problem(
         300.0,
         6000.0,
@@ -312,7 +312,7 @@ fn the_gradient_search_is_refused_where_the_objective_is_not_smooth() {
 
 #[test]
 fn a_front_over_several_conditions_holds_its_second_metric_in_each() {
-    let (a, b): (ride::metrics::Metric, ride::metrics::Metric) =
+    let (a, b): (ride_core::metrics::Metric, ride_core::metrics::Metric) =
         ("seat_accel_rms".parse().unwrap(), "tyre_load_ratio".parse().unwrap());
     let mut p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
     p.conditions = conditions()[..2].to_vec();
@@ -340,7 +340,7 @@ fn a_front_over_several_conditions_holds_its_second_metric_in_each() {
     // no design of a 200-point grid beats a point of the front in both
     for i in 0..200 {
         let m = by_hand(300.0 + 5700.0 * i as f64 / 199.0);
-        let beaten = |f: &&ride::optimize::FrontPoint| {
+        let beaten = |f: &&ride_optimize::FrontPoint| {
             m[0] < f.metrics[0] * (1.0 - 1e-3) && m[1] < f.metrics[1] * (1.0 - 1e-3)
         };
         assert!(front.iter().find(beaten).is_none(), "the grid's {m:?} dominates the front");
@@ -352,7 +352,7 @@ fn each_end_of_a_front_is_the_best_in_the_other_metric_where_its_own_is_flat() {
     // near its minimum a metric is flat to first order: the designs within the search's 1e-6
     // of the least seat acceleration span several N·s/m of damping, whose load ratios differ
     // by 5e-4; the front's end must be the best of them, or it is dominated
-    let (a, b): (ride::metrics::Metric, ride::metrics::Metric) =
+    let (a, b): (ride_core::metrics::Metric, ride_core::metrics::Metric) =
         ("seat_accel_rms".parse().unwrap(), "tyre_load_ratio".parse().unwrap());
     let p = problem(300.0, 6000.0, "seat_accel_rms", vec![]);
     let (front, _) = pareto(&p, a, b, 5).unwrap();

@@ -2,7 +2,7 @@
 //! and errors.
 #![allow(clippy::unwrap_used, clippy::float_cmp)] // tests: a panic is the failure report
 
-use ride::timeseries::{for_each_row, read, stream_sampling};
+use ride_core::timeseries::{for_each_row, read, stream_sampling};
 
 fn file(text: &str) -> tempfile::NamedTempFile {
     let mut f = tempfile::NamedTempFile::new().unwrap();

@@ -1,13 +1,13 @@
 //! The prediction pipeline: exact power law, decomposition against a hand composition, studies.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::grid::FrequencyGrid;
-use ride::pipeline::{Settings, pattern, predict_patterns, predict_spectrum};
-use ride::study::Study;
-use ride::vehicle::{Vehicle, VehicleDoc};
+use ride_core::grid::FrequencyGrid;
+use ride_core::pipeline::{Settings, pattern, predict_patterns, predict_spectrum};
+use ride_core::vehicle::{Vehicle, VehicleDoc};
 use ride_model::{C64, Harmonic, MaxwellForm};
 use ride_psycho::stevens::{Motion, StevensModel, parse_params};
 use ride_road::wheel_map::WheelMap;
+use ride_study::Study;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
@@ -41,7 +41,8 @@ fn constant_model() -> StevensModel {
 #[test]
 fn constant_power_law_gives_two_root_a() {
     let v = table4();
-    let s = Settings::new(FrequencyGrid::new(1.0, 15.0, 57, ride::grid::Spacing::Linear).unwrap());
+    let s =
+        Settings::new(FrequencyGrid::new(1.0, 15.0, 57, ride_core::grid::Spacing::Linear).unwrap());
     let curves = predict_patterns(&v, &Motion::ALL, &constant_model(), &s).unwrap();
     for c in &curves {
         for p in &c.points {
@@ -151,7 +152,7 @@ fn frequency_outside_the_fit_needs_extrapolate() {
 #[test]
 fn study_runs_variants_and_rejects_unknown_keys() {
     let st = Study::read(&fixtures().join("studies/seat-variants.toml")).unwrap();
-    let r = st.run(ride::study::Shard::WHOLE, &|| {}).unwrap().variants;
+    let r = st.run(ride_study::Shard::WHOLE, &|| {}).unwrap().variants;
     assert_eq!(r.len(), 3);
     assert!(r[0].better_than_baseline_hz.is_empty(), "the baseline never beats itself");
     // softening the seat lowers the DCI above the seat resonance (paper: after ~6 Hz)
@@ -199,16 +200,16 @@ fn the_rear_wheels_lag_by_wheelbase_over_speed() {
     // lag is a whole period and the response equals the in-phase one; at f = V/(2b) it is half a
     // period, and heave input acts like pitch input
     let v = table4();
-    let ride::vehicle::Vehicle::FullVehicle(fv) = &v else { panic!("a full vehicle") };
+    let ride_core::vehicle::Vehicle::FullVehicle(fv) = &v else { panic!("a full vehicle") };
     let g = &fv.params().geometry;
     let (b, speed) = (g.cg_to_front_axle + g.cg_to_rear_axle, 20.0);
     let grid = FrequencyGrid::from_list(vec![speed / (2.0 * b), speed / b]).unwrap();
     let heave = v.input("heave").unwrap();
     let lagged = heave.clone().at_speed(&v, speed).unwrap();
     assert!((lagged.rear_delay_s - b / speed).abs() < 1e-15);
-    let a = ride::response::frf(&v, &heave, &grid).unwrap();
-    let l = ride::response::frf(&v, &lagged, &grid).unwrap();
-    let p = ride::response::frf(&v, &v.input("pitch").unwrap(), &grid).unwrap();
+    let a = ride_core::response::frf(&v, &heave, &grid).unwrap();
+    let l = ride_core::response::frf(&v, &lagged, &grid).unwrap();
+    let p = ride_core::response::frf(&v, &v.input("pitch").unwrap(), &grid).unwrap();
     for i in 0..a.dofs.len() {
         assert!(
             (l.values[1][i] - a.values[1][i]).norm() <= 1e-9 * a.values[1][i].norm().max(1e-12),
@@ -233,9 +234,9 @@ fn rotational_model() -> StevensModel {
 #[test]
 fn a_rotational_stimulus_is_rated_with_rotational_parameters_and_we() {
     let v = table4();
-    let grid = FrequencyGrid::new(1.0, 15.0, 29, ride::grid::Spacing::Linear).unwrap();
+    let grid = FrequencyGrid::new(1.0, 15.0, 29, ride_core::grid::Spacing::Linear).unwrap();
     let s = Settings {
-        stimulus: ride::pipeline::Stimulus::Dof("seat_pitch".into()),
+        stimulus: ride_core::pipeline::Stimulus::Dof("seat_pitch".into()),
         ..Settings::new(grid)
     };
     // rad/s² with m/s² parameters, and m/s² with rad/s² parameters, are both refused
@@ -255,7 +256,7 @@ fn a_rotational_stimulus_is_rated_with_rotational_parameters_and_we() {
         let w = 2.0 * PI * p.freq_hz;
         let x = h.receptance(w).unwrap();
         let t: C64 = (0..4).map(|k| x[(i, k)] * wheels[k]).sum();
-        let a = w * ride::pipeline::DEFAULT_VELOCITY * t.norm();
+        let a = w * ride_core::pipeline::DEFAULT_VELOCITY * t.norm();
         assert!((p.accel - a).abs() <= 1e-12 * a, "{} Hz", p.freq_hz);
         let we = ride_psycho::iso2631::Weighting::We.magnitude(p.freq_hz);
         assert!((p.accel_w - we * p.accel_rms).abs() <= 1e-15 * p.accel_rms);
@@ -267,7 +268,8 @@ fn a_rotational_stimulus_is_rated_with_rotational_parameters_and_we() {
 fn a_quarter_car_takes_heave_input_with_the_seat_as_stimulus() {
     let path = fixtures().join("vehicles/quarter-car-maxwell.toml");
     let v = VehicleDoc::read(&path).unwrap().build().unwrap();
-    let s = Settings::new(FrequencyGrid::new(1.0, 15.0, 15, ride::grid::Spacing::Linear).unwrap());
+    let s =
+        Settings::new(FrequencyGrid::new(1.0, 15.0, 15, ride_core::grid::Spacing::Linear).unwrap());
     let c = &predict_patterns(&v, &[Motion::Heave], &constant_model(), &s).unwrap()[0];
     // the seat transmissibility of the one wheel, by an independent solve
     let sys = v.system(MaxwellForm::Condensed).unwrap();
@@ -275,7 +277,8 @@ fn a_quarter_car_takes_heave_input_with_the_seat_as_stimulus() {
     let seat = sys.dof_index("seat").unwrap();
     for p in &c.points {
         let w = 2.0 * PI * p.freq_hz;
-        let a = w * ride::pipeline::DEFAULT_VELOCITY * h.receptance(w).unwrap()[(seat, 0)].norm();
+        let a =
+            w * ride_core::pipeline::DEFAULT_VELOCITY * h.receptance(w).unwrap()[(seat, 0)].norm();
         assert!((p.accel - a).abs() <= 1e-12 * a, "{} Hz", p.freq_hz);
     }
     let e = predict_patterns(&v, &[Motion::Roll], &constant_model(), &s).unwrap_err();

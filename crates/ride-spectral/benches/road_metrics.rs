@@ -1,16 +1,14 @@
 //! The cost of one design's road metrics, the inner step of `optimize`, `pareto` and studies:
-//! the closed form ([`ride::random_road::road_rms`]) against the 1000-point quadrature it
+//! the closed form ([`ride_spectral::road_rms`]) against the 1000-point quadrature it
 //! replaces, on a built vehicle, and the whole design step from the vehicle file's overrides;
 //! and one gradient along four keys, semi-analytic against central differences.
 #![allow(missing_docs)] // criterion_group! generates an undocumented `benches` fn
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ride::random_road::{
-    RoadSettings, Step, road_metrics, road_rms, road_rms_of, road_rms_tangents,
-};
-use ride::vehicle::{Override, VehicleDoc};
+use ride_core::vehicle::{Override, VehicleDoc};
 use ride_road::spectrum::{Iso8608, RoadClass};
+use ride_spectral::{RoadSettings, Step, road_metrics, road_rms, road_rms_of, road_rms_tangents};
 use std::hint::black_box;
 use std::path::Path;
 

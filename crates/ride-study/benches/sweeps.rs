@@ -5,11 +5,11 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ride::grid::{FrequencyGrid, Spacing};
-use ride::pipeline::{Settings, predict_patterns};
-use ride::sweep::{ParamRange, sweep_peak};
-use ride::vehicle::VehicleDoc;
+use ride_core::grid::{FrequencyGrid, Spacing};
+use ride_core::pipeline::{Settings, predict_patterns};
+use ride_core::vehicle::VehicleDoc;
 use ride_psycho::stevens::{Motion, StevensModel, parse_params};
+use ride_study::sweep::{ParamRange, sweep_peak};
 use std::hint::black_box;
 use std::path::Path;
 
@@ -30,7 +30,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("sweeps");
     g.sample_size(20);
     g.bench_function("full vehicle frf, 1000 frequencies", |b| {
-        b.iter(|| ride::response::frf(black_box(&v), &heave, &g1000).expect("solve"))
+        b.iter(|| ride_core::response::frf(black_box(&v), &heave, &g1000).expect("solve"))
     });
     let s = Settings::new(FrequencyGrid::new(1.0, 15.0, 281, Spacing::Linear).expect("grid"));
     g.bench_function("predict heave+pitch+roll, 281 frequencies", |b| {

@@ -3,8 +3,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
 use proptest::prelude::*;
-use ride::grid::FrequencyGrid;
-use ride::vehicle::VehicleDoc;
+use ride_core::grid::FrequencyGrid;
+use ride_core::vehicle::VehicleDoc;
 use ride_psycho::stevens::{Motion, StevensModel, fit, parse_params, parse_ratings};
 use std::path::{Path, PathBuf};
 
@@ -16,7 +16,7 @@ fn fixtures() -> PathBuf {
 fn check_vehicle(text: &str) {
     let Ok(doc) = VehicleDoc::parse(text, Path::new("p.toml")) else { return };
     let Ok(v) = doc.build() else { return };
-    if let Ok(m) = ride::modes::vehicle_modes(&v) {
+    if let Ok(m) = ride_core::modes::vehicle_modes(&v) {
         for mode in &m.modes {
             assert!(mode.natural_freq_hz.is_finite() && mode.damping_ratio.is_finite());
             assert!(mode.damping_ratio > -1e-6, "a growing mode of a passive system: {mode:?}");
@@ -24,7 +24,7 @@ fn check_vehicle(text: &str) {
     }
     let grid = FrequencyGrid::from_list(vec![0.5, 3.0, 20.0]).unwrap();
     let input = v.input("heave").unwrap();
-    if let Ok(f) = ride::response::frf(&v, &input, &grid) {
+    if let Ok(f) = ride_core::response::frf(&v, &input, &grid) {
         assert!(f.values.iter().flatten().all(|x| x.re.is_finite() && x.im.is_finite()));
     }
 }
@@ -82,7 +82,7 @@ proptest! {
                     }
                 }
             }
-        if let Ok(p) = ride::simulate::parse_profile(&text, Path::new("p.csv")) {
+        if let Ok(p) = ride_time::parse_profile(&text, Path::new("p.csv")) {
             prop_assert!(p.at(false, 0.5).is_finite() && p.at(true, 0.5).is_finite());
         }
     }

@@ -1,10 +1,10 @@
-//! `ride::modes::calibrate_doc` with the targets ride engineers set: per-axle ride frequencies
+//! `ride_core::modes::calibrate_doc` with the targets ride engineers set: per-axle ride frequencies
 //! (as `ride static` defines them) and modal damping ratios, checked against an independent
 //! evaluation of the calibrated file.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests: a panic is the failure report
 
-use ride::modes::{Target, calibrate_doc, vehicle_modes};
-use ride::vehicle::{Override, VehicleDoc};
+use ride_core::modes::{Target, calibrate_doc, vehicle_modes};
+use ride_core::vehicle::{Override, VehicleDoc};
 use std::path::Path;
 
 fn doc() -> VehicleDoc {
@@ -29,7 +29,7 @@ fn axle_ride_frequencies_are_what_ride_static_reports() {
         &["front.spring_stiffness", "rear.spring_stiffness"],
         &["front_ride=1.2", "rear_ride=1.4"],
     );
-    let s = ride::statics::statics(&d.build().unwrap()).unwrap();
+    let s = ride_core::statics::statics(&d.build().unwrap()).unwrap();
     let axle = |a: &str, b: &str| {
         let f: Vec<f64> = s
             .corners

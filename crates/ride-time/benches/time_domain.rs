@@ -8,9 +8,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench of fixed, valid inputs
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ride::simulate::{Profile, SimSettings, Summary, prepare, stream};
-use ride::vehicle::VehicleDoc;
+use ride_core::vehicle::VehicleDoc;
 use ride_road::spectrum::{Iso8608, RoadClass};
+use ride_time::{Profile, SimSettings, Summary, prepare, stream};
 use std::hint::black_box;
 use std::path::Path;
 

@@ -1,0 +1,3 @@
+//! The integration tests of `ride-solver`: one test binary, one module per subject (`cargo test -p ride-solver`).
+
+mod properties;
