@@ -76,8 +76,8 @@ pub fn true_p(m: Motion, f: f64) -> f64 {
 
 fn normal(rng: &mut ChaCha8Rng) -> f64 {
     // Box–Muller; 1 − u keeps the logarithm finite
-    let u1: f64 = 1.0 - rng.r#gen::<f64>();
-    let u2: f64 = rng.r#gen::<f64>();
+    let u1: f64 = 1.0 - rng.random::<f64>();
+    let u2: f64 = rng.random::<f64>();
     (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
 }
 

@@ -47,7 +47,7 @@ fn harmonics(road: &Iso8608, length: f64, dx: f64, seed: u64) -> (Vec<C64>, f64)
     let mut spec = vec![C64::new(0.0, 0.0); n];
     for (k, s) in spec.iter_mut().enumerate().take(n / 2).skip(1) {
         let nk = k as f64 * dn;
-        let phase = 2.0 * PI * rng.r#gen::<f64>();
+        let phase = 2.0 * PI * rng.random::<f64>();
         let amp = (2.0 * road.spatial_psd(nk) * dn).sqrt();
         *s = C64::from_polar(amp, phase);
     }

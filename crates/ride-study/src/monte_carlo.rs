@@ -163,8 +163,8 @@ impl MonteCarlo {
         self.tolerances
             .iter()
             .map(|t| {
-                let u1 = 1.0 - rng.r#gen::<f64>();
-                let u2 = rng.r#gen::<f64>();
+                let u1 = 1.0 - rng.random::<f64>();
+                let u2 = rng.random::<f64>();
                 t.value(u1, u2)
             })
             .collect()
