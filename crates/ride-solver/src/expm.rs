@@ -6,7 +6,7 @@
 //! Autom. Control 23(3), 1978). Neither needs A to be diagonalisable: a defective A (a Jordan
 //! block) is as good as any.
 
-use crate::{Matrix, Result, SolveError, check_finite_r, from_faer_r, inverse, to_faer};
+use crate::{Matrix, Result, SolveError, check_finite_r, inverse};
 
 /// b₀ … b₁₃ of the [13/13] Padé approximant of eˣ (Higham 2005, eq. 2.2 with m = 13).
 const PADE13: [f64; 14] = [
@@ -40,12 +40,6 @@ fn combine(terms: &[(f64, &Matrix<f64>)]) -> Matrix<f64> {
     Matrix::from_fn(n, m, |i, j| terms.iter().map(|(c, a)| c * a[(i, j)]).sum())
 }
 
-/// A·B by faer's blocked, vectorised product: the exponential is a handful of products of
-/// matrices three times the state's size, where the naive loop would dominate a short run.
-fn mul(a: &Matrix<f64>, b: &Matrix<f64>) -> Matrix<f64> {
-    from_faer_r((to_faer(a) * to_faer(b)).as_ref())
-}
-
 /// The 1-norm (largest column sum of |aᵢⱼ|).
 fn norm1(a: &Matrix<f64>) -> f64 {
     (0..a.ncols()).map(|j| (0..a.nrows()).map(|i| a[(i, j)].abs()).sum()).fold(0.0, f64::max)
@@ -76,19 +70,19 @@ pub fn expm(a: &Matrix<f64>) -> Result<Matrix<f64>> {
     let a = Matrix::from_fn(n, n, |i, j| a[(i, j)] * scale);
     let b = PADE13;
     let id = eye(n);
-    let a2 = mul(&a, &a);
-    let a4 = mul(&a2, &a2);
-    let a6 = mul(&a4, &a2);
-    let u_inner = mul(&a6, &combine(&[(b[13], &a6), (b[11], &a4), (b[9], &a2)]));
+    let a2 = a.matmul(&a);
+    let a4 = a2.matmul(&a2);
+    let a6 = a4.matmul(&a2);
+    let u_inner = a6.matmul(&combine(&[(b[13], &a6), (b[11], &a4), (b[9], &a2)]));
     let u_inner = combine(&[(1.0, &u_inner), (b[7], &a6), (b[5], &a4), (b[3], &a2), (b[1], &id)]);
-    let u = mul(&a, &u_inner);
-    let v = mul(&a6, &combine(&[(b[12], &a6), (b[10], &a4), (b[8], &a2)]));
+    let u = a.matmul(&u_inner);
+    let v = a6.matmul(&combine(&[(b[12], &a6), (b[10], &a4), (b[8], &a2)]));
     let v = combine(&[(1.0, &v), (b[6], &a6), (b[4], &a4), (b[2], &a2), (b[0], &id)]);
     // r₁₃(A) = (V − U)⁻¹ (V + U)
     let mut r =
-        mul(&inverse(&combine(&[(1.0, &v), (-1.0, &u)]))?, &combine(&[(1.0, &v), (1.0, &u)]));
+        inverse(&combine(&[(1.0, &v), (-1.0, &u)]))?.matmul(&combine(&[(1.0, &v), (1.0, &u)]));
     for _ in 0..s {
-        r = mul(&r, &r);
+        r = r.matmul(&r);
     }
     Ok(r)
 }
