@@ -7,6 +7,7 @@
 //! and a right-positive lateral axis; `docs/model.md` gives the conversion.
 
 use crate::assembly::{Lin, MaxwellForm, ModelBuilder, RigidBody, System, Unit};
+use crate::corners::CORNERS;
 use crate::laws::{CornerLaws, DamperCurve, Law, Stop};
 use crate::{ModelError, Result, finite, non_negative, positive};
 use serde::{Deserialize, Serialize};
@@ -374,20 +375,11 @@ fn check_static_loads(car: &FullVehicle, g: &Geometry) -> Result<()> {
     Ok(())
 }
 
-/// The four corners in eq. (10)'s order FL, RL, RR, FR, the order of every four-wheel array
-/// (`ride_road::Wheel::ALL`, which a test holds equal): name, whether front, whether left.
-/// The one place this crate writes the order.
-pub const CORNERS: [(&str, bool, bool); 4] =
-    [("fl", true, true), ("rl", false, true), ("rr", false, false), ("fr", true, false)];
-
 /// The corners in input order: name, longitudinal and lateral position (m, ISO 8855) and
 /// axle (0 front, 1 rear).
 fn corners(g: &Geometry) -> [(&'static str, f64, f64, usize); 4] {
-    CORNERS.map(|(name, front, left)| {
-        let x = if front { g.cg_to_front_axle } else { -g.cg_to_rear_axle };
-        let y = if left { g.cg_to_left_wheels } else { -g.cg_to_right_wheels };
-        (name, x, y, usize::from(!front))
-    })
+    let (a, b) = (g.cg_to_front_axle, g.cg_to_rear_axle);
+    crate::corners::positions(a, b, g.cg_to_left_wheels, g.cg_to_right_wheels)
 }
 
 impl FullVehicle {
@@ -619,32 +611,5 @@ fn seat_mounts(b: &mut ModelBuilder, seat: &RigidBody, body: &RigidBody, s: &Sea
     if let (Some(sr), Some(br)) = (seat.roll, body.roll) {
         b.spring("seat_roll", s.roll_stiffness, Lin::dof(sr), Lin::dof(br));
         b.damper("seat_roll", s.roll_damping, Lin::dof(sr), Lin::dof(br));
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_corner_order_is_the_roads_wheel_order() {
-        // ride_road::Wheel owns the order of every four-wheel array (eq. 10: FL, RL, RR, FR)
-        let wheels = ride_road::Wheel::ALL;
-        assert_eq!(CORNERS.map(|c| c.0), wheels.map(|w| w.name()));
-        assert_eq!(CORNERS.map(|c| !c.1), wheels.map(|w| w.is_rear()));
-        let left = wheels.map(|w| w.side() == ride_road::pattern::Side::Left);
-        assert_eq!(CORNERS.map(|c| c.2), left);
-    }
-
-    #[test]
-    fn the_corners_sit_where_the_geometry_puts_them() {
-        // Table 4: a = 0.89 m, b = 1.57 m, half tracks 1.1 m (ISO 8855: x forward, y left)
-        let g = FullVehicleParams::table4(0.2, 0.2).geometry;
-        let c = corners(&g);
-        assert_eq!(c.map(|c| c.0), ["fl", "rl", "rr", "fr"]);
-        assert_eq!(
-            c.map(|c| (c.1, c.2, c.3)),
-            [(0.89, 1.1, 0), (-1.57, 1.1, 1), (-1.57, -1.1, 1), (0.89, -1.1, 0)]
-        );
     }
 }

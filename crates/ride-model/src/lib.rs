@@ -43,6 +43,7 @@ pub mod assembly;
 pub mod calibrate;
 pub mod channels;
 pub mod contact;
+mod corners;
 mod element;
 mod full_vehicle;
 pub mod laws;

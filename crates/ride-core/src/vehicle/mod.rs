@@ -8,8 +8,11 @@ use ride_model::{
 use ride_road::{Pattern, Side, Wheel};
 use std::path::{Path, PathBuf};
 
+mod deserialize;
 mod key_units;
 mod overrides;
+
+use deserialize::{Built, deserialize};
 
 pub use key_units::key_unit;
 pub use overrides::Override;
@@ -573,66 +576,6 @@ fn check_meta(meta: &toml::Value) -> std::result::Result<(), String> {
     Ok(())
 }
 
-/// Why [`VehicleDoc::try_build`] failed: at a key the parameters' deserializer names, or
-/// otherwise (the `kind`, the `meta` table, a value out of range).
-enum Built {
-    Key(KeyError),
-    Other(Error),
-}
-
-impl From<Error> for Built {
-    fn from(e: Error) -> Self {
-        Built::Other(e)
-    }
-}
-
-/// Where the parameters' deserializer stopped, as the key path it walked, and its message.
-struct KeyError {
-    /// The path's segments: keys, and indices of arrays.
-    path: Vec<String>,
-    /// The path as serde_path_to_error writes it (`front.damper.force[0]`).
-    shown: String,
-    message: String,
-}
-
-impl KeyError {
-    /// Whether the deserializer stopped at the dotted `key` itself.
-    fn is_at(&self, key: &str) -> bool {
-        self.path.iter().map(String::as_str).eq(key.split('.'))
-    }
-}
-
-impl std::fmt::Display for KeyError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if self.path.is_empty() {
-            f.write_str(&self.message)
-        } else {
-            write!(f, "key `{}`: {}", self.shown, self.message)
-        }
-    }
-}
-
-fn deserialize<T: serde::de::DeserializeOwned>(t: toml::Table) -> std::result::Result<T, KeyError> {
-    serde_path_to_error::deserialize(toml::Value::Table(t)).map_err(|e| {
-        use serde_path_to_error::Segment;
-        let shown = e.path().to_string();
-        let path = e
-            .path()
-            .iter()
-            .map(|s| match s {
-                Segment::Seq { index } => index.to_string(),
-                Segment::Map { key } => key.clone(),
-                Segment::Enum { variant } => variant.clone(),
-                Segment::Unknown => "?".to_string(),
-            })
-            .collect();
-        let inner = e.into_inner().to_string();
-        // toml appends "in `table`" on a second line; the path already says where
-        let message = inner.lines().next().unwrap_or("").trim_end().to_string();
-        KeyError { path, shown, message }
-    })
-}
-
 /// The text of a vehicle file with keys changed (numbers, strings or booleans) and a `meta` note
 /// added, keeping every comment and the layout of the rest (for `ride calibrate --write`).
 ///
@@ -690,52 +633,4 @@ pub fn edit_text(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn doc(name: &str) -> VehicleDoc {
-        let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join(format!("../../fixtures/vehicles/{name}.toml"));
-        VehicleDoc::read(&p).unwrap()
-    }
-
-    #[test]
-    fn a_new_key_the_model_reads_is_accepted() {
-        // quarter-car-kelvin-voigt.toml leaves the optional top mount out
-        let mut d = doc("quarter-car-kelvin-voigt");
-        d.set(&Override::number("suspension.top_mount_stiffness", 1.6e5)).unwrap();
-        assert!(matches!(d.build().unwrap(), Vehicle::QuarterCar(_)));
-    }
-
-    #[test]
-    fn a_new_key_the_model_does_not_read_is_refused_by_name() {
-        let mut d = doc("quarter-car-kelvin-voigt");
-        let e = d.set(&Override::number("suspension.top_mount", 1.6e5)).unwrap_err().to_string();
-        assert!(e.contains("suspension.top_mount=160000"), "{e}");
-        assert!(e.contains("key `suspension.top_mount`"), "{e}");
-    }
-
-    #[test]
-    fn a_new_key_of_the_wrong_type_is_refused_where_it_is_set() {
-        let mut d = doc("quarter-car-kelvin-voigt");
-        let o = Override {
-            key: "suspension.top_mount_stiffness".into(),
-            value: toml::Value::String("stiff".into()),
-        };
-        let e = d.set(&o).unwrap_err().to_string();
-        assert!(e.contains("key `suspension.top_mount_stiffness`"), "{e}");
-    }
-
-    #[test]
-    fn an_error_elsewhere_in_the_file_is_left_to_build() {
-        // a key already in the file is replaced: set does not judge it, build does
-        let mut d = doc("quarter-car-kelvin-voigt");
-        let o = Override {
-            key: "suspension.damping".into(),
-            value: toml::Value::String("soft".into()),
-        };
-        d.set(&o).unwrap();
-        let e = d.build().unwrap_err().to_string();
-        assert!(e.contains("key `suspension.damping`"), "{e}");
-    }
-}
+mod tests;
