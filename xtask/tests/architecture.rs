@@ -56,8 +56,8 @@ fn dependencies(krate: &str) -> Vec<String> {
     metadata().get(krate).unwrap_or_else(|| panic!("{krate} is not in the workspace")).clone()
 }
 
-/// The Rust sources under `dir`, without their `#[cfg(test)]` modules, and with comments dropped.
-fn sources(dir: &Path) -> Vec<(PathBuf, String)> {
+/// Every file under `dir` whose name ends in `.{ext}`.
+fn files(dir: &Path, ext: &str) -> Vec<PathBuf> {
     let mut out = vec![];
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
@@ -65,19 +65,29 @@ fn sources(dir: &Path) -> Vec<(PathBuf, String)> {
             let p = e.unwrap().path();
             if p.is_dir() {
                 stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "rs") {
-                let text = std::fs::read_to_string(&p).unwrap();
-                let code = text.split("#[cfg(test)]").next().unwrap_or("");
-                let code: String = code
-                    .lines()
-                    .filter(|l| !l.trim_start().starts_with("//"))
-                    .collect::<Vec<_>>()
-                    .join("\n");
-                out.push((p, code));
+            } else if p.extension().is_some_and(|x| x == ext) {
+                out.push(p);
             }
         }
     }
     out
+}
+
+/// The Rust sources under `dir`, without their `#[cfg(test)]` modules, and with comments dropped.
+fn sources(dir: &Path) -> Vec<(PathBuf, String)> {
+    files(dir, "rs")
+        .into_iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(&p).unwrap();
+            let code = text.split("#[cfg(test)]").next().unwrap_or("");
+            let code: String = code
+                .lines()
+                .filter(|l| !l.trim_start().starts_with("//"))
+                .collect::<Vec<_>>()
+                .join("\n");
+            (p, code)
+        })
+        .collect()
 }
 
 #[test]
@@ -280,18 +290,10 @@ fn the_faces_build_specs_not_each_others_text() {
             assert!(!builds_face_syntax(lit), "{}: \"{lit}\"", p.display());
         }
     }
-    let mut stack = vec![root().join("crates/ride-py/python")];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "py") {
-                let text = std::fs::read_to_string(&p).unwrap();
-                for lit in text.split('"').skip(1).step_by(2) {
-                    assert!(!builds_face_syntax(lit), "{}: \"{lit}\"", p.display());
-                }
-            }
+    for p in files(&root().join("crates/ride-py/python"), "py") {
+        let text = std::fs::read_to_string(&p).unwrap();
+        for lit in text.split('"').skip(1).step_by(2) {
+            assert!(!builds_face_syntax(lit), "{}: \"{lit}\"", p.display());
         }
     }
 }
