@@ -87,13 +87,36 @@ pub const FLAGS: &[(&str, &str, &str)] = &[
 ];
 
 /// The flag an error of the library is about, while `command` runs.
-pub fn flag_of(command: &str, e: &ride::Error) -> Option<&'static str> {
-    flag_of_key(command, e.setting_key()?)
+fn flag_of(command: &str, e: &anyhow::Error) -> Option<&'static str> {
+    flag_of_key(command, setting_key(e)?)
 }
 
 /// The flag of the library key `key`, while `command` runs.
 fn flag_of_key(command: &str, key: &str) -> Option<&'static str> {
     FLAGS.iter().find(|(c, k, _)| (*c == "*" || *c == command) && *k == key).map(|r| r.2)
+}
+
+/// The library setting `e` is about: each layer's error says it typed ([`ride::Error`], the
+/// time domain's, the random road's, the optimiser's, a study's), and a perception-layer error
+/// the CLI passes straight through (with context) says its own.
+fn setting_key(e: &anyhow::Error) -> Option<&'static str> {
+    use ride::{OptimizeError, SpectralError, StudyError, TimeError};
+    if let Some(l) = e.downcast_ref::<ride::Error>() {
+        return l.setting_key();
+    }
+    if let Some(l) = e.downcast_ref::<TimeError>() {
+        return l.setting_key();
+    }
+    if let Some(l) = e.downcast_ref::<SpectralError>() {
+        return l.setting_key();
+    }
+    if let Some(l) = e.downcast_ref::<OptimizeError>() {
+        return l.setting_key();
+    }
+    if let Some(l) = e.downcast_ref::<StudyError>() {
+        return l.setting_key();
+    }
+    e.downcast_ref::<ride_psycho::PsychoError>()?.setting_key()
 }
 
 /// `e` as a usage error of its flag where the table has one; unchanged otherwise (and when it
@@ -102,13 +125,7 @@ pub fn with_flag(command: &str, e: anyhow::Error) -> anyhow::Error {
     if e.chain().any(|c| c.downcast_ref::<Usage>().is_some()) {
         return e;
     }
-    // a library error, or a perception-layer one the CLI passes straight through (with context)
-    let flag = match e.downcast_ref::<ride::Error>() {
-        Some(l) => flag_of(command, l),
-        None => e
-            .downcast_ref::<ride_psycho::PsychoError>()
-            .and_then(|p| flag_of_key(command, p.setting_key()?)),
-    };
+    let flag = flag_of(command, &e);
     match flag {
         Some(flag) => Usage(format!("{flag}: {e:#}")).into(),
         None => e,
@@ -130,18 +147,34 @@ mod tests {
         // the same key with any message maps to the same flag; a message that mentions a
         // flag's setting but carries no key maps to none
         for expected in ["anything", "speed", "metric `x`"] {
-            let e = ride::Error::setting("speed", -1, expected);
+            let e: anyhow::Error = ride::Error::setting("speed", -1, expected).into();
             assert_eq!(flag_of("simulate", &e), Some("--speed"));
         }
-        let e = ride::Error::NotFinite { what: "speed = -1".into() };
+        let e: anyhow::Error = ride::Error::NotFinite { what: "speed = -1".into() }.into();
         assert_eq!(flag_of("simulate", &e), None);
         // per-command rows come before the general ones
-        let metric = ride::Error::unknown("metric", "x", ["a"]);
+        let metric: anyhow::Error = ride::Error::unknown("metric", "x", ["a"]).into();
         assert_eq!(flag_of("sweep", &metric), Some("--reduce"));
         assert_eq!(flag_of("optimize", &metric), Some("--objective, --constraint"));
-        let o = ride::Error::Override { spec: "a=1".into(), message: "m".into() };
+        let o: anyhow::Error =
+            ride::Error::Override { spec: "a=1".into(), message: "m".into() }.into();
         assert_eq!(flag_of("sweep", &o), Some("--param"));
         assert_eq!(flag_of("frf", &o), Some("--set"));
+        // a layer's own error keeps the key of the core error it wraps, and its own failures
+        // carry none
+        let wrapped: anyhow::Error = ride::OptimizeError::from(ride::Error::Override {
+            spec: "a=1".into(),
+            message: "m".into(),
+        })
+        .into();
+        assert_eq!(flag_of("optimize", &wrapped), Some("--free"));
+        let time: anyhow::Error =
+            ride::StudyError::from(ride::TimeError::from(ride::Error::setting("speed", 0, "> 0")))
+                .into();
+        assert_eq!(flag_of("simulate", &time), Some("--speed"));
+        let own: anyhow::Error =
+            ride::TimeError::Integration { time_s: 1.0, value: f64::NAN }.into();
+        assert_eq!(flag_of("simulate", &own), None);
     }
 
     #[test]

@@ -99,25 +99,6 @@ pub enum Error {
     /// A dense solve or decomposition failed.
     #[error(transparent)]
     Solve(#[from] ride_solver::SolveError),
-    /// The time integration produced a non-finite value.
-    #[error("time integration produced {value} at {time_s} s")]
-    Integration {
-        /// When, s.
-        time_s: f64,
-        /// The value.
-        value: f64,
-    },
-    /// Newton's method on the nonlinear laws did not converge within a time step.
-    #[error(
-        "the nonlinear laws ({laws}) did not converge within the step at {time_s} s: try a \
-         smaller time step dt"
-    )]
-    NoConvergence {
-        /// When, s.
-        time_s: f64,
-        /// The laws of the model.
-        laws: String,
-    },
     /// A quantity that must be finite is not (a metric of a design).
     #[error("{what} is not finite")]
     NotFinite {
@@ -137,19 +118,6 @@ pub enum Error {
         /// the keys (empty, or starting with `. `).
         explanation: String,
     },
-    /// An optimisation found no design that could be evaluated, or none that meets the
-    /// constraints.
-    #[error("{problem}: {detail}")]
-    NoDesign {
-        /// `no design could be evaluated` or `the constraints cannot be met within the bounds`.
-        problem: &'static str,
-        /// The first failure, or how close each constraint came.
-        detail: String,
-    },
-    /// A streamed run was stopped by its consumer (a sample sink that could not take a sample:
-    /// the consumer holds its own reason).
-    #[error("the run was stopped by its consumer")]
-    Interrupted,
     /// A Stevens prediction for one input pattern failed.
     #[error("{motion} input: {reason}")]
     Rating {

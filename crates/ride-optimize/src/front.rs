@@ -1,7 +1,7 @@
 //! Trade-off fronts between two metrics ([`pareto`]): the ε-constraint method, with the designs
 //! then spread evenly along the front.
 
-use super::{Constraint, Optimum, Problem, optimize, optimize_from};
+use super::{Constraint, Optimum, Outcome, Problem, optimize, optimize_from};
 use rayon::prelude::*;
 use ride_core::Error;
 use ride_core::Result;
@@ -44,7 +44,7 @@ pub fn pareto(
     a: Metric,
     b: Metric,
     points: usize,
-) -> Result<(Vec<FrontPoint>, usize)> {
+) -> Outcome<(Vec<FrontPoint>, usize)> {
     pareto_with_progress(p, a, b, points, &|| {})
 }
 
@@ -59,9 +59,9 @@ pub fn pareto_with_progress(
     b: Metric,
     points: usize,
     tick: &(dyn Fn() + Sync),
-) -> Result<(Vec<FrontPoint>, usize)> {
+) -> Outcome<(Vec<FrontPoint>, usize)> {
     if points < 2 {
-        return Err(Error::setting("designs", points, "at least 2 designs"));
+        return Err(Error::setting("designs", points, "at least 2 designs").into());
     }
     let f = Front { p, a, b };
     let (opt_a, opt_b) = (optimize(&f.with(None))?, optimize(&f.problem(b, None))?);
@@ -100,7 +100,7 @@ pub fn pareto_with_progress(
             tick();
             Ok(pt)
         })
-        .collect::<Result<_>>()?;
+        .collect::<Outcome<_>>()?;
     let mut front = vec![end_b];
     front.extend(second);
     front.push(end_a);
@@ -142,12 +142,12 @@ impl Front<'_> {
 
     /// The design minimising a with b ≤ `eps`, started from `start` (or from a fresh sample if
     /// that fails), and the designs it evaluated.
-    fn solve(&self, eps: f64, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
+    fn solve(&self, eps: f64, start: &FrontPoint) -> Outcome<(FrontPoint, usize)> {
         self.solve_from(&self.with(Some(eps)), start)
     }
 
     /// The design minimising b with a ≤ `limit` (one road), as [`Front::solve`].
-    fn solve_b(&self, limit: f64, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
+    fn solve_b(&self, limit: f64, start: &FrontPoint) -> Outcome<(FrontPoint, usize)> {
         let mut q = self.problem(self.b, None);
         q.constraints.push(Constraint { metric: self.a, limit });
         self.solve_from(&q, start)
@@ -155,7 +155,7 @@ impl Front<'_> {
 
     /// The optimum of `q` started from `start` (or from a fresh sample if that fails) as a
     /// point of the front, and the designs it evaluated.
-    fn solve_from(&self, q: &Problem, start: &FrontPoint) -> Result<(FrontPoint, usize)> {
+    fn solve_from(&self, q: &Problem, start: &FrontPoint) -> Outcome<(FrontPoint, usize)> {
         let o = optimize_from(q, Some(to_box(self.p, &start.values)), &|| {})
             .or_else(|_| optimize(q))?;
         Ok((self.point(&o)?, o.evaluations))

@@ -36,6 +36,9 @@ use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
 use ride_core::Error;
 use ride_core::Result;
+
+/// The result of a search: a design, or why there is none ([`OptimizeError`]).
+pub type Outcome<T> = std::result::Result<T, OptimizeError>;
 use ride_core::metrics::Metric;
 use ride_core::vehicle::{Override, Vehicle, VehicleDoc};
 use ride_spectral::RoadSettings;
@@ -44,10 +47,12 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod conditions;
+mod error;
 mod front;
 mod gradient;
 mod spec;
 pub use conditions::{Aggregate, Condition, ConditionSpec, ConditionValues};
+pub use error::OptimizeError;
 pub use front::{FrontPoint, non_dominated, pareto, pareto_with_progress};
 pub use ride_spectral::{Evaluator, MEAN_DCI_GRID};
 pub use spec::{Constraint, FreeKey, MAX_FREE_KEYS, Method, check_free};
@@ -351,9 +356,9 @@ fn nelder_mead(search: &Search<'_>, start: &[f64], mu: f64, scale: f64, size: f6
 ///
 /// # Errors
 /// An error of [`Evaluator::evaluate`] or [`Error::Override`] for a free key (checked on the
-/// base design); [`Error::NoDesign`] when no design could be evaluated, or when no design
+/// base design); [`OptimizeError::NoDesign`] when no design could be evaluated, or when no design
 /// satisfies the constraints, naming the smallest value each violated constraint reached.
-pub fn optimize(p: &Problem) -> Result<Optimum> {
+pub fn optimize(p: &Problem) -> Outcome<Optimum> {
     optimize_from(p, None, &|| {})
 }
 
@@ -362,7 +367,7 @@ pub fn optimize(p: &Problem) -> Result<Optimum> {
 ///
 /// # Errors
 /// As [`optimize`].
-pub fn optimize_with_progress(p: &Problem, tick: &(dyn Fn() + Sync)) -> Result<Optimum> {
+pub fn optimize_with_progress(p: &Problem, tick: &(dyn Fn() + Sync)) -> Outcome<Optimum> {
     optimize_from(p, None, tick)
 }
 
@@ -374,7 +379,7 @@ pub(crate) fn optimize_from(
     p: &Problem,
     start: Option<Vec<f64>>,
     tick: &(dyn Fn() + Sync),
-) -> Result<Optimum> {
+) -> Outcome<Optimum> {
     check(p)?;
     let search = Search::new(p);
     // the sample is evaluated in parallel but read in its own order, and the objective's scale
@@ -415,7 +420,8 @@ pub(crate) fn optimize_from(
                     mean_dci, NAME.max or the worst of several conditions) and no mean_dci or \
                     point_accel_rms_wk.max constraint (the Nelder–Mead method takes any)",
             key: "method",
-        });
+        }
+        .into());
     }
     let size = if starts.len() == 1 { 0.02 } else { 0.1 };
     let fell_back = std::sync::atomic::AtomicBool::new(false);
@@ -462,12 +468,12 @@ fn check(p: &Problem) -> Result<()> {
 }
 
 /// The best feasible design seen, or the error that says how close the search came.
-fn best(search: &Search<'_>, method: &'static str) -> Result<Optimum> {
+fn best(search: &Search<'_>, method: &'static str) -> Outcome<Optimum> {
     let p = search.p;
     let seen = search.seen.lock().map(|s| s.clone()).unwrap_or_default();
     let skipped = search.skipped.lock().map(|s| s.clone()).unwrap_or_default();
     if seen.is_empty() {
-        return Err(Error::NoDesign {
+        return Err(OptimizeError::NoDesign {
             problem: "no design could be evaluated",
             detail: skipped.first().cloned().unwrap_or_default(),
         });
@@ -484,7 +490,7 @@ fn best(search: &Search<'_>, method: &'static str) -> Result<Optimum> {
                 format!("{} reached {lo} at best (limit {})", c.metric, c.limit)
             })
             .collect();
-        return Err(Error::NoDesign {
+        return Err(OptimizeError::NoDesign {
             problem: "the constraints cannot be met within the bounds",
             detail: reached.join("; "),
         });

@@ -113,12 +113,12 @@ fn work(
         }
         if cols[0].len() == chunk {
             let full = std::mem::replace(&mut cols, fresh());
-            tx.send(Message::Chunk(full)).map_err(|_| ride::Error::Interrupted)?;
+            tx.send(Message::Chunk(full)).map_err(|_| ride::TimeError::Interrupted)?;
         }
         Ok(())
     });
     match r {
-        Err(ride::Error::Interrupted) => return Ok(()),
+        Err(ride::TimeError::Interrupted) => return Ok(()),
         r => r.map_err(|e| e.to_string())?,
     }
     if !cols[0].is_empty() && tx.send(Message::Chunk(cols)).is_err() {

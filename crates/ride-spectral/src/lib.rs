@@ -21,6 +21,7 @@
 //! 10⁵-point Simpson quadrature, with no grid.
 
 mod bands;
+mod error;
 mod evaluate;
 mod evaluator;
 pub mod exact;
@@ -32,6 +33,7 @@ pub use bands::{
     BandRating, check_rates_seat, rate_bands, third_octave_bands, third_octave_dci,
     third_octave_rms,
 };
+pub use error::SpectralError;
 pub use evaluate::{MetricValue, RoadMetric, metrics_of_road, rms_metrics};
 pub use evaluator::{Evaluator, MEAN_DCI_GRID};
 pub use exact::{ChannelRms, RmsMethod, RoadRms, road_rms, road_rms_each, road_rms_of};

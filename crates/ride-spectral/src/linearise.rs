@@ -12,7 +12,7 @@
 //! travel's. Both corners of an axle share its damping: c_eq = Σ E\[v·F(v)\] / Σ E\[v²\] over
 //! them. Stops and lift-off are left to the time domain.
 
-use super::{RandomRoad, RoadSettings, road_response};
+use super::{RandomRoad, RoadSettings, SpectralError, road_response};
 use ride_core::Error;
 use ride_core::Result;
 use ride_core::vehicle::Vehicle;
@@ -53,18 +53,19 @@ struct Corner {
 /// docs), and what the linearisation did; `None` for a vehicle without curves.
 ///
 /// # Errors
-/// As [`road_response`]; [`Error::NotFinite`] if the iteration does not settle within
+/// As [`road_response`]; [`SpectralError::NotSettled`] if the iteration does not settle within
 /// [`MAX_ITERATIONS`].
 pub fn statistical(
     vehicle: &Vehicle,
     s: &RoadSettings,
-) -> Result<Option<(RandomRoad, Linearisation)>> {
+) -> std::result::Result<Option<(RandomRoad, Linearisation)>, SpectralError> {
     let corners = curve_corners(vehicle);
     if corners.is_empty() {
         return Ok(None);
     }
     let axles: Vec<(&'static str, f64)> = vehicle.equivalent_damping();
     let mut c: Vec<f64> = axles.iter().map(|a| a.1).collect();
+    let mut change = f64::INFINITY;
     for it in 1..=MAX_ITERATIONS {
         let v = with_damping(vehicle, &c);
         let r = road_response(&v, s)?;
@@ -79,7 +80,7 @@ pub fn statistical(
             square[k.axle] += sigma * sigma;
             rms.insert(k.name.clone(), sigma);
         }
-        let mut change = 0.0_f64;
+        change = 0.0_f64;
         for (a, ca) in c.iter_mut().enumerate() {
             if square[a] > 0.0 {
                 let new = power[a] / square[a];
@@ -103,12 +104,7 @@ pub fn statistical(
             return Ok(Some((road_response(&with_damping(vehicle, &c), s)?, lin)));
         }
     }
-    Err(Error::NotFinite {
-        what: format!(
-            "the statistical linearisation of the damper curves (no fixed point in \
-             {MAX_ITERATIONS} iterations)"
-        ),
-    })
+    Err(SpectralError::NotSettled { iterations: MAX_ITERATIONS, change, tolerance: TOLERANCE })
 }
 
 /// The damper rate's r.m.s. at a corner, m/s, from its travel's PSD.

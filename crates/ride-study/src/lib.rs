@@ -64,6 +64,7 @@
 //! metric's distribution and its sensitivity to each key. Any study runs whole or as the K-th of
 //! N shards, which [`shard::merge`] puts back together.
 
+mod error;
 mod file;
 pub mod monte_carlo;
 pub mod shard;
@@ -71,6 +72,7 @@ pub mod summary;
 pub mod sweep;
 pub mod time_domain;
 
+pub use error::{Outcome, StudyError};
 pub use file::{MAX_SAMPLES, RoadMetrics};
 use file::{
     check_metric_names, check_variants, factorial, monte_carlo_plan, named_variants, parse_file,
@@ -246,7 +248,7 @@ impl Study {
     ///
     /// # Errors
     /// Any error of a variant's or a sample's prediction; a sample's error names its values.
-    pub fn run(&self, shard: Shard, progress: &(dyn Fn() + Sync)) -> Result<StudyOutput> {
+    pub fn run(&self, shard: Shard, progress: &(dyn Fn() + Sync)) -> Outcome<StudyOutput> {
         let mut out =
             StudyOutput { info: self.info.clone(), shard, variants: vec![], samples: vec![] };
         match &self.monte_carlo {
@@ -274,7 +276,7 @@ impl Study {
         &self,
         range: std::ops::Range<usize>,
         progress: &(dyn Fn() + Sync),
-    ) -> Result<Vec<VariantResult>> {
+    ) -> Outcome<Vec<VariantResult>> {
         let base = self.evaluate(&self.variants[0].1)?.0;
         let curves: Vec<_> = self.variants[range]
             .par_iter()
@@ -283,7 +285,7 @@ impl Study {
                 progress();
                 Ok((name, o, curve, metrics))
             })
-            .collect::<Result<_>>()?;
+            .collect::<Outcome<_>>()?;
         Ok(curves
             .into_iter()
             .map(|(name, o, curve, metrics)| VariantResult {
@@ -319,7 +321,7 @@ impl Study {
     }
 
     /// One design's DCI curve and road metrics.
-    fn evaluate(&self, o: &[Override]) -> Result<(Curve, BTreeMap<String, f64>)> {
+    fn evaluate(&self, o: &[Override]) -> Outcome<(Curve, BTreeMap<String, f64>)> {
         let mut d = self.vehicle.clone();
         for x in o {
             d.set(x)?;

@@ -83,18 +83,18 @@ impl TimeDomain {
     }
 
     /// The run's summary for `vehicle`, streamed in constant memory.
-    fn summary(&self, vehicle: &Vehicle) -> Result<SimSummary> {
+    fn summary(&self, vehicle: &Vehicle) -> ride_time::Result<SimSummary> {
         let run = prepare(vehicle, &self.profile, &self.settings)?;
         let mut sum = Summary::new(run.channels(), run.dt(), false)?;
         stream(&run, &mut |t, _, c| {
             sum.push(t, c);
             Ok(())
         })?;
-        sum.finish(None)
+        Ok(sum.finish(None)?)
     }
 
     /// The metrics of `vehicle`'s run, by name.
-    pub(super) fn metrics(&self, vehicle: &Vehicle) -> Result<Vec<(String, f64)>> {
+    pub(super) fn metrics(&self, vehicle: &Vehicle) -> crate::Outcome<Vec<(String, f64)>> {
         let v = summary_value(&self.summary(vehicle)?)?;
         self.metrics
             .iter()

@@ -12,7 +12,7 @@
 //! The nonlinear integrator ([`super::nonlinear`]) keeps this one as its linear part and adds
 //! the laws' forces through [`ExactHold::forced`].
 
-use ride_core::Result;
+use crate::Result;
 use ride_model::{C64, FirstOrder, Matrix};
 use ride_solver::SolveError;
 

@@ -20,6 +20,7 @@
 //! the road's first elevations, so a profile's constant offset (a datum) changes no
 //! acceleration, travel or force: it moves the car, not the ride.
 
+mod error;
 pub mod generate;
 pub mod integrator;
 pub mod nonlinear;
@@ -27,6 +28,7 @@ pub mod profile;
 pub mod speed;
 pub mod summary;
 
+pub use error::{Result, TimeError};
 pub use integrator::{ExactHold, Integrator};
 pub use nonlinear::NonlinearHold;
 pub use profile::{CrgTracks, Profile, parse_profile, profile_from_crg, read_profile};
@@ -34,7 +36,6 @@ pub use speed::SpeedProfile;
 pub use summary::{SimSummary, Summary};
 
 use ride_core::Error;
-use ride_core::Result;
 use ride_core::vehicle::Vehicle;
 use ride_model::{Channel, MaxwellForm, Term};
 
@@ -89,7 +90,7 @@ impl Simulation {
     pub fn summary(
         &self,
         stevens: Option<&ride_psycho::stevens::StevensModel>,
-    ) -> Result<SimSummary> {
+    ) -> ride_core::Result<SimSummary> {
         let mut sum = Summary::new(&self.channel_defs, self.dt, stevens.is_some())?;
         let mut row = vec![0.0; self.channels.len()];
         for (k, t) in self.time.iter().enumerate() {
@@ -170,7 +171,7 @@ impl Run<'_> {
 pub const MAX_STEPS: f64 = 1e9;
 
 /// The number of samples of a run, with its settings checked (as [`prepare`] documents).
-fn sample_count(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result<usize> {
+fn sample_count(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> ride_core::Result<usize> {
     if s.speed_profile.is_none() && !(s.speed.is_finite() && s.speed > 0.0) {
         return Err(Error::setting("speed", s.speed, "a finite value > 0 m/s"));
     }
@@ -303,7 +304,8 @@ pub fn simulate(vehicle: &Vehicle, profile: &Profile, s: &SimSettings) -> Result
             "duration",
             format!("{} samples", run.steps),
             format!("at most {MAX_SAMPLES} samples kept in memory; stream longer runs"),
-        ));
+        )
+        .into());
     }
     let np = run.sys.physical_dofs();
     let mut time = Vec::with_capacity(run.steps);
@@ -340,7 +342,7 @@ pub type SampleSink<'s> = dyn FnMut(f64, &[f64], &[f64]) -> Result<()> + 's;
 /// `sink` as it is computed: constant memory, whatever the length.
 ///
 /// # Errors
-/// The first error of `sink`; [`Error::Integration`] if the integration produces a non-finite
+/// The first error of `sink`; [`TimeError::Integration`] if the integration produces a non-finite
 /// value.
 pub fn stream(run: &Run<'_>, sink: &mut SampleSink<'_>) -> Result<()> {
     let (hold, dt) = (&run.hold, run.dt());
@@ -376,7 +378,7 @@ pub fn stream(run: &Run<'_>, sink: &mut SampleSink<'_>) -> Result<()> {
             values[c] -= x[ns + l];
         }
         if let Some(v) = values.iter().find(|v| !v.is_finite()) {
-            return Err(Error::Integration { time_s: t, value: *v });
+            return Err(TimeError::Integration { time_s: t, value: *v });
         }
         sink(t, &x[..np], &values)?;
         hold.step_at(&mut ws, t, &x, &u, &un, &mut next)?;

@@ -57,6 +57,13 @@ pub use ride_study as study;
 pub use ride_study::sweep;
 pub use ride_time as simulate;
 
+/// Each layer's own failures, beside the core vocabulary [`Error`] they all wrap
+/// transparently: a time-domain run's, a random road's, an optimisation's, a study's.
+pub use ride_optimize::OptimizeError;
+pub use ride_spectral::SpectralError;
+pub use ride_study::StudyError;
+pub use ride_time::TimeError;
+
 pub use ride_core::{
     Error, MAX_INPUT_BYTES, Result, grid, metrics, modes, perception, pipeline, response, road,
     roughness, statics, table, timeseries, vehicle,

@@ -189,7 +189,7 @@ fn stream_samples(
             row.extend(q.iter().chain(c).map(|v| format_number(*v)));
             if let Err(e) = sink.write(&row) {
                 failed = Some(e);
-                return Err(ride::Error::Interrupted);
+                return Err(ride::TimeError::Interrupted);
             }
         }
         if sum.samples().is_multiple_of(4096) {

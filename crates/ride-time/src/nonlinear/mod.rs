@@ -24,8 +24,8 @@ mod workspace;
 pub use workspace::Workspace;
 
 use super::integrator::{ExactHold, Integrator, dot};
+use crate::{Result, TimeError};
 use ride_core::Error;
-use ride_core::Result;
 use ride_model::{FirstOrder, Law, Matrix, System};
 use rows::{LawRows, Sparse, add_columns, law_scale, reads};
 
@@ -83,7 +83,8 @@ impl NonlinearHold {
                 "laws",
                 format!("{nf} laws, {nu} road inputs"),
                 format!("at most {MAX_LAWS} laws and {MAX_INPUTS} road inputs"),
-            ));
+            )
+            .into());
         }
         let n = sys.dofs().len();
         // tension f_i acts on the DOFs as the generalised force −h_i·f_i
@@ -153,7 +154,7 @@ impl NonlinearHold {
     /// inputs `u` and rates `du` (m, m/s), at time `t` (s, for errors).
     ///
     /// # Errors
-    /// [`Error::NoConvergence`] if Newton's method does not converge.
+    /// [`TimeError::NoConvergence`] if Newton's method does not converge.
     pub fn start(
         &self,
         ws: &mut Workspace,
@@ -220,7 +221,7 @@ impl NonlinearHold {
                 return Ok(());
             }
         }
-        Err(Error::NoConvergence {
+        Err(TimeError::NoConvergence {
             time_s: t,
             laws: self.laws.iter().map(|l| l.name.clone()).collect::<Vec<_>>().join(", "),
         })
@@ -351,7 +352,7 @@ impl NonlinearHold {
     /// One step at time `t` (s): [`Integrator::step`] with the time for errors.
     ///
     /// # Errors
-    /// [`Error::NoConvergence`] if Newton's method does not converge.
+    /// [`TimeError::NoConvergence`] if Newton's method does not converge.
     pub fn step_at(
         &self,
         ws: &mut Workspace,
