@@ -22,6 +22,7 @@
 //! read as `NAME.POINT` (`point_accel_rms_wk.rear_bench`) or `NAME.max`, the worst point.
 
 use crate::{Error, Result};
+use ride_model::SiUnit;
 use ride_road::Wheel;
 use serde::Serialize;
 use std::fmt;
@@ -90,11 +91,11 @@ impl Quantity {
             | Quantity::SeatAccelRmsWk
             | Quantity::BodyAccelRms
             | Quantity::FloorAccelRmsWk
-            | Quantity::PointAccelRmsWk => "m/s²",
+            | Quantity::PointAccelRmsWk => SiUnit::MetrePerSecondSquared.symbol(),
             Quantity::SeatTransmissibility => "% (ISO 10326-1 SEAT, Wk)",
-            Quantity::SuspensionTravelRms => "m",
-            Quantity::TyreForceRms => "N",
-            Quantity::TyreLoadRatio => "1",
+            Quantity::SuspensionTravelRms => SiUnit::Metre.symbol(),
+            Quantity::TyreForceRms => SiUnit::Newton.symbol(),
+            Quantity::TyreLoadRatio => SiUnit::One.symbol(),
             Quantity::MeanDci => DCI_SCALE,
         }
     }

@@ -24,6 +24,7 @@ use crate::parallel::par_map_freqs;
 use crate::response::physical_dof;
 use crate::vehicle::Vehicle;
 use crate::{Error, Result};
+use ride_model::SiUnit;
 use ride_model::{C64, MaxwellForm, System};
 use ride_psycho::iso2631::Weighting;
 use ride_psycho::stevens::{Motion, Prediction, StevensModel, StimulusUnit};
@@ -64,8 +65,8 @@ impl ResolvedStimulus {
     /// The acceleration unit, `m/s²` or `rad/s²`.
     pub fn symbol(&self) -> &'static str {
         match self.unit {
-            StimulusUnit::Translational => "m/s²",
-            StimulusUnit::Rotational => "rad/s²",
+            StimulusUnit::Translational => SiUnit::MetrePerSecondSquared.symbol(),
+            StimulusUnit::Rotational => SiUnit::RadianPerSecondSquared.symbol(),
         }
     }
 }

@@ -83,7 +83,7 @@ pub struct ChannelFrf {
     /// The channel (`seat_accel`, `tyre_force_fl`, …; `ride_model::channels`).
     pub name: String,
     /// The channel's unit; the response is per metre of road input.
-    pub unit: &'static str,
+    pub unit: ride_model::SiUnit,
     /// One value per frequency of the grid.
     pub values: Vec<C64>,
 }

@@ -19,7 +19,7 @@
 //!
 //! `_xx` is the corner of the full vehicle: `fl`, `rl`, `rr`, `fr`.
 
-use crate::{C64, Matrix};
+use crate::{C64, Matrix, SiUnit};
 
 /// What a term of a channel acts on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -58,6 +58,22 @@ pub enum Quantity {
 }
 
 impl Quantity {
+    /// Its unit: m/s² for the accelerations, m for travel, N for the forces, 1 for contact.
+    pub const fn unit(self) -> SiUnit {
+        match self {
+            Quantity::SeatAccel
+            | Quantity::BodyAccel
+            | Quantity::FloorAccel
+            | Quantity::PointAccel => SiUnit::MetrePerSecondSquared,
+            Quantity::SuspensionTravel => SiUnit::Metre,
+            Quantity::TyreForce
+            | Quantity::DamperForce
+            | Quantity::BumpStopForce
+            | Quantity::ReboundStopForce => SiUnit::Newton,
+            Quantity::Contact => SiUnit::One,
+        }
+    }
+
     /// The channel name's stem: `seat_accel`, `body_accel`, `suspension_travel`, `tyre_force`.
     pub fn name(self) -> &'static str {
         match self {
@@ -85,8 +101,8 @@ pub struct Channel {
     /// The corner (`fl`, `rl`, `rr`, `fr`) of a per-corner channel of the full vehicle; `None`
     /// for the seat and body, and for the quarter car's one corner.
     pub corner: Option<&'static str>,
-    /// Its SI unit.
-    pub unit: &'static str,
+    /// Its unit, its quantity's ([`Quantity::unit`]).
+    pub unit: SiUnit,
     /// The terms: what each acts on and its polynomial [c₀, c₁, c₂] in jω.
     pub terms: Vec<(Term, [f64; 3])>,
     /// The static value the dynamic one is compared with, where there is one: the static tyre
@@ -150,7 +166,7 @@ pub(crate) fn accel(quantity: Quantity, dof: usize) -> Channel {
         name: quantity.name().into(),
         quantity,
         corner: None,
-        unit: "m/s²",
+        unit: quantity.unit(),
         terms: vec![(Term::Dof(dof), [0.0, 0.0, 1.0])],
         static_value: None,
     }
@@ -162,7 +178,7 @@ pub(crate) fn point_accel(quantity: Quantity, point: &[(usize, f64)]) -> Channel
         name: quantity.name().into(),
         quantity,
         corner: None,
-        unit: "m/s²",
+        unit: quantity.unit(),
         terms: point.iter().map(|&(i, c)| (Term::Dof(i), [0.0, 0.0, c])).collect(),
         static_value: None,
     }
@@ -174,7 +190,14 @@ pub(crate) fn travel(corner: Option<&'static str>, top: &[(usize, f64)], hub: us
         top.iter().map(|&(i, c)| (Term::Dof(i), [c, 0.0, 0.0])).collect();
     terms.push((Term::Dof(hub), [-1.0, 0.0, 0.0]));
     let quantity = Quantity::SuspensionTravel;
-    Channel { name: name(quantity, corner), quantity, corner, unit: "m", terms, static_value: None }
+    Channel {
+        name: name(quantity, corner),
+        quantity,
+        corner,
+        unit: quantity.unit(),
+        terms,
+        static_value: None,
+    }
 }
 
 /// A dynamic tyre force channel, k_t(u − z_w) + c_t·s·(u − z_w), compression positive.
@@ -190,7 +213,7 @@ pub(crate) fn tyre_force(
         name: name(Quantity::TyreForce, corner),
         quantity: Quantity::TyreForce,
         corner,
-        unit: "N",
+        unit: Quantity::TyreForce.unit(),
         terms: vec![(Term::Road(road), [k, c, 0.0]), (Term::Dof(hub), [-k, -c, 0.0])],
         static_value: Some(load),
     }

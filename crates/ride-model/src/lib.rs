@@ -52,6 +52,7 @@ pub mod points;
 pub mod pole_residue;
 mod quarter_car;
 mod system;
+mod unit;
 
 pub use assembly::{
     AssembledElement, Dof, ElementKind, Harmonic, Lin, MaxwellForm, ModelBuilder, RigidBody,
@@ -69,6 +70,7 @@ pub use modal::{FirstOrder, ModalAnalysis, Mode, RealRoot, first_order, modes};
 pub use pole_residue::{ChannelForm, ModalReceptance, ModalTangent, PoleResidue};
 pub use quarter_car::{Mass, QuarterCar, QuarterCarParams, Seat3, Suspension, Tyre};
 pub use ride_solver::{C64, Matrix};
+pub use unit::SiUnit;
 
 /// What can go wrong when checking, assembling or solving a model.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -45,7 +45,7 @@ pub struct ChannelRms {
     /// The channel's name.
     pub name: String,
     /// Its unit.
-    pub unit: &'static str,
+    pub unit: ride_model::SiUnit,
     /// R.m.s. over the band, unit.
     pub rms: f64,
     /// The ISO 2631-1 Wk-weighted r.m.s. of an acceleration channel (m/s²).
@@ -87,7 +87,7 @@ impl RandomRoad {
                 name: c.name.clone(),
                 unit: c.unit,
                 rms: c.rms,
-                rms_wk: (c.unit == "m/s²").then(|| {
+                rms_wk: c.unit.is_translational_acceleration().then(|| {
                     weighted_rms_from_psd(Some(Weighting::Wk), &self.freq_hz, &c.psd)
                         .unwrap_or(f64::NAN)
                 }),
@@ -175,7 +175,7 @@ type Form<T> = (PoleForm<T>, C64);
 /// One channel's forms, one per wheel, unweighted and (for an acceleration) Wk-weighted.
 struct ChannelForms<T: Scalar> {
     name: String,
-    unit: &'static str,
+    unit: ride_model::SiUnit,
     static_value: Option<f64>,
     plain: Vec<Form<T>>,
     weighted: Option<Vec<Form<T>>>,
@@ -210,7 +210,7 @@ impl<T: Scalar> Prepared<T> {
         let set = PoleSet::new(&poles)?;
         let channels = channels
             .map(|(ch, forms)| {
-                let weighted = (ch.unit == "m/s²").then(|| {
+                let weighted = ch.unit.is_translational_acceleration().then(|| {
                     forms
                         .iter()
                         .map(|t| {
@@ -268,7 +268,7 @@ impl<T: Scalar> Prepared<T> {
     }
 
     /// The channels' names, units and static values, in the order of [`MeanSquares::values`].
-    pub(super) fn channels(&self) -> impl Iterator<Item = (&str, &'static str, Option<f64>)> {
+    pub(super) fn channels(&self) -> impl Iterator<Item = (&str, ride_model::SiUnit, Option<f64>)> {
         self.channels.iter().map(|c| (c.name.as_str(), c.unit, c.static_value))
     }
 }

@@ -93,7 +93,7 @@ pub struct ChannelPsd {
     /// The channel's name.
     pub name: String,
     /// Its unit (the PSD's is its square per Hz).
-    pub unit: &'static str,
+    pub unit: ride_model::SiUnit,
     /// One-sided PSD per frequency, unit²/Hz.
     pub psd: Vec<f64>,
     /// R.m.s. over the band, unit.

@@ -9,6 +9,7 @@
 use ride_core::Error;
 use ride_core::Result;
 use ride_core::vehicle::Vehicle;
+use ride_model::SiUnit;
 use ride_time::{Profile, SimSettings, SimSummary, Summary, prepare, stream};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -153,15 +154,17 @@ fn at(v: &toml::Value, parts: &[&str]) -> Option<f64> {
 pub fn unit(path: &str) -> &'static str {
     let last = path.rsplit('.').next().unwrap_or(path);
     match last {
-        "vdv" => "m/s^1.75",
-        "msdv" => "m/s^1.5",
-        "crest_factor" | "fraction" | "events" => "1",
+        "vdv" => SiUnit::MetrePerSecondToOnePointSevenFive.symbol(),
+        "msdv" => SiUnit::MetrePerSecondToOnePointFive.symbol(),
+        "crest_factor" | "fraction" | "events" => SiUnit::One.symbol(),
         "s_d" | "s_ed" | "r" => "MPa (ISO 2631-5)",
-        l if l.ends_with("_s") => "s",
-        _ if path.starts_with("seat_effective") => "%",
-        _ if path.contains("accel") || path.starts_with("iso2631_5") => "m/s²",
-        _ if path.starts_with("suspension_travel") => "m",
-        _ if path.contains("force") => "N",
+        l if l.ends_with("_s") => SiUnit::Second.symbol(),
+        _ if path.starts_with("seat_effective") => SiUnit::Percent.symbol(),
+        _ if path.contains("accel") || path.starts_with("iso2631_5") => {
+            SiUnit::MetrePerSecondSquared.symbol()
+        }
+        _ if path.starts_with("suspension_travel") => SiUnit::Metre.symbol(),
+        _ if path.contains("force") => SiUnit::Newton.symbol(),
         _ => "see docs/model.md",
     }
 }

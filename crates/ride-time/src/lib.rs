@@ -76,7 +76,7 @@ pub struct Simulation {
     /// Each physical DOF's displacement (m or rad).
     pub dofs: Vec<(String, Vec<f64>)>,
     /// Each output channel: name, unit, values, static value (a tyre's static load, N).
-    pub channels: Vec<(String, &'static str, Vec<f64>, Option<f64>)>,
+    pub channels: Vec<(String, ride_model::SiUnit, Vec<f64>, Option<f64>)>,
     /// What each channel is, in the same order ([`Run::channels`]).
     pub channel_defs: Vec<Channel>,
 }

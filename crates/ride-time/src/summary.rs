@@ -17,6 +17,7 @@
 //!   ([`band_dci`]).
 
 use ride_core::Result;
+use ride_model::SiUnit;
 use ride_model::{Channel, Quantity};
 use ride_psycho::bands::BandRating;
 use ride_psycho::iso2631::shock::{Exposure, ShockAssessment, StreamingShock};
@@ -309,18 +310,18 @@ impl Summary {
             body_accel: accel(self.body, n)?,
             floor_accel: accel(self.floor, n)?,
             units: [
-                ("accel", "m/s²"),
-                ("vdv", "m/s^1.75"),
-                ("msdv", "m/s^1.5"),
-                ("seat_effective_amplitude_transmissibility", "%"),
-                ("suspension_travel", "m"),
-                ("tyre_force", "N"),
-                ("damper_force", "N"),
-                ("stop_force", "N"),
-                ("iso2631_5.d_z", "m/s²"),
-                ("iso2631_5.d_zd", "m/s²"),
-                ("iso2631_5.s_d", "MPa"),
-                ("time", "s"),
+                ("accel", SiUnit::MetrePerSecondSquared.symbol()),
+                ("vdv", SiUnit::MetrePerSecondToOnePointSevenFive.symbol()),
+                ("msdv", SiUnit::MetrePerSecondToOnePointFive.symbol()),
+                ("seat_effective_amplitude_transmissibility", SiUnit::Percent.symbol()),
+                ("suspension_travel", SiUnit::Metre.symbol()),
+                ("tyre_force", SiUnit::Newton.symbol()),
+                ("damper_force", SiUnit::Newton.symbol()),
+                ("stop_force", SiUnit::Newton.symbol()),
+                ("iso2631_5.d_z", SiUnit::MetrePerSecondSquared.symbol()),
+                ("iso2631_5.d_zd", SiUnit::MetrePerSecondSquared.symbol()),
+                ("iso2631_5.s_d", SiUnit::Megapascal.symbol()),
+                ("time", SiUnit::Second.symbol()),
             ]
             .into(),
         })

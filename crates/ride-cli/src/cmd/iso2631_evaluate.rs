@@ -6,6 +6,7 @@ use crate::errors::usage;
 use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
+use ride_model::SiUnit;
 use ride_psycho::iso2631::{
     Evaluation, Integration, StreamingEvaluation, Weighting, vibration_total_value,
 };
@@ -267,18 +268,18 @@ fn report(a: &Args, mut out: Vec<Axis>) -> Result<EvaluateReport> {
         None
     };
     let units = [
-        ("a_w", "m/s²"),
+        ("a_w", SiUnit::MetrePerSecondSquared.symbol()),
         ("peak", "m/s² (weighted, as a_w)"),
-        ("peak_unweighted", "m/s²"),
-        ("mtvv", "m/s²"),
-        ("vdv", "m/s^1.75"),
+        ("peak_unweighted", SiUnit::MetrePerSecondSquared.symbol()),
+        ("mtvv", SiUnit::MetrePerSecondSquared.symbol()),
+        ("vdv", SiUnit::MetrePerSecondToOnePointSevenFive.symbol()),
         ("msdv", "m/s^1.5 (Wf-weighted, whatever the curve: ISO 2631-1 Annex D)"),
-        ("a_v", "m/s²"),
+        ("a_v", SiUnit::MetrePerSecondSquared.symbol()),
         ("seat_effective_amplitude_transmissibility", "% (ISO 10326-1, Wk)"),
-        ("health.axes.k_a_w", "m/s²"),
-        ("health.axes.k_vdv", "m/s^1.75"),
-        ("health.exposure.a8", "m/s²"),
-        ("health.exposure.vdv_exposure", "m/s^1.75"),
+        ("health.axes.k_a_w", SiUnit::MetrePerSecondSquared.symbol()),
+        ("health.axes.k_vdv", SiUnit::MetrePerSecondToOnePointSevenFive.symbol()),
+        ("health.exposure.a8", SiUnit::MetrePerSecondSquared.symbol()),
+        ("health.exposure.vdv_exposure", SiUnit::MetrePerSecondToOnePointSevenFive.symbol()),
         ("health.exposure.caution_zone.rms_bounds", "m/s² (ISO 2631-1 Annex B, eq. B.1)"),
         ("health.exposure.caution_zone.vdv_bounds", "m/s^1.75 (ISO 2631-1 Annex B, eq. B.2)"),
     ]

@@ -5,6 +5,7 @@ use crate::args::OutArgs;
 use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
+use ride_model::SiUnit;
 use ride_psycho::iso2631::shock::{Exposure, Sex, ShockAssessment, assess};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -139,12 +140,12 @@ pub fn run(a: Args) -> Result<()> {
         assessment,
         units: [
             ("peak_max", "m/s² (spinal response)"),
-            ("d_z", "m/s²"),
-            ("d_zd", "m/s²"),
-            ("s_d", "MPa"),
+            ("d_z", SiUnit::MetrePerSecondSquared.symbol()),
+            ("d_zd", SiUnit::MetrePerSecondSquared.symbol()),
+            ("s_d", SiUnit::Megapascal.symbol()),
             ("probability", "0–1"),
-            ("measured_s", "s"),
-            ("mean", "m/s²"),
+            ("measured_s", SiUnit::Second.symbol()),
+            ("mean", SiUnit::MetrePerSecondSquared.symbol()),
         ]
         .into(),
     };

@@ -11,6 +11,7 @@ use ride::random_road::MetricValue;
 use ride::random_road::linearise::Linearisation;
 use ride::random_road::{BandRating, RandomRoad, road_response, third_octave_dci};
 use ride::table::{Figure, Plot, Scale, Series, Table};
+use ride_model::SiUnit;
 use ride_psycho::stevens::Motion;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -71,7 +72,7 @@ pub(crate) struct RoadReport {
 impl RoadReport {
     /// The PSD of the road and of every channel, per frequency.
     fn table(&self) -> Table {
-        let mut cols = vec!["freq_hz".to_string(), format!("road_psd_{}", psd_unit("m"))];
+        let mut cols = vec!["freq_hz".to_string(), format!("road_psd_{}", psd_unit(SiUnit::Metre))];
         cols.extend(
             self.psd.channels.iter().map(|c| format!("{}_psd_{}", c.name, psd_unit(c.unit))),
         );
@@ -88,19 +89,19 @@ impl RoadReport {
 /// The PSD columns' units: a channel's unit, the suffix of its PSD column's name (its square
 /// per hertz in ASCII: the CSV has no other place for it) and the suffix's axis label. `ride
 /// plot` reads the suffixes back.
-pub(super) const PSD_UNITS: [(&str, &str, &str); 4] = [
-    ("m/s²", "m2s-4_per_hz", "(m/s²)²/Hz"),
-    ("rad/s²", "rad2s-4_per_hz", "(rad/s²)²/Hz"),
-    ("N", "n2_per_hz", "N²/Hz"),
-    ("m", "m2_per_hz", "m²/Hz"),
+pub(super) const PSD_UNITS: [(SiUnit, &str, &str); 4] = [
+    (SiUnit::MetrePerSecondSquared, "m2s-4_per_hz", "(m/s²)²/Hz"),
+    (SiUnit::RadianPerSecondSquared, "rad2s-4_per_hz", "(rad/s²)²/Hz"),
+    (SiUnit::Newton, "n2_per_hz", "N²/Hz"),
+    (SiUnit::Metre, "m2_per_hz", "m²/Hz"),
 ];
 
 /// A PSD column's unit suffix ([`PSD_UNITS`]), `m/s²` → `m2s-4_per_hz`; another unit squared
 /// the same way.
-fn psd_unit(unit: &str) -> String {
+fn psd_unit(unit: SiUnit) -> String {
     match PSD_UNITS.iter().find(|(u, _, _)| *u == unit) {
         Some((_, suffix, _)) => (*suffix).to_string(),
-        None => format!("{}2_per_hz", unit.replace(['/', '·', '²'], "")),
+        None => format!("{}2_per_hz", unit.symbol().replace(['/', '·', '²'], "")),
     }
 }
 
@@ -116,7 +117,7 @@ impl Report for RoadReport {
             plot: Plot::lines(
                 "freq_hz",
                 vec![Series::line(
-                    &format!("seat_accel_psd_{}", psd_unit("m/s²")),
+                    &format!("seat_accel_psd_{}", psd_unit(SiUnit::MetrePerSecondSquared)),
                     "seat vertical acceleration",
                 )],
                 "Frequency (Hz)",

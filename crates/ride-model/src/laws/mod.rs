@@ -170,17 +170,17 @@ impl Law {
     /// `rebound_stop_force` (N) or `contact` (1 in contact, 0 lifted), at the law's corner.
     pub fn channel(&self) -> crate::Channel {
         use crate::Quantity;
-        let (quantity, unit) = match &self.kind {
-            LawKind::Damper { .. } => (Quantity::DamperForce, "N"),
-            LawKind::BumpStop(_) => (Quantity::BumpStopForce, "N"),
-            LawKind::ReboundStop(_) => (Quantity::ReboundStopForce, "N"),
-            LawKind::Tyre { .. } => (Quantity::Contact, "1"),
+        let quantity = match &self.kind {
+            LawKind::Damper { .. } => Quantity::DamperForce,
+            LawKind::BumpStop(_) => Quantity::BumpStopForce,
+            LawKind::ReboundStop(_) => Quantity::ReboundStopForce,
+            LawKind::Tyre { .. } => Quantity::Contact,
         };
         crate::Channel {
             name: crate::channels::name(quantity, self.corner),
             quantity,
             corner: self.corner,
-            unit,
+            unit: quantity.unit(),
             terms: vec![],
             static_value: None,
         }
