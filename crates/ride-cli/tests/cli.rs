@@ -759,7 +759,7 @@ fn predict_and_study_errors_leave_no_output() {
     );
     fails(
         &["predict", FV, "--stevens", sp, "--input", "yaw", "--out", o],
-        &["--input: motion `yaw`: expected one of heave, pitch, roll, or all"],
+        &["--input: input `yaw`: expected one of heave, pitch, roll, all"],
     );
     // a rotation cannot be rated with a law fitted on m/s²; a wrong name lists the choices
     fails(

@@ -433,9 +433,14 @@ fn frf_columns(
     input: &str,
     channels: &[String],
 ) -> Result<Vec<(String, String, Vec<Complex64>)>, String> {
-    let grid =
-        ride::grid::FrequencyGrid::from_list(f.to_vec()).map_err(|e| format!("freqs: {e}"))?;
-    let pattern = model.input(input).map_err(|e| e.to_string())?;
+    let spec = ride::spec::FrfSpec {
+        input: input.into(),
+        grid: ride::spec::GridSpec { freqs: Some(f.to_vec()), ..ride::spec::GridSpec::FRF },
+        speed: None,
+        channels: channels.to_vec(),
+    };
+    let grid = spec.grid.grid().map_err(|e| format!("freqs: {e}"))?;
+    let pattern = spec.pattern(model).map_err(|e| e.to_string())?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().map_err(|e| e.to_string())?;
     pool.install(|| {
         let r = ride::response::frf(model, &pattern, &grid).map_err(|e| e.to_string())?;
@@ -448,8 +453,8 @@ fn frf_columns(
                 (d.clone(), unit, r.values.iter().map(|row| row[i]).collect())
             })
             .collect();
-        if !channels.is_empty() {
-            let ch = ride::response::channel_frf(model, &pattern, &grid, channels)
+        if !spec.channels.is_empty() {
+            let ch = ride::response::channel_frf(model, &pattern, &grid, &spec.channels)
                 .map_err(|e| e.to_string())?;
             out.extend(ch.into_iter().map(|c| (c.name, format!("{}/m", c.unit), c.values)));
         }
@@ -489,18 +494,18 @@ fn predict_rows(
     velocity: f64,
     extrapolate: bool,
 ) -> Result<PredictRows, String> {
-    use ride::pipeline::{Settings, predict_patterns};
-    use ride_psycho::stevens::Motion;
-    let inputs = match input {
-        "all" => Motion::ALL.to_vec(),
-        s => vec![s.parse::<Motion>().map_err(|e| format!("input: {e}, or all"))?],
+    use ride::pipeline::predict_patterns;
+    use ride::spec::{GridSpec, PredictSpec};
+    let spec = PredictSpec {
+        input: input.into(),
+        velocity,
+        extrapolate,
+        grid: GridSpec { freqs, ..GridSpec::PREDICT },
+        ..PredictSpec::default()
     };
-    let grid = match freqs {
-        Some(f) => ride::grid::FrequencyGrid::from_list(f),
-        None => ride::grid::FrequencyGrid::new(1.0, 15.0, 281, ride::grid::Spacing::Linear),
-    }
-    .map_err(|e| format!("freqs: {e}"))?;
-    let s = Settings { velocity, extrapolate, ..Settings::new(grid) };
+    let inputs = spec.motions(model).map_err(|e| e.to_string())?;
+    spec.grid.grid().map_err(|e| format!("freqs: {e}"))?;
+    let s = spec.settings(model).map_err(|e| e.to_string())?;
     let curves = predict_patterns(model, &inputs, m, &s).map_err(|e| e.to_string())?;
     let mut rows = PredictRows { input: vec![], flags: vec![], numbers: vec![] };
     type Column = (&'static str, fn(&ride::pipeline::Point) -> f64);

@@ -19,7 +19,10 @@ use crate::grid::{FrequencyGrid, Spacing};
 use crate::metrics::Metric;
 pub use crate::optimize::ConditionSpec;
 use crate::optimize::{Aggregate, Condition, Constraint, FreeKey, Method};
+use crate::pipeline::{Settings, Stimulus};
 use crate::random_road::RoadSpec;
+use crate::vehicle::{InputPattern, Vehicle};
+use ride_psycho::stevens::Motion;
 
 /// A frequency grid as asked: `points` frequencies from `f_min` to `f_max` (Hz) spaced as
 /// `spacing`, or the list `freqs` (Hz) instead.
@@ -87,6 +90,21 @@ pub struct FrfSpec {
 impl FrfSpec {
     /// The default input pattern.
     pub const DEFAULT_INPUT: &'static str = "heave";
+
+    /// The input pattern `input` names on `vehicle`, its rear wheels delayed by
+    /// wheelbase/`speed` where a speed is given.
+    ///
+    /// # Errors
+    /// [`crate::Error::UnknownName`] (`input`) for a pattern `vehicle` does not have, listing
+    /// its patterns; [`crate::Error::InvalidSetting`] (`speed`) for a speed that is not finite
+    /// and > 0.
+    pub fn pattern(&self, vehicle: &Vehicle) -> Result<InputPattern> {
+        let input = vehicle.input(&self.input)?;
+        match self.speed {
+            Some(speed) => input.at_speed(vehicle, speed),
+            None => Ok(input),
+        }
+    }
 }
 
 impl Default for FrfSpec {
@@ -120,6 +138,54 @@ pub struct PredictSpec {
 impl PredictSpec {
     /// The default input: every pattern.
     pub const DEFAULT_INPUT: &'static str = "all";
+
+    /// The input patterns `input` names: one, or with `all` every pattern of the full vehicle
+    /// and heave alone for a quarter car's one wheel.
+    ///
+    /// # Errors
+    /// [`crate::Error::UnknownName`] (`input`) for another name, listing the valid ones.
+    pub fn motions(&self, vehicle: &Vehicle) -> Result<Vec<Motion>> {
+        match self.input.as_str() {
+            "all" if matches!(vehicle, Vehicle::QuarterCar(_)) => Ok(vec![Motion::Heave]),
+            "all" => Ok(Motion::ALL.to_vec()),
+            s => s.parse::<Motion>().map(|m| vec![m]).map_err(|_| {
+                let known = Motion::ALL.iter().map(|m| m.name()).chain([Self::DEFAULT_INPUT]);
+                crate::Error::unknown("input", s, known)
+            }),
+        }
+    }
+
+    /// The prediction's settings on `vehicle`: the velocity amplitude, the grid, the stimulus,
+    /// extrapolation, and the rear wheels' delay at `speed`.
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidSetting`] naming `velocity` for an amplitude that is not finite
+    /// and > 0, the grid's setting ([`GridSpec::grid`]) or `speed`;
+    /// [`crate::Error::Unsupported`] (`speed`) for a speed on a quarter car.
+    pub fn settings(&self, vehicle: &Vehicle) -> Result<Settings> {
+        if !(self.velocity.is_finite() && self.velocity > 0.0) {
+            return Err(crate::Error::setting(
+                "velocity",
+                self.velocity,
+                "a finite velocity amplitude > 0 m/s",
+            ));
+        }
+        let grid = self.grid.grid()?;
+        let rear_delay_s = match self.speed {
+            Some(v) => {
+                vehicle.as_full_vehicle("a speed (the rear wheels' delay)", "speed")?;
+                vehicle.rear_delay(v)?
+            }
+            None => 0.0,
+        };
+        Ok(Settings {
+            velocity: self.velocity,
+            grid,
+            stimulus: self.stimulus.clone().map_or(Stimulus::SeatVertical, Stimulus::Dof),
+            extrapolate: self.extrapolate,
+            rear_delay_s,
+        })
+    }
 }
 
 impl Default for PredictSpec {

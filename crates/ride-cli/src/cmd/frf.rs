@@ -138,10 +138,8 @@ impl Args {
 /// The vehicle and its input pattern at the spec's speed.
 fn vehicle_input(m: &Model, spec: &FrfSpec) -> Result<(Vehicle, InputPattern)> {
     let v = m.linear_vehicle()?;
-    let mut input = v.input(&spec.input).map_err(|e| usage("--input", e))?;
-    if let Some(speed) = spec.speed {
-        input = input.at_speed(&v, speed).map_err(|e| usage("--speed", e))?;
-    }
+    // an unknown input or a bad speed is a usage error of --input or --speed by its key
+    let input = spec.pattern(&v)?;
     Ok((v, input))
 }
 

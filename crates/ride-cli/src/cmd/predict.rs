@@ -2,13 +2,12 @@
 //! input at constant velocity amplitude.
 
 use crate::args::OutArgs;
-use crate::errors::usage;
 use crate::model_args::Model;
 use crate::model_args::ModelArgs;
 use crate::output::{ALL_FORMATS, Format, formats};
 use crate::output::{Cell, Report, Rows};
 use anyhow::Result;
-use ride::pipeline::{Curve, Settings, Stimulus, predict_patterns, resolve_stimulus};
+use ride::pipeline::{Curve, predict_patterns, resolve_stimulus};
 use ride::spec::{GridSpec, PredictSpec};
 use ride::table::{Figure, Plot, Scale, Series, Table};
 use ride_psycho::stevens::Motion;
@@ -234,31 +233,11 @@ pub(crate) fn answer(
 ) -> Result<PredictReport> {
     let vm = m.linear_vehicle()?;
     let v = &vm;
-    let quarter = matches!(vm, ride::vehicle::Vehicle::QuarterCar(_));
-    let inputs: Vec<Motion> = match a.input.as_str() {
-        // a quarter car's one wheel takes heave only
-        "all" if quarter => vec![Motion::Heave],
-        "all" => Motion::ALL.to_vec(),
-        s => vec![s.parse::<Motion>().map_err(|e| usage("--input", format!("{e}, or all")))?],
-    };
-    if !(a.velocity.is_finite() && a.velocity > 0.0) {
-        return Err(usage(
-            "--velocity",
-            format!("{}: expected a finite velocity amplitude > 0 m/s", a.velocity),
-        ));
-    }
-    let grid = crate::args::grid_of(&a.grid)?;
-    let stimulus = a.stimulus.clone().map_or(Stimulus::SeatVertical, Stimulus::Dof);
-    let stim = resolve_stimulus(v, &stimulus, model)?;
-    let rear_delay_s = match a.speed {
-        Some(v) => {
-            vm.as_full_vehicle("a speed (the rear wheels' delay)", "speed")?;
-            vm.rear_delay(v)?
-        }
-        None => 0.0,
-    };
-    let s =
-        Settings { velocity: a.velocity, grid, stimulus, extrapolate: a.extrapolate, rear_delay_s };
+    let inputs: Vec<Motion> = a.motions(v)?;
+    // the grid's own flags first (`--f-min, --f-max, --points` together), then the spec's rules
+    crate::args::grid_of(&a.grid)?;
+    let s = a.settings(v)?;
+    let stim = resolve_stimulus(v, &s.stimulus, model)?;
     let curves = predict_patterns(v, &inputs, model, &s).map_err(|e| {
         let hint = crate::errors::needs_extrapolation(&e);
         let e = anyhow::Error::from(e);
