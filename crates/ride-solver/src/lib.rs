@@ -15,6 +15,7 @@
 //! | the same with exact derivatives along a parameter | [`Dual`] on [`Scalar`] | forward mode |
 //! | Moore-Penrose pseudo-inverse of a real matrix | [`pseudo_inverse`] | thin SVD |
 //! | least squares A x ≈ b | [`least_squares`] | Householder QR |
+//! | e^A, and the first-order-hold integrals Φ, Γ₀, Γ₁ of any A (defective too) | [`expm`], [`hold_integrals`] | scaling and squaring, Padé 13; Van Loan's block exponential |
 //!
 //! faer's LU never fails: a singular matrix silently yields NaN. Every solve here checks the
 //! input for non-finite values, the pivots of the factor against a size-scaled tolerance, and the
@@ -38,6 +39,7 @@ mod band;
 mod diagonal;
 mod dual;
 mod e1;
+mod expm;
 mod matrix;
 mod pole_sum;
 mod small_eigen;
@@ -47,6 +49,7 @@ pub use band::{BandIntegrals, PoleForm, PoleSet};
 pub use diagonal::{Diagonal, diagonalize};
 pub use dual::{Dual, Scalar};
 pub use e1::exp_e1;
+pub use expm::{HoldIntegrals, expm, hold_integrals};
 pub use matrix::Matrix;
 pub use pole_sum::{PoleSum, PoleSums};
 pub use sweep::{Backend, SMALL_MAX, SweepSolver};

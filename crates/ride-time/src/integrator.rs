@@ -5,16 +5,16 @@
 //! [`Integrator`] is the small interface a run steps through. [`ExactHold`] is the exact
 //! discretisation of the linear system: with the input linear over the step,
 //! s_{k+1} = Φ·s_k + Γ₀B_u·u_k + (Γ₁B_u + Γ₀B_v/h)·(u_{k+1} − u_k), where Φ = e^{Ah},
-//! Γ₀ = ∫₀ʰ e^{Aτ}dτ and Γ₁ = ∫₀ʰ e^{A(h−τ)}τ/h dτ come from the eigen-decomposition
-//! A = V·Λ·V⁻¹, whose reconstruction is checked before it is used. A profile sampled at a
-//! multiple of V·h is reproduced exactly, so halving h changes nothing but rounding.
+//! Γ₀ = ∫₀ʰ e^{Aτ}dτ and Γ₁ = ∫₀ʰ e^{A(h−τ)}τ/h dτ come from one exponential of a block
+//! matrix (`ride_solver::hold_integrals`, Van Loan's method), which holds for any A, a
+//! defective one included. A profile sampled at a multiple of V·h is reproduced exactly, so
+//! halving h changes nothing but rounding.
 //!
 //! The nonlinear integrator ([`super::nonlinear`]) keeps this one as its linear part and adds
 //! the laws' forces through [`ExactHold::forced`].
 
 use crate::Result;
-use ride_model::{C64, FirstOrder, Matrix};
-use ride_solver::SolveError;
+use ride_model::{FirstOrder, Matrix};
 
 /// One step of a time integrator (module docs).
 pub trait Integrator: Send + Sync {
@@ -41,56 +41,18 @@ pub struct ExactHold {
     dt: f64,
 }
 
-/// The largest relative residual ‖V·Λ·V⁻¹ − A‖ / max|A| accepted.
-const RECONSTRUCTION_TOLERANCE: f64 = 1e-8;
-
 impl ExactHold {
-    /// Discretises `fo` with step `h` (s).
+    /// Discretises `fo` with step `h` (s): Φ, Γ₀ and Γ₁ from one block exponential
+    /// ([`ride_solver::hold_integrals`], Van Loan), which needs no eigen-decomposition and so
+    /// holds for a defective A as for any other.
     ///
     /// # Errors
-    /// [`ride_core::Error::Solve`] when the eigen-decomposition fails, its eigenvectors are
-    /// singular, or it reconstructs A only to more than 1e-8 relative (ill-conditioned
-    /// eigenvectors: the model has no exact discretisation here).
+    /// [`ride_core::Error::Solve`] when the state matrix is not finite or the exponential fails.
     pub fn new(fo: &FirstOrder, h: f64) -> Result<Self> {
-        let (a, b_u, b_v) = (&fo.a, &fo.b_u, &fo.b_v);
-        let n = a.nrows();
-        let evd = ride_solver::eigen(a)?;
-        let (lam, v) = (evd.values(), evd.vectors());
-        let eye = Matrix::from_fn(n, n, |i, j| C64::new(if i == j { 1.0 } else { 0.0 }, 0.0));
-        let vinv = ride_solver::solve(v, &eye)?;
-        // V·Λ·V⁻¹ must give A back
-        let scale = a.max_abs().max(f64::MIN_POSITIVE);
-        let mut worst = 0.0_f64;
-        for i in 0..n {
-            for j in 0..n {
-                let r: C64 = (0..n).map(|k| v[(i, k)] * lam[k] * vinv[(k, j)]).sum();
-                worst = worst.max((r - a[(i, j)]).norm());
-            }
-        }
-        if worst > RECONSTRUCTION_TOLERANCE * scale {
-            return Err(SolveError::Inaccurate {
-                what: "eigen-decomposition of the time-domain state matrix",
-                residual: worst / scale,
-                tolerance: RECONSTRUCTION_TOLERANCE,
-            }
-            .into());
-        }
-        let f = |g: &dyn Fn(C64) -> C64| -> Matrix<f64> {
-            Matrix::from_fn(n, n, |i, j| {
-                (0..n).map(|k| v[(i, k)] * g(lam[k]) * vinv[(k, j)]).sum::<C64>().re
-            })
-        };
-        let phi = f(&|l| (l * h).exp());
-        let g0 = f(&|l| {
-            if (l * h).norm() < 1e-6 { h * (1.0 + l * h / 2.0) } else { ((l * h).exp() - 1.0) / l }
-        });
-        let g1 = f(&|l| {
-            if (l * h).norm() < 1e-6 {
-                h * (0.5 + l * h / 6.0)
-            } else {
-                ((l * h).exp() - 1.0 - l * h) / (l * l * h)
-            }
-        });
+        let (b_u, b_v) = (&fo.b_u, &fo.b_v);
+        let n = fo.a.nrows();
+        let hold = ride_solver::hold_integrals(&fo.a, h)?;
+        let (phi, g0, g1) = (hold.phi, hold.gamma0, hold.gamma1);
         let (g0bu, g1bu, g0bv) = (g0.matmul(b_u), g1.matmul(b_u), g0.matmul(b_v));
         let q = Matrix::from_fn(n, b_u.ncols(), |i, j| g1bu[(i, j)] + g0bv[(i, j)] / h);
         Ok(Self { phi, p: g0bu, q, g0, g1, dt: h })
@@ -155,5 +117,38 @@ mod tests {
         let exact = e * s0 + forced;
         assert!((next[0] - exact).abs() < 1e-14 * exact.abs(), "{} vs {exact}", next[0]);
         assert!((int.dt() - h).abs() < 1e-18);
+    }
+
+    #[test]
+    fn the_block_exponential_agrees_with_the_eigen_decomposition_on_the_full_vehicle() {
+        // an independent formulation: Φ, Γ₀, Γ₁ as V·f(Λ)·V⁻¹ with f(λ) = e^{λh},
+        // (e^{λh} − 1)/λ and (e^{λh} − 1 − λh)/(λ²h), on Table 4's 10-DOF car (diagonalisable)
+        use ride_model::{C64, FullVehicleParams, MaxwellForm};
+        let car = FullVehicleParams::table4(0.2, 0.15).check().unwrap();
+        let fo = ride_model::first_order(&car.assemble(MaxwellForm::Explicit).unwrap()).unwrap();
+        let h = 1e-3;
+        let int = ExactHold::new(&fo, h).unwrap();
+        let evd = ride_solver::eigen(&fo.a).unwrap();
+        let (lam, v) = (evd.values(), evd.vectors());
+        let n = fo.a.nrows();
+        let eye = Matrix::from_fn(n, n, |i, j| C64::new(if i == j { 1.0 } else { 0.0 }, 0.0));
+        let vinv = ride_solver::solve(v, &eye).unwrap();
+        let f = |g: &dyn Fn(C64) -> C64| -> Matrix<f64> {
+            Matrix::from_fn(n, n, |i, j| {
+                (0..n).map(|k| v[(i, k)] * g(lam[k]) * vinv[(k, j)]).sum::<C64>().re
+            })
+        };
+        let phi = f(&|l| (l * h).exp());
+        let g0 = f(&|l| ((l * h).exp() - 1.0) / l);
+        let g1 = f(&|l| ((l * h).exp() - 1.0 - l * h) / (l * l * h));
+        for (name, got, want) in [("Φ", &int.phi, &phi), ("Γ₀", &int.g0, &g0), ("Γ₁", &int.g1, &g1)]
+        {
+            let scale = want.max_abs();
+            let worst = (0..n)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .map(|(i, j)| (got[(i, j)] - want[(i, j)]).abs())
+                .fold(0.0, f64::max);
+            assert!(worst <= 1e-10 * scale, "{name}: {worst:e} of {scale:e}");
+        }
     }
 }
