@@ -236,9 +236,11 @@ pub fn stats(keys: &[String], x: &[Vec<f64>], y: &[f64]) -> MetricStats {
     }
 }
 
-/// Standardised regression coefficients of `y` on the `k` columns of `x`, and the fit's R²:
-/// the normal equations of the standardised variables (their correlation matrix), solved by
-/// Cholesky. `None` when they are singular or y does not vary.
+/// Standardised regression coefficients of `y` on the `k` columns of `x`, and the fit's R²: the
+/// least-squares fit of the standardised variables by Householder QR
+/// ([`ride_solver::least_squares`]), never by the normal equations, whose condition is the
+/// square of the design's. `None` when the keys are collinear (a diagonal entry of R below
+/// [`COLLINEAR`]) or y does not vary.
 fn regression(x: &[Vec<f64>], y: &[f64], k: usize) -> Option<(Vec<f64>, f64)> {
     let n = y.len();
     if k == 0 || n <= k + 1 {
@@ -258,42 +260,21 @@ fn regression(x: &[Vec<f64>], y: &[f64], k: usize) -> Option<(Vec<f64>, f64)> {
     if sy.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
-    let zy: Vec<f64> = y.iter().map(|v| (v - my) / sy).collect();
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(a, b)| a * b).sum::<f64>();
-    let scale = 1.0 / (n - 1) as f64;
-    // the correlation matrix R (lower triangle) and right side r
-    let mut a: Vec<Vec<f64>> =
-        (0..k).map(|j| (0..=j).map(|l| dot(&z[j], &z[l]) * scale).collect()).collect();
-    let r: Vec<f64> = z.iter().map(|c| dot(c, &zy) * scale).collect();
-    let b = cholesky_solve(&mut a, &r)?;
-    let r2 = b.iter().zip(&r).map(|(b, r)| b * r).sum();
-    Some((b, r2))
+    // scaled by 1/√(n−1), every column and the response have unit norm: ZᵀZ is the keys'
+    // correlation matrix, and ‖zy‖² = 1, so R² = 1 − RSS
+    let scale = 1.0 / ((n - 1) as f64).sqrt();
+    let a = ride_solver::Matrix::from_fn(n, k, |i, j| z[j][i] * scale);
+    let zy: Vec<f64> = y.iter().map(|v| (v - my) / sy * scale).collect();
+    let fit = ride_solver::least_squares(&a, &zy).ok()?;
+    if (0..k).any(|i| fit.r[(i, i)].abs() <= COLLINEAR) {
+        return None;
+    }
+    Some((fit.x, 1.0 - fit.rss))
 }
 
-/// Solves A·b = r for symmetric positive definite A given by its lower triangle (overwritten
-/// by its Cholesky factor); `None` if A is not numerically positive definite.
-fn cholesky_solve(a: &mut [Vec<f64>], r: &[f64]) -> Option<Vec<f64>> {
-    let k = r.len();
-    for j in 0..k {
-        let d = a[j][j] - (0..j).map(|l| a[j][l] * a[j][l]).sum::<f64>();
-        if d.partial_cmp(&1e-12) != Some(std::cmp::Ordering::Greater) {
-            return None;
-        }
-        a[j][j] = d.sqrt();
-        for i in j + 1..k {
-            let s = a[i][j] - (0..j).map(|l| a[i][l] * a[j][l]).sum::<f64>();
-            a[i][j] = s / a[j][j];
-        }
-    }
-    let mut w = r.to_vec();
-    for i in 0..k {
-        w[i] = (w[i] - (0..i).map(|l| a[i][l] * w[l]).sum::<f64>()) / a[i][i];
-    }
-    for i in (0..k).rev() {
-        w[i] = (w[i] - (i + 1..k).map(|l| a[l][i] * w[l]).sum::<f64>()) / a[i][i];
-    }
-    Some(w)
-}
+/// The smallest |R_ii| of the standardised design that counts as independent keys: a key whose
+/// part not explained by the others has a norm below this (of 1) is taken as collinear.
+const COLLINEAR: f64 = 1e-6;
 
 #[cfg(test)]
 mod tests {
@@ -406,5 +387,38 @@ mod tests {
         assert!(zero.unwrap_err().contains("relative = false"));
         assert!(Tolerance::new("k", 0.0, Distribution::Normal, Some(0.1), None, false).is_ok());
         assert!("gamma".parse::<Distribution>().unwrap_err().contains("normal, uniform"));
+    }
+
+    #[test]
+    fn nearly_collinear_keys_keep_their_sensitivities() {
+        // y = 2·x1 − 3·x2 exactly, with x2 = x1 + 1e-5·cos i: the keys' correlation is within
+        // ~1e-10 of 1. The Cholesky solve of the normal equations this replaced is off by
+        // 6.4e-6 relative here, numpy's lstsq (QR) by 2.8e-12 (an independent numpy check of
+        // the same data). Closed form: SRC_j = b_j·sd(x_j)/sd(y), R² = 1.
+        let n = 200;
+        let x: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                let t = i as f64;
+                let x1 = (0.37 * t).sin() + 0.01 * t;
+                vec![x1, x1 + 1e-5 * (1.3 * t).cos()]
+            })
+            .collect();
+        let y: Vec<f64> = x.iter().map(|r| 2.0 * r[0] - 3.0 * r[1]).collect();
+        let (b, r2) = regression(&x, &y, 2).unwrap();
+        let sd = |j: usize| mean_sd(&x.iter().map(|r| r[j]).collect::<Vec<_>>()).1;
+        let sy = mean_sd(&y).1;
+        for (j, bj) in [2.0, -3.0].into_iter().enumerate() {
+            let want = bj * sd(j) / sy;
+            assert!((b[j] - want).abs() <= 1e-8 * want.abs(), "SRC {j}: {} vs {want}", b[j]);
+        }
+        assert!((r2 - 1.0).abs() < 1e-9, "R² = {r2}");
+    }
+
+    #[test]
+    fn exactly_collinear_keys_have_no_sensitivities() {
+        let keys = vec!["a".to_string(), "b".to_string()];
+        let x: Vec<Vec<f64>> = (0..20).map(|i| vec![i as f64, 2.0 * i as f64 + 1.0]).collect();
+        let y: Vec<f64> = (0..20).map(|i| (i as f64).sin()).collect();
+        assert!(stats(&keys, &x, &y).src.is_none());
     }
 }
