@@ -31,13 +31,31 @@ def small_tolerance_study(tmp_path, samples=40):
     return p
 
 
+def same(a, b, where):
+    if isinstance(a, dict):
+        assert a.keys() == b.keys(), where
+        for k in a:
+            same(a[k], b[k], f"{where}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b)):
+            same(x, y, f"{where}[{i}]")
+    elif isinstance(a, float):
+        assert a == pytest.approx(b, rel=1e-12, abs=1e-300), where
+    else:
+        assert a == b, where
+
+
 def test_a_tolerance_study_returns_the_clis_summary_and_frame(tmp_path):
     study = small_tolerance_study(tmp_path)
     summary, frame = ride.Study.load(study).run()
     cli_summary = tmp_path / "s.json"
     cli_csv = tmp_path / "r.csv"
     run("study", str(study), "--summary", str(cli_summary), "--out", str(cli_csv))
-    assert summary == json.loads(cli_summary.read_text())
+    # the module is a release build and the CLI under test a debug one: faer's Householder QR
+    # behind the sensitivities rounds differently between the two (measured: the last 1-3
+    # bits of src and r2), so the floats agree to the faces' contract of 1e-12, the rest exactly
+    same(summary, json.loads(cli_summary.read_text()), "summary")
     cli = pd.read_csv(cli_csv, index_col="sample")
     assert list(frame.columns) == list(cli.columns)
     # the CSV prints each value so that it reads back to the same float
