@@ -45,6 +45,58 @@ impl GridArgs {
     }
 }
 
+/// The frequency grid of `ride sweep`, whose defaults are its mode's: `ride frf`'s grid
+/// ([`ride::spec::GridSpec::FRF`]) for `--reduce peak`, and the random road's band and count
+/// ([`ride::random_road::RoadSpec`]'s, log-spaced) for a road metric, so that a metric swept is
+/// the metric `ride random-road` reports.
+#[derive(Debug, Args)]
+pub struct SweepGridArgs {
+    /// Lowest frequency, Hz.
+    #[arg(long, help = mode_default("Lowest frequency, Hz", |g| g.f_min))]
+    pub f_min: Option<f64>,
+    /// Highest frequency, Hz.
+    #[arg(long, help = mode_default("Highest frequency, Hz", |g| g.f_max))]
+    pub f_max: Option<f64>,
+    /// Number of frequencies.
+    #[arg(long, help = mode_default("Number of frequencies", |g| g.points as f64))]
+    pub points: Option<usize>,
+    /// Grid spacing of --reduce peak: linear or log (a road metric's is log).
+    #[arg(long, value_parser = ["linear", "log"], default_value = "linear")]
+    pub spacing: String,
+    /// Explicit frequencies, Hz, comma separated, for --reduce peak (instead of
+    /// --f-min/--f-max/--points).
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["f_min", "f_max", "points", "spacing"])]
+    pub freqs: Option<Vec<f64>>,
+}
+
+/// The grid `ride sweep` integrates a road metric over by default: the random road's.
+pub fn road_metric_grid() -> ride::spec::GridSpec {
+    let r = ride::random_road::RoadSpec::new(ride::random_road::RoadSpec::DEFAULT_CLASS, 1.0);
+    ride::spec::GridSpec {
+        spacing: Spacing::Log,
+        ..ride::spec::GridSpec::linear(r.f_min, r.f_max, r.points)
+    }
+}
+
+/// A `ride sweep` grid flag's help, with each mode's default read from its owner.
+fn mode_default(what: &str, of: fn(&ride::spec::GridSpec) -> f64) -> String {
+    let (peak, road) = (of(&ride::spec::GridSpec::FRF), of(&road_metric_grid()));
+    format!("{what} [default: {peak} for --reduce peak, {road} for a road metric]")
+}
+
+impl SweepGridArgs {
+    /// The flags as the library's grid spec, each flag not given taken from `default`.
+    pub fn spec(&self, default: &ride::spec::GridSpec) -> ride::spec::GridSpec {
+        ride::spec::GridSpec {
+            f_min: self.f_min.unwrap_or(default.f_min),
+            f_max: self.f_max.unwrap_or(default.f_max),
+            points: self.points.unwrap_or(default.points),
+            spacing: spacing(&self.spacing),
+            freqs: self.freqs.clone(),
+        }
+    }
+}
+
 /// The spacing named by `--spacing`.
 pub fn spacing(s: &str) -> Spacing {
     if s == "log" { Spacing::Log } else { Spacing::Linear }

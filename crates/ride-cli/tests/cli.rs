@@ -369,6 +369,26 @@ fn sweep_gives_refined_peaks() {
 }
 
 #[test]
+fn a_swept_road_metric_is_the_random_roads_by_default() {
+    // one owner of the band: without band flags a sweep integrates over the random road's
+    // (0.5–80 Hz, clipped to the road's temporal band), not over the FRF grid's 0.1–30 Hz, which
+    // moves seat_accel_rms by 1.4e-4 relative here. What remains is random-road's quadrature
+    // on its 4000 log-spaced points against the sweep's closed form (1.2e-7 here).
+    let param = "suspension.damping=1500:1500:1";
+    for metric in ["seat_accel_rms", "suspension_travel_rms"] {
+        let sweep = ok(&["sweep", MX, "--param", param, "--reduce", metric, "--speed", "20"]);
+        let (_, rows) = parse_csv(&sweep);
+        let set = ["--set", "suspension.damping=1500"];
+        let road =
+            ok(&[&["random-road", MX, "--speed", "20", "--format", "json"][..], &set].concat());
+        let want =
+            serde_json::from_str::<serde_json::Value>(&road).unwrap()[metric].as_f64().unwrap();
+        let got = rows[0][1];
+        assert!((got - want).abs() <= 1e-6 * want, "{metric}: sweep {got}, random-road {want}");
+    }
+}
+
+#[test]
 fn modes_csv_sorted_with_dominant_dof() {
     let s = ok(&["modes", FV, "--format", "csv"]);
     let mut lines = s.lines();

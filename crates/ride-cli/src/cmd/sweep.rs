@@ -1,7 +1,7 @@
 //! `ride sweep`: one parameter varied, and per value the peak of one DOF's response or a
 //! random-road metric.
 
-use crate::args::{GridArgs, OutArgs};
+use crate::args::{OutArgs, SweepGridArgs, grid_of, road_metric_grid};
 use crate::errors::usage;
 use crate::model_args::ModelArgs;
 use crate::output::{ALL_FORMATS, Format, formats};
@@ -26,7 +26,7 @@ pub struct Args {
     #[arg(long = "output", value_name = "DOF", required_if_eq("reduce", "peak"))]
     output_dof: Option<String>,
     #[command(flatten)]
-    grid: GridArgs,
+    grid: SweepGridArgs,
     /// Reduction: `peak` (the DOF's largest magnitude over the grid and its frequency, refined
     /// beyond the grid), or a random-road metric (seat_accel_rms, suspension_travel_rms,
     /// tyre_load_ratio.max, …) on the road of --class and --speed over the grid's band: exact
@@ -34,7 +34,7 @@ pub struct Args {
     #[arg(long, default_value = "peak")]
     reduce: String,
     /// ISO 8608 class of the road, for a road metric.
-    #[arg(long, default_value = "C")]
+    #[arg(long, default_value = ride::random_road::RoadSpec::DEFAULT_CLASS)]
     class: String,
     /// Speed, m/s, for a road metric.
     #[arg(long)]
@@ -179,7 +179,8 @@ fn mark_file_design(fig: Figure, key: &str, file: Option<[f64; 2]>) -> Figure {
 fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> Result<()> {
     let speed = a.speed.ok_or_else(|| usage("--speed", "a road metric needs the speed, m/s"))?;
     let metric: ride::metrics::Metric = a.reduce.parse()?;
-    if a.grid.freqs.is_some() {
+    let band = a.grid.spec(&road_metric_grid());
+    if band.freqs.is_some() {
         return Err(usage(
             "--freqs",
             "a road metric integrates over its band (--f-min, --f-max, --points); a list of \
@@ -187,9 +188,9 @@ fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
         ));
     }
     let road = ride::random_road::RoadSpec {
-        f_min: a.grid.f_min,
-        f_max: a.grid.f_max,
-        points: a.grid.points,
+        f_min: band.f_min,
+        f_max: band.f_max,
+        points: band.points,
         ..ride::random_road::RoadSpec::new(&a.class, speed)
     }
     .check()?;
@@ -231,12 +232,14 @@ fn file_value(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> 
 pub fn run(a: Args) -> Result<()> {
     let doc = a.model.linear_doc()?;
     let range = ParamRange::parse(&a.param).map_err(|e| usage("--param", e))?;
-    crate::args::check_work("sweep", range.values.len(), a.grid.grid()?.freqs().len())?;
     if a.reduce != "peak" {
+        let band = grid_of(&a.grid.spec(&road_metric_grid()))?;
+        crate::args::check_work("sweep", range.values.len(), band.freqs().len())?;
         return run_metric(&a, &doc, &range);
     }
+    let grid = grid_of(&a.grid.spec(&ride::spec::GridSpec::FRF))?;
+    crate::args::check_work("sweep", range.values.len(), grid.freqs().len())?;
     let output_dof = a.output_dof.clone().unwrap_or_default();
-    let grid = a.grid.grid()?;
     let v = doc.build()?;
     v.input(&a.input).map_err(|e| usage("--input", e))?;
     if !v.dof_names().contains(&output_dof) {
