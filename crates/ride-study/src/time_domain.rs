@@ -35,7 +35,7 @@ pub(super) struct SimulateSpec {
 }
 
 fn default_dt() -> f64 {
-    0.001
+    SimSettings::DEFAULT_DT
 }
 
 /// A study's time-domain run, checked.

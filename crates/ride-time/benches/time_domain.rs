@@ -27,7 +27,7 @@ fn bench(c: &mut Criterion) {
     let fx = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/vehicles");
     let vehicle =
         |name: &str| VehicleDoc::read(&fx.join(name)).expect("fixture").build().expect("valid");
-    let s = SimSettings::new(20.0, 0.001, Some(10.0));
+    let s = SimSettings::new(20.0, SimSettings::DEFAULT_DT, Some(10.0));
     let cases = [
         (
             "full vehicle, linear, class C, 10 s at 1 kHz, with the summary",

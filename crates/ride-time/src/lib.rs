@@ -56,6 +56,9 @@ pub struct SimSettings {
 }
 
 impl SimSettings {
+    /// The default time step, s: 1 kHz, five times the 200 Hz floor of the ISO 2631-1 weightings.
+    pub const DEFAULT_DT: f64 = 0.001;
+
     /// At `speed` (m/s) with step `dt` (s) for `duration` (s; `None`: the whole profile), with
     /// the unilateral tyre.
     pub fn new(speed: f64, dt: f64, duration: Option<f64>) -> Self {

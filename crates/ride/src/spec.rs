@@ -215,8 +215,8 @@ pub struct SimSpec {
 }
 
 impl SimSpec {
-    /// The default time step, s: 1 kHz, five times the 200 Hz floor of the ISO 2631-1 weightings.
-    pub const DEFAULT_DT: f64 = 0.001;
+    /// The default time step, s ([`crate::simulate::SimSettings::DEFAULT_DT`]).
+    pub const DEFAULT_DT: f64 = crate::simulate::SimSettings::DEFAULT_DT;
 
     /// The library's settings, with `speed_profile` instead of the speed where given.
     ///
