@@ -36,6 +36,23 @@ def run(*args):
     return subprocess.run([cli(), *args], cwd=ROOT, check=True, capture_output=True, text=True).stdout
 
 
+def same(a, b, where):
+    """Holds two JSON values equal: floats to 1e-12 relative (the faces' contract), the rest
+    exactly, naming the first path that differs."""
+    if isinstance(a, dict):
+        assert a.keys() == b.keys(), where
+        for k in a:
+            same(a[k], b[k], f"{where}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b)):
+            same(x, y, f"{where}[{i}]")
+    elif isinstance(a, float):
+        assert a == pytest.approx(b, rel=1e-12, abs=1e-300), where
+    else:
+        assert a == b, where
+
+
 def test_frf_agrees_with_the_cli_to_1e_12():
     freqs = np.array([0.7, 2.0, 8.4, 13.26])
     h = ride.Vehicle.load(FV).frf(freqs, input="pitch")
@@ -151,21 +168,6 @@ def test_simulate_summary_is_the_clis(tmp_path, model):
     cli = json.loads(run("simulate", model, "--profile", str(bump), "--speed", "10", "--stevens", stevens))
     py = sim["summary"]
     assert py.keys() == cli.keys()
-
-    def same(a, b, where):
-        if isinstance(a, dict):
-            assert a.keys() == b.keys(), where
-            for k in a:
-                same(a[k], b[k], f"{where}.{k}")
-        elif isinstance(a, list):
-            assert len(a) == len(b), where
-            for i, (x, y) in enumerate(zip(a, b)):
-                same(x, y, f"{where}[{i}]")
-        elif isinstance(a, float):
-            assert a == pytest.approx(b, rel=1e-12, abs=1e-300), where
-        else:
-            assert a == b, where
-
     same(py, cli, "summary")
     assert py["seat_accel"]["a_w"] > 0 and py["dci_third_octave_heave"]
 

@@ -11,7 +11,7 @@ import pytest
 
 import ride
 
-from test_ride import PARAMS, QC, ROOT, FV_NL, run
+from test_ride import PARAMS, QC, ROOT, FV_NL, run, same
 
 TOLERANCE = ROOT / "fixtures/studies/damper-seat-tolerance.toml"
 VARIANTS = ROOT / "fixtures/studies/seat-variants.toml"
@@ -29,21 +29,6 @@ def small_tolerance_study(tmp_path, samples=40):
     p = tmp_path / "tol.toml"
     p.write_text(text)
     return p
-
-
-def same(a, b, where):
-    if isinstance(a, dict):
-        assert a.keys() == b.keys(), where
-        for k in a:
-            same(a[k], b[k], f"{where}.{k}")
-    elif isinstance(a, list):
-        assert len(a) == len(b), where
-        for i, (x, y) in enumerate(zip(a, b)):
-            same(x, y, f"{where}[{i}]")
-    elif isinstance(a, float):
-        assert a == pytest.approx(b, rel=1e-12, abs=1e-300), where
-    else:
-        assert a == b, where
 
 
 def test_a_tolerance_study_returns_the_clis_summary_and_frame(tmp_path):
