@@ -10,14 +10,31 @@ use std::f64::consts::PI;
 
 /// A profile z(x) of a road of length `length` m sampled every `dx` m, as a sum of harmonics at
 /// n_k = k/L with amplitudes √(2·G_d(n_k)·Δn) and phases uniform on [0, 2π) from a ChaCha8 RNG
-/// seeded with `seed`. Computed by one inverse FFT; periodic over L.
+/// seeded with `seed`. Computed by one inverse FFT; periodic over L. It is
+/// [`generate_track`]'s track 0.
 ///
 /// # Errors
 /// [`RoadError::Invalid`] for a non-positive length or step, or a step above the band's Nyquist
 /// spacing 1/(2·n_max).
 pub fn generate(road: &Iso8608, length: f64, dx: f64, seed: u64) -> Result<Vec<f64>> {
+    generate_track(road, length, dx, seed, 0)
+}
+
+/// As [`generate`], with the phases from stream `track` of the ChaCha8 generator seeded with
+/// `seed`: each (seed, track) pair has a stream of its own, so that no track of one seed is a
+/// track of another (a right track drawn as `seed + 1` would be the next seed's left track).
+///
+/// # Errors
+/// As [`generate`].
+pub fn generate_track(
+    road: &Iso8608,
+    length: f64,
+    dx: f64,
+    seed: u64,
+    track: u64,
+) -> Result<Vec<f64>> {
     check_grid(road, length, dx)?;
-    let (mut spec, _) = harmonics(road, length, dx, seed);
+    let (mut spec, _) = harmonics(road, length, dx, seed, track);
     FftPlanner::new().plan_fft_inverse(spec.len()).process(&mut spec);
     Ok(spec.iter().map(|z| z.re).collect())
 }
@@ -39,11 +56,12 @@ fn check_grid(road: &Iso8608, length: f64, dx: f64) -> Result<()> {
     Ok(())
 }
 
-/// The harmonics of [`generate`] (the spectrum its inverse FFT takes) and their spacing Δn.
-fn harmonics(road: &Iso8608, length: f64, dx: f64, seed: u64) -> (Vec<C64>, f64) {
+/// The harmonics of [`generate_track`] (the spectrum its inverse FFT takes) and their spacing Δn.
+fn harmonics(road: &Iso8608, length: f64, dx: f64, seed: u64, track: u64) -> (Vec<C64>, f64) {
     let n = (length / dx).round() as usize;
     let dn = 1.0 / (n as f64 * dx);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(track);
     let mut spec = vec![C64::new(0.0, 0.0); n];
     for (k, s) in spec.iter_mut().enumerate().take(n / 2).skip(1) {
         let nk = k as f64 * dn;
@@ -56,8 +74,8 @@ fn harmonics(road: &Iso8608, length: f64, dx: f64, seed: u64) -> (Vec<C64>, f64)
 
 /// Two tracks of a random road whose correlation coefficient at spatial frequency n is
 /// `rho(n)` (in [0, 1]): the left track is [`generate`] with `seed`, and each harmonic of the
-/// right one is ρ·(the left's) + √(1 − ρ²)·(that of `generate` with `seed + 1`), so both have the
-/// road's PSD and their cross-spectrum is ρ(n)·G_d(n).
+/// right one is ρ·(the left's) + √(1 − ρ²)·(that of [`generate_track`]'s track 1 of `seed`), so
+/// both have the road's PSD and their cross-spectrum is ρ(n)·G_d(n).
 ///
 /// # Errors
 /// As [`generate`].
@@ -69,8 +87,8 @@ pub fn generate_pair(
     rho: impl Fn(f64) -> f64,
 ) -> Result<(Vec<f64>, Vec<f64>)> {
     check_grid(road, length, dx)?;
-    let (mut left, dn) = harmonics(road, length, dx, seed);
-    let (other, _) = harmonics(road, length, dx, seed.wrapping_add(1));
+    let (mut left, dn) = harmonics(road, length, dx, seed, 0);
+    let (other, _) = harmonics(road, length, dx, seed, 1);
     let mut right: Vec<C64> = left
         .iter()
         .zip(&other)

@@ -18,7 +18,7 @@ use std::path::Path;
 fn road(class: RoadClass) -> Profile {
     let road = Iso8608::class(class);
     let left = ride_road::profile::generate(&road, 220.0, 0.05, 7).expect("profile");
-    let right = ride_road::profile::generate(&road, 220.0, 0.05, 8).expect("profile");
+    let right = ride_road::profile::generate_track(&road, 220.0, 0.05, 7, 1).expect("profile");
     let distance = (0..left.len()).map(|i| i as f64 * 0.05).collect();
     Profile { distance, left, right }
 }

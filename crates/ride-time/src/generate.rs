@@ -2,7 +2,8 @@
 //! ramps, sines), the profiles of `ride profile` and of Python's `ride.profile`.
 //!
 //! A random road's left track is [`ride_road::profile::generate`] with `seed`, and its right
-//! track ρ·left + √(1 − ρ²)·(the same generator with `seed + 1`), so that both tracks have the
+//! track ρ·left + √(1 − ρ²)·(the same seed's second stream,
+//! [`ride_road::profile::generate_track`]'s track 1), so that both tracks have the
 //! class's PSD and their cross-spectrum is ρ·G ([`Tracks::rho`]); with the coherent tracks the
 //! mix is made per harmonic with the isotropic ρ(n) ([`ride_road::profile::generate_pair`]). The generator is periodic over
 //! the length, and the profile closes on its first point.
@@ -305,9 +306,11 @@ impl ProfileSpec {
                 })?
             }
             _ => {
-                let make = |seed| ride_road::profile::generate(&road, self.length, self.dx, seed);
-                let l = make(seed)?;
-                let other = make(seed.wrapping_add(1))?;
+                let make = |track| {
+                    ride_road::profile::generate_track(&road, self.length, self.dx, seed, track)
+                };
+                let l = make(0)?;
+                let other = make(1)?;
                 // right = ρ·left + √(1 − ρ²)·independent: cross-spectrum ρ·G, same PSD
                 let rho = tracks.rho();
                 let r = l

@@ -3,3 +3,4 @@
 mod crg;
 mod road;
 mod roughness;
+mod seeds;
