@@ -158,7 +158,11 @@ fn check_finite_r(what: &'static str, m: &Matrix<f64>) -> Result<()> {
 /// A number as a user types it, for messages and tables: the shortest round-trip form in
 /// 1e-5 ≤ |v| < 1e15 (and 0), scientific beyond (`1e308`, not 309 digits).
 pub fn display_number(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() || (1e-5..1e15).contains(&v.abs()) {
+    if v == 0.0 {
+        // −0 (a stop out of contact, a product with a zero) is printed as the zero it is
+        return "0".into();
+    }
+    if !v.is_finite() || (1e-5..1e15).contains(&v.abs()) {
         format!("{v}")
     } else {
         format!("{v:e}")
