@@ -6,8 +6,9 @@
 //! ISO 8608 waviness w = 2 the surface's two-dimensional spectrum goes as κ^−3, and
 //! ∫ cos(2πmB)(n² + m²)^−3/2 dm over the transverse wavenumber m gives
 //! ρ(n) = x·K₁(x), x = 2πnB, with K₁ the modified Bessel function of the second kind: 1 at long
-//! wavelengths, falling to 0.5 at about x = 1.6 (n ≈ 0.17 cycles/m for B = 1.5 m) and to 0.1
-//! near x = 3.7. The squared coherence is ρ².
+//! wavelengths, falling to 0.5 at x = 1.257 (n = 0.133 cycles/m, a 7.5 m wavelength, for
+//! B = 1.5 m; ρ(0.17 cycles/m) = 0.384 there) and to 0.1 at x = 3.214. The squared coherence is
+//! ρ².
 
 use crate::{Result, RoadError, positive};
 use num_complex::Complex64 as C64;
@@ -131,6 +132,28 @@ mod tests {
             })
             .sum::<f64>()
             * h
+    }
+
+    /// The n at which ρ(n) = `level` for tracks `width` m apart, by bisection (ρ falls with n).
+    fn n_at(level: f64, width: f64) -> f64 {
+        let (mut lo, mut hi) = (1e-4, 10.0);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if isotropic(mid, width) > level { lo = mid } else { hi = mid }
+        }
+        0.5 * (lo + hi)
+    }
+
+    #[test]
+    fn the_coherence_figures_the_docs_quote() {
+        // the module docs and docs/model.md: x·K₁(x) = 0.5 at x = 1.25715 and 0.1 at x = 3.21432,
+        // ρ(0.17 cycles/m) = 0.38435 for B = 1.5 m (scipy.special.k1 and brentq, an independent
+        // computation); an audit found the docs' earlier "0.5 at x ≈ 1.6, n ≈ 0.17" wrong
+        let x = |n: f64| 2.0 * PI * n * 1.5;
+        assert!((x(n_at(0.5, 1.5)) - 1.25715).abs() < 1e-4);
+        assert!((n_at(0.5, 1.5) - 0.13339).abs() < 1e-4);
+        assert!((x(n_at(0.1, 1.5)) - 3.21432).abs() < 1e-4);
+        assert!((isotropic(0.17, 1.5) - 0.38435).abs() < 1e-4);
     }
 
     #[test]
