@@ -22,6 +22,22 @@ fn annex_c_worked_example() {
 }
 
 #[test]
+fn the_two_year_index_conventions_of_annex_c() {
+    // Formula C.3 sums over the years of exposure; Annex C does not say whether the first
+    // year's age is b or b + 1. Years from 0 (the code's) give R = 1.220 male and 0.962 female,
+    // years from 1 give 1.233 and 0.969 (docs/model.md): the example's 1.22 and 0.97 are each
+    // met by one convention only, and years from 0 meet both within the 0.01 asked
+    let r = |sex: Sex, start: f64| {
+        let s_d = sex.m_z() * acceleration_dose(&[40.0; 5]);
+        risk_factor(s_d, &Exposure { sex, start_age_years: start, ..Exposure::default() }).unwrap()
+    };
+    for (sex, from_0, from_1) in [(Sex::Male, 1.220, 1.233), (Sex::Female, 0.962, 0.969)] {
+        assert!((r(sex, 20.0) - from_0).abs() < 5e-4, "{sex:?} from 0: {}", r(sex, 20.0));
+        assert!((r(sex, 21.0) - from_1).abs() < 5e-4, "{sex:?} from 1: {}", r(sex, 21.0));
+    }
+}
+
+#[test]
 fn risk_levels_are_table_c2() {
     // Table C.2 (as above): R of 10, 50 and 90 % probability, printed to two decimals
     for (sex, table) in [(Sex::Male, [0.72, 1.42, 2.17]), (Sex::Female, [0.52, 0.87, 1.20])] {
