@@ -9,9 +9,12 @@ use rustfft::FftPlanner;
 use std::f64::consts::PI;
 
 /// A profile z(x) of a road of length `length` m sampled every `dx` m, as a sum of harmonics at
-/// n_k = k/L with amplitudes √(2·G_d(n_k)·Δn) and phases uniform on [0, 2π) from a ChaCha8 RNG
-/// seeded with `seed`. Computed by one inverse FFT; periodic over L. It is
-/// [`generate_track`]'s track 0.
+/// n_k = k/L with amplitudes √(2·P_k) and phases uniform on [0, 2π) from a ChaCha8 RNG seeded
+/// with `seed`. P_k is the road's power in the harmonic's bin, ∫ G_d(n) dn over
+/// [n_k − Δn/2, n_k + Δn/2] ∩ the band ([`Iso8608::band_power`]), so that every profile's
+/// variance is the band's ISO integral at any length: the point value G_d(n_k)·Δn over-weights
+/// the band's lowest harmonic, which on a 1000 m class C road added 4.7 % to the variance.
+/// Computed by one inverse FFT; periodic over L. It is [`generate_track`]'s track 0.
 ///
 /// # Errors
 /// [`RoadError::Invalid`] for a non-positive length or step, or a step above the band's Nyquist
@@ -66,7 +69,7 @@ fn harmonics(road: &Iso8608, length: f64, dx: f64, seed: u64, track: u64) -> (Ve
     for (k, s) in spec.iter_mut().enumerate().take(n / 2).skip(1) {
         let nk = k as f64 * dn;
         let phase = 2.0 * PI * rng.random::<f64>();
-        let amp = (2.0 * road.spatial_psd(nk) * dn).sqrt();
+        let amp = (2.0 * road.band_power(nk - 0.5 * dn, nk + 0.5 * dn)).sqrt();
         *s = C64::from_polar(amp, phase);
     }
     (spec, dn)

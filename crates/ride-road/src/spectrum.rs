@@ -161,7 +161,16 @@ impl Iso8608 {
 
     /// Variance of the profile elevation over the band, ∫ G_d(n) dn, m² (closed form).
     pub fn displacement_variance(&self) -> f64 {
-        let (w, a, b) = (self.waviness, self.n_min, self.n_max);
+        self.band_power(self.n_min, self.n_max)
+    }
+
+    /// ∫ G_d(n) dn over [n1, n2] ∩ the band (cycles/m), m² (closed form): the power of the
+    /// spatial frequencies between n1 and n2; 0 where they miss the band.
+    pub fn band_power(&self, n1: f64, n2: f64) -> f64 {
+        let (w, a, b) = (self.waviness, n1.max(self.n_min), n2.min(self.n_max));
+        if a.is_nan() || b.is_nan() || a >= b {
+            return 0.0;
+        }
         let c = self.gd_n0 * self.n0.powf(w);
         if (w - 1.0).abs() < 1e-12 {
             c * (b / a).ln()

@@ -155,6 +155,33 @@ fn generated_profile_matches_its_class_by_welch() {
 }
 
 #[test]
+fn a_generated_profile_has_the_bands_variance_at_any_length() {
+    // issue 45: with each harmonic at G_d(n_k)·Δn a 1000 m class C road had 4.7 % more variance
+    // than the ISO integral (its lowest harmonic sat on the band's edge and stood for half a bin
+    // below it). With each harmonic carrying its bin's power the amplitudes are fixed and the
+    // phases random, so every realisation's variance is Σ P_k = ∫_band G_d dn (closed form),
+    // whatever the seed: the spread over seeds printed here is rounding.
+    let road = Iso8608::class(RoadClass::C);
+    let want = road.displacement_variance();
+    for (length, seeds) in [(100.0, 20), (300.0, 20), (1000.0, 20), (10_000.0, 4)] {
+        let bias: Vec<f64> = (0..seeds)
+            .map(|seed| {
+                let z = generate(&road, length, 0.05, seed).unwrap();
+                let var = z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64;
+                var / want - 1.0
+            })
+            .collect();
+        let mean = bias.iter().sum::<f64>() / bias.len() as f64;
+        let sd =
+            (bias.iter().map(|b| (b - mean).powi(2)).sum::<f64>() / (bias.len() - 1) as f64).sqrt();
+        let half = 1.96 * sd / (bias.len() as f64).sqrt();
+        println!("{length} m, {seeds} seeds: variance bias {mean:+.2e} ± {half:.1e} (95 %)");
+        // within 0.5 % asked; the bins make it exact to rounding
+        assert!(bias.iter().all(|b| b.abs() < 1e-9), "{length} m: {bias:?}");
+    }
+}
+
+#[test]
 fn bad_road_input_is_an_error() {
     assert!(WheelMap::new(0.0, 2.6).is_err());
     assert!(WheelMap::new(1.5, f64::NAN).is_err());
