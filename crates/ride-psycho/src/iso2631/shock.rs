@@ -416,10 +416,13 @@ impl StreamingShock {
         if self.overflowed {
             return Err(overflow(self.largest));
         }
-        if self.samples == 0 {
-            return Err(PsychoError::Invalid("a spinal response of no samples".into()));
+        if self.samples < 2 {
+            return Err(PsychoError::Invalid(format!(
+                "a spinal response of {} samples: at least 2, to span a time",
+                self.samples
+            )));
         }
-        chain(e, self.samples as f64 / self.fs, &self.peaks)
+        chain(e, measured(self.samples, self.fs), &self.peaks)
     }
 }
 
@@ -454,7 +457,7 @@ fn chain(e: &Exposure, measured_s: f64, peaks: &[f64]) -> Result<ShockAssessment
 pub struct ShockAssessment {
     /// Who and how long.
     pub exposure: Exposure,
-    /// t_m, the record's length, s.
+    /// t_m, the record's length, s: from its first sample to its last, (N − 1)/fs.
     pub measured_s: f64,
     /// The number of positive response peaks of at least 1 % of the largest: each smaller one
     /// adds less than 1e-12 of the largest's sixth power to the dose (all enter D_z), and the
@@ -484,7 +487,20 @@ pub struct ShockAssessment {
 pub fn assess(x: &[f64], fs: f64, e: &Exposure) -> Result<ShockAssessment> {
     e.check()?;
     let peaks = response_peaks(&spinal_response(x, fs)?);
-    chain(e, x.len() as f64 / fs, &peaks)
+    if x.len() < 2 {
+        return Err(PsychoError::Invalid(format!(
+            "a record of {} samples: at least 2, to span a time",
+            x.len()
+        )));
+    }
+    chain(e, measured(x.len(), fs), &peaks)
+}
+
+/// The measured duration of `n` samples at `fs` Hz, s: the span from the first sample to the
+/// last, (n − 1)/fs, so that a 4 s run sampled at both ends (4001 samples at 1 kHz) measures
+/// 4 s, not 4.001.
+fn measured(n: usize, fs: f64) -> f64 {
+    (n - 1) as f64 / fs
 }
 
 #[cfg(test)]

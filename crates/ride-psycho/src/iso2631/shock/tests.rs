@@ -38,6 +38,20 @@ fn the_two_year_index_conventions_of_annex_c() {
 }
 
 #[test]
+fn the_measured_time_spans_the_first_sample_to_the_last() {
+    // issue 45: a 4.0 s run sampled at both ends (4001 samples at 1 kHz) measured 4.001 s
+    let x: Vec<f64> = (0..4001).map(|i| (0.02 * i as f64).sin()).collect();
+    let a = assess(&x, 1000.0, &Exposure::default()).unwrap();
+    assert_eq!(a.measured_s, 4.0);
+    let mut streamed = StreamingShock::new(1000.0).unwrap();
+    for v in &x {
+        streamed.push(*v);
+    }
+    assert_eq!(streamed.finish(&Exposure::default()).unwrap().measured_s, 4.0);
+    assert!(assess(&[1.0], 1000.0, &Exposure::default()).is_err());
+}
+
+#[test]
 fn risk_levels_are_table_c2() {
     // Table C.2 (as above): R of 10, 50 and 90 % probability, printed to two decimals
     for (sex, table) in [(Sex::Male, [0.72, 1.42, 2.17]), (Sex::Female, [0.52, 0.87, 1.20])] {
@@ -108,7 +122,8 @@ fn peaks_are_the_maxima_of_positive_runs() {
 #[test]
 fn the_daily_dose_and_a_still_seat() {
     let fs = 500.0;
-    let x: Vec<f64> = (0..5000).map(|i| 10.0 * (2.0 * PI * 4.0 * i as f64 / fs).sin()).collect();
+    // 10 s from the first sample to the last
+    let x: Vec<f64> = (0..=5000).map(|i| 10.0 * (2.0 * PI * 4.0 * i as f64 / fs).sin()).collect();
     let day = assess(&x, fs, &Exposure::default()).unwrap();
     assert_eq!(day.d_zd, day.d_z);
     // a record standing for 64 times its length: D_zd = D_z · 64^⅙ = 2 D_z
