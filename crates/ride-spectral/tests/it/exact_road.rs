@@ -68,6 +68,27 @@ fn the_closed_form_equals_a_fine_quadrature_on_both_models() {
 }
 
 #[test]
+fn random_roads_printed_rms_is_its_grids_quadrature_and_converges_to_the_closed_form() {
+    // issue 45's "+1.17e-7 on every channel" is the step of random-road's printed r.m.s.: the
+    // trapezoidal rule on its 4000 log-spaced points (the PSD it prints), which sits above the
+    // closed form (the optimiser's and the sweep's, held to 1e-9 of Simpson above) by a
+    // second-order error, 1.2e-5 at 400 points, 1.2e-7 at 4000 and 1.2e-9 at 40 000
+    let v = vehicle("quarter-car-maxwell.toml");
+    let s = RoadSettings::new(Iso8608::class(RoadClass::C), 20.0);
+    let exact = road_rms(&v, &s).unwrap();
+    let err = |points: usize| {
+        let q = road_metrics(&v, &RoadSettings { points, ..s.clone() }).unwrap();
+        let c = q.channels.iter().find(|c| c.name == "seat_accel").unwrap();
+        c.rms / exact.channel("seat_accel").unwrap().rms - 1.0
+    };
+    let (e4, e40) = (err(4000), err(40_000));
+    assert_eq!(s.points, 4000, "random-road's default grid");
+    assert!(e4 > 0.5e-7 && e4 < 2e-7, "{e4:e}");
+    // second order: ten times the points, a hundredth of the error
+    assert!((e4 / e40 / 100.0 - 1.0).abs() < 0.2, "{e4:e} {e40:e}");
+}
+
+#[test]
 fn slow_and_fast_roads_and_narrow_bands_too() {
     // τ from 0.5 s (5 m/s) to 0.07 s (35 m/s), and a band cut inside the road's
     let v = vehicle("full-vehicle.toml");
