@@ -71,10 +71,11 @@ pub struct SweepGridArgs {
 
 /// The grid `ride sweep` integrates a road metric over by default: the random road's.
 pub fn road_metric_grid() -> ride::spec::GridSpec {
-    let r = ride::random_road::RoadSpec::new(ride::random_road::RoadSpec::DEFAULT_CLASS, 1.0);
+    use ride::random_road::RoadSpec;
+    let (f_min, f_max) = RoadSpec::DEFAULT_BAND_HZ;
     ride::spec::GridSpec {
         spacing: Spacing::Log,
-        ..ride::spec::GridSpec::linear(r.f_min, r.f_max, r.points)
+        ..ride::spec::GridSpec::linear(f_min, f_max, RoadSpec::DEFAULT_POINTS)
     }
 }
 
