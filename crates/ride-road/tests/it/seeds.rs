@@ -1,6 +1,7 @@
 //! Every (seed, track) has a stream of its own: no generated track is another seed's, and the
 //! tracks of neighbouring seeds, and the two of one seed, are uncorrelated (issue 45: the right
 //! track of seed k was the left track of seed k + 1, exactly).
+#![allow(clippy::float_cmp)] // the defect was an exact equality, and is tested as one
 
 use proptest::prelude::*;
 use ride_road::profile::{generate, generate_pair, generate_track};
