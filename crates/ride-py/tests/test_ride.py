@@ -23,7 +23,12 @@ FV_NL = str(ROOT / "fixtures/vehicles/full-vehicle-nonlinear.toml")
 
 
 def cli():
-    """The `ride` binary the CI built (release, else debug), under CARGO_TARGET_DIR if set."""
+    """The `ride` binary to compare with: RIDE_CLI if set (CI's test build), else the one built
+    under CARGO_TARGET_DIR or target (release, else debug). A stale release binary beside a
+    fresh debug one would otherwise be the one compared."""
+    given = os.environ.get("RIDE_CLI")
+    if given:
+        return given
     target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
     for kind in ("release", "debug"):
         p = target / kind / "ride"
