@@ -109,13 +109,7 @@ impl Diagonal {
 /// V·Λ·V⁻¹ does not reproduce A to [`EIGEN_RESIDUAL_TOL`] relative (a defective A, whose
 /// eigenvectors are singular).
 pub fn diagonalize(a: &Matrix<f64>) -> Result<Diagonal> {
-    let n = a.nrows();
-    if n != a.ncols() {
-        return Err(SolveError::Shape(format!(
-            "diagonalize needs a square matrix, got {n}×{}",
-            a.ncols()
-        )));
-    }
+    let n = crate::square("diagonalize", a)?;
     check_finite_r("matrix", a)?;
     let (mut values, v) = eigenpairs(a)?;
     let (partner, vr) = real_vectors(&mut values, &v)?;

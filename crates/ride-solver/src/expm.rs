@@ -52,13 +52,7 @@ fn norm1(a: &Matrix<f64>) -> f64 {
 /// non-finite entry, and [`inverse`]'s errors if the Padé denominator is singular (it is not for
 /// a finite A after scaling, so this is a guard).
 pub fn expm(a: &Matrix<f64>) -> Result<Matrix<f64>> {
-    let n = a.nrows();
-    if n != a.ncols() {
-        return Err(SolveError::Shape(format!(
-            "expm needs a square matrix, got {n}×{}",
-            a.ncols()
-        )));
-    }
+    let n = crate::square("expm", a)?;
     check_finite_r("matrix", a)?;
     if n == 0 {
         return Ok(Matrix::zeros(0, 0));

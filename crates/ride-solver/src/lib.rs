@@ -148,6 +148,19 @@ pub(crate) fn check_finite_c(what: &'static str, m: &Matrix<C64>) -> Result<()> 
     }
 }
 
+/// The order of `a`, or [`SolveError::Shape`] naming `what` needs a square matrix.
+pub(crate) fn square<T>(what: &str, a: &Matrix<T>) -> Result<usize> {
+    if a.nrows() == a.ncols() {
+        Ok(a.nrows())
+    } else {
+        Err(SolveError::Shape(format!(
+            "{what} needs a square matrix, got {}×{}",
+            a.nrows(),
+            a.ncols()
+        )))
+    }
+}
+
 fn check_finite_r(what: &'static str, m: &Matrix<f64>) -> Result<()> {
     match m.data().iter().position(|z| !z.is_finite()) {
         None => Ok(()),
@@ -292,13 +305,7 @@ fn eigenpairs(a: &Matrix<f64>) -> Result<(Vec<C64>, Matrix<C64>)> {
 /// [`SolveError::NonFinite`] for NaN or infinite input, [`SolveError::NoConvergence`] when the
 /// QR iteration fails.
 pub fn eigen(a: &Matrix<f64>) -> Result<Eigen> {
-    if a.nrows() != a.ncols() {
-        return Err(SolveError::Shape(format!(
-            "eigen needs a square matrix, got {}×{}",
-            a.nrows(),
-            a.ncols()
-        )));
-    }
+    square("eigen", a)?;
     check_finite_r("matrix", a)?;
     let n = a.nrows();
     let (values, vectors) = eigenpairs(a)?;
@@ -454,14 +461,7 @@ pub fn least_squares(a: &Matrix<f64>, b: &[f64]) -> Result<LeastSquares> {
 /// # Errors
 /// As [`solve`]: non-finite input or a singular matrix.
 pub fn inverse(a: &Matrix<f64>) -> Result<Matrix<f64>> {
-    let n = a.nrows();
-    if n != a.ncols() {
-        return Err(SolveError::Shape(format!(
-            "inverse needs a square matrix, got {}×{}",
-            n,
-            a.ncols()
-        )));
-    }
+    let n = square("inverse", a)?;
     if (0..n).all(|i| (0..n).all(|j| i == j || a[(i, j)] == 0.0)) {
         check_finite_r("matrix", a)?;
         // the LU of a diagonal matrix pivots on its diagonal: the same tolerance as `solve`
