@@ -504,8 +504,8 @@ fn predict_rows(
         ..PredictSpec::default()
     };
     let inputs = spec.motions(model).map_err(|e| e.to_string())?;
-    spec.grid.grid().map_err(|e| format!("freqs: {e}"))?;
-    let s = spec.settings(model).map_err(|e| e.to_string())?;
+    let grid = spec.grid.grid().map_err(|e| format!("freqs: {e}"))?;
+    let s = spec.settings(model, grid).map_err(|e| e.to_string())?;
     let curves = predict_patterns(model, &inputs, m, &s).map_err(|e| e.to_string())?;
     let mut rows = PredictRows { input: vec![], flags: vec![], numbers: vec![] };
     type Column = (&'static str, fn(&ride::pipeline::Point) -> f64);

@@ -155,14 +155,14 @@ impl PredictSpec {
         }
     }
 
-    /// The prediction's settings on `vehicle`: the velocity amplitude, the grid, the stimulus,
+    /// The prediction's settings on `vehicle` over `grid` (the spec's [`GridSpec::grid`], which
+    /// the caller builds once and names in its own terms): the velocity amplitude, the stimulus,
     /// extrapolation, and the rear wheels' delay at `speed`.
     ///
     /// # Errors
     /// [`crate::Error::InvalidSetting`] naming `velocity` for an amplitude that is not finite
-    /// and > 0, the grid's setting ([`GridSpec::grid`]) or `speed`;
-    /// [`crate::Error::Unsupported`] (`speed`) for a speed on a quarter car.
-    pub fn settings(&self, vehicle: &Vehicle) -> Result<Settings> {
+    /// and > 0, or `speed`; [`crate::Error::Unsupported`] (`speed`) for a speed on a quarter car.
+    pub fn settings(&self, vehicle: &Vehicle, grid: FrequencyGrid) -> Result<Settings> {
         if !(self.velocity.is_finite() && self.velocity > 0.0) {
             return Err(crate::Error::setting(
                 "velocity",
@@ -170,7 +170,6 @@ impl PredictSpec {
                 "a finite velocity amplitude > 0 m/s",
             ));
         }
-        let grid = self.grid.grid()?;
         let rear_delay_s = match self.speed {
             Some(v) => {
                 vehicle.as_full_vehicle("a speed (the rear wheels' delay)", "speed")?;

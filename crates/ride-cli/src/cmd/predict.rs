@@ -234,9 +234,8 @@ pub(crate) fn answer(
     let vm = m.linear_vehicle()?;
     let v = &vm;
     let inputs: Vec<Motion> = a.motions(v)?;
-    // the grid's own flags first (`--f-min, --f-max, --points` together), then the spec's rules
-    crate::args::grid_of(&a.grid)?;
-    let s = a.settings(v)?;
+    // the grid's errors name its flags together (`--f-min, --f-max, --points`)
+    let s = a.settings(v, crate::args::grid_of(&a.grid)?)?;
     let stim = resolve_stimulus(v, &s.stimulus, model)?;
     let curves = predict_patterns(v, &inputs, model, &s).map_err(|e| {
         let hint = crate::errors::needs_extrapolation(&e);
