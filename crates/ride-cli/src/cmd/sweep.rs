@@ -177,9 +177,10 @@ fn mark_file_design(fig: Figure, key: &str, file: Option<[f64; 2]>) -> Figure {
 
 /// `ride sweep --reduce METRIC`.
 fn run_metric(a: &Args, doc: &ride::vehicle::VehicleDoc, range: &ParamRange) -> Result<()> {
+    let band = a.grid.spec(&road_metric_grid());
+    crate::args::check_work("sweep", range.values.len(), grid_of(&band)?.freqs().len())?;
     let speed = a.speed.ok_or_else(|| usage("--speed", "a road metric needs the speed, m/s"))?;
     let metric: ride::metrics::Metric = a.reduce.parse()?;
-    let band = a.grid.spec(&road_metric_grid());
     if band.freqs.is_some() {
         return Err(usage(
             "--freqs",
@@ -233,8 +234,6 @@ pub fn run(a: Args) -> Result<()> {
     let doc = a.model.linear_doc()?;
     let range = ParamRange::parse(&a.param).map_err(|e| usage("--param", e))?;
     if a.reduce != "peak" {
-        let band = grid_of(&a.grid.spec(&road_metric_grid()))?;
-        crate::args::check_work("sweep", range.values.len(), band.freqs().len())?;
         return run_metric(&a, &doc, &range);
     }
     let grid = grid_of(&a.grid.spec(&ride::spec::GridSpec::FRF))?;

@@ -406,7 +406,7 @@ impl StreamingShock {
     /// The assessment of the samples added, for the exposure `e`.
     ///
     /// # Errors
-    /// [`PsychoError::Invalid`] for no samples, a non-finite peak (a non-finite sample), or an
+    /// [`PsychoError::Invalid`] for fewer than 2 samples, a non-finite peak (a non-finite sample), or an
     /// exposure [`Exposure::check`] refuses.
     pub fn finish(mut self, e: &Exposure) -> Result<ShockAssessment> {
         self.peaks.extend(self.run.take());
@@ -416,13 +416,7 @@ impl StreamingShock {
         if self.overflowed {
             return Err(overflow(self.largest));
         }
-        if self.samples < 2 {
-            return Err(PsychoError::Invalid(format!(
-                "a spinal response of {} samples: at least 2, to span a time",
-                self.samples
-            )));
-        }
-        chain(e, measured(self.samples, self.fs), &self.peaks)
+        chain(e, measured("a spinal response", self.samples, self.fs)?, &self.peaks)
     }
 }
 
@@ -487,20 +481,22 @@ pub struct ShockAssessment {
 pub fn assess(x: &[f64], fs: f64, e: &Exposure) -> Result<ShockAssessment> {
     e.check()?;
     let peaks = response_peaks(&spinal_response(x, fs)?);
-    if x.len() < 2 {
-        return Err(PsychoError::Invalid(format!(
-            "a record of {} samples: at least 2, to span a time",
-            x.len()
-        )));
-    }
-    chain(e, measured(x.len(), fs), &peaks)
+    chain(e, measured("a record", x.len(), fs)?, &peaks)
 }
 
 /// The measured duration of `n` samples at `fs` Hz, s: the span from the first sample to the
 /// last, (n − 1)/fs, so that a 4 s run sampled at both ends (4001 samples at 1 kHz) measures
 /// 4 s, not 4.001.
-fn measured(n: usize, fs: f64) -> f64 {
-    (n - 1) as f64 / fs
+///
+/// # Errors
+/// [`PsychoError::Invalid`] naming `what` for fewer than 2 samples, which span no time.
+fn measured(what: &str, n: usize, fs: f64) -> Result<f64> {
+    if n < 2 {
+        return Err(PsychoError::Invalid(format!(
+            "{what} of {n} samples: at least 2, to span a time"
+        )));
+    }
+    Ok((n - 1) as f64 / fs)
 }
 
 #[cfg(test)]
