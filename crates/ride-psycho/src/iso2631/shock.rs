@@ -406,8 +406,8 @@ impl StreamingShock {
     /// The assessment of the samples added, for the exposure `e`.
     ///
     /// # Errors
-    /// [`PsychoError::Invalid`] for fewer than 2 samples, a non-finite peak (a non-finite sample), or an
-    /// exposure [`Exposure::check`] refuses.
+    /// [`PsychoError::Invalid`] for fewer than 2 samples, a non-finite peak (a non-finite
+    /// sample), or an exposure [`Exposure::check`] refuses.
     pub fn finish(mut self, e: &Exposure) -> Result<ShockAssessment> {
         self.peaks.extend(self.run.take());
         if let Some(v) = self.peaks.iter().find(|v| !v.is_finite()) {
